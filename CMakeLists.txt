@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.22)
+project(CrawlerLab VERSION 0.1.0 LANGUAGES C CXX)
+
+# Options ---------------------------------------------------------------------
+option(CRAWLERLAB_BUILD_TESTS  "Build the GoogleTest suites"         ON)
+option(CRAWLERLAB_BUILD_BENCH  "Build the Google Benchmark programs" ON)
+option(CRAWLERLAB_NATIVE       "Tune for this CPU (-march=native)"   OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+# No fused multiply-add contraction: trajectories must be the same bits with and without -march.
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
+if(CRAWLERLAB_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+# Dependencies (Debian packages, see scripts/install-deps.sh) -----------------
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+# Modules: engine <- learning <- ui; engine <- render <- ui --------------------
+add_subdirectory(engine)
+add_subdirectory(learning)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()
+add_subdirectory(ui)
+
+if(CRAWLERLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

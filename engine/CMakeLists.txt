@@ -1,0 +1,12 @@
+# engine: crawler physics. std + Eigen only.
+add_library(crawlerlab_engine STATIC
+  cpg.cpp
+  crawler.cpp
+  failures.cpp
+  files.cpp
+  params.cpp
+  recorder.cpp
+  theory.cpp
+)
+target_include_directories(crawlerlab_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(crawlerlab_engine PUBLIC Eigen3::Eigen)

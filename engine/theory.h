@@ -1,0 +1,38 @@
+// Analytic results the simulator is checked against (paper Appendix A):
+// the travelling wave of the periodic crawler with no adhesion, and the small-adhesion theory.
+#pragma once
+
+#include <complex>
+
+#include "engine/params.h"
+
+namespace crawlerlab {
+
+// The steady state of the adhesion-free ring is a travelling wave: the displacement of sucker n
+// from its rest site n*x0 (plus the conserved centre-of-mass offset) is Im(U e^{i omega t} e^{-i k n}).
+// These return the complex amplitude U for three levels of description.
+
+// U of the exact forward-Euler map the simulator integrates (discrete space and time):
+// U = -mu a (e^{-ik} - 1) / (e^{i omega dt} - 1 + mu 4 sin^2(k/2)), mu = dt kappa / zeta0.
+std::complex<double> ring_wave_discrete(const CrawlerParams& p);
+
+// U of the continuous-time ODE on the discrete ring: -(kappa/zeta0) a (e^{-ik} - 1) / (i omega + (kappa/zeta0) 4 sin^2(k/2)).
+std::complex<double> ring_wave_ode(const CrawlerParams& p);
+
+// U of the continuum formula u0(s,t) = A cos(omega t - k s/x0 - alpha), A = (a/k) cos(alpha),
+// alpha = atan(omega zeta0 / (kappa k^2)), written as a complex amplitude.
+std::complex<double> ring_wave_continuum(const CrawlerParams& p);
+
+// Displacement Im(U e^{i omega t} e^{-i k n}) of sucker n at time t.
+double ring_displacement(const CrawlerParams& p, std::complex<double> U, int n, double t);
+
+// Small-adhesion theory (Tanaka et al.): speed shape w / sqrt(1 + w^4), w = omega zeta0 N^2 / (4 pi^2 kappa).
+double small_adhesion_speed_shape(const CrawlerParams& p);
+
+// N at which the small-adhesion speed peaks: 2 pi sqrt(kappa / (omega zeta0)).
+double small_adhesion_optimal_wavelength(const CrawlerParams& p);
+
+// alpha = atan(omega zeta0 / (kappa k^2)), the phase lag of the continuum wave (used by `pulse`).
+double continuum_phase_lag(const CrawlerParams& p);
+
+}  // namespace crawlerlab

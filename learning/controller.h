@@ -1,0 +1,23 @@
+// A controller maps the crawler's observation to an adhesion vector: fixed policies, learned
+// policies and learners all are controllers.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "engine/crawler.h"
+#include "engine/random.h"
+
+namespace crawlerlab {
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  // Fills adhesion (size suckers) for the crawler's current observation; may draw from rng.
+  virtual void act(const Crawler& c, Rng& rng, std::span<std::uint8_t> adhesion) = 0;
+  // A short name for outputs, e.g. "reference-hive".
+  virtual std::string name() const = 0;
+};
+
+}  // namespace crawlerlab

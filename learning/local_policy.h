@@ -1,0 +1,40 @@
+// A deterministic policy of sucker agents: each sucker maps its named local state to adhere or
+// not. The hive and the fixed baselines use one table for all suckers; the distributed
+// architecture one per sucker.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "engine/local_state.h"
+#include "learning/controller.h"
+
+namespace crawlerlab {
+
+// Action (0 idle, 1 adhere) for each of the 8 named states.
+using StateActions = std::array<std::uint8_t, kNamedStates>;
+
+class LocalPolicy : public Controller {
+ public:
+  // One shared table for all suckers.
+  LocalPolicy(std::string name, const StateActions& shared, int suckers);
+  // One table per sucker (size suckers).
+  LocalPolicy(std::string name, std::vector<StateActions> per_sucker);
+
+  // Sets adhesion[i] = table_i[named state of sucker i].
+  void act(const Crawler& c, Rng& rng, std::span<std::uint8_t> adhesion) override;
+  std::string name() const override { return name_; }
+
+  // The table of sucker i.
+  const StateActions& table(int i) const { return tables_[static_cast<size_t>(i)]; }
+  int suckers() const { return static_cast<int>(tables_.size()); }
+  // True when every sucker uses the same table.
+  bool shared() const;
+
+ private:
+  std::string name_;
+  std::vector<StateActions> tables_;
+};
+
+}  // namespace crawlerlab

@@ -1,0 +1,22 @@
+# Test suites mirror the modules; benchmarks live in tests/bench.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# crawlerlab_test(NAME SOURCES... LIBS libs...): one GoogleTest executable, its tests in CTest.
+function(crawlerlab_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main Threads::Threads)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(engine)
+add_subdirectory(learning)
+if(TARGET crawlerlab_render)
+  add_subdirectory(render)
+endif()
+add_subdirectory(ui)
+if(CRAWLERLAB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+# ui: the crawlerlab executable (CLI commands and the ImGui lab).
