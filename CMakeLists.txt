@@ -3,7 +3,6 @@ project(CrawlerLab VERSION 0.1.0 LANGUAGES C CXX)
 
 # Options ---------------------------------------------------------------------
 option(CRAWLERLAB_BUILD_TESTS  "Build the GoogleTest suites"         ON)
-option(CRAWLERLAB_BUILD_BENCH  "Build the Google Benchmark programs" ON)
 option(CRAWLERLAB_NATIVE       "Tune for this CPU (-march=native)"   OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -33,6 +32,8 @@ add_subdirectory(learning)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
+# Benchmarks are built even without tests: `crawlerlab bench` runs them.
+add_subdirectory(tests/bench)
 add_subdirectory(ui)
 
 if(CRAWLERLAB_BUILD_TESTS)

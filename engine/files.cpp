@@ -12,7 +12,12 @@ namespace fs = std::filesystem;
 
 void write_file_atomic(const fs::path& path, std::string_view bytes) {
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  const fs::path tmp = dir / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
+  // Built piecewise: GCC 12 warns falsely (-Wrestrict) on a chain of string operator+.
+  std::string name = ".";
+  name += path.filename().string();
+  name += ".tmp";
+  name += std::to_string(::getpid());
+  const fs::path tmp = dir / name;
   {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f) throw FileError("cannot write " + path.string() + ": " + std::strerror(errno));

@@ -18,7 +18,7 @@ std::string validate(const CrawlerParams& p) {
   if (!std::isfinite(p.mass) || p.mass < 0) return "mass must be a finite number >= 0";
   if (std::isnan(p.adhesion_eps) || p.adhesion_eps < 0) return "adhesion_eps must be >= 0 (inf = infinite adhesion)";
   if (p.periodic && p.suckers % wavelength_of(p) != 0)
-    return "a periodic crawler needs the wavelength to divide the number of suckers (whole waves on the ring)";
+    return "wavelength must divide the number of suckers for a periodic crawler (whole waves on the ring)";
   return {};
 }
 

@@ -1,0 +1,67 @@
+// Engine speed: steps per second of the crawler under reference-hive, against a straightforward
+// kernel (direct sin per spring, fresh vectors each step) measured in the same run.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "engine/crawler.h"
+#include "learning/fixed_policies.h"
+
+namespace crawlerlab {
+namespace {
+
+void BM_EngineStep(benchmark::State& state) {
+  CrawlerParams p;
+  p.suckers = static_cast<int>(state.range(0));
+  Crawler c(p);
+  LocalPolicy policy("reference-hive", reference_hive_actions(), p.suckers);
+  Rng rng(1);
+  std::vector<std::uint8_t> adh(p.suckers);
+  for (auto _ : state) {
+    policy.act(c, rng, adh);
+    c.step(adh);
+  }
+  benchmark::DoNotOptimize(c.center_of_mass());
+  state.counters["steps_per_second"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_EngineStep)->Arg(5)->Arg(12)->Arg(30);
+
+// The straightforward kernel: what a first transcription of MODEL.md section 2 looks like.
+void BM_StraightforwardStep(benchmark::State& state) {
+  const int ns = static_cast<int>(state.range(0));
+  const double x0 = 10.0 / ns, a = 0.25 * x0, kw = 2 * std::numbers::pi / ns, dt = 0.1, omega = 0.1;
+  std::vector<double> x(ns);
+  for (int i = 1; i < ns; ++i) x[i] = x[i - 1] + x0 + a * std::sin(-kw * i);
+  std::vector<int> bits(ns - 1, 1);
+  double t = 0, cm = 0;
+  for (auto _ : state) {
+    std::vector<int> adh(ns);
+    adh[0] = bits[0] == 0;
+    adh[ns - 1] = bits[ns - 2] == 1;
+    for (int i = 1; i < ns - 1; ++i) adh[i] = bits[i - 1] == 1 && bits[i] == 0;
+    std::vector<double> rest(ns - 1), tension(ns - 1);
+    for (int k = 0; k < ns - 1; ++k) {
+      rest[k] = x0 + a * std::sin(omega * t - kw * (k + 1));
+      tension[k] = x[k + 1] - x[k] - rest[k];
+    }
+    std::vector<double> nx = x;
+    for (int i = 0; i < ns; ++i) {
+      const double f = (i < ns - 1 ? tension[i] : 0.0) - (i > 0 ? tension[i - 1] : 0.0);
+      if (!adh[i]) nx[i] += dt * f;
+    }
+    x = nx;
+    double sum = 0;
+    for (double xi : x) sum += xi;
+    cm = sum / ns;
+    for (int k = 0; k < ns - 1; ++k) bits[k] = x[k + 1] - x[k] - rest[k] >= 0;
+    t += dt;
+  }
+  benchmark::DoNotOptimize(cm);
+  state.counters["steps_per_second"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_StraightforwardStep)->Arg(5)->Arg(12)->Arg(30);
+
+}  // namespace
+}  // namespace crawlerlab

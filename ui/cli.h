@@ -1,0 +1,57 @@
+// Shared pieces of the crawlerlab command line: exit codes, usage errors, JSON output,
+// output folders, progress lines. Commands register themselves with add_*_command.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+
+namespace crawlerlab::cli {
+
+// Exit codes of DESIGN.md: 0 success, 2 bad usage or input, 1 anything else.
+inline constexpr int kExitOk = 0, kExitFailure = 1, kExitUsage = 2;
+
+// Bad usage or bad input: the message names the option or field; exits with code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// What a parsed subcommand runs; returns the exit code.
+using Action = std::function<int()>;
+
+// Registers `crawlerlab simulate`.
+void add_simulate_command(CLI::App& app, Action& action);
+// Registers `crawlerlab bench`.
+void add_bench_command(CLI::App& app, Action& action);
+
+// Prints one JSON object on stdout (the only thing --json prints there).
+void print_json(const nlohmann::json& j);
+
+// Creates `dir` (and parents) for results; throws UsageError naming `option` when it cannot.
+void make_output_dir(const std::filesystem::path& dir, const std::string& option = "--out");
+
+// Writes a JSON document atomically, pretty-printed.
+void write_json(const std::filesystem::path& path, const nlohmann::json& j);
+
+// Progress lines on stderr: every call when stderr is a terminal (rewriting one line), else at
+// most one line every few seconds; nothing when quiet.
+class Progress {
+ public:
+  // `quiet` silences it (e.g. under --json when stderr is not a terminal).
+  explicit Progress(bool quiet = false);
+  // Shows `line` now or later, depending on the throttle.
+  void update(const std::string& line);
+  // Prints the final line and a newline.
+  void done(const std::string& line);
+
+ private:
+  bool quiet_, tty_;
+  double last_ = -1e9;
+};
+
+}  // namespace crawlerlab::cli

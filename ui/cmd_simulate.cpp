@@ -1,0 +1,115 @@
+// `crawlerlab simulate`: play a policy on a crawler and report its speed.
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "engine/files.h"
+#include "engine/recorder.h"
+#include "learning/evaluation.h"
+#include "learning/fixed_policies.h"
+#include "ui/cli.h"
+#include "ui/config.h"
+#include "ui/policy_arg.h"
+
+namespace crawlerlab::cli {
+
+namespace {
+
+struct SimulateOptions {
+  CrawlerParams params;
+  std::string policy = "reference-hive";
+  long long steps = 20000;
+  std::uint64_t seed = 1;
+  int fail = -1;
+  std::vector<int> fail_sucker;
+  std::string out;
+  bool json = false;
+};
+
+int run_simulate(const SimulateOptions& o) {
+  CrawlerParams p = o.params;
+  require_valid(p, crawler_options());
+  if (o.steps < 1) throw UsageError("--steps: must be a positive integer");
+  FailureSpec failures;
+  if (o.fail >= 0) failures.random_count = o.fail;
+  failures.persistent = o.fail_sucker;
+  if (auto err = validate(failures, p.suckers); !err.empty())
+    throw UsageError((o.fail >= 0 ? "--fail: " : "--fail-sucker: ") + err);
+  auto policy = make_policy_arg(o.policy, p, "--policy");
+  if (!o.out.empty()) make_output_dir(o.out);
+
+  Recorder recorder(p.suckers, spring_count(p));
+  EvalOptions eo;
+  eo.steps = o.steps;
+  eo.seed = o.seed;
+  eo.failures = failures;
+  if (!o.out.empty()) eo.recorder = &recorder;
+  const EvalResult r = evaluate(p, *policy, eo);
+  const double sps = r.seconds > 0 ? static_cast<double>(r.steps) / r.seconds : 0.0;
+
+  nlohmann::json j = {
+      {"suckers", p.suckers},
+      {"wavelength", wavelength_of(p)},
+      {"policy", policy->name()},
+      {"steps", r.steps},
+      {"equilibration_steps", p.equilibration_steps},
+      {"seed", o.seed},
+      {"dynamics", p.periodic ? "periodic" : (p.mass > 0 ? "damped" : "overdamped")},
+      {"velocity", r.velocity},
+      {"cm_start", r.cm_start},
+      {"cm_end", r.cm_end},
+      {"steps_per_second", sps},
+      {"failing_random", failures.random_count},
+      {"failing_suckers", failures.persistent},
+  };
+  if (!o.out.empty()) {
+    const std::filesystem::path dir = o.out;
+    toml::table cfg{{"command", "simulate"},
+                    {"policy", o.policy},
+                    {"steps", o.steps},
+                    {"seed", static_cast<int64_t>(o.seed)},
+                    {"fail", failures.random_count},
+                    {"crawler", to_toml(p)}};
+    toml::array persistent;
+    for (int i : failures.persistent) persistent.push_back(i);
+    cfg.insert("fail_sucker", persistent);
+    write_file_atomic(dir / "config.toml", toml_text(cfg));
+    recorder.write(dir);
+    write_json(dir / "summary.json", j);
+  }
+  if (o.json) {
+    print_json(j);
+  } else {
+    std::printf("policy %s, %d suckers, %lld steps: velocity %.10g (x0 per unit time), %.3g steps/s\n",
+                policy->name().c_str(), p.suckers, r.steps, r.velocity, sps);
+    if (!o.out.empty()) std::printf("wrote %s/{config.toml,summary.json,trajectory.csv,*.npy}\n", o.out.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app, Action& action) {
+  auto o = std::make_shared<SimulateOptions>();
+  auto* sub = app.add_subcommand("simulate", "Play a policy on a crawler (1000 idle steps, then --steps) and print its speed");
+  sub->add_option("--suckers,-n", o->params.suckers, "Number of suckers Ns (2..4096)")->capture_default_str();
+  sub->add_option("--policy,-p", o->policy,
+                  "Fixed policy (reference-hive, reference-hive-hat, pulse, semi-random, random, idle) or a policy file")
+      ->capture_default_str();
+  sub->add_option("--steps", o->steps, "Measured steps after equilibration")->capture_default_str();
+  sub->add_option("--seed", o->seed, "Random seed (random policies, failures)")->capture_default_str();
+  sub->add_option("--wavelength", o->params.wavelength, "CPG periodicity N in suckers (default: Ns)")
+      ->check(CLI::Range(1, 100000));
+  sub->add_flag("--periodic", o->params.periodic, "Periodic (ring) crawler of the paper's Appendix A");
+  sub->add_option("--mass", o->params.mass, "Sucker mass m (0 = overdamped)")->capture_default_str();
+  sub->add_option("--adhesion", o->params.adhesion_eps, "Finite adhesion eps: zeta = zeta0 (1 + eps) (default inf)");
+  sub->add_option("--dt", o->params.dt, "Time step")->capture_default_str();
+  sub->add_option("--equilibration", o->params.equilibration_steps, "Idle steps before measuring")->capture_default_str();
+  auto* fail = sub->add_option("--fail", o->fail, "Number of random failing suckers, redrawn every step");
+  sub->add_option("--fail-sucker", o->fail_sucker, "Index of a persistently failing sucker (repeatable)")->excludes(fail);
+  sub->add_option("--out,-o", o->out, "Folder for config.toml, summary.json, trajectory.csv and NPY matrices");
+  sub->add_flag("--json", o->json, "Print one JSON object on stdout");
+  sub->callback([o, &action] { action = [o] { return run_simulate(*o); }; });
+}
+
+}  // namespace crawlerlab::cli

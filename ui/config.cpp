@@ -1,0 +1,100 @@
+#include "ui/config.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "engine/files.h"
+#include "ui/cli.h"
+
+namespace crawlerlab::cli {
+
+toml::table to_toml(const CrawlerParams& p) {
+  return toml::table{
+      {"suckers", p.suckers},
+      {"wavelength", wavelength_of(p)},
+      {"omega", p.omega},
+      {"amplitude_fraction", p.amplitude_fraction},
+      {"kappa", p.kappa},
+      {"zeta0", p.zeta0},
+      {"dt", p.dt},
+      {"equilibration_steps", p.equilibration_steps},
+      {"mass", p.mass},
+      {"adhesion_eps", p.adhesion_eps},
+      {"periodic", p.periodic},
+  };
+}
+
+namespace {
+template <class T>
+T get_as(const toml::node& n, const std::string& name) {
+  if constexpr (std::is_same_v<T, bool>) {
+    if (auto v = n.value_exact<bool>()) return *v;
+    throw UsageError(name + ": expected true or false");
+  } else if constexpr (std::is_integral_v<T>) {
+    if (auto v = n.value_exact<int64_t>()) return static_cast<T>(*v);
+    throw UsageError(name + ": expected an integer");
+  } else {
+    if (auto v = n.value<double>()) return *v;
+    throw UsageError(name + ": expected a number");
+  }
+}
+}  // namespace
+
+void apply_toml(const toml::table& t, CrawlerParams& p, const std::string& where) {
+  for (auto&& [key, node] : t) {
+    const std::string k(key.str()), name = where + "." + k;
+    if (k == "suckers") p.suckers = get_as<int>(node, name);
+    else if (k == "wavelength") p.wavelength = get_as<int>(node, name);
+    else if (k == "omega") p.omega = get_as<double>(node, name);
+    else if (k == "amplitude_fraction") p.amplitude_fraction = get_as<double>(node, name);
+    else if (k == "kappa") p.kappa = get_as<double>(node, name);
+    else if (k == "zeta0") p.zeta0 = get_as<double>(node, name);
+    else if (k == "dt") p.dt = get_as<double>(node, name);
+    else if (k == "equilibration_steps") p.equilibration_steps = get_as<int>(node, name);
+    else if (k == "mass") p.mass = get_as<double>(node, name);
+    else if (k == "adhesion_eps") p.adhesion_eps = get_as<double>(node, name);
+    else if (k == "periodic") p.periodic = get_as<bool>(node, name);
+    else throw UsageError(name + ": unknown field");
+  }
+}
+
+toml::table parse_toml_file(const std::filesystem::path& path, const std::string& option) {
+  std::string text;
+  try {
+    text = read_file(path);
+  } catch (const FileError& e) {
+    throw UsageError(option + ": " + e.what());
+  }
+  try {
+    return toml::parse(text, path.string());
+  } catch (const toml::parse_error& e) {
+    std::ostringstream ss;
+    ss << option << ": " << path.string() << ":" << e.source().begin.line << ": " << e.description();
+    throw UsageError(ss.str());
+  }
+}
+
+std::string toml_text(const toml::table& t) {
+  std::ostringstream ss;
+  ss << t << "\n";
+  return ss.str();
+}
+
+void require_valid(const CrawlerParams& p, const std::map<std::string, std::string>& options) {
+  const std::string err = validate(p);
+  if (err.empty()) return;
+  // validate() starts its message with the field name; name the option that sets it.
+  const std::string field = err.substr(0, err.find(' '));
+  const auto it = options.find(field);
+  throw UsageError((it != options.end() ? it->second : "crawler." + field) + ": " + err);
+}
+
+const std::map<std::string, std::string>& crawler_options() {
+  static const std::map<std::string, std::string> m = {
+      {"suckers", "--suckers"}, {"wavelength", "--wavelength"}, {"omega", "crawler.omega"},
+      {"dt", "--dt"}, {"mass", "--mass"}, {"adhesion_eps", "--adhesion"},
+      {"equilibration_steps", "--equilibration"}};
+  return m;
+}
+
+}  // namespace crawlerlab::cli
