@@ -29,7 +29,7 @@ Crawler::Crawler(const CrawlerParams& p)
   ring_offset_ = p.suckers * length_scale(p);
   x_.resize(p.suckers);
   v_.assign(p.suckers, 0.0);
-  force_.resize(p.suckers);
+  ext_.resize(springs_);
   bits_.resize(springs_);
   adhesion_.assign(p.suckers, 0);
   idle_.assign(p.suckers, 0);
@@ -49,54 +49,51 @@ void Crawler::reset() {
   for (double xi : x_) sum += xi;
   cm_ = sum / p_.suckers;
   velocity_ = 0;
-  // At rest every extension equals its rest length: elongated by the >= 0 convention.
-  for (int k = 0; k < springs_; ++k) bits_[k] = 1;
-  if (p_.periodic) bits_[springs_ - 1] = (x_[0] + ring_offset_ - x_[springs_ - 1] - rest[springs_ - 1]) >= 0;
+  update_extensions();
+  // Every spring starts exactly at its rest length, elongated by the >= 0 convention. Set the
+  // bits from that fact rather than from the rounded cumulative positions.
+  std::fill(bits_.begin(), bits_.end(), 1);
 }
 
-double Crawler::tension(int k) const {
-  const double* rest = cpg_.rest_lengths();
-  const double right = (k + 1 < p_.suckers) ? x_[k + 1] : x_[0] + ring_offset_;
-  return right - x_[k] - rest[k];
-}
+double Crawler::tension(int k) const { return ext_[k] - cpg_.rest_lengths()[k]; }
 
 void Crawler::step(std::span<const std::uint8_t> adhesion) {
   const int ns = p_.suckers;
   const int nk = springs_;
   const double* rest = cpg_.rest_lengths();
   double* x = x_.data();
-  double* f = force_.data();
+  double* e = ext_.data();  // extensions x_{k+1} - x_k of the old positions
+  const std::uint8_t* a = adhesion.data();
+  const double kappa = p_.kappa;
 
-  // Net spring force on each sucker from the old positions (Jacobi style).
-  double t_prev = 0;  // T_{-1} = 0 for the open crawler
-  if (p_.periodic) t_prev = x[0] + ring_offset_ - x[ns - 1] - rest[nk - 1];
-  for (int i = 0; i < ns - 1; ++i) {
-    const double ti = x[i + 1] - x[i] - rest[i];
-    f[i] = p_.kappa * (ti - t_prev);
-    t_prev = ti;
-  }
-  const double t_last = p_.periodic ? x[0] + ring_offset_ - x[ns - 1] - rest[nk - 1] : 0.0;
-  f[ns - 1] = p_.kappa * (t_last - t_prev);
-
-  std::copy(adhesion.begin(), adhesion.begin() + ns, adhesion_.begin());
+  // Net spring force on each sucker from the old positions (Jacobi style): T_k = e_k - l_k(t).
+  double t_prev = p_.periodic ? e[nk - 1] - rest[nk - 1] : 0.0;  // T_{-1} = 0 for the open crawler
   double sum = 0;
   if (p_.mass > 0) {
     double* v = v_.data();
     for (int i = 0; i < ns; ++i) {
-      const int a = adhesion_[i];
+      const double ti = (i < nk) ? e[i] - rest[i] : 0.0;
+      const int s = a[i] != 0;
       // Exponential integrator for the friction: exact for constant force, stable for any m,
       // and equal to the overdamped Euler step in the limit m -> 0.
-      v[i] = v[i] * decay_[a] + gain_[a] * f[i];
+      v[i] = v[i] * decay_[s] + gain_[s] * (kappa * (ti - t_prev));
       x[i] += p_.dt * v[i];
       sum += x[i];
+      t_prev = ti;
     }
   } else {
     const double m0 = mobility_[0], m1 = mobility_[1];
-    for (int i = 0; i < ns; ++i) {
-      x[i] += (adhesion_[i] ? m1 : m0) * f[i];
+    for (int i = 0; i < ns - 1; ++i) {
+      const double ti = e[i] - rest[i];
+      x[i] += (a[i] ? m1 : m0) * (kappa * (ti - t_prev));
       sum += x[i];
+      t_prev = ti;
     }
+    const double t_last = p_.periodic ? e[nk - 1] - rest[nk - 1] : 0.0;
+    x[ns - 1] += (a[ns - 1] ? m1 : m0) * (kappa * (t_last - t_prev));
+    sum += x[ns - 1];
   }
+  std::copy(a, a + ns, adhesion_.begin());
 
   const double cm_new = sum / ns;
   velocity_ = (cm_new - cm_) / p_.dt;
@@ -109,11 +106,25 @@ void Crawler::step(std::span<const std::uint8_t> adhesion) {
 }
 
 void Crawler::observe(const double* rest) {
-  // New positions against the rest lengths at the step's start time.
+  // New extensions against the rest lengths at the step's start time.
   const double* x = x_.data();
+  double* e = ext_.data();
+  std::uint8_t* bits = bits_.data();
   const int ns = p_.suckers;
-  for (int k = 0; k < ns - 1; ++k) bits_[k] = (x[k + 1] - x[k] - rest[k]) >= 0;
-  if (p_.periodic) bits_[ns - 1] = (x[0] + ring_offset_ - x[ns - 1] - rest[ns - 1]) >= 0;
+  for (int k = 0; k < ns - 1; ++k) {
+    e[k] = x[k + 1] - x[k];
+    bits[k] = (e[k] - rest[k]) >= 0;
+  }
+  if (p_.periodic) {
+    e[ns - 1] = x[0] + ring_offset_ - x[ns - 1];
+    bits[ns - 1] = (e[ns - 1] - rest[ns - 1]) >= 0;
+  }
+}
+
+void Crawler::update_extensions() {
+  const int ns = p_.suckers;
+  for (int k = 0; k < ns - 1; ++k) ext_[k] = x_[k + 1] - x_[k];
+  if (p_.periodic) ext_[ns - 1] = x_[0] + ring_offset_ - x_[ns - 1];
 }
 
 void Crawler::check_finite() const {
@@ -139,6 +150,7 @@ void Crawler::restore(std::span<const double> x, std::span<const double> v, std:
   t_ = t;
   steps_ = steps;
   cpg_.set_time(t);
+  update_extensions();
   double sum = 0;
   for (double xi : x_) sum += xi;
   cm_ = sum / p_.suckers;

@@ -69,6 +69,7 @@ class Crawler {
  private:
   void observe(const double* rest_at_start);
   void check_finite() const;
+  void update_extensions();
 
   CrawlerParams p_;
   int springs_;
@@ -77,7 +78,7 @@ class Crawler {
   double decay_[2];       // exp(-zeta dt / m), damped
   double gain_[2];        // (1 - decay) / zeta, damped
   double ring_offset_;    // the replica of sucker 0 sits this far right (periodic)
-  std::vector<double> x_, v_, force_;
+  std::vector<double> x_, v_, ext_;  // ext_: x_{k+1} - x_k, kept from the last observation
   std::vector<std::uint8_t> bits_, adhesion_, idle_;
   double t_ = 0, cm_ = 0, velocity_ = 0;
   long long steps_ = 0;

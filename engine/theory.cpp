@@ -23,11 +23,11 @@ std::complex<double> ring_wave_ode(const CrawlerParams& p) {
   return -g * amplitude(p) * (std::exp(-I * k) - 1.0) / (I * p.omega + g * lambda);
 }
 
-std::complex<double> ring_wave_continuum(const CrawlerParams& p) {
+std::complex<double> ring_wave_continuum(const CrawlerParams& p, double site_shift) {
   const double k = wave_number(p), alpha = continuum_phase_lag(p);
   const double A = amplitude(p) / k * std::cos(alpha);
-  // A cos(theta - alpha) = Im(A i e^{-i alpha} e^{i theta})
-  return A * I * std::exp(-I * alpha);
+  // A cos(theta - alpha) = Im(A i e^{-i alpha} e^{i theta}), theta = omega t - k (n + shift)
+  return A * I * std::exp(-I * (alpha + k * site_shift));
 }
 
 double ring_displacement(const CrawlerParams& p, std::complex<double> U, int n, double t) {

@@ -20,8 +20,11 @@ std::complex<double> ring_wave_discrete(const CrawlerParams& p);
 std::complex<double> ring_wave_ode(const CrawlerParams& p);
 
 // U of the continuum formula u0(s,t) = A cos(omega t - k s/x0 - alpha), A = (a/k) cos(alpha),
-// alpha = atan(omega zeta0 / (kappa k^2)), written as a complex amplitude.
-std::complex<double> ring_wave_continuum(const CrawlerParams& p);
+// alpha = atan(omega zeta0 / (kappa k^2)), written as a complex amplitude, sampled at
+// s/x0 = n + site_shift. With MODEL.md's k+1 phase, spring k sits at s/x0 = k + 1/2 but carries
+// the phase of site k + 1, so the formula lines up with the ring at site_shift = 1/2; at 0 it
+// differs by half a site, O(k).
+std::complex<double> ring_wave_continuum(const CrawlerParams& p, double site_shift = 0.5);
 
 // Displacement Im(U e^{i omega t} e^{-i k n}) of sucker n at time t.
 double ring_displacement(const CrawlerParams& p, std::complex<double> U, int n, double t);

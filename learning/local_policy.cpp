@@ -13,8 +13,16 @@ LocalPolicy::LocalPolicy(std::string name, std::vector<StateActions> per_sucker)
 void LocalPolicy::act(const Crawler& c, Rng&, std::span<std::uint8_t> adhesion) {
   const auto bits = c.spring_bits();
   const int ns = c.suckers();
-  const bool ring = c.params().periodic;
-  for (int i = 0; i < ns; ++i) adhesion[i] = tables_[static_cast<size_t>(i)][named_state(bits, ns, i, ring)];
+  if (c.params().periodic) {
+    for (int i = 0; i < ns; ++i) adhesion[i] = tables_[static_cast<size_t>(i)][named_state(bits, ns, i, true)];
+    return;
+  }
+  // The open crawler's named states, unrolled: this runs once per simulated step.
+  const std::uint8_t* b = bits.data();
+  const StateActions* t = tables_.data();
+  adhesion[0] = t[0][kTailPush + b[0]];
+  for (int i = 1; i < ns - 1; ++i) adhesion[i] = t[i][(b[i - 1] << 1) | b[i]];
+  adhesion[ns - 1] = t[ns - 1][kHeadPush + b[ns - 2]];
 }
 
 bool LocalPolicy::shared() const {

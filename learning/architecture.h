@@ -1,0 +1,85 @@
+// Learning architectures of MODEL.md section 5. An architecture only says how the crawler's
+// spring bits become table states of its agents and how their table actions become adhesion
+// bits; the Q-learning itself (learning/q_learner.h) is the same for all of them.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace crawlerlab {
+
+enum class ArchKind { distributed, hive, cc, cc_hive, central };
+
+// Names accepted by arch_from_name, in display order.
+const std::vector<std::string_view>& arch_names();
+// Returns the display name, e.g. "cc-hive".
+std::string_view arch_name(ArchKind k);
+// Returns the architecture called `name`, if any.
+std::optional<ArchKind> arch_from_name(std::string_view name);
+// True for the control-centre architectures (cc, cc-hive, central).
+inline bool has_centers(ArchKind k) { return k == ArchKind::cc || k == ArchKind::cc_hive || k == ArchKind::central; }
+
+// Which architecture, on how many suckers, with how many control centres.
+struct ArchSpec {
+  ArchKind kind = ArchKind::hive;
+  int suckers = 12;
+  int centers = 1;  // control centres K; 1 for central, ignored by sucker agents
+};
+
+// Shape of one Q table.
+struct TableShape {
+  std::uint32_t states = 0, actions = 0;
+};
+
+// Returns an empty string when the spec can be built (K divides Ns, tables within
+// kQTableMaxActions), else a message starting with the offending field ("centers", "suckers").
+std::string validate(const ArchSpec& spec);
+// The tables the spec needs, in table order.
+std::vector<TableShape> table_shapes(const ArchSpec& spec);
+// Total memory of those tables, in bytes (learning/q_table.h).
+double table_memory_bytes(const ArchSpec& spec);
+
+class Architecture {
+ public:
+  virtual ~Architecture() = default;
+
+  const ArchSpec& spec() const { return spec_; }
+  // Number of agents (suckers or centres); agents are ordered tail to head.
+  int agents() const { return static_cast<int>(table_of_.size()); }
+  // The table agent g reads and writes.
+  int table_of(int g) const { return table_of_[static_cast<size_t>(g)]; }
+  std::span<const int> tables_of_agents() const { return table_of_; }
+  // Shapes of the tables, in table order.
+  std::span<const TableShape> tables() const { return shapes_; }
+
+  // (spring bits) => (table state of each agent).
+  virtual void observe(std::span<const std::uint8_t> bits, std::span<std::uint32_t> states) const = 0;
+  // (table action of each agent) => (adhesion bit of each sucker).
+  virtual void actuate(std::span<const std::uint32_t> actions, std::span<std::uint8_t> adhesion) const = 0;
+
+ protected:
+  Architecture(const ArchSpec& spec, std::vector<int> table_of, std::vector<TableShape> shapes)
+      : spec_(spec), table_of_(std::move(table_of)), shapes_(std::move(shapes)) {}
+
+ private:
+  ArchSpec spec_;
+  std::vector<int> table_of_;
+  std::vector<TableShape> shapes_;
+};
+
+// Builds the architecture; throws std::invalid_argument with validate()'s message.
+std::unique_ptr<Architecture> make_architecture(const ArchSpec& spec);
+
+// Sucker architectures: the table row of sucker i in named state s (engine/local_state.h).
+// hive rows are the named states; distributed rows are local to the sucker's own table
+// (tail: base|<- 0, base|-> 1; inner: the 4 inner states; head: ->|tip 0, <-|tip 1).
+std::uint32_t sucker_row(ArchKind k, int suckers, int i, int named_state);
+// Inverse of sucker_row: the named state of row `row` of sucker i's table.
+int sucker_row_state(ArchKind k, int suckers, int i, std::uint32_t row);
+
+}  // namespace crawlerlab

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Installs the dependencies, builds CrawlerLab and runs the whole test suite (CTest, under a
+# virtual X display for the window tests). This is the README's test command and CI's.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh >/tmp/crawlerlab-install.log 2>&1 || { cat /tmp/crawlerlab-install.log; exit 1; }
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$(nproc)"
+cd build
+exec xvfb-run -a ctest --output-on-failure -j"$(nproc)"
