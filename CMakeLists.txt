@@ -3,6 +3,7 @@ project(CrawlerLab VERSION 0.1.0 LANGUAGES C CXX)
 
 # Options ---------------------------------------------------------------------
 option(CRAWLERLAB_BUILD_TESTS  "Build the GoogleTest suites"         ON)
+option(CRAWLERLAB_BUILD_RENDER "Build the OpenGL renderer (OSMesa, libav) and the window" ON)
 option(CRAWLERLAB_NATIVE       "Tune for this CPU (-march=native)"   OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -29,7 +30,7 @@ find_package(PkgConfig REQUIRED)
 # Modules: engine <- learning <- ui; engine <- render <- ui --------------------
 add_subdirectory(engine)
 add_subdirectory(learning)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+if(CRAWLERLAB_BUILD_RENDER)
   add_subdirectory(render)
 endif()
 # Benchmarks are built even without tests: `crawlerlab bench` runs them.

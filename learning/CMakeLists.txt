@@ -4,5 +4,7 @@ add_library(crawlerlab_learning STATIC
   evaluation.cpp
   fixed_policies.cpp
   local_policy.cpp
+  robustness.cpp
+  visits.cpp
 )
 target_link_libraries(crawlerlab_learning PUBLIC crawlerlab_engine)

@@ -13,7 +13,7 @@ endfunction()
 
 add_subdirectory(engine)
 add_subdirectory(learning)
-if(TARGET crawlerlab_render)
+if(TARGET crawlerlab_render AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
 add_subdirectory(ui)

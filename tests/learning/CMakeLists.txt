@@ -2,3 +2,8 @@ crawlerlab_test(learning_tests
   SOURCES fixed_policies_test.cpp determinism_test.cpp
   LIBS crawlerlab_learning
   LABELS learning)
+
+crawlerlab_test(analyses_tests
+  SOURCES robustness_test.cpp visits_test.cpp
+  LIBS crawlerlab_learning
+  LABELS learning)
