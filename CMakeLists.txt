@@ -26,6 +26,10 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(benchmark REQUIRED)
 
 # Modules: engine <- learning <- ui; engine <- render <- ui --------------------
 add_subdirectory(engine)

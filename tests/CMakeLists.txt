@@ -17,3 +17,4 @@ if(TARGET crawlerlab_render AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeL
   add_subdirectory(render)
 endif()
 add_subdirectory(ui)
+add_subdirectory(cli)

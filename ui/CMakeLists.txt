@@ -1,9 +1,5 @@
 # ui: the crawlerlab executable (CLI commands and the ImGui lab). It composes library pieces;
 # no physics and no learning maths here.
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json REQUIRED)
-find_package(tomlplusplus REQUIRED)
-find_package(benchmark REQUIRED)
 
 add_library(crawlerlab_cli STATIC
   cli.cpp

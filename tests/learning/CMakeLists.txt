@@ -4,6 +4,6 @@ crawlerlab_test(learning_tests
   LABELS learning)
 
 crawlerlab_test(analyses_tests
-  SOURCES robustness_test.cpp visits_test.cpp
+  SOURCES robustness_test.cpp visits_test.cpp parallel_test.cpp
   LIBS crawlerlab_learning
   LABELS learning)
