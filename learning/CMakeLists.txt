@@ -1,10 +1,19 @@
 # learning: controllers (fixed and learned policies), Q-learning architectures, training
 # protocol, evaluation and analyses. Depends on engine only.
 add_library(crawlerlab_learning STATIC
+  architecture.cpp
+  checkpoint_io.cpp
   evaluation.cpp
   fixed_policies.cpp
+  greedy_policy.cpp
   local_policy.cpp
+  plateau.cpp
+  policy_set.cpp
+  q_learner.cpp
+  q_table.cpp
   robustness.cpp
+  train_params.cpp
+  trainer.cpp
   visits.cpp
 )
 target_link_libraries(crawlerlab_learning PUBLIC crawlerlab_engine)

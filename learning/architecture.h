@@ -29,6 +29,8 @@ struct ArchSpec {
   ArchKind kind = ArchKind::hive;
   int suckers = 12;
   int centers = 1;  // control centres K; 1 for central, ignored by sucker agents
+
+  bool operator==(const ArchSpec&) const = default;
 };
 
 // Shape of one Q table.

@@ -1,5 +1,6 @@
 #include "learning/fixed_policies.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -48,8 +49,11 @@ PulsePolicy::PulsePolicy(const CrawlerParams& p)
       waves_((p.suckers + wavelength_of(p) - 1) / wavelength_of(p)) {}
 
 void PulsePolicy::act(const Crawler& c, Rng& rng, std::span<std::uint8_t> adhesion) {
-  ends_.act(c, rng, adhesion);
   const int ns = c.suckers();
+  // The ring has no tail or head: every sucker follows the pulse (paper Appendix A).
+  const bool ring = c.params().periodic;
+  if (ring) std::fill(adhesion.begin(), adhesion.begin() + ns, 0);
+  else ends_.act(c, rng, adhesion);
   for (int i = 1; i < ns - 1; ++i) adhesion[i] = 0;
   // MODEL.md: index floor(((omega t - alpha + 3 pi / 2) / k + N j) mod Ns). When N does not
   // divide Ns the anchors live on the whole waves covering the crawler (period N * waves) and
@@ -60,7 +64,7 @@ void PulsePolicy::act(const Crawler& c, Rng& rng, std::span<std::uint8_t> adhesi
     double pos = std::fmod(base + static_cast<double>(wavelength_) * j, period);
     if (pos < 0) pos += period;
     const int idx = static_cast<int>(std::floor(pos));
-    if (idx > 0 && idx < ns - 1) adhesion[idx] = 1;
+    if (ring ? idx < ns : (idx > 0 && idx < ns - 1)) adhesion[idx] = 1;
   }
 }
 

@@ -21,7 +21,8 @@ std::unique_ptr<Controller> make_fixed_policy(std::string_view name, const Crawl
 StateActions reference_hive_actions();
 
 // The `pulse` heuristic: inner suckers anchor one sucker per wavelength where the small-adhesion
-// optimum puts it; tail and head follow reference-hive.
+// optimum puts it; tail and head follow reference-hive. On the periodic ring every sucker
+// follows the pulse.
 class PulsePolicy : public Controller {
  public:
   // Builds the pulse policy for crawlers described by `p`.

@@ -13,7 +13,7 @@ QTable::QTable(std::uint32_t states, std::uint32_t actions)
 }
 
 void QTable::build_row(std::size_t r) {
-  if (actions_ == 1) return;
+  if (actions_ <= 2) return;
   const double* q = q_.data() + r;
   std::uint16_t* t = tree_.data() + r;
   for (std::uint32_t node = actions_ - 1; node >= 1; --node) {

@@ -42,6 +42,8 @@ class QTable {
   double value(std::uint32_t s, std::uint32_t a) const { return q_[row(s) + a]; }
   // The greedy action of row s (ties go to the lowest action).
   std::uint32_t greedy(std::uint32_t s) const {
+    // Two actions (every sucker agent) need no tree: one comparison, ties to action 0.
+    if (actions_ == 2) return q_[row(s) + 1] > q_[row(s)] ? 1u : 0u;
     return actions_ == 1 ? 0u : tree_[row(s) + 1];
   }
   // max_a Q(s, a).
@@ -65,6 +67,8 @@ class QTable {
   double mean_max() const;
   // All values, row-major (states x actions).
   std::span<const double> values() const { return q_; }
+  // Writable values for the two-action fast path of QLearner (which needs no tree).
+  double* data() { return q_.data(); }
 
  private:
   std::size_t row(std::uint32_t s) const { return static_cast<std::size_t>(s) * actions_; }
@@ -73,7 +77,7 @@ class QTable {
   // Walks from the leaf of action a to the root, recomputing winners. Leaves are implicit
   // (node A + a); a node's left subtree holds the lower actions, so `>=` sends ties left.
   void repair(std::size_t r, std::uint32_t a) {
-    if (actions_ == 1) return;
+    if (actions_ <= 2) return;
     const double* q = q_.data() + r;
     std::uint16_t* t = tree_.data() + r;
     std::uint32_t node = (actions_ + a) >> 1;
@@ -91,7 +95,8 @@ class QTable {
 
   std::uint32_t states_ = 0, actions_ = 0;
   std::vector<double> q_;
-  std::vector<std::uint16_t> tree_;  // per row: slot 0 unused, slots 1..A-1 internal nodes
+  std::vector<std::uint16_t> tree_;  // per row: slot 0 unused, slots 1..A-1 internal nodes;
+                                     // unused for A <= 2
 };
 
 }  // namespace crawlerlab

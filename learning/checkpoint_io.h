@@ -1,0 +1,81 @@
+// Binary checkpoint files: native-endian fields and vectors, the bulk (Q tables) streamed,
+// written to a temporary file and renamed into place so a killed run keeps the last complete
+// checkpoint.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <span>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "engine/files.h"
+
+namespace crawlerlab {
+
+class CheckpointWriter {
+ public:
+  // Appends n raw bytes.
+  void put_raw(const void* p, std::size_t n) {
+    const auto* c = static_cast<const char*>(p);
+    bytes_.insert(bytes_.end(), c, c + n);
+  }
+  // Appends one trivially copyable value.
+  template <class T>
+  void put(T v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    put_raw(&v, sizeof v);
+  }
+  // Appends a length and the elements.
+  template <class T>
+  void put_vector(const std::vector<T>& v) {
+    put<std::uint64_t>(v.size());
+    put_raw(v.data(), v.size() * sizeof(T));
+  }
+  const std::string& bytes() const { return bytes_; }
+
+ private:
+  std::string bytes_;
+};
+
+// Writes `head` then every table's doubles to `path` atomically; throws FileError.
+void write_checkpoint_file(const std::filesystem::path& path, const std::string& head,
+                           const std::vector<std::span<const double>>& tables);
+
+class CheckpointReader {
+ public:
+  // Opens `path`; throws FileError naming it when it cannot.
+  explicit CheckpointReader(const std::filesystem::path& path);
+  // Reads n raw bytes; throws FileError on a truncated file.
+  void get_raw(void* p, std::size_t n);
+  // Reads one value.
+  template <class T>
+  T get() {
+    T v;
+    get_raw(&v, sizeof v);
+    return v;
+  }
+  // Reads a length and the elements.
+  template <class T>
+  std::vector<T> get_vector() {
+    const auto n = get<std::uint64_t>();
+    if (n > remaining() / sizeof(T)) fail("truncated");
+    std::vector<T> v(n);
+    get_raw(v.data(), n * sizeof(T));
+    return v;
+  }
+  // Throws FileError unless every byte was read.
+  void expect_end();
+
+ private:
+  std::uint64_t remaining() const { return size_ - pos_; }
+  [[noreturn]] void fail(const std::string& why) const;
+  std::filesystem::path path_;
+  std::ifstream in_;
+  std::uint64_t size_ = 0, pos_ = 0;
+};
+
+}  // namespace crawlerlab

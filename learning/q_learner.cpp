@@ -1,0 +1,126 @@
+#include "learning/q_learner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace crawlerlab {
+
+QLearner::QLearner(const Architecture& arch, double gamma) : arch_(arch), gamma_(gamma) {
+  for (const auto& t : arch.tables()) tables_.emplace_back(t.states, t.actions);
+  alpha_.assign(tables_.size(), 0.0);
+  frozen_.assign(tables_.size(), 0);
+  epsilon_.assign(static_cast<size_t>(arch.agents()), 0.0);
+  state_.assign(static_cast<size_t>(arch.agents()), 0);
+  next_ = action_ = state_;
+  threshold_.assign(static_cast<size_t>(arch.agents()), 0);
+  adhesion_.assign(static_cast<size_t>(arch.spec().suckers), 0);
+}
+
+void QLearner::randomize(Rng& rng) {
+  for (auto& t : tables_) t.randomize(rng);
+}
+
+void QLearner::set_rates(double alpha, double epsilon) {
+  alpha_all_ = alpha;
+  epsilon_all_ = epsilon;
+  for (size_t t = 0; t < tables_.size(); ++t) alpha_[t] = frozen_[t] ? 0.0 : alpha;
+  for (int g = 0; g < arch_.agents(); ++g) epsilon_[static_cast<size_t>(g)] = frozen_[static_cast<size_t>(arch_.table_of(g))] ? 0.0 : epsilon;
+  set_thresholds();
+}
+
+void QLearner::freeze(int t) {
+  frozen_[static_cast<size_t>(t)] = 1;
+  set_rates(alpha_all_, epsilon_all_);
+}
+
+void QLearner::unfreeze_all() { std::fill(frozen_.begin(), frozen_.end(), 0); }
+
+namespace {
+// Exploration draws. Control centres: one 64-bit draw per agent and step, the top 48 bits
+// decide exploration (epsilon resolved to 2^-48), the low 16 bits give the uniform random
+// action (A is a power of two <= 2^16). Two-action agents: half a draw each (the hot loop of
+// hive and distributed), the top 31 bits of the half decide (2^-31), its lowest bit is the action.
+constexpr int kWideBits = 48, kHalfBits = 31;
+inline std::uint64_t explore_threshold(double epsilon, int bits) {
+  return static_cast<std::uint64_t>(epsilon * std::ldexp(1.0, bits));
+}
+}  // namespace
+
+void QLearner::set_thresholds() {
+  bool binary = true;
+  for (const auto& t : tables_) binary = binary && t.actions() == 2;
+  for (size_t g = 0; g < epsilon_.size(); ++g)
+    threshold_[g] = explore_threshold(epsilon_[g], binary ? kHalfBits : kWideBits);
+}
+
+void QLearner::train(Crawler& c, Rng& rng, long long steps) {
+  bool binary = true;
+  for (const auto& t : tables_) binary = binary && t.actions() == 2;
+  if (binary) train_loop<true>(c, rng, steps);
+  else train_loop<false>(c, rng, steps);
+}
+
+template <bool kBinary>
+void QLearner::train_loop(Crawler& c, Rng& rng, long long steps) {
+  const int agents = arch_.agents();
+  const int* table_of = arch_.tables_of_agents().data();
+  QTable* tables = tables_.data();
+  // Per agent: its table's values and learning rate (0 when frozen: the update is then an
+  // exact no-op, v + 0 * finite = v, so the hot loop needs no branch for it).
+  std::vector<double*> base(static_cast<size_t>(agents));
+  std::vector<double> alpha(static_cast<size_t>(agents));
+  for (int g = 0; g < agents; ++g) {
+    base[static_cast<size_t>(g)] = tables_[static_cast<size_t>(table_of[g])].data();
+    alpha[static_cast<size_t>(g)] = alpha_[static_cast<size_t>(table_of[g])];
+  }
+  const std::uint64_t* thr = threshold_.data();
+  const double gamma = gamma_;
+  std::uint32_t* s = state_.data();
+  std::uint32_t* s2 = next_.data();
+  std::uint32_t* a = action_.data();
+  // The states are a function of the crawler's bits, so a checkpoint needs no learner state.
+  arch_.observe(c.spring_bits(), state_);
+  for (long long step = 0; step < steps; ++step) {
+    // Drawn for every agent, exploring or not, so the stream does not depend on Q.
+    if constexpr (kBinary) {
+      std::uint64_t r = 0;
+      for (int g = 0; g < agents; ++g) {
+        if ((g & 1) == 0) r = rng.next();
+        const std::uint32_t half = static_cast<std::uint32_t>(r >> (32 * (g & 1)));
+        const double* q = base[g] + 2 * s[g];
+        const std::uint32_t greedy = q[1] > q[0] ? 1u : 0u;  // ties to action 0
+        a[g] = (half >> 1) < thr[g] ? (half & 1u) : greedy;
+      }
+    } else {
+      for (int g = 0; g < agents; ++g) {
+        const QTable& q = tables[table_of[g]];
+        const std::uint64_t r = rng.next();
+        const std::uint32_t random = static_cast<std::uint32_t>(r & (q.actions() - 1));
+        a[g] = (r >> (64 - kWideBits)) < thr[g] ? random : q.greedy(s[g]);
+      }
+    }
+    arch_.actuate({a, static_cast<size_t>(agents)}, adhesion_);
+    c.step(adhesion_);
+    const double reward = c.reward();
+    arch_.observe(c.spring_bits(), {s2, static_cast<size_t>(agents)});
+    // In agent order: with a shared table, later agents see earlier agents' updates.
+    for (int g = 0; g < agents; ++g) {
+      if constexpr (kBinary) {
+        double* q = base[g];
+        const double next_max = std::max(q[2 * s2[g]], q[2 * s2[g] + 1]);
+        double& v = q[2 * s[g] + a[g]];
+        v += alpha[g] * (reward + gamma * next_max - v);
+      } else {
+        QTable& q = tables[table_of[g]];
+        if (alpha[g] != 0) q.update(s[g], a[g], alpha[g], reward + gamma * q.max(s2[g]));
+      }
+    }
+    std::swap(s, s2);
+  }
+}
+
+template void QLearner::train_loop<true>(Crawler&, Rng&, long long);
+template void QLearner::train_loop<false>(Crawler&, Rng&, long long);
+
+}  // namespace crawlerlab

@@ -1,0 +1,60 @@
+// The one Q-learning core of every architecture (MODEL.md section 5): epsilon-greedy action
+// selection drawn per agent, one update per agent per step in agent order (tail to head), all
+// agents rewarded with the crawler's global reward.
+//
+// (Q tables, spring bits, rng) => (adhesion) => crawler step => (R, spring bits') => (Q tables')
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "engine/crawler.h"
+#include "engine/random.h"
+#include "learning/architecture.h"
+#include "learning/q_table.h"
+
+namespace crawlerlab {
+
+class QLearner {
+ public:
+  // Allocates the architecture's tables (all zero: call randomize()); `arch` must outlive it.
+  QLearner(const Architecture& arch, double gamma = 0.999);
+
+  // Fills every table with uniform [0, 1) values from rng, table after table.
+  void randomize(Rng& rng);
+
+  // Sets the learning rate of every table and the exploration rate of every agent.
+  void set_rates(double alpha, double epsilon);
+  // Freezes table t: its agents act greedily (epsilon 0) and it is no longer updated.
+  void freeze(int t);
+  // Unfreezes every table (a new training attempt).
+  void unfreeze_all();
+  bool frozen(int t) const { return frozen_[static_cast<size_t>(t)] != 0; }
+
+  // Runs `steps` training steps of crawler c, drawing exploration from rng.
+  void train(Crawler& c, Rng& rng, long long steps);
+
+  const Architecture& architecture() const { return arch_; }
+  std::vector<QTable>& tables() { return tables_; }
+  const std::vector<QTable>& tables() const { return tables_; }
+  double gamma() const { return gamma_; }
+
+ private:
+  template <bool kBinary>
+  void train_loop(Crawler& c, Rng& rng, long long steps);
+  void set_thresholds();
+
+  const Architecture& arch_;
+  double gamma_;
+  std::vector<QTable> tables_;
+  std::vector<double> alpha_;          // per table
+  std::vector<double> epsilon_;        // per agent (0 for agents of frozen tables)
+  std::vector<std::uint64_t> threshold_;  // per agent: explore when the draw's top 48 bits are below
+  std::vector<std::uint8_t> frozen_;   // per table
+  double alpha_all_ = 0, epsilon_all_ = 0;
+  std::vector<std::uint32_t> state_, next_, action_;
+  std::vector<std::uint8_t> adhesion_;
+};
+
+}  // namespace crawlerlab

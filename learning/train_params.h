@@ -1,0 +1,52 @@
+// Every parameter of the training protocol (MODEL.md sections 5-6), with the paper's values as
+// defaults. Fields left at 0 (or negative, for rates) take the architecture's default in
+// resolve(); the resolved values are what a run records.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "engine/params.h"
+#include "learning/architecture.h"
+
+namespace crawlerlab {
+
+struct TrainParams {
+  ArchSpec arch;
+  CrawlerParams crawler;
+  std::uint64_t seed = 1;
+
+  double gamma = 0.999;
+  double epsilon_start = 0.9, epsilon_end = 0.001;
+  double alpha_start = 0.1, alpha_end = 0.001;
+  int schedule_episodes = 1000;   // episodes over which the rates decrease linearly
+  int max_episodes = 1500;        // per attempt
+  int max_attempts = 5;
+  long long steps_per_episode = 0;  // 0: hive 6000, distributed 54000, cc-hive K=2 60000,
+                                    // cc K=2 100000, central 1000000, other cc 20000
+  long long retry_extra_steps = 0;  // 0: 6000 for sucker agents, 20000 for control centres
+
+  int plateau_start = 1000;
+  int plateau_window = 100;
+  double plateau_threshold = 0;   // 0: 0.01, central 0.005
+  int plateau_decimals = 2;
+
+  int exploration_episodes = 500;
+  long long exploration_steps = 0;  // 0: 6000 for sucker agents, 20000 for control centres
+  double exploration_alpha = -1;    // < 0: hive 0.001, distributed 0.005, cc-hive 0.005,
+  double exploration_epsilon = -1;  //      cc 0.01, central 0.2; epsilon 0.01, 0.006, 0.02, 0.01, 0.1
+
+  long long eval_steps = 20000;   // greedy steps after crawler.equilibration_steps idle ones
+  int best_count = 250;           // policies in the weighted best-half statistics
+
+  double max_table_gb = 8.0;      // refuse tables larger than this (GB = 1e9 bytes)
+  double checkpoint_seconds = 60; // also checkpoint at the first episode boundary after this
+};
+
+// Fills every architecture-dependent default (the sentinel values above).
+TrainParams resolve(TrainParams p);
+// Returns an empty string when the resolved parameters are usable, else a message starting with
+// the offending field name (e.g. "centers ...", "max_table_gb ..."). Checks the table memory.
+std::string validate(const TrainParams& p);
+
+}  // namespace crawlerlab
