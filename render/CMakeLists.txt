@@ -1,0 +1,66 @@
+# render: the only module that calls OpenGL. An OSMesa offscreen context (core profile) through
+# a glad2 loader, a 2D drawing layer, scenes (crawler, kymographs, strips) and frame sinks (PNG,
+# MP4 through libav). Headless targets never link libGL (DESIGN.md): libOSMesa exports the GL
+# entry points and glad loads them through OSMesaGetProcAddress.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED stb)
+pkg_check_modules(IMGUI REQUIRED imgui)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libswscale libavutil)
+
+# glad2 loader generated offline (see glad/README.md); generated code gets no project warnings.
+add_library(crawlerlab_glad STATIC glad/src/gl.c)
+target_include_directories(crawlerlab_glad SYSTEM PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/glad/include)
+set_source_files_properties(glad/src/gl.c PROPERTIES COMPILE_OPTIONS "-w")
+
+# Shaders and the font are linked into the library (.incbin), so the binary runs from anywhere.
+set(CRAWLERLAB_ASSET_DIR ${PROJECT_SOURCE_DIR}/assets)
+set(CRAWLERLAB_EMBEDDED_ASSETS
+  ${CRAWLERLAB_ASSET_DIR}/shaders/draw2d.vert
+  ${CRAWLERLAB_ASSET_DIR}/shaders/draw2d.frag
+  ${CRAWLERLAB_ASSET_DIR}/fonts/DejaVuSans.ttf)
+configure_file(embedded_assets.S.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.S @ONLY)
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.S PROPERTIES
+  OBJECT_DEPENDS "${CRAWLERLAB_EMBEDDED_ASSETS}")
+
+add_library(crawlerlab_render STATIC
+  assets.cpp
+  colors.cpp
+  crawler_scene.cpp
+  draw2d.cpp
+  font.cpp
+  gl_context.cpp
+  image.cpp
+  layout.cpp
+  plot.cpp
+  kymograph_scene.cpp
+  png_sink.cpp
+  render_target.cpp
+  strip.cpp
+  video_frame.cpp
+  video_sink.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.S
+)
+enable_language(ASM)
+target_include_directories(crawlerlab_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(crawlerlab_render SYSTEM PRIVATE ${STB_INCLUDE_DIRS} ${IMGUI_INCLUDE_DIRS})
+# libimgui.a provides the font atlas (ImFontAtlas; stb_truetype from libstb); only its core objects are pulled in.
+target_link_directories(crawlerlab_render PUBLIC ${IMGUI_LIBRARY_DIRS})
+target_link_libraries(crawlerlab_render
+  PUBLIC crawlerlab_engine crawlerlab_glad PkgConfig::OSMESA PkgConfig::LIBAV Threads::Threads
+  PRIVATE ${IMGUI_LIBRARIES})
+
+# The lab's GL pieces (ui/lab): Dear ImGui's OpenGL3 backend compiled against glad (it then
+# starts in OSMesa too; libimgui.a's copy cannot), ImGui textures, and a GLFW window. A separate
+# library, so headless targets link neither GLFW nor the backend. GLFW opens libGL at run time
+# only when a window is created.
+find_package(glfw3 REQUIRED)
+add_library(crawlerlab_render_lab STATIC
+  imgui_renderer.cpp
+  window_context.cpp
+  imgui_backends/imgui_impl_opengl3.cpp
+)
+target_compile_definitions(crawlerlab_render_lab PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+# The unmodified backend source sees GL through glad's header; third-party code gets no warnings.
+set_source_files_properties(imgui_backends/imgui_impl_opengl3.cpp PROPERTIES COMPILE_OPTIONS "-include;glad/gl.h;-w")
+target_include_directories(crawlerlab_render_lab SYSTEM PUBLIC ${IMGUI_INCLUDE_DIRS})
+target_link_libraries(crawlerlab_render_lab PUBLIC crawlerlab_render ${IMGUI_LIBRARIES} glfw)

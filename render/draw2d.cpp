@@ -1,0 +1,281 @@
+#include "render/draw2d.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <string>
+
+#include "render/assets.h"
+#include "render/gl_context.h"
+
+namespace crawlerlab::render {
+
+namespace {
+
+constexpr std::size_t kBatchVertices = 6 * 16384;
+
+GLuint compile(GLenum type, std::string_view source, const char* what) {
+  GLuint s = glCreateShader(type);
+  const char* src = source.data();
+  const GLint len = static_cast<GLint>(source.size());
+  glShaderSource(s, 1, &src, &len);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {};
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    glDeleteShader(s);
+    throw GlError(std::string("draw2d: ") + what + " shader: " + log);
+  }
+  return s;
+}
+
+}  // namespace
+
+Draw2D::Draw2D(const Font& font) : font_(font) {
+  GLuint vs = compile(GL_VERTEX_SHADER, draw2d_vertex_shader(), "vertex");
+  GLuint fs = compile(GL_FRAGMENT_SHADER, draw2d_fragment_shader(), "fragment");
+  program_ = glCreateProgram();
+  glAttachShader(program_, vs);
+  glAttachShader(program_, fs);
+  glLinkProgram(program_);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
+  if (!ok) throw GlError("draw2d: cannot link the shader program");
+  viewport_loc_ = glGetUniformLocation(program_, "u_viewport");
+  glUseProgram(program_);
+  glUniform1i(glGetUniformLocation(program_, "u_atlas"), 0);
+  glUniform1i(glGetUniformLocation(program_, "u_image"), 1);
+
+  glGenVertexArrays(1, &vao_);
+  glGenBuffers(1, &vbo_);
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(kBatchVertices * sizeof(Vertex)), nullptr, GL_STREAM_DRAW);
+  const auto stride = static_cast<GLsizei>(sizeof(Vertex));
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, x)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, u)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<void*>(offsetof(Vertex, r)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, radius)));
+
+  glGenTextures(1, &atlas_);
+  glBindTexture(GL_TEXTURE_2D, atlas_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, font.atlas_width(), font.atlas_height(), 0, GL_RED, GL_UNSIGNED_BYTE,
+               font.atlas_pixels());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  batch_.reserve(kBatchVertices);
+}
+
+Draw2D::~Draw2D() {
+  glDeleteTextures(1, &atlas_);
+  glDeleteBuffers(1, &vbo_);
+  glDeleteVertexArrays(1, &vao_);
+  glDeleteProgram(program_);
+}
+
+void Draw2D::begin(int width, int height, Color bg) {
+  width_ = width;
+  height_ = height;
+  batch_.clear();
+  clipped_ = false;
+  bound_image_ = 0;
+  glViewport(0, 0, width, height);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_SCISSOR_TEST);
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, bg.a / 255.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glUseProgram(program_);
+  glUniform2f(viewport_loc_, static_cast<float>(width), static_cast<float>(height));
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, atlas_);
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+}
+
+void Draw2D::end() {
+  flush();
+  glDisable(GL_SCISSOR_TEST);
+}
+
+void Draw2D::set_clip(const Rect& r) {
+  flush();
+  glEnable(GL_SCISSOR_TEST);
+  // GL's scissor counts rows from the bottom.
+  const auto x = static_cast<GLint>(std::lround(r.x)), w = static_cast<GLint>(std::lround(r.w));
+  const auto h = static_cast<GLint>(std::lround(r.h));
+  const auto y = static_cast<GLint>(height_ - std::lround(r.y) - h);
+  glScissor(x, y, w, h);
+  clip_[0] = x, clip_[1] = y, clip_[2] = w, clip_[3] = h;
+  clipped_ = true;
+}
+
+void Draw2D::clear_clip() {
+  flush();
+  glDisable(GL_SCISSOR_TEST);
+  clipped_ = false;
+}
+
+bool Draw2D::fill_by_clear(const Rect& r, Color c) {
+  // On llvmpipe a blended full-screen quad costs about 10 ms at 1280x720, a scissored clear
+  // about 0.3 ms. Large opaque rectangles on whole pixels cover exactly the pixels a clear of the
+  // same box covers, so they take the clear path; the result is byte-identical.
+  if (c.a != 255 || r.w * r.h < 4096.0f) return false;
+  const float x0 = std::round(r.x), y0 = std::round(r.y), x1 = std::round(r.right()), y1 = std::round(r.bottom());
+  if (x0 != r.x || y0 != r.y || x1 != r.right() || y1 != r.bottom()) return false;
+  GLint bx0 = static_cast<GLint>(x0), bx1 = static_cast<GLint>(x1);
+  GLint by0 = height_ - static_cast<GLint>(y1), by1 = height_ - static_cast<GLint>(y0);  // GL rows from the bottom
+  bx0 = std::max(bx0, 0), by0 = std::max(by0, 0), bx1 = std::min(bx1, width_), by1 = std::min(by1, height_);
+  if (clipped_) {
+    bx0 = std::max(bx0, clip_[0]), by0 = std::max(by0, clip_[1]);
+    bx1 = std::min(bx1, clip_[0] + clip_[2]), by1 = std::min(by1, clip_[1] + clip_[3]);
+  }
+  if (bx1 <= bx0 || by1 <= by0) return true;
+  flush();  // keep the painter's order
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(bx0, by0, bx1 - bx0, by1 - by0);
+  glClearColor(c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  if (clipped_) glScissor(clip_[0], clip_[1], clip_[2], clip_[3]);
+  else glDisable(GL_SCISSOR_TEST);
+  return true;
+}
+
+Texture::Texture() {
+  // Unit 1 holds images; unit 0 keeps the font atlas bound.
+  glActiveTexture(GL_TEXTURE1);
+  glGenTextures(1, &id_);
+  glBindTexture(GL_TEXTURE_2D, id_);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glActiveTexture(GL_TEXTURE0);
+}
+
+Texture::~Texture() { glDeleteTextures(1, &id_); }
+
+void Texture::upload(const Image& img) {
+  const Image td = img.bottom_up ? top_down(img) : Image{};
+  const Image& src = img.bottom_up ? td : img;
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, id_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, src.width, src.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, src.rgba.data());
+  glActiveTexture(GL_TEXTURE0);
+  width_ = src.width;
+  height_ = src.height;
+}
+
+const Texture& Draw2D::upload_image(const Image& img) {
+  flush();
+  if (!scratch_) scratch_ = std::make_unique<Texture>();
+  scratch_->upload(img);
+  bound_image_ = 0;  // rebind on next use
+  return *scratch_;
+}
+
+void Draw2D::image(const Rect& dst, const Texture& tex, float u0, float v0, float u1, float v1) {
+  if (tex.width() == 0 || tex.height() == 0) return;
+  if (bound_image_ != tex.id()) {
+    flush();
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, tex.id());
+    glActiveTexture(GL_TEXTURE0);
+    bound_image_ = tex.id();
+  }
+  const float sw = 1.0f / tex.width(), sh = 1.0f / tex.height();
+  quad(dst.x, dst.y, dst.right(), dst.bottom(), u0 * sw, v0 * sh, u1 * sw, v1 * sh, {255, 255, 255, 255}, -2);
+}
+
+void Draw2D::flush() {
+  if (batch_.empty()) return;
+  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(batch_.size() * sizeof(Vertex)), batch_.data());
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(batch_.size()));
+  batch_.clear();
+}
+
+void Draw2D::push(const Vertex& v) { batch_.push_back(v); }
+
+void Draw2D::quad(float x0, float y0, float x1, float y1, float u0, float v0, float u1, float v1, Color c, float radius) {
+  if (batch_.size() + 6 > kBatchVertices) flush();
+  const Vertex a{x0, y0, u0, v0, c.r, c.g, c.b, c.a, radius}, b{x1, y0, u1, v0, c.r, c.g, c.b, c.a, radius};
+  const Vertex d{x0, y1, u0, v1, c.r, c.g, c.b, c.a, radius}, e{x1, y1, u1, v1, c.r, c.g, c.b, c.a, radius};
+  push(a), push(b), push(e), push(a), push(e), push(d);
+}
+
+void Draw2D::rect(const Rect& r, Color c) {
+  if (fill_by_clear(r, c)) return;
+  const float u = font_.white_u(), v = font_.white_v();
+  quad(r.x, r.y, r.right(), r.bottom(), u, v, u, v, c, -1);
+}
+
+void Draw2D::rect_outline(const Rect& r, float w, Color c) {
+  rect({r.x, r.y, r.w, w}, c);
+  rect({r.x, r.bottom() - w, r.w, w}, c);
+  rect({r.x, r.y + w, w, r.h - 2 * w}, c);
+  rect({r.right() - w, r.y + w, w, r.h - 2 * w}, c);
+}
+
+void Draw2D::line(float x0, float y0, float x1, float y1, float width, Color c) {
+  const float dx = x1 - x0, dy = y1 - y0, len = std::sqrt(dx * dx + dy * dy);
+  if (len <= 0) return;
+  const float nx = -dy / len * width * 0.5f, ny = dx / len * width * 0.5f;
+  const float u = font_.white_u(), v = font_.white_v();
+  if (batch_.size() + 6 > kBatchVertices) flush();
+  const Vertex a{x0 + nx, y0 + ny, u, v, c.r, c.g, c.b, c.a, -1}, b{x1 + nx, y1 + ny, u, v, c.r, c.g, c.b, c.a, -1};
+  const Vertex d{x0 - nx, y0 - ny, u, v, c.r, c.g, c.b, c.a, -1}, e{x1 - nx, y1 - ny, u, v, c.r, c.g, c.b, c.a, -1};
+  push(a), push(b), push(e), push(a), push(e), push(d);
+}
+
+void Draw2D::disc(float cx, float cy, float radius, Color c) {
+  // One pixel of margin so the antialiased edge is not cut by the quad.
+  const float r = radius + 1.0f, s = r / radius;
+  quad(cx - r, cy - r, cx + r, cy + r, -s, -s, s, s, c, radius);
+}
+
+void Draw2D::triangle(float x0, float y0, float x1, float y1, float x2, float y2, Color c) {
+  if (batch_.size() + 3 > kBatchVertices) flush();
+  const float u = font_.white_u(), v = font_.white_v();
+  push({x0, y0, u, v, c.r, c.g, c.b, c.a, -1});
+  push({x1, y1, u, v, c.r, c.g, c.b, c.a, -1});
+  push({x2, y2, u, v, c.r, c.g, c.b, c.a, -1});
+}
+
+float Draw2D::text_width(std::string_view s, float size) const { return font_.text_width(s, font_.size_index(size)); }
+
+float Draw2D::line_height(float size) const { return font_.size_at(font_.size_index(size)); }
+
+float Draw2D::text(float x, float y, std::string_view s, float size, Color c, Align align) {
+  const int idx = font_.size_index(size);
+  const float w = font_.text_width(s, idx);
+  float pen = align == Align::left ? x : align == Align::center ? x - w * 0.5f : x - w;
+  // Whole-pixel pen positions keep glyphs as sharp as the atlas made them.
+  pen = std::round(pen);
+  const float top = std::round(y);
+  for (std::size_t i = 0; i < s.size();) {
+    const Glyph g = font_.glyph(next_codepoint(s, i), idx);
+    if (g.x1 > g.x0) quad(pen + g.x0, top + g.y0, pen + g.x1, top + g.y1, g.u0, g.v0, g.u1, g.v1, c);
+    pen += g.advance;
+  }
+  return w;
+}
+
+float Draw2D::text_centered_y(float x, float y, std::string_view s, float size, Color c, Align align) {
+  return text(x, y - line_height(size) * 0.5f, s, size, c, align);
+}
+
+}  // namespace crawlerlab::render

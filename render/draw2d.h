@@ -1,0 +1,115 @@
+// The 2D drawing layer every scene uses: batched solid quads, lines, discs and text in pixel
+// coordinates (origin top-left, y down), drawn with one shader and one texture (the font atlas).
+//
+// Calls append vertices to one batch; flush() (called by end(), set_clip() and when the batch is
+// full) issues one draw call. Blending is plain alpha over.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include <glad/gl.h>
+
+#include "render/colors.h"
+#include "render/font.h"
+#include "render/image.h"
+
+namespace crawlerlab::render {
+
+// An axis-aligned rectangle in pixels.
+struct Rect {
+  float x = 0, y = 0, w = 0, h = 0;
+  float right() const { return x + w; }
+  float bottom() const { return y + h; }
+};
+
+// Horizontal placement of text relative to the x given.
+enum class Align { left, center, right };
+
+// An RGBA image uploaded for Draw2D::image (nearest sampling, so texels stay crisp).
+class Texture {
+ public:
+  Texture();
+  ~Texture();
+  Texture(const Texture&) = delete;
+  Texture& operator=(const Texture&) = delete;
+  // Uploads `img` (top-down rows), replacing what the texture held.
+  void upload(const Image& img);
+  int width() const { return width_; }
+  int height() const { return height_; }
+  GLuint id() const { return id_; }
+
+ private:
+  GLuint id_ = 0;
+  int width_ = 0, height_ = 0;
+};
+
+class Draw2D {
+ public:
+  // Compiles the shaders of assets/shaders and uploads the font atlas (needs a current context).
+  explicit Draw2D(const Font& font);
+  ~Draw2D();
+  Draw2D(const Draw2D&) = delete;
+  Draw2D& operator=(const Draw2D&) = delete;
+
+  // Starts a frame on the bound framebuffer of width x height pixels, cleared to `background`.
+  void begin(int width, int height, Color background);
+  // Draws what is batched; call before reading pixels.
+  void end();
+
+  // Restricts drawing to `r` (flushes first); clear_clip() lifts it.
+  void set_clip(const Rect& r);
+  void clear_clip();
+
+  // Fills a rectangle.
+  void rect(const Rect& r, Color c);
+  // Draws a rectangle's outline `width` pixels wide, inside r.
+  void rect_outline(const Rect& r, float width, Color c);
+  // Draws a line `width` pixels wide (a quad; axis-aligned lines are exact).
+  void line(float x0, float y0, float x1, float y1, float width, Color c);
+  // Fills a disc with an antialiased edge.
+  void disc(float cx, float cy, float radius, Color c);
+  // Fills a triangle (flat shapes such as markers and arrow heads).
+  void triangle(float x0, float y0, float x1, float y1, float x2, float y2, Color c);
+  // Uploads `img` into the layer's scratch texture (flushing first: batched quads may still
+  // sample its old content) and returns it for image().
+  const Texture& upload_image(const Image& img);
+  // Draws texels [u0, u1) x [v0, v1) of `tex` (in texels) stretched over `dst`. Quads of one
+  // texture batch together: a whole image in a few triangles instead of a quad per cell.
+  void image(const Rect& dst, const Texture& tex, float u0, float v0, float u1, float v1);
+  // Draws UTF-8 text with the top of its line at y; returns its width.
+  float text(float x, float y, std::string_view s, float size, Color c, Align align = Align::left);
+  // Draws text vertically centred on y.
+  float text_centered_y(float x, float y, std::string_view s, float size, Color c, Align align = Align::left);
+  // Width of text in pixels at `size`.
+  float text_width(std::string_view s, float size) const;
+  // Height of a line of text at `size` (the baked size).
+  float line_height(float size) const;
+
+  const Font& font() const { return font_; }
+
+ private:
+  struct Vertex {
+    float x, y, u, v;
+    std::uint8_t r, g, b, a;
+    float radius;
+  };
+  void quad(float x0, float y0, float x1, float y1, float u0, float v0, float u1, float v1, Color c, float radius = 0);
+  void push(const Vertex& v);
+  void flush();
+  bool fill_by_clear(const Rect& r, Color c);
+
+  const Font& font_;
+  GLuint program_ = 0, vao_ = 0, vbo_ = 0, atlas_ = 0;
+  GLint viewport_loc_ = -1;
+  GLuint bound_image_ = 0;  // texture on unit 1 for the current batch
+  std::unique_ptr<Texture> scratch_;
+  int width_ = 0, height_ = 0;
+  bool clipped_ = false;
+  GLint clip_[4] = {0, 0, 0, 0};  // the scissor box of set_clip(), GL rows from the bottom
+  std::vector<Vertex> batch_;
+};
+
+}  // namespace crawlerlab::render

@@ -1,0 +1,53 @@
+#include "render/gl_context.h"
+
+#include <GL/osmesa.h>
+
+#include <cctype>
+
+namespace crawlerlab::render {
+
+void load_gl(GLADloadfunc loader) {
+  if (gladLoadGL(loader) == 0) throw GlError("glad could not load the OpenGL entry points");
+}
+
+std::string renderer_string() {
+  const auto* s = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  return s ? s : "unknown";
+}
+
+std::string sanitized_renderer(const std::string& renderer) {
+  std::string out;
+  for (char c : renderer) {
+    if (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') out += c;
+    else if (!out.empty() && out.back() != '_') out += '_';
+  }
+  while (!out.empty() && out.back() == '_') out.pop_back();
+  return out.empty() ? "unknown" : out;
+}
+
+namespace {
+GLADapiproc osmesa_proc(const char* name) { return reinterpret_cast<GLADapiproc>(OSMesaGetProcAddress(name)); }
+}  // namespace
+
+GlContext::GlContext() {
+  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
+                         OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (!ctx_) throw GlError("OSMesa: cannot create a GL 3.3 core-profile context");
+  make_current();
+  load_gl(osmesa_proc);
+  renderer_ = renderer_string();
+  const auto* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  version_ = v ? v : "unknown";
+}
+
+GlContext::~GlContext() {
+  if (ctx_) OSMesaDestroyContext(ctx_);
+}
+
+void GlContext::make_current() {
+  if (!OSMesaMakeCurrent(ctx_, dummy_, GL_UNSIGNED_BYTE, 16, 16)) throw GlError("OSMesa: cannot make the context current");
+}
+
+}  // namespace crawlerlab::render

@@ -1,0 +1,63 @@
+// Kymographs (paper Fig. 6): a binary matrix over time, e.g. spring bits (spring x time) or
+// adhesion (sucker x time), as a figure with axes, ticks and a legend. Several channels stack
+// with a shared time axis.
+//
+// Every cell is a whole-pixel rectangle of one colour, so the image can be checked pixel for
+// pixel against the matrix (kymograph_cell() gives the mapping).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/recorder.h"
+#include "render/colors.h"
+#include "render/draw2d.h"
+
+namespace crawlerlab::render {
+
+// One binary matrix (steps x count, row-major) and how to show it.
+struct KymographChannel {
+  std::string title;            // e.g. "spring bits"
+  std::string index_label;      // e.g. "spring"
+  int count = 0;
+  std::vector<std::uint8_t> values;
+  Color zero, one;
+  std::string zero_label, one_label;
+};
+
+// Returns the spring-bit channel of a recording (0 compressed, 1 elongated).
+KymographChannel spring_channel(const Recorder& r, const Palette& pal = {});
+// Returns the adhesion channel of a recording (0 idle, 1 anchored).
+KymographChannel adhesion_channel(const Recorder& r, const Palette& pal = {});
+
+// Sizes of the figure.
+struct KymographParams {
+  Palette palette;
+  std::string title;
+  int cell_width = 1;           // pixels per column
+  int cell_height = 14;         // pixels per index
+  int stride = 1;               // steps per column (column c shows step c * stride)
+  double t0 = 0, dt = 0.1;      // time of step 0, and of one step
+  float text_size = 16;
+};
+
+// Where everything goes; width x height is the image size.
+struct KymographLayout {
+  int width = 0, height = 0;
+  int columns = 0;              // steps / stride
+  std::vector<Rect> plots;      // one per channel, whole pixels
+};
+
+// Lays out the figure for `steps` steps of `channels`.
+KymographLayout kymograph_layout(const std::vector<KymographChannel>& channels, int steps, const KymographParams& kp);
+
+// Draws the figure into a framebuffer of layout.width x layout.height (begin/end included).
+void draw_kymograph(Draw2D& d, const std::vector<KymographChannel>& channels, int steps, const KymographParams& kp,
+                    const KymographLayout& layout);
+
+// Which (step, index) of channel `ch` pixel (x, y) shows; false outside its plot.
+bool kymograph_cell(const KymographLayout& layout, const KymographParams& kp, const KymographChannel& ch, int channel,
+                    int x, int y, int& step, int& index);
+
+}  // namespace crawlerlab::render

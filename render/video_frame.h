@@ -1,0 +1,36 @@
+// One frame of a crawler video: a title band, a grid of panels (each a crawler over its live
+// space-time strip, with a caption) and a colour key at the bottom.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/crawler.h"
+#include "engine/recorder.h"
+#include "render/crawler_scene.h"
+#include "render/draw2d.h"
+
+namespace crawlerlab::render {
+
+// One crawler of the video and what it has done so far.
+struct VideoPanel {
+  const Crawler* crawler = nullptr;
+  const Recorder* history = nullptr;
+  std::string caption;
+};
+
+// Layout and content of the frame.
+struct VideoFrameParams {
+  Palette palette;
+  std::string title;
+  int width = 1280, height = 720;
+  int columns = 1;
+  double strip_time = 60;       // time units in each live strip
+  float strip_fraction = 0.45f; // share of a panel's height given to the strip
+  bool show_failing_key = false;
+};
+
+// Draws a whole frame into the bound framebuffer (begin/end included).
+void draw_video_frame(Draw2D& d, const std::vector<VideoPanel>& panels, const VideoFrameParams& vp);
+
+}  // namespace crawlerlab::render

@@ -1,0 +1,263 @@
+#include "render/video_sink.h"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/imgutils.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "engine/files.h"
+
+namespace crawlerlab::render {
+
+namespace {
+
+std::string av_message(int err) {
+  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(err, buf, sizeof buf);
+  return buf;
+}
+
+void check(int err, const std::string& what) {
+  if (err < 0) throw std::runtime_error("video: " + what + ": " + av_message(err));
+}
+
+}  // namespace
+
+std::string validate(const VideoParams& p) {
+  if (p.width < 16 || p.height < 16 || p.width > 8192 || p.height > 8192)
+    return "size: " + std::to_string(p.width) + "x" + std::to_string(p.height) + " outside 16x16 .. 8192x8192";
+  if (p.width % 2 || p.height % 2)
+    return "size: " + std::to_string(p.width) + "x" + std::to_string(p.height) +
+           " must have an even width and height (yuv420p)";
+  if (p.fps < 1 || p.fps > 240) return "fps: must be 1..240";
+  if (p.crf < 0 || p.crf > 51) return "crf: must be 0..51";
+  if (p.threads < 1 || p.threads > 64) return "threads: must be 1..64";
+  if (p.queue_frames < 1) return "queue_frames: must be positive";
+  if (!p.codec.empty() && p.codec != "libx264" && p.codec != "mpeg4") return "codec: must be libx264 or mpeg4";
+  return {};
+}
+
+std::string resolve_codec(const VideoParams& p) {
+  if (!p.codec.empty()) return p.codec;
+  return avcodec_find_encoder_by_name("libx264") ? "libx264" : "mpeg4";
+}
+
+// The libav state, touched by the worker thread only (after construction).
+struct VideoSink::Encoder {
+  AVFormatContext* fmt = nullptr;
+  AVCodecContext* ctx = nullptr;
+  AVStream* stream = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* packet = nullptr;
+  SwsContext* sws = nullptr;
+  long long next_pts = 0;
+  bool header_written = false;
+
+  ~Encoder() {
+    sws_freeContext(sws);
+    av_packet_free(&packet);
+    av_frame_free(&frame);
+    avcodec_free_context(&ctx);
+    if (fmt) {
+      if (fmt->pb) avio_closep(&fmt->pb);
+      avformat_free_context(fmt);
+    }
+  }
+
+  void open(const std::filesystem::path& file, const VideoParams& p, const std::string& codec_name) {
+    const AVCodec* codec = avcodec_find_encoder_by_name(codec_name.c_str());
+    if (!codec) throw std::runtime_error("video: encoder " + codec_name + " not available");
+    check(avformat_alloc_output_context2(&fmt, nullptr, "mp4", file.c_str()), "mp4 muxer");
+    // Bit-exact: no library version strings, so the same frames give the same bytes.
+    fmt->flags |= AVFMT_FLAG_BITEXACT;
+    stream = avformat_new_stream(fmt, nullptr);
+    ctx = avcodec_alloc_context3(codec);
+    if (!stream || !ctx) throw std::runtime_error("video: out of memory");
+    ctx->width = p.width;
+    ctx->height = p.height;
+    ctx->time_base = AVRational{1, p.fps};
+    ctx->framerate = AVRational{p.fps, 1};
+    ctx->pix_fmt = AV_PIX_FMT_YUV420P;
+    ctx->gop_size = p.fps * 2;
+    ctx->thread_count = p.threads;
+    ctx->flags |= AV_CODEC_FLAG_BITEXACT;
+    ctx->color_primaries = AVCOL_PRI_BT709;
+    ctx->color_trc = AVCOL_TRC_BT709;
+    ctx->colorspace = AVCOL_SPC_BT709;
+    ctx->color_range = AVCOL_RANGE_MPEG;
+    if (codec_name == "libx264") {
+      av_opt_set(ctx->priv_data, "preset", p.preset.c_str(), 0);
+      av_opt_set(ctx->priv_data, "crf", std::to_string(p.crf).c_str(), 0);
+    } else {
+      // mpeg4 has no CRF: map it onto a fixed quantiser of similar quality.
+      ctx->flags |= AV_CODEC_FLAG_QSCALE;
+      ctx->global_quality = FF_QP2LAMBDA * std::clamp(2 + p.crf / 6, 2, 31);
+      ctx->max_b_frames = 0;
+    }
+    if (fmt->oformat->flags & AVFMT_GLOBALHEADER) ctx->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+    check(avcodec_open2(ctx, codec, nullptr), "open encoder " + codec_name);
+    check(avcodec_parameters_from_context(stream->codecpar, ctx), "stream parameters");
+    stream->time_base = ctx->time_base;
+    if (!(fmt->oformat->flags & AVFMT_NOFILE)) {
+      const int err = avio_open(&fmt->pb, file.c_str(), AVIO_FLAG_WRITE);
+      if (err < 0) throw FileError("cannot write " + file.string() + ": " + av_message(err));
+    }
+    AVDictionary* opts = nullptr;
+    av_dict_set(&opts, "movflags", "+faststart", 0);
+    const int err = avformat_write_header(fmt, &opts);
+    av_dict_free(&opts);
+    check(err, "mp4 header");
+    header_written = true;
+
+    frame = av_frame_alloc();
+    packet = av_packet_alloc();
+    if (!frame || !packet) throw std::runtime_error("video: out of memory");
+    frame->format = ctx->pix_fmt;
+    frame->width = p.width;
+    frame->height = p.height;
+    check(av_frame_get_buffer(frame, 0), "frame buffer");
+    sws = sws_getContext(p.width, p.height, AV_PIX_FMT_RGBA, p.width, p.height, AV_PIX_FMT_YUV420P,
+                         SWS_BILINEAR | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr, nullptr, nullptr);
+    if (!sws) throw std::runtime_error("video: no RGBA -> yuv420p converter");
+    // RGB in, limited-range BT.709 out, as the stream is tagged.
+    sws_setColorspaceDetails(sws, sws_getCoefficients(SWS_CS_DEFAULT), 1, sws_getCoefficients(SWS_CS_ITU709), 0, 0,
+                             1 << 16, 1 << 16);
+  }
+
+  void drain() {
+    for (;;) {
+      const int err = avcodec_receive_packet(ctx, packet);
+      if (err == AVERROR(EAGAIN) || err == AVERROR_EOF) return;
+      check(err, "encode");
+      // Every frame lasts one tick; without a duration the mp4 edit list drops the last frame.
+      if (packet->duration == 0) packet->duration = 1;
+      av_packet_rescale_ts(packet, ctx->time_base, stream->time_base);
+      packet->stream_index = stream->index;
+      check(av_interleaved_write_frame(fmt, packet), "write packet");
+    }
+  }
+
+  void encode(const Image& img) {
+    check(av_frame_make_writable(frame), "frame");
+    const int stride = img.width * 4;
+    // GL's bottom-up rows flip for free: start at the last row and walk a negative stride.
+    const std::uint8_t* src = img.bottom_up ? img.row(img.height - 1) : img.row(0);
+    const int src_stride = img.bottom_up ? -stride : stride;
+    sws_scale(sws, &src, &src_stride, 0, img.height, frame->data, frame->linesize);
+    frame->pts = next_pts++;
+    check(avcodec_send_frame(ctx, frame), "encode");
+    drain();
+  }
+
+  void close() {
+    check(avcodec_send_frame(ctx, nullptr), "flush");
+    drain();
+    check(av_write_trailer(fmt), "mp4 trailer");
+    check(avio_closep(&fmt->pb), "close file");
+  }
+};
+
+VideoSink::VideoSink(std::filesystem::path path, VideoParams params)
+    : path_(std::move(path)), params_(std::move(params)) {
+  if (auto err = validate(params_); !err.empty()) throw std::invalid_argument(err);
+  // libav logs every encoder's settings at info level; the process-wide level keeps stderr for
+  // progress and errors.
+  av_log_set_level(AV_LOG_ERROR);
+  codec_ = resolve_codec(params_);
+  temp_ = path_;
+  temp_ += ".tmp";
+  enc_ = std::make_unique<Encoder>();
+  try {
+    enc_->open(temp_, params_, codec_);
+  } catch (...) {
+    enc_.reset();
+    std::error_code ec;
+    std::filesystem::remove(temp_, ec);
+    throw;
+  }
+  worker_ = std::thread([this] { work(); });
+}
+
+VideoSink::~VideoSink() {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    closing_ = true;
+    aborting_ = !finished_;  // an unfinished video is thrown away, not completed
+  }
+  cv_.notify_all();
+  if (worker_.joinable()) worker_.join();
+  if (!finished_) {
+    enc_.reset();
+    std::error_code ec;
+    std::filesystem::remove(temp_, ec);
+  }
+}
+
+Image VideoSink::acquire() {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (free_.empty()) return {};
+  Image img = std::move(free_.back());
+  free_.pop_back();
+  return img;
+}
+
+void VideoSink::push(Image frame) {
+  if (frame.width != params_.width || frame.height != params_.height)
+    throw std::invalid_argument("video: frame " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+                                " does not match the video size");
+  std::unique_lock<std::mutex> lock(mu_);
+  cv_.wait(lock, [this] { return queue_.size() < static_cast<std::size_t>(params_.queue_frames) || error_; });
+  if (error_) std::rethrow_exception(error_);
+  queue_.push_back(std::move(frame));
+  ++pushed_;
+  lock.unlock();
+  cv_.notify_all();
+}
+
+void VideoSink::finish() {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    closing_ = true;
+  }
+  cv_.notify_all();
+  if (worker_.joinable()) worker_.join();
+  if (error_) std::rethrow_exception(error_);
+  enc_.reset();
+  std::error_code ec;
+  std::filesystem::rename(temp_, path_, ec);
+  if (ec) throw FileError("cannot rename " + temp_.string() + " to " + path_.string() + ": " + ec.message());
+  finished_ = true;
+}
+
+void VideoSink::work() {
+  try {
+    for (;;) {
+      Image img;
+      {
+        std::unique_lock<std::mutex> lock(mu_);
+        cv_.wait(lock, [this] { return !queue_.empty() || closing_; });
+        if (aborting_) return;
+        if (queue_.empty()) break;
+        img = std::move(queue_.front());
+        queue_.pop_front();
+      }
+      cv_.notify_all();
+      enc_->encode(img);
+      std::lock_guard<std::mutex> lock(mu_);
+      free_.push_back(std::move(img));
+    }
+    enc_->close();
+  } catch (...) {
+    std::lock_guard<std::mutex> lock(mu_);
+    error_ = std::current_exception();
+  }
+  cv_.notify_all();
+}
+
+}  // namespace crawlerlab::render

@@ -1,0 +1,74 @@
+// MP4 video through libav: H.264 (libx264, yuv420p, CRF), or MPEG-4 part 2 where libx264 is
+// missing. Frames are converted and encoded on a worker thread fed by a bounded queue, so
+// encoding runs beside rendering. The file appears (renamed from a temporary) only when
+// finish() succeeds; a sink destroyed without finish() removes its temporary.
+#pragma once
+
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "render/image.h"
+
+namespace crawlerlab::render {
+
+// Encoder settings; the defaults make a small, sharp, web-playable file.
+struct VideoParams {
+  int width = 1280, height = 720;  // both even (yuv420p)
+  int fps = 30;
+  int crf = 20;                    // x264 constant rate factor, 0 (lossless) .. 51
+  std::string preset = "veryfast";
+  std::string codec = "";          // "" = libx264 when available, else mpeg4
+  int threads = 2;                 // fixed, so the bytes do not depend on the machine's cores
+  int queue_frames = 8;            // frames rendered ahead of the encoder
+};
+
+// Returns an empty string when the encoder accepts `p`, else a message naming the field.
+std::string validate(const VideoParams& p);
+// Returns the codec that VideoSink would use for `p` ("libx264" or "mpeg4").
+std::string resolve_codec(const VideoParams& p);
+
+class VideoSink {
+ public:
+  // Opens `path` (through a temporary beside it) and starts the encoder thread; throws
+  // std::invalid_argument for bad params and crawlerlab::FileError when the file cannot be opened.
+  VideoSink(std::filesystem::path path, VideoParams params);
+  ~VideoSink();
+  VideoSink(const VideoSink&) = delete;
+  VideoSink& operator=(const VideoSink&) = delete;
+
+  // Returns an image buffer to render into (recycled from encoded frames when possible).
+  Image acquire();
+  // Queues one frame (width x height RGBA, either row order); blocks while the queue is full.
+  void push(Image frame);
+  // Encodes what is queued, writes the trailer and renames the file into place.
+  void finish();
+
+  const std::string& codec() const { return codec_; }
+  long long frames_pushed() const { return pushed_; }
+
+ private:
+  struct Encoder;
+  void work();
+
+  std::filesystem::path path_, temp_;
+  VideoParams params_;
+  std::string codec_;
+  std::unique_ptr<Encoder> enc_;
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::deque<Image> queue_;
+  std::vector<Image> free_;
+  bool closing_ = false, aborting_ = false, finished_ = false;
+  std::exception_ptr error_;
+  long long pushed_ = 0;
+  std::thread worker_;
+};
+
+}  // namespace crawlerlab::render

@@ -1,0 +1,30 @@
+# Render checks: golden images (exact bytes per GL renderer), kymograph pixels against the
+# recorded bits, MP4 decoding and determinism, and the video/kymograph/strip commands.
+# Regenerate the golden images with: CRAWLERLAB_UPDATE_GOLDEN=1 ctest -L render
+# (on mismatch, the actual image and a diff go to <build>/tests/render/output/).
+crawlerlab_test(render_tests
+  SOURCES golden_test.cpp kymograph_test.cpp video_test.cpp render_fixture.cpp
+  LIBS crawlerlab_render crawlerlab_learning PkgConfig::LIBAV
+  LABELS render)
+target_compile_definitions(render_tests PRIVATE
+  CRAWLERLAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  CRAWLERLAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+
+crawlerlab_test(plot_tests
+  SOURCES plot_test.cpp render_fixture.cpp
+  LIBS crawlerlab_render crawlerlab_learning
+  LABELS render)
+target_compile_definitions(plot_tests PRIVATE
+  CRAWLERLAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  CRAWLERLAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+
+if(TARGET crawlerlab)
+  crawlerlab_test(render_cli_tests
+    SOURCES cli_test.cpp
+    LIBS crawlerlab_engine PkgConfig::LIBAV
+    LABELS render)
+  target_compile_definitions(render_cli_tests PRIVATE
+    CRAWLERLAB_EXE="$<TARGET_FILE:crawlerlab>"
+    CRAWLERLAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+  add_dependencies(render_cli_tests crawlerlab)
+endif()

@@ -1,0 +1,72 @@
+// Golden images: a crawler frame, a kymograph and a strip are byte-identical to the stored
+// PNGs of this GL renderer (llvmpipe is deterministic). Regenerate with CRAWLERLAB_UPDATE_GOLDEN=1.
+#include <gtest/gtest.h>
+
+#include "render/crawler_scene.h"
+#include "render/kymograph_scene.h"
+#include "render/png_sink.h"
+#include "render/render_target.h"
+#include "render/strip.h"
+#include "render/video_frame.h"
+#include "render_fixture.h"
+
+namespace crawlerlab::render::test {
+namespace {
+
+TEST(Golden, CrawlerFrame) {
+  // A failing sucker (5) so the marker is covered too.
+  Played run = play("reference-hive", 12, 700, {5});
+  Gl& g = gl();
+  VideoFrameParams vp;
+  vp.width = 640;
+  vp.height = 360;
+  vp.title = "reference-hive, Ns = 12, sucker 5 failing";
+  vp.show_failing_key = true;
+  RenderTarget target(vp.width, vp.height);
+  target.bind();
+  draw_video_frame(g.draw, {{&run.crawler, &run.recorder, "reference-hive"}}, vp);
+  const std::string err = check_golden("crawler_frame", target.read_top_down());
+  EXPECT_TRUE(err.empty()) << err;
+}
+
+TEST(Golden, Kymograph) {
+  Played run = play("reference-hive", 12, 400);
+  Gl& g = gl();
+  const std::vector<KymographChannel> ch = {spring_channel(run.recorder), adhesion_channel(run.recorder)};
+  KymographParams kp;
+  kp.title = "reference-hive, Ns = 12";
+  kp.t0 = run.recorder.time().front() - 0.1;
+  const KymographLayout l = kymograph_layout(ch, 400, kp);
+  RenderTarget target(l.width, l.height);
+  target.bind();
+  draw_kymograph(g.draw, ch, 400, kp, l);
+  const std::string err = check_golden("kymograph", target.read_top_down());
+  EXPECT_TRUE(err.empty()) << err;
+}
+
+TEST(Golden, Strip) {
+  // Replaying from the start gives the same trajectory, so each frame is a replay to its step.
+  std::vector<Crawler> frames;
+  for (int k = 0; k < 4; ++k) frames.push_back(play("pulse", 12, 150 * k + 1).crawler);
+  StripParams sp;
+  sp.title = "pulse, Ns = 12: four frames 15 time units apart";
+  sp.width = 640;
+  sp.panel_height = 90;
+  sp.text_size = 14;
+  const Image img = render_strip(gl().draw, frames, sp);
+  const std::string err = check_golden("strip", img);
+  EXPECT_TRUE(err.empty()) << err;
+}
+
+TEST(Golden, CompareReportsDifferences) {
+  // The comparison must be able to fail: one changed pixel is counted with its size.
+  Image a = make_image(8, 8, 0x102030ffu), b = a;
+  b.rgba[4 * 9 + 1] = 0x30;
+  const ImageDiff d = compare_images(a, b);
+  EXPECT_EQ(d.differing_pixels, 1);
+  EXPECT_EQ(d.max_channel_difference, 0x10);
+  EXPECT_FALSE(d.diff.rgba.empty());
+}
+
+}  // namespace
+}  // namespace crawlerlab::render::test

@@ -1,0 +1,123 @@
+// `crawlerlab video`: render crawlers to an MP4, from options or from a spec (videos/*.toml).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "render/render_target.h"
+#include "render/video_frame.h"
+#include "render/video_sink.h"
+#include "ui/cli.h"
+#include "ui/config.h"
+#include "ui/playback.h"
+#include "ui/render_session.h"
+#include "ui/video_spec.h"
+
+namespace crawlerlab::cli {
+
+namespace {
+
+struct VideoOptions {
+  std::string spec_file;
+  PlaybackSpec crawler;
+  VideoSpec video;
+  std::string size = "1280x720";
+  std::string title;
+  CLI::App* sub = nullptr;
+};
+
+bool given(const VideoOptions& o, const char* name) { return o.sub->count(name) > 0; }
+
+VideoSpec resolve(const VideoOptions& o) {
+  VideoSpec s;
+  if (o.spec_file.empty()) {
+    s = o.video;
+    s.crawlers = {o.crawler};
+    s.title = o.title;
+    require_valid(o.crawler.params, crawler_options());
+  } else {
+    if (given(o, "--policy") || given(o, "--run") || given(o, "--suckers"))
+      throw UsageError("--policy/--run/--suckers: not with a spec file (the spec names its crawlers)");
+    s = parse_video_spec(o.spec_file);
+    // Options given next to a spec override it (e.g. --seconds 2 for a quick preview).
+    if (given(o, "--seconds")) s.seconds = o.video.seconds;
+    if (given(o, "--fps")) s.fps = o.video.fps;
+    if (given(o, "--steps-per-frame")) s.steps_per_frame = o.video.steps_per_frame;
+    if (given(o, "--crf")) s.crf = o.video.crf;
+    if (given(o, "--out")) s.out = o.video.out;
+    if (given(o, "--title")) s.title = o.title;
+  }
+  if (o.spec_file.empty() || given(o, "--size")) parse_size(o.size, "--size", s.width, s.height);
+  validate_video_spec(s, o.spec_file.empty() ? "--" : o.spec_file + ": ");
+  return s;
+}
+
+int run_video(const VideoOptions& o) {
+  const VideoSpec s = resolve(o);
+  prepare_output_file(s.out, "--out", ".mp4");
+  std::vector<std::unique_ptr<Playback>> plays;
+  for (std::size_t i = 0; i < s.crawlers.size(); ++i)
+    plays.push_back(std::make_unique<Playback>(
+        s.crawlers[i], o.spec_file.empty() ? "--" : o.spec_file + ": crawler[" + std::to_string(i) + "]."));
+
+  RenderSession session;
+  render::VideoParams vp;
+  vp.width = s.width;
+  vp.height = s.height;
+  vp.fps = s.fps;
+  vp.crf = s.crf;
+  render::VideoFrameParams fp;
+  fp.title = s.title;
+  fp.width = s.width;
+  fp.height = s.height;
+  fp.columns = s.columns;
+  fp.strip_time = s.strip_time;
+  for (const auto& p : plays) fp.show_failing_key |= p->has_failures();
+  render::RenderTarget target(s.width, s.height);
+  render::VideoSink sink(s.out, vp);
+
+  const long long frames = std::max(1LL, std::llround(s.seconds * s.fps));
+  Progress progress;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<render::VideoPanel> panels(plays.size());
+  for (long long f = 0; f < frames; ++f) {
+    if (f > 0)
+      for (auto& p : plays)
+        for (int k = 0; k < s.steps_per_frame; ++k) p->step();
+    for (std::size_t i = 0; i < plays.size(); ++i) panels[i] = {&plays[i]->crawler(), &plays[i]->recorder(), plays[i]->caption()};
+    target.bind();
+    draw_video_frame(session.draw, panels, fp);
+    render::Image img = sink.acquire();
+    target.read(img);
+    sink.push(std::move(img));
+    progress.update("video: frame " + std::to_string(f + 1) + "/" + std::to_string(frames));
+  }
+  sink.finish();
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  char line[256];
+  std::snprintf(line, sizeof line, "video: %lld frames in %.1f s (%.0f fps)", frames, secs, frames / std::max(secs, 1e-9));
+  progress.done(line);
+  std::printf("wrote %s (%lld frames, %dx%d, %d fps, %s)\n", s.out.c_str(), frames, s.width, s.height, s.fps,
+              sink.codec().c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_video_command(CLI::App& app, Action& action) {
+  auto o = std::make_shared<VideoOptions>();
+  auto* sub = app.add_subcommand("video", "Render crawlers to an MP4 (H.264): from options, or from a spec (videos/*.toml)");
+  o->sub = sub;
+  sub->add_option("spec", o->spec_file, "Video spec (TOML; see videos/)")->check(CLI::ExistingFile);
+  add_playback_options(sub, o->crawler);
+  sub->add_option("--seconds", o->video.seconds, "Length of the video in seconds")->capture_default_str();
+  sub->add_option("--fps", o->video.fps, "Frames per second")->capture_default_str();
+  sub->add_option("--size", o->size, "Frame size WIDTHxHEIGHT (even numbers)")->capture_default_str();
+  sub->add_option("--steps-per-frame", o->video.steps_per_frame, "Simulation steps between frames")->capture_default_str();
+  sub->add_option("--crf", o->video.crf, "x264 quality: 0 (lossless) .. 51 (worst)")->capture_default_str();
+  sub->add_option("--title", o->title, "Title line above the crawlers");
+  sub->add_option("--out,-o", o->video.out, "Output MP4 file (required without a spec)");
+  sub->callback([o, &action] { action = [o] { return run_video(*o); }; });
+}
+
+}  // namespace crawlerlab::cli

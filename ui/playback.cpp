@@ -1,0 +1,65 @@
+#include "ui/playback.h"
+
+#include <filesystem>
+
+#include "ui/cli.h"
+#include "ui/policy_arg.h"
+
+namespace crawlerlab::cli {
+
+namespace {
+
+std::unique_ptr<Controller> resolve(const PlaybackSpec& s, const std::string& where) {
+  if (s.run.empty()) return make_policy_arg(s.policy, s.params, where + "policy");
+  if (!std::filesystem::is_directory(s.run))
+    throw UsageError(where + "run: no training run folder '" + s.run + "'" +
+                     (s.train_command.empty() ? "" : "; create it with: " + s.train_command));
+  // A run folder resolves like a policy file: policy_arg knows the run layout.
+  return make_policy_arg(s.run, s.params, where + "run");
+}
+
+}  // namespace
+
+Playback::Playback(const PlaybackSpec& spec, const std::string& where)
+    : crawler_(spec.params),
+      recorder_(spec.params.suckers, spring_count(spec.params)),
+      controller_(resolve(spec, where)),
+      failures_(spec.failures, spec.params.suckers),
+      rng_(spec.seed),
+      adhesion_(static_cast<std::size_t>(spec.params.suckers), 0) {
+  caption_ = spec.caption.empty() ? controller_->name() + ", Ns = " + std::to_string(spec.params.suckers) : spec.caption;
+  crawler_.idle_steps(spec.params.equilibration_steps);
+}
+
+void Playback::step() {
+  controller_->act(crawler_, rng_, adhesion_);
+  failures_.apply(adhesion_, rng_);
+  crawler_.step(adhesion_);
+  recorder_.record(crawler_, failures_.failing());
+}
+
+}  // namespace crawlerlab::cli
+
+#include <CLI/CLI.hpp>
+
+namespace crawlerlab::cli {
+
+void add_playback_options(CLI::App* sub, PlaybackSpec& s) {
+  sub->add_option("--policy,-p", s.policy,
+                  "Fixed policy (reference-hive, reference-hive-hat, pulse, semi-random, random, idle) or a policy file")
+      ->capture_default_str();
+  sub->add_option("--run", s.run, "Training run folder: play its best policy");
+  sub->add_option("--suckers,-n", s.params.suckers, "Number of suckers Ns")->capture_default_str();
+  sub->add_option("--wavelength", s.params.wavelength, "CPG periodicity N in suckers (default: Ns)");
+  sub->add_option("--seed", s.seed, "Random seed (random policies, failures)")->capture_default_str();
+  sub->add_option("--fail-sucker", s.failures.persistent, "Index of a persistently failing sucker (repeatable)");
+}
+
+void prepare_output_file(const std::filesystem::path& out, const std::string& option, const std::string& extension) {
+  if (out.empty()) throw UsageError(option + ": an output file is required");
+  if (out.extension() != extension) throw UsageError(option + ": expected a " + extension + " file (got " + out.string() + ")");
+  if (std::filesystem::is_directory(out)) throw UsageError(option + ": " + out.string() + " is a folder");
+  make_output_dir(out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path(), option);
+}
+
+}  // namespace crawlerlab::cli

@@ -1,0 +1,70 @@
+// A crawler played by a controller, every step recorded: what the video, kymograph and strip
+// commands draw. It composes engine and learning pieces; the drawing is in render/.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/crawler.h"
+#include "engine/failures.h"
+#include "engine/random.h"
+#include "engine/recorder.h"
+#include "learning/controller.h"
+
+namespace crawlerlab::cli {
+
+// What to play: crawler parameters, a policy (name or file) or a training run folder, failures.
+struct PlaybackSpec {
+  CrawlerParams params;
+  std::string policy = "reference-hive";
+  std::string run;              // a training run folder; when set, plays its best policy
+  std::string train_command;    // shown when `run` is missing: how to create it
+  std::string caption;          // empty: derived from the policy
+  std::uint64_t seed = 1;
+  FailureSpec failures;
+};
+
+class Playback {
+ public:
+  // Resolves the policy (UsageError naming `where` for an unknown policy or a missing run) and
+  // equilibrates the crawler (params.equilibration_steps idle steps, not recorded).
+  Playback(const PlaybackSpec& spec, const std::string& where);
+
+  // Plays one step and records it.
+  void step();
+
+  const Crawler& crawler() const { return crawler_; }
+  const Recorder& recorder() const { return recorder_; }
+  const std::string& caption() const { return caption_; }
+  std::string policy_name() const { return controller_->name(); }
+  bool has_failures() const { return !failures_.none(); }
+
+ private:
+  Crawler crawler_;
+  Recorder recorder_;
+  std::unique_ptr<Controller> controller_;
+  FailureInjector failures_;
+  Rng rng_;
+  std::vector<std::uint8_t> adhesion_;
+  std::string caption_;
+};
+
+}  // namespace crawlerlab::cli
+
+namespace CLI {
+class App;
+}
+
+namespace crawlerlab::cli {
+
+// Adds --policy, --run, --suckers, --wavelength, --seed and --fail-sucker to `sub`, filling `spec`.
+void add_playback_options(CLI::App* sub, PlaybackSpec& spec);
+
+// Creates the folder of output file `out` and checks that it is writable; throws UsageError
+// naming `option` (so a bad path fails before any rendering).
+void prepare_output_file(const std::filesystem::path& out, const std::string& option, const std::string& extension);
+
+}  // namespace crawlerlab::cli

@@ -1,0 +1,104 @@
+#include "ui/video_spec.h"
+
+#include <cstdio>
+
+#include "render/video_sink.h"
+#include "ui/cli.h"
+#include "ui/config.h"
+
+namespace crawlerlab::cli {
+
+namespace {
+
+template <class T>
+T get(const toml::node& n, const std::string& name) {
+  if constexpr (std::is_same_v<T, std::string>) {
+    if (auto v = n.value<std::string>()) return *v;
+    throw UsageError(name + ": expected a string");
+  } else if constexpr (std::is_integral_v<T>) {
+    if (auto v = n.value_exact<int64_t>()) return static_cast<T>(*v);
+    throw UsageError(name + ": expected an integer");
+  } else {
+    if (auto v = n.value<double>()) return *v;
+    throw UsageError(name + ": expected a number");
+  }
+}
+
+PlaybackSpec parse_crawler(const toml::table& t, const std::string& where) {
+  PlaybackSpec s;
+  toml::table params;
+  for (auto&& [key, node] : t) {
+    const std::string k(key.str()), name = where + "." + k;
+    if (k == "caption") s.caption = get<std::string>(node, name);
+    else if (k == "policy") s.policy = get<std::string>(node, name);
+    else if (k == "run") s.run = get<std::string>(node, name);
+    else if (k == "train_command") s.train_command = get<std::string>(node, name);
+    else if (k == "seed") s.seed = get<std::uint64_t>(node, name);
+    else if (k == "fail") s.failures.random_count = get<int>(node, name);
+    else if (k == "fail_sucker") {
+      const toml::array* a = node.as_array();
+      if (!a) throw UsageError(name + ": expected an array of sucker indices");
+      for (std::size_t i = 0; i < a->size(); ++i) s.failures.persistent.push_back(get<int>(*a->get(i), name));
+    } else params.insert(key, node);
+  }
+  if (t.contains("policy") && t.contains("run")) throw UsageError(where + ": give policy or run, not both");
+  apply_toml(params, s.params, where);
+  if (auto err = validate(s.params); !err.empty()) throw UsageError(where + ": " + err);
+  if (auto err = validate(s.failures, s.params.suckers); !err.empty()) throw UsageError(where + ": " + err);
+  return s;
+}
+
+}  // namespace
+
+void parse_size(const std::string& text, const std::string& option, int& width, int& height) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w <= 0 || h <= 0)
+    throw UsageError(option + ": expected WIDTHxHEIGHT, e.g. 1280x720 (got '" + text + "')");
+  width = w;
+  height = h;
+}
+
+void validate_video_spec(const VideoSpec& s, const std::string& prefix) {
+  render::VideoParams vp;
+  vp.width = s.width;
+  vp.height = s.height;
+  vp.fps = s.fps;
+  vp.crf = s.crf;
+  if (auto err = render::validate(vp); !err.empty()) throw UsageError(prefix + err);
+  if (!(s.seconds > 0) || s.seconds > 3600) throw UsageError(prefix + "seconds: must be in (0, 3600]");
+  if (s.steps_per_frame < 1) throw UsageError(prefix + "steps-per-frame: must be a positive integer");
+  if (s.columns < 1) throw UsageError(prefix + "columns: must be a positive integer");
+  if (!(s.strip_time > 0)) throw UsageError(prefix + "strip_time: must be positive");
+  if (s.crawlers.empty()) throw UsageError(prefix + "crawler: at least one [[crawler]] is needed");
+}
+
+VideoSpec parse_video_spec(const std::filesystem::path& path) {
+  const toml::table t = parse_toml_file(path, path.string());
+  const std::string file = path.string() + ": ";
+  VideoSpec s;
+  for (auto&& [key, node] : t) {
+    const std::string k(key.str()), name = file + k;
+    if (k == "title") s.title = get<std::string>(node, name);
+    else if (k == "seconds") s.seconds = get<double>(node, name);
+    else if (k == "fps") s.fps = get<int>(node, name);
+    else if (k == "size") parse_size(get<std::string>(node, name), name, s.width, s.height);
+    else if (k == "steps_per_frame") s.steps_per_frame = get<int>(node, name);
+    else if (k == "crf") s.crf = get<int>(node, name);
+    else if (k == "columns") s.columns = get<int>(node, name);
+    else if (k == "strip_time") s.strip_time = get<double>(node, name);
+    else if (k == "out") s.out = get<std::string>(node, name);
+    else if (k == "crawler") {
+      const toml::array* a = node.as_array();
+      if (!a || !a->is_array_of_tables()) throw UsageError(name + ": expected [[crawler]] tables");
+      for (std::size_t i = 0; i < a->size(); ++i)
+        s.crawlers.push_back(parse_crawler(*a->get(i)->as_table(), file + "crawler[" + std::to_string(i) + "]"));
+    } else {
+      throw UsageError(name + ": unknown field (expected title, seconds, fps, size, steps_per_frame, crf, columns, "
+                              "strip_time, out, crawler)");
+    }
+  }
+  return s;
+}
+
+}  // namespace crawlerlab::cli
