@@ -1,0 +1,269 @@
+#include "ui/lab/lab_state.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+
+#include "learning/evaluation.h"
+#include "learning/fixed_policies.h"
+#include "ui/cli.h"
+#include "ui/policy_arg.h"
+
+namespace crawlerlab::lab {
+
+namespace {
+// Independent streams of the settings' seed: the display crawler's random actions and failures.
+constexpr std::uint64_t kDisplayStream = 101;
+
+// A run folder (crawlerlab train --out DIR) plays its best policy; anything else is a file or a name.
+std::string policy_source(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(path, ec)) return path;
+  const auto best = std::filesystem::path(path) / "best_policy.json";
+  if (!std::filesystem::is_regular_file(best, ec))
+    throw std::invalid_argument("policy: " + path + " is a folder without best_policy.json (not a finished run)");
+  return best.string();
+}
+}  // namespace
+
+const std::vector<const char*>& dynamics_names() {
+  static const std::vector<const char*> names = {"overdamped", "damped (mass m)", "periodic ring",
+                                                 "finite adhesion (eps)"};
+  return names;
+}
+
+const char* override_name(SuckerOverride o) {
+  switch (o) {
+    case SuckerOverride::adhere: return "adhere";
+    case SuckerOverride::release: return "release";
+    case SuckerOverride::fail: return "fail";
+    default: return "none";
+  }
+}
+
+CrawlerParams crawler_params(const LabSettings& s) {
+  CrawlerParams p;
+  p.suckers = s.suckers;
+  p.wavelength = s.wavelength;
+  p.mass = s.dynamics == DynamicsKind::damped ? s.mass : 0.0;
+  p.adhesion_eps = s.dynamics == DynamicsKind::finite_adhesion ? s.adhesion_eps
+                                                               : std::numeric_limits<double>::infinity();
+  p.periodic = s.dynamics == DynamicsKind::periodic;
+  return p;
+}
+
+TrainParams train_params(const LabSettings& s) {
+  TrainParams p;
+  p.crawler = crawler_params(s);
+  p.arch = {s.arch, s.suckers, s.arch == ArchKind::central ? 1 : s.centers};
+  p.seed = s.seed;
+  p.steps_per_episode = s.steps_per_episode;
+  return resolve(p);
+}
+
+LabState::LabState(const LabSettings& s) : history_a_(1, 0), history_b_(1, 0) {
+  if (auto err = apply(s); !err.empty()) throw std::invalid_argument(err);
+}
+
+LabState::~LabState() = default;
+
+std::string LabState::apply(const LabSettings& s) {
+  const CrawlerParams p = crawler_params(s);
+  if (auto err = validate(p); !err.empty()) return status_ = err;
+  std::unique_ptr<Controller> controller;
+  try {
+    switch (s.controller) {
+      case ControllerKind::fixed:
+        controller = make_fixed_policy(s.fixed_policy, p);
+        if (!controller) return status_ = "unknown policy '" + s.fixed_policy + "'";
+        break;
+      case ControllerKind::file:
+        if (s.policy_path.empty()) return status_ = "policy: give a policy file or a run folder";
+        controller = cli::make_policy_arg(policy_source(s.policy_path), p, "policy");
+        break;
+      case ControllerKind::train: {
+        const TrainParams tp = train_params(s);
+        if (auto err = validate(tp); !err.empty()) return status_ = err;
+        controller = make_fixed_policy("idle", p);  // until the first episode's greedy policy
+        break;
+      }
+    }
+  } catch (const std::exception& e) {
+    return status_ = e.what();
+  }
+  std::unique_ptr<Crawler> crawler;
+  try {
+    crawler = std::make_unique<Crawler>(p);
+  } catch (const std::exception& e) {
+    return status_ = e.what();
+  }
+  trainer_.reset();
+  snapshot_ = {};
+  settings_ = s;
+  crawler_ = std::move(crawler);
+  controller_ = std::move(controller);
+  overrides_.assign(static_cast<size_t>(p.suckers), SuckerOverride::none);
+  random_failures_ = 0;
+  status_ = "showing " + controller_name() + ", Ns = " + std::to_string(p.suckers);
+  reset();
+  return {};
+}
+
+void LabState::set_steps_per_frame(int n) { steps_per_frame_ = std::clamp(n, 1, 2000); }
+
+void LabState::reset() {
+  rng_.reseed(derive_seed(settings_.seed, kDisplayStream));
+  crawler_->reset();
+  crawler_->idle_steps(crawler_->params().equilibration_steps);
+  history_a_ = Recorder(crawler_->suckers(), crawler_->springs());
+  history_b_ = Recorder(crawler_->suckers(), crawler_->springs());
+  std::fill(overrides_.begin(), overrides_.end(), SuckerOverride::none);
+  random_failures_ = 0;
+  steps_since_reset_ = 0;
+  adhesion_.assign(static_cast<size_t>(crawler_->suckers()), 0);
+  failing_.assign(static_cast<size_t>(crawler_->suckers()), 0);
+  rebuild_failures();
+}
+
+void LabState::rebuild_failures() {
+  FailureSpec spec;
+  spec.random_count = random_failures_;
+  for (int i = 0; i < crawler_->suckers(); ++i)
+    if (overrides_[static_cast<size_t>(i)] == SuckerOverride::fail) spec.persistent.push_back(i);
+  failures_ = std::make_unique<FailureInjector>(spec, crawler_->suckers());
+}
+
+void LabState::step() {
+  controller_->act(*crawler_, rng_, adhesion_);
+  std::fill(failing_.begin(), failing_.end(), 0);
+  if (!failures_->none()) {
+    failures_->apply(adhesion_, rng_);
+    std::copy(failures_->failing().begin(), failures_->failing().end(), failing_.begin());
+  }
+  for (size_t i = 0; i < overrides_.size(); ++i) {
+    if (overrides_[i] == SuckerOverride::adhere) adhesion_[i] = 1;
+    if (overrides_[i] == SuckerOverride::release) adhesion_[i] = 0;
+  }
+  crawler_->step(adhesion_);
+  ++steps_since_reset_;
+  history_a_.record(*crawler_, failing_);
+  history_b_.record(*crawler_, failing_);
+  // Staggered windows: each restarts at 2 kHistorySteps, so one always holds kHistorySteps or more.
+  if (history_a_.size() >= 2 * kHistorySteps) history_a_.clear();
+  if (history_b_.size() >= 2 * kHistorySteps || (steps_since_reset_ == kHistorySteps && history_b_.size() > 0))
+    history_b_.clear();
+}
+
+void LabState::frame() {
+  take_snapshot();
+  if (!playing_) return;
+  try {
+    for (int k = 0; k < steps_per_frame_; ++k) step();
+  } catch (const NumericalInstability& e) {
+    playing_ = false;
+    status_ = std::string("paused: ") + e.what() + " (reset, or choose other dynamics)";
+  }
+}
+
+const Recorder& LabState::history() const {
+  return history_a_.size() >= history_b_.size() ? history_a_ : history_b_;
+}
+
+double LabState::recent_speed() const {
+  const Recorder& h = history();
+  const auto n = static_cast<long long>(h.size());
+  if (n < 2) return 0;
+  const long long w = std::min<long long>(kSpeedWindow, n - 1);
+  const auto& cm = h.center_of_mass();
+  return crawling_speed(crawler_->params(), cm[static_cast<size_t>(n - 1 - w)], cm[static_cast<size_t>(n - 1)], w);
+}
+
+void LabState::set_override(int i, SuckerOverride o) {
+  if (i < 0 || i >= crawler_->suckers()) return;
+  overrides_[static_cast<size_t>(i)] = o;
+  rebuild_failures();
+}
+
+int LabState::override_count(SuckerOverride o) const {
+  return static_cast<int>(std::count(overrides_.begin(), overrides_.end(), o));
+}
+
+void LabState::clear_overrides() {
+  std::fill(overrides_.begin(), overrides_.end(), SuckerOverride::none);
+  rebuild_failures();
+}
+
+void LabState::set_random_failures(int f) {
+  random_failures_ = std::clamp(f, 0, crawler_->suckers());
+  rebuild_failures();
+}
+
+std::string LabState::start_training() {
+  if (settings_.controller != ControllerKind::train) return status_ = "training: choose 'train live' as the controller";
+  const TrainParams tp = train_params(settings_);
+  if (auto err = validate(tp); !err.empty()) return status_ = err;
+  trainer_.reset();
+  snapshot_ = {};
+  trainer_ = std::make_unique<TrainerThread>(tp);
+  trainer_->set_episode_rate_limit(rate_limit_);
+  status_ = "training " + std::string(arch_name(tp.arch.kind)) + ", " + std::to_string(tp.steps_per_episode) +
+            " steps per episode";
+  return {};
+}
+
+void LabState::pause_training() {
+  if (trainer_) trainer_->pause();
+}
+
+void LabState::resume_training() {
+  if (trainer_) trainer_->resume();
+}
+
+void LabState::stop_training() {
+  take_snapshot();
+  trainer_.reset();
+}
+
+void LabState::set_episode_rate_limit(double per_second) {
+  rate_limit_ = std::max(0.0, per_second);
+  if (trainer_) trainer_->set_episode_rate_limit(rate_limit_);
+}
+
+bool LabState::wait_for_episodes(int episodes, double timeout_s) const {
+  return trainer_ && trainer_->wait_for_episodes(episodes, timeout_s);
+}
+
+void LabState::take_snapshot() {
+  if (!trainer_ || trainer_->version() == snapshot_.version) return;
+  snapshot_ = trainer_->snapshot();
+  if (!snapshot_.error.empty()) status_ = "training stopped: " + snapshot_.error;
+  else if (snapshot_.finished) status_ = "training finished after " + std::to_string(snapshot_.steps) + " steps";
+  // The crawler on screen plays the run's current greedy policy.
+  if (snapshot_.greedy) {
+    auto* played = dynamic_cast<GreedyController*>(controller_.get());
+    if (!played || !(played->policy() == *snapshot_.greedy))
+      controller_ = std::make_unique<GreedyController>(*snapshot_.greedy);
+  }
+}
+
+std::string LabState::controller_name() const {
+  if (settings_.controller == ControllerKind::train) {
+    std::string s(arch_name(settings_.arch));
+    if (!trainer_ && snapshot_.g.empty()) return s + " (not trained yet)";
+    const char* phase = snapshot_.phase == TrainPhase::exploration ? "exploring" : "training";
+    if (snapshot_.finished) phase = "trained";
+    else if (training_paused()) phase = "paused";
+    return s + " (" + phase + ", episode " + std::to_string(snapshot_.episode) + ")";
+  }
+  if (settings_.controller == ControllerKind::file)
+    return std::filesystem::path(settings_.policy_path).filename().string();
+  return controller_ ? controller_->name() : "none";
+}
+
+const GreedyPolicy* LabState::played_policy() const {
+  auto* g = dynamic_cast<const GreedyController*>(controller_.get());
+  return g ? &g->policy() : nullptr;
+}
+
+}  // namespace crawlerlab::lab

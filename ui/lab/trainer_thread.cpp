@@ -1,0 +1,132 @@
+#include "ui/lab/trainer_thread.h"
+
+#include <chrono>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+namespace crawlerlab::lab {
+
+namespace fs = std::filesystem;
+
+namespace {
+// Unwinds the worker out of Trainer::run() when the lab stops a run (no checkpoint is wanted).
+struct StopRequested {};
+
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+fs::path fresh_temp_dir() {
+  static std::atomic<int> counter{0};
+  const fs::path base = fs::temp_directory_path();
+  for (;;) {
+    fs::path dir = base / ("crawlerlab-lab-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    if (fs::create_directory(dir)) return dir;
+  }
+}
+}  // namespace
+
+TrainerThread::TrainerThread(const TrainParams& p) : params_(p), dir_(fresh_temp_dir()) {
+  worker_ = std::thread([this] { work(); });
+}
+
+TrainerThread::~TrainerThread() {
+  stop_ = true;
+  {
+    std::lock_guard lock(mu_);
+    paused_ = false;
+  }
+  cv_.notify_all();
+  if (worker_.joinable()) worker_.join();
+  std::error_code ec;
+  fs::remove_all(dir_, ec);
+}
+
+void TrainerThread::pause() { paused_ = true; }
+
+void TrainerThread::resume() {
+  {
+    std::lock_guard lock(mu_);
+    paused_ = false;
+  }
+  cv_.notify_all();
+}
+
+TrainSnapshot TrainerThread::snapshot() const {
+  std::lock_guard lock(mu_);
+  return snap_;
+}
+
+bool TrainerThread::wait_for_episodes(int episodes, double timeout_s) const {
+  std::unique_lock lock(mu_);
+  return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                      [&] { return snap_.finished || static_cast<int>(snap_.g.size()) >= episodes; });
+}
+
+void TrainerThread::on_episode(const Trainer& trainer, const EpisodeInfo& info) {
+  const CurveRow& row = *info.row;
+  double g = 0;
+  for (double v : row.g) g += v;
+  g /= row.g.empty() ? 1.0 : static_cast<double>(row.g.size());
+  GreedyPolicy greedy = greedy_policy(trainer.learner());
+  {
+    std::lock_guard lock(mu_);
+    snap_.g.push_back(g);
+    snap_.epsilon.push_back(row.epsilon);
+    snap_.alpha.push_back(row.alpha);
+    snap_.greedy = std::move(greedy);
+    snap_.phase = row.phase;
+    snap_.attempt = row.attempt;
+    snap_.episode = row.episode;
+    snap_.frozen_tables = info.frozen_tables;
+    snap_.tables = info.tables;
+    snap_.steps = trainer.learning_steps();
+    snap_.steps_per_second = info.steps_per_second;
+    snap_.version = ++version_;
+  }
+  cv_.notify_all();
+
+  // Demo pacing, then the pause point; both wake up at once when the lab stops the run.
+  const double limit = rate_limit_;
+  if (limit > 0) {
+    const double wait = last_episode_time_ + 1.0 / limit - now_seconds();
+    if (wait > 0) {
+      std::unique_lock lock(mu_);
+      cv_.wait_for(lock, std::chrono::duration<double>(wait), [&] { return stop_.load(); });
+    }
+  }
+  last_episode_time_ = now_seconds();
+  {
+    std::unique_lock lock(mu_);
+    cv_.wait(lock, [&] { return !paused_ || stop_; });
+  }
+  if (stop_) throw StopRequested{};
+}
+
+void TrainerThread::work() {
+#ifdef __linux__
+  // A lower priority for this thread only (Linux schedules threads as tasks): on a busy machine
+  // the render thread wins the cores, so the window keeps its frame rate and training slows.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
+#endif
+  try {
+    Trainer trainer(params_, dir_);
+    last_episode_time_ = now_seconds();
+    TrainHooks hooks;
+    hooks.on_episode = [&](const EpisodeInfo& info) { on_episode(trainer, info); };
+    trainer.run(hooks);
+  } catch (const StopRequested&) {
+  } catch (const std::exception& e) {
+    std::lock_guard lock(mu_);
+    snap_.error = e.what();
+  }
+  {
+    std::lock_guard lock(mu_);
+    snap_.finished = true;
+    snap_.version = ++version_;
+  }
+  cv_.notify_all();
+}
+
+}  // namespace crawlerlab::lab

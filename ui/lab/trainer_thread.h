@@ -1,0 +1,79 @@
+// Live training for the lab: the training protocol (learning/trainer.h) on a worker thread, so
+// the window keeps drawing at its frame rate. After every episode the worker publishes a
+// snapshot (curve of G, epsilon, alpha, current greedy policy) under a mutex; the render thread
+// copies it when its version changes. Pausing holds the worker at the next episode boundary.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "learning/greedy_policy.h"
+#include "learning/train_params.h"
+#include "learning/trainer.h"
+
+namespace crawlerlab::lab {
+
+// What the render thread sees of a training run.
+struct TrainSnapshot {
+  int version = 0;                  // bumps after every episode
+  std::vector<double> g;            // G per episode, mean over the tables
+  std::vector<double> epsilon, alpha;  // per episode
+  std::optional<GreedyPolicy> greedy;  // after the last episode
+  TrainPhase phase = TrainPhase::training;
+  int attempt = 1, episode = 0;     // within the phase
+  int frozen_tables = 0, tables = 0;
+  long long steps = 0;              // learning steps so far
+  double steps_per_second = 0;
+  bool finished = false;            // the protocol ran to its end (or failed)
+  std::string error;                // why the worker stopped early, if it did
+};
+
+class TrainerThread {
+ public:
+  // Starts training with resolved, validated parameters `p` in a fresh temporary folder.
+  explicit TrainerThread(const TrainParams& p);
+  // Stops the worker at its next episode boundary and removes the temporary folder.
+  ~TrainerThread();
+  TrainerThread(const TrainerThread&) = delete;
+  TrainerThread& operator=(const TrainerThread&) = delete;
+
+  // Holds the worker at the next episode boundary.
+  void pause();
+  // Lets a paused worker continue.
+  void resume();
+  bool paused() const { return paused_; }
+  // Slows training to at most this many episodes per second (0: as fast as it goes), for demos.
+  void set_episode_rate_limit(double per_second) { rate_limit_ = per_second; }
+
+  // Version of the latest snapshot (cheap; no lock).
+  int version() const { return version_; }
+  // Copies the latest snapshot.
+  TrainSnapshot snapshot() const;
+  // Blocks until `episodes` episodes are done (or the worker finished), at most `timeout_s`; for tests.
+  bool wait_for_episodes(int episodes, double timeout_s) const;
+
+  const TrainParams& params() const { return params_; }
+
+ private:
+  void work();
+  void on_episode(const Trainer& trainer, const EpisodeInfo& info);
+
+  TrainParams params_;
+  std::filesystem::path dir_;
+  mutable std::mutex mu_;
+  mutable std::condition_variable cv_;
+  TrainSnapshot snap_;
+  std::atomic<int> version_{0};
+  std::atomic<bool> paused_{false}, stop_{false};
+  std::atomic<double> rate_limit_{0};
+  double last_episode_time_ = 0;
+  std::thread worker_;
+};
+
+}  // namespace crawlerlab::lab
