@@ -1,0 +1,77 @@
+// Plots put data where their axes say, and heat maps colour cells by value.
+#include "render/plot.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "render/png_sink.h"
+#include "render/render_target.h"
+#include "render_fixture.h"
+
+namespace crawlerlab::render {
+namespace {
+
+TEST(NiceTicks, CoverTheRangeWithRoundSteps) {
+  EXPECT_EQ(nice_ticks(0, 1, 5), (std::vector<double>{0, 0.2, 0.4, 0.6000000000000001, 0.8, 1}));
+  const auto t = nice_ticks(3.3, 28.7, 6);
+  ASSERT_GE(t.size(), 4u);
+  EXPECT_EQ(t.front(), 5);
+  EXPECT_EQ(t[1] - t[0], 5);
+  EXPECT_TRUE(nice_ticks(1, 1).empty());
+  EXPECT_EQ(tick_label(0.015, 0.005), "0.015");
+  EXPECT_EQ(tick_label(20, 5), "20");
+}
+
+TEST(LinePlot, MarkersLandWhereTheFrameMapsTheData) {
+  auto& g = test::gl();
+  LinePlot plot;
+  plot.title = "speed vs suckers";
+  plot.x_label = "Ns";
+  plot.y_label = "v";
+  Series s;
+  s.label = "hive";
+  s.x = {5, 8, 12, 20};
+  s.y = {0.010, 0.014, 0.016, 0.011};
+  s.err = {0.001, 0.001, 0.0005, 0.002};
+  s.style = SeriesStyle::markers;
+  plot.series.push_back(s);
+  RenderTarget rt(800, 500);
+  rt.bind();
+  g.draw.begin(800, 500, Palette{}.background);
+  const PlotFrame f = draw_line_plot(g.draw, {0, 0, 800, 500}, plot);
+  g.draw.end();
+  const Image img = rt.read_top_down();
+  for (size_t i = 0; i < s.x.size(); ++i) {
+    const int x = static_cast<int>(std::floor(f.px(s.x[i]))), y = static_cast<int>(std::floor(f.py(s.y[i])));
+    EXPECT_EQ(pixel(img, x, y), s.color.packed()) << "point " << i;
+  }
+  std::set<std::uint32_t> colours;
+  for (int y = 0; y < img.height; y += 3)
+    for (int x = 0; x < img.width; x += 3) colours.insert(pixel(img, x, y));
+  EXPECT_GT(colours.size(), 10u);  // axes, text, markers: not blank
+  write_png(test::output_dir() / "plot_line.png", img);
+}
+
+TEST(HeatMap, CellsTakeTheirValueColour) {
+  auto& g = test::gl();
+  HeatMap m;
+  m.title = "visits";
+  m.rows = 2;
+  m.cols = 3;
+  m.values = {0.0, 0.5, 1.0, NAN, 0.25, 0.75};
+  m.row_labels = {"a", "b"};
+  m.col_labels = {"x", "y", "z"};
+  m.v_min = 0.0;
+  m.v_max = 1.0;
+  const Image img = render_heat_map(g.draw, m, 600, 400);
+  std::set<std::uint32_t> colours;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) colours.insert(pixel(img, x, y));
+  for (double v : {0.0, 0.5, 1.0, 0.25, 0.75}) EXPECT_TRUE(colours.count(sequential_color(v).packed())) << v;
+  write_png(test::output_dir() / "plot_heat.png", img);
+}
+
+}  // namespace
+}  // namespace crawlerlab::render
