@@ -26,8 +26,19 @@ using Action = std::function<int()>;
 
 // Registers `crawlerlab simulate`.
 void add_simulate_command(CLI::App& app, Action& action);
+// Registers `crawlerlab train` and `crawlerlab eval`.
+void add_train_command(CLI::App& app, Action& action);
+void add_eval_command(CLI::App& app, Action& action);
 // Registers `crawlerlab bench`.
 void add_bench_command(CLI::App& app, Action& action);
+// Registers `crawlerlab video`, `crawlerlab kymograph` and `crawlerlab strip` (render/).
+void add_video_command(CLI::App& app, Action& action);
+void add_kymograph_command(CLI::App& app, Action& action);
+void add_strip_command(CLI::App& app, Action& action);
+// Registers `crawlerlab ui` (the ImGui lab, ui/cmd_ui.cpp).
+void add_ui_command(CLI::App& app, Action& action);
+// Registers `crawlerlab reproduce`.
+void add_reproduce_command(CLI::App& app, Action& action);
 
 // Prints one JSON object on stdout (the only thing --json prints there).
 void print_json(const nlohmann::json& j);

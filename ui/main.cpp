@@ -14,7 +14,14 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "crawlerlab 0.1.0");
   Action action;
   add_simulate_command(app, action);
+  add_train_command(app, action);
+  add_eval_command(app, action);
   add_bench_command(app, action);
+  add_video_command(app, action);
+  add_kymograph_command(app, action);
+  add_strip_command(app, action);
+  add_ui_command(app, action);
+  add_reproduce_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
