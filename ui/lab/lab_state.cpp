@@ -16,15 +16,6 @@ namespace {
 // Independent streams of the settings' seed: the display crawler's random actions and failures.
 constexpr std::uint64_t kDisplayStream = 101;
 
-// A run folder (crawlerlab train --out DIR) plays its best policy; anything else is a file or a name.
-std::string policy_source(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_directory(path, ec)) return path;
-  const auto best = std::filesystem::path(path) / "best_policy.json";
-  if (!std::filesystem::is_regular_file(best, ec))
-    throw std::invalid_argument("policy: " + path + " is a folder without best_policy.json (not a finished run)");
-  return best.string();
-}
 }  // namespace
 
 const std::vector<const char*>& dynamics_names() {
@@ -80,7 +71,7 @@ std::string LabState::apply(const LabSettings& s) {
         break;
       case ControllerKind::file:
         if (s.policy_path.empty()) return status_ = "policy: give a policy file or a run folder";
-        controller = cli::make_policy_arg(policy_source(s.policy_path), p, "policy");
+        controller = cli::make_policy_arg(s.policy_path, p, "policy");
         break;
       case ControllerKind::train: {
         const TrainParams tp = train_params(s);
