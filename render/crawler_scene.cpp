@@ -10,12 +10,6 @@ namespace crawlerlab::render {
 
 namespace {
 
-std::string format(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
-
 // Sizes derived from the view, shared by the crawler and its strip so they line up.
 struct BodyMetrics {
   float block_w, block_h;
@@ -76,7 +70,7 @@ void draw_crawler(Draw2D& d, const Crawler& c, const Recorder* history, const Re
   for (double u = std::ceil(world_left / label_step) * label_step; u <= world_right; u += label_step) {
     const float x = std::round(screen_x(area, view, u));
     d.rect({x, ground_y, 1, std::round(ts * 0.6f)}, pal.muted_text);
-    d.text(x + 3, ground_y + 1, format("%.0f", u + 0.0), ts * 0.62f, pal.muted_text);
+    d.text(x + 3, ground_y + 1, format_number("%.0f", u + 0.0), ts * 0.62f, pal.muted_text);
   }
   d.rect({area.x, ground_y, area.w, 1}, pal.idle_edge);
 
@@ -168,9 +162,9 @@ void draw_crawler(Draw2D& d, const Crawler& c, const Recorder* history, const Re
   if (!sp.caption.empty()) d.text(area.x + 10, area.y + 6, sp.caption, ts, pal.text);
   if (sp.readouts) {
     const float rx = area.right() - 10;
-    d.text(rx, area.y + 6, format("t = %.1f", c.time()), ts, pal.text, Align::right);
+    d.text(rx, area.y + 6, format_number("t = %.1f", c.time()), ts, pal.text, Align::right);
     if (history)
-      d.text(rx, area.y + 8 + ts * 1.15f, format("mean speed %.4f x0/t", mean_speed(c, *history)), ts * 0.8f,
+      d.text(rx, area.y + 8 + ts * 1.15f, format_number("mean speed %.4f x0/t", mean_speed(c, *history)), ts * 0.8f,
              pal.muted_text, Align::right);
   }
   d.clear_clip();
@@ -253,7 +247,7 @@ void draw_space_time(Draw2D& d, const Recorder& h, const CrawlerParams& p, const
   for (double ago = 0; ago <= sp.window_time + 1e-9; ago += tick) {
     const float y = std::round(top + static_cast<float>(ago / sp.window_time) * rows);
     d.rect({axis_x - 5, y, 5, 1}, pal.muted_text);
-    d.text_centered_y(axis_x - 8, y, ago == 0 ? "now" : format("\xE2\x88\x92%.0f", ago), ts * 0.85f, pal.muted_text, Align::right);
+    d.text_centered_y(axis_x - 8, y, ago == 0 ? "now" : format_number("\xE2\x88\x92%.0f", ago), ts * 0.85f, pal.muted_text, Align::right);
   }
   d.text(area.x + 10, area.y + 3, "adhesion (under suckers) and spring bits (between), newest at the top", ts * 0.85f,
          pal.muted_text);

@@ -8,16 +8,6 @@
 
 namespace crawlerlab::render {
 
-namespace {
-
-std::string format(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
-
-}  // namespace
-
 KymographChannel spring_channel(const Recorder& r, const Palette& pal) {
   return {"spring bits", "spring", r.springs(), r.spring_bits(), pal.compressed, pal.elongated,
           "compressed (0)", "elongated (1)"};
@@ -92,7 +82,7 @@ void draw_kymograph(Draw2D& d, const std::vector<KymographChannel>& channels, in
     for (double t = std::ceil(kp.t0 / tick) * tick; t <= t_end + 1e-9; t += tick) {
       const float x = std::round(r.x + static_cast<float>((t - kp.t0) / (stride * kp.dt)) * kp.cell_width);
       d.rect({x, r.bottom() + 1, 1, 5}, axis);
-      d.text(x, r.bottom() + 7, format(tick < 1 ? "%.1f" : "%.0f", t), ts * 0.75f, pal.text, Align::center);
+      d.text(x, r.bottom() + 7, format_number(tick < 1 ? "%.1f" : "%.0f", t), ts * 0.75f, pal.text, Align::center);
     }
     d.text(r.x + r.w * 0.5f, r.bottom() + 7 + ts * 1.05f, "time", ts * 0.8f, pal.muted_text, Align::center);
     // Legend to the right of the plot.

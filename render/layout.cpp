@@ -1,9 +1,17 @@
 #include "render/layout.h"
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cmath>
 
 namespace crawlerlab::render {
+
+std::string format_number(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
 
 std::vector<Rect> grid_cells(int width, int height, int n, const GridParams& g) {
   std::vector<Rect> cells;

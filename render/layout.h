@@ -1,6 +1,7 @@
 // Placing panels in a frame: a title band, a grid of equal cells, a footer band.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "render/draw2d.h"
@@ -17,6 +18,9 @@ struct GridParams {
 // Returns `n` cells of equal size filling width x height below the header and above the footer,
 // row by row; coordinates are whole pixels.
 std::vector<Rect> grid_cells(int width, int height, int n, const GridParams& g);
+
+// Returns `v` formatted with the printf format `fmt` (one double), for labels and read-outs.
+std::string format_number(const char* fmt, double v);
 
 // Returns a "nice" tick spacing (1, 2 or 5 times a power of ten) giving about `count` ticks over `span`.
 double nice_tick(double span, int count);

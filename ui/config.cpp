@@ -24,12 +24,14 @@ toml::table to_toml(const CrawlerParams& p) {
   };
 }
 
-namespace {
 template <class T>
-T get_as(const toml::node& n, const std::string& name) {
+T toml_value(const toml::node& n, const std::string& name) {
   if constexpr (std::is_same_v<T, bool>) {
     if (auto v = n.value_exact<bool>()) return *v;
     throw UsageError(name + ": expected true or false");
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    if (auto v = n.value_exact<std::string>()) return *v;
+    throw UsageError(name + ": expected a string");
   } else if constexpr (std::is_integral_v<T>) {
     if (auto v = n.value_exact<int64_t>()) return static_cast<T>(*v);
     throw UsageError(name + ": expected an integer");
@@ -38,22 +40,27 @@ T get_as(const toml::node& n, const std::string& name) {
     throw UsageError(name + ": expected a number");
   }
 }
-}  // namespace
+template bool toml_value<bool>(const toml::node&, const std::string&);
+template int toml_value<int>(const toml::node&, const std::string&);
+template std::int64_t toml_value<std::int64_t>(const toml::node&, const std::string&);
+template std::uint64_t toml_value<std::uint64_t>(const toml::node&, const std::string&);
+template double toml_value<double>(const toml::node&, const std::string&);
+template std::string toml_value<std::string>(const toml::node&, const std::string&);
 
 void apply_toml(const toml::table& t, CrawlerParams& p, const std::string& where) {
   for (auto&& [key, node] : t) {
     const std::string k(key.str()), name = where + "." + k;
-    if (k == "suckers") p.suckers = get_as<int>(node, name);
-    else if (k == "wavelength") p.wavelength = get_as<int>(node, name);
-    else if (k == "omega") p.omega = get_as<double>(node, name);
-    else if (k == "amplitude_fraction") p.amplitude_fraction = get_as<double>(node, name);
-    else if (k == "kappa") p.kappa = get_as<double>(node, name);
-    else if (k == "zeta0") p.zeta0 = get_as<double>(node, name);
-    else if (k == "dt") p.dt = get_as<double>(node, name);
-    else if (k == "equilibration_steps") p.equilibration_steps = get_as<int>(node, name);
-    else if (k == "mass") p.mass = get_as<double>(node, name);
-    else if (k == "adhesion_eps") p.adhesion_eps = get_as<double>(node, name);
-    else if (k == "periodic") p.periodic = get_as<bool>(node, name);
+    if (k == "suckers") p.suckers = toml_value<int>(node, name);
+    else if (k == "wavelength") p.wavelength = toml_value<int>(node, name);
+    else if (k == "omega") p.omega = toml_value<double>(node, name);
+    else if (k == "amplitude_fraction") p.amplitude_fraction = toml_value<double>(node, name);
+    else if (k == "kappa") p.kappa = toml_value<double>(node, name);
+    else if (k == "zeta0") p.zeta0 = toml_value<double>(node, name);
+    else if (k == "dt") p.dt = toml_value<double>(node, name);
+    else if (k == "equilibration_steps") p.equilibration_steps = toml_value<int>(node, name);
+    else if (k == "mass") p.mass = toml_value<double>(node, name);
+    else if (k == "adhesion_eps") p.adhesion_eps = toml_value<double>(node, name);
+    else if (k == "periodic") p.periodic = toml_value<bool>(node, name);
     else throw UsageError(name + ": unknown field");
   }
 }

@@ -12,6 +12,11 @@
 
 namespace crawlerlab::cli {
 
+// Reads a TOML value as T (bool, an integer type, double or std::string); throws UsageError
+// naming `name` ("table.field") when the node holds another type.
+template <class T>
+T toml_value(const toml::node& n, const std::string& name);
+
 // The [crawler] table of a configuration.
 toml::table to_toml(const CrawlerParams& p);
 // Overrides the fields present in `t` (a [crawler] table); throws UsageError naming

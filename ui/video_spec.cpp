@@ -10,35 +10,21 @@ namespace crawlerlab::cli {
 
 namespace {
 
-template <class T>
-T get(const toml::node& n, const std::string& name) {
-  if constexpr (std::is_same_v<T, std::string>) {
-    if (auto v = n.value<std::string>()) return *v;
-    throw UsageError(name + ": expected a string");
-  } else if constexpr (std::is_integral_v<T>) {
-    if (auto v = n.value_exact<int64_t>()) return static_cast<T>(*v);
-    throw UsageError(name + ": expected an integer");
-  } else {
-    if (auto v = n.value<double>()) return *v;
-    throw UsageError(name + ": expected a number");
-  }
-}
-
 PlaybackSpec parse_crawler(const toml::table& t, const std::string& where) {
   PlaybackSpec s;
   toml::table params;
   for (auto&& [key, node] : t) {
     const std::string k(key.str()), name = where + "." + k;
-    if (k == "caption") s.caption = get<std::string>(node, name);
-    else if (k == "policy") s.policy = get<std::string>(node, name);
-    else if (k == "run") s.run = get<std::string>(node, name);
-    else if (k == "train_command") s.train_command = get<std::string>(node, name);
-    else if (k == "seed") s.seed = get<std::uint64_t>(node, name);
-    else if (k == "fail") s.failures.random_count = get<int>(node, name);
+    if (k == "caption") s.caption = toml_value<std::string>(node, name);
+    else if (k == "policy") s.policy = toml_value<std::string>(node, name);
+    else if (k == "run") s.run = toml_value<std::string>(node, name);
+    else if (k == "train_command") s.train_command = toml_value<std::string>(node, name);
+    else if (k == "seed") s.seed = toml_value<std::uint64_t>(node, name);
+    else if (k == "fail") s.failures.random_count = toml_value<int>(node, name);
     else if (k == "fail_sucker") {
       const toml::array* a = node.as_array();
       if (!a) throw UsageError(name + ": expected an array of sucker indices");
-      for (std::size_t i = 0; i < a->size(); ++i) s.failures.persistent.push_back(get<int>(*a->get(i), name));
+      for (std::size_t i = 0; i < a->size(); ++i) s.failures.persistent.push_back(toml_value<int>(*a->get(i), name));
     } else params.insert(key, node);
   }
   if (t.contains("policy") && t.contains("run")) throw UsageError(where + ": give policy or run, not both");
@@ -79,15 +65,15 @@ VideoSpec parse_video_spec(const std::filesystem::path& path) {
   VideoSpec s;
   for (auto&& [key, node] : t) {
     const std::string k(key.str()), name = file + k;
-    if (k == "title") s.title = get<std::string>(node, name);
-    else if (k == "seconds") s.seconds = get<double>(node, name);
-    else if (k == "fps") s.fps = get<int>(node, name);
-    else if (k == "size") parse_size(get<std::string>(node, name), name, s.width, s.height);
-    else if (k == "steps_per_frame") s.steps_per_frame = get<int>(node, name);
-    else if (k == "crf") s.crf = get<int>(node, name);
-    else if (k == "columns") s.columns = get<int>(node, name);
-    else if (k == "strip_time") s.strip_time = get<double>(node, name);
-    else if (k == "out") s.out = get<std::string>(node, name);
+    if (k == "title") s.title = toml_value<std::string>(node, name);
+    else if (k == "seconds") s.seconds = toml_value<double>(node, name);
+    else if (k == "fps") s.fps = toml_value<int>(node, name);
+    else if (k == "size") parse_size(toml_value<std::string>(node, name), name, s.width, s.height);
+    else if (k == "steps_per_frame") s.steps_per_frame = toml_value<int>(node, name);
+    else if (k == "crf") s.crf = toml_value<int>(node, name);
+    else if (k == "columns") s.columns = toml_value<int>(node, name);
+    else if (k == "strip_time") s.strip_time = toml_value<double>(node, name);
+    else if (k == "out") s.out = toml_value<std::string>(node, name);
     else if (k == "crawler") {
       const toml::array* a = node.as_array();
       if (!a || !a->is_array_of_tables()) throw UsageError(name + ": expected [[crawler]] tables");

@@ -49,6 +49,7 @@ TEST(SimulateCli, SameSeedSameBytes) {
 }
 
 struct BadInput {
+  const char* name;   // test name suffix
   const char* args;
   const char* names;  // the option the message must name
 };
@@ -68,12 +69,28 @@ TEST_P(SimulateBadInput, ExitsWithTwoNamesTheOptionAndWritesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, SimulateBadInput,
-    ::testing::Values(BadInput{"--suckers 1", "--suckers"}, BadInput{"--suckers 0", "--suckers"},
-                      BadInput{"--suckers -3", "--suckers"}, BadInput{"--suckers abc", "--suckers"},
-                      BadInput{"--steps -5", "--steps"}, BadInput{"--policy nonsense", "--policy"},
-                      BadInput{"--wavelength 0", "--wavelength"}, BadInput{"--dt nan", "--dt"},
-                      BadInput{"--mass inf", "--mass"}, BadInput{"--fail 13", "--fail"},
-                      BadInput{"--fail-sucker 12", "--fail-sucker"}, BadInput{"--no-such-option", "--no-such-option"}));
+    ::testing::Values(BadInput{"OneSucker", "--suckers 1", "--suckers"}, BadInput{"ZeroSuckers", "--suckers 0", "--suckers"},
+                      BadInput{"NegativeSuckers", "--suckers -3", "--suckers"},
+                      BadInput{"NonNumericSuckers", "--suckers abc", "--suckers"},
+                      BadInput{"NegativeSteps", "--steps -5", "--steps"},
+                      BadInput{"UnknownPolicy", "--policy nonsense", "--policy"},
+                      BadInput{"ZeroWavelength", "--wavelength 0", "--wavelength"}, BadInput{"NanDt", "--dt nan", "--dt"},
+                      BadInput{"InfiniteMass", "--mass inf", "--mass"}, BadInput{"TooManyFailures", "--fail 13", "--fail"},
+                      BadInput{"FailingSuckerOutOfRange", "--fail-sucker 12", "--fail-sucker"},
+                      BadInput{"UnknownOption", "--no-such-option", "--no-such-option"},
+                      BadInput{"PolicyForOtherSuckers", "--suckers 5 --policy tests/cli/data/hive12.json", "--policy"},
+                      BadInput{"RunFolderWithoutPolicy", "--policy tests/cli", "--policy"}),
+    [](const ::testing::TestParamInfo<BadInput>& info) { return std::string(info.param.name); });
+
+TEST(SimulateCli, PlaysAStoredPolicyAtItsRecordedSpeed) {
+  // tests/cli/data/hive12.json is a trained hive run's best_policy.json (reference-hive-hat's table).
+  const auto file = nlohmann::json::parse(read_file("tests/cli/data/hive12.json"));
+  const auto r = run_cli("simulate --suckers 12 --policy tests/cli/data/hive12.json --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("velocity").get<double>(), file.at("velocity").get<double>());
+  EXPECT_NE(j.at("policy").get<std::string>().find("hive"), std::string::npos);
+}
 
 TEST(SimulateCli, UnstableDtStopsWithAMessageNotNaN) {
   const auto r = run_cli("simulate --dt 2 --json");
