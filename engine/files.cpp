@@ -10,7 +10,9 @@ namespace crawlerlab {
 
 namespace fs = std::filesystem;
 
-void write_file_atomic(const fs::path& path, std::string_view bytes) {
+void write_file_atomic(const fs::path& path, std::string_view bytes) { write_file_atomic(path, {bytes}); }
+
+void write_file_atomic(const fs::path& path, std::initializer_list<std::string_view> parts) {
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   // Built piecewise: GCC 12 warns falsely (-Wrestrict) on a chain of string operator+.
   std::string name = ".";
@@ -21,7 +23,8 @@ void write_file_atomic(const fs::path& path, std::string_view bytes) {
   {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f) throw FileError("cannot write " + path.string() + ": " + std::strerror(errno));
-    const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+    bool ok = true;
+    for (std::string_view bytes : parts) ok = ok && std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
     const bool closed = std::fclose(f) == 0;
     if (!ok || !closed) {
       std::remove(tmp.c_str());
@@ -44,8 +47,6 @@ std::string read_file(const fs::path& path) {
   return ss.str();
 }
 
-namespace {
-
 std::string npy_header(const char* descr, std::span<const std::size_t> shape) {
   std::string dict = std::string("{'descr': '") + descr + "', 'fortran_order': False, 'shape': (";
   for (size_t i = 0; i < shape.size(); ++i) {
@@ -65,6 +66,8 @@ std::string npy_header(const char* descr, std::span<const std::size_t> shape) {
   out += static_cast<char>((dict.size() >> 8) & 0xff);
   return out + dict;
 }
+
+namespace {
 
 template <class T>
 std::string npy_impl(const char* descr, std::span<const T> data, std::span<const std::size_t> shape) {
