@@ -212,33 +212,31 @@ void draw_space_time(Draw2D& d, const Recorder& h, const CrawlerParams& p, const
   const double steps_per_row = std::max(1e-9, sp.window_time / dt / rows);
   const long long n = static_cast<long long>(h.size());
 
-  // The cells as one image, a texel per (column, row), drawn as one quad per column: a quad per
-  // cell costs llvmpipe a few microseconds each, thousands per frame.
+  // The cells as one opaque image of the strip's pixels, copied in one blit: a quad per cell
+  // costs llvmpipe a few microseconds, and shading the strip's pixels about 2 ms a frame.
   if (n > 0 && rows > 0) {
-    Image img;
-    img.width = ns + nk;
-    img.height = rows;
-    img.bottom_up = false;
-    img.rgba.assign(static_cast<size_t>(img.width) * rows * 4, 0);
-    auto fill = [&](int col, const std::uint8_t* data, int stride, int index, Color one, Color zero) {
-      for (int r = 0; r < rows; ++r) {
-        const long long step = n - 1 - static_cast<long long>(r * steps_per_row);
-        if (step < 0) break;  // older than the recording: transparent, the panel shows through
+    const int bx = static_cast<int>(std::lround(area.x)), bw = static_cast<int>(std::lround(area.w));
+    Image img = make_image(bw, rows, pal.panel.packed());
+    auto column = [&](float x0c, float x1c, const std::uint8_t* data, int stride, int index, Color one, Color zero) {
+      const int l = std::max(0, static_cast<int>(std::round(x0c)) - bx), r = std::min(bw, static_cast<int>(std::round(x1c)) - bx);
+      if (r <= l) return;
+      for (int row = 0; row < rows; ++row) {
+        const long long step = n - 1 - static_cast<long long>(row * steps_per_row);
+        if (step < 0) break;  // older than the recording: the panel shows
         const Color c = data[step * stride + index] ? one : zero;
-        std::uint8_t* px = img.row(r) + col * 4;
-        px[0] = c.r, px[1] = c.g, px[2] = c.b, px[3] = c.a;
+        std::uint8_t* px = img.row(row);
+        for (int x = l; x < r; ++x) {
+          std::uint8_t* p = px + x * 4;
+          p[0] = c.r, p[1] = c.g, p[2] = c.b, p[3] = c.a;
+        }
       }
     };
-    for (int i = 0; i < ns; ++i) fill(i, h.adhesion().data(), ns, i, pal.adhering, pal.idle);
-    for (int k = 0; k < nk; ++k) fill(ns + k, h.spring_bits().data(), h.springs(), k, pal.elongated, pal.compressed);
-    const Texture& tex = d.upload_image(img);
-    auto column = [&](float x0c, float x1c, int col) {
-      const float l = std::round(x0c), r = std::round(x1c);
-      if (r <= l) return;
-      d.image({l, top, r - l, static_cast<float>(rows)}, tex, col + 0.5f, 0, col + 0.5f, static_cast<float>(rows));
-    };
-    for (int i = 0; i < ns; ++i) column(sucker_x(i) - m.block_w * 0.5f, sucker_x(i) + m.block_w * 0.5f, i);
-    for (int k = 0; k < nk; ++k) column(sucker_x(k) + m.block_w * 0.5f + 1, sucker_x(k + 1) - m.block_w * 0.5f - 1, ns + k);
+    for (int i = 0; i < ns; ++i)
+      column(sucker_x(i) - m.block_w * 0.5f, sucker_x(i) + m.block_w * 0.5f, h.adhesion().data(), ns, i, pal.adhering, pal.idle);
+    for (int k = 0; k < nk; ++k)
+      column(sucker_x(k) + m.block_w * 0.5f + 1, sucker_x(k + 1) - m.block_w * 0.5f - 1, h.spring_bits().data(), h.springs(), k,
+             pal.elongated, pal.compressed);
+    d.blit(bx, static_cast<int>(top), img);
   }
   // Time axis on the left: how long ago each row was.
   const float axis_x = std::round(sucker_x(0) - m.block_w * 0.5f - 8);

@@ -78,6 +78,7 @@ Draw2D::Draw2D(const Font& font) : font_(font) {
 }
 
 Draw2D::~Draw2D() {
+  if (blit_fbo_) glDeleteFramebuffers(1, &blit_fbo_);
   glDeleteTextures(1, &atlas_);
   glDeleteBuffers(1, &vbo_);
   glDeleteVertexArrays(1, &vao_);
@@ -186,6 +187,44 @@ const Texture& Draw2D::upload_image(const Image& img) {
   scratch_->upload(img);
   bound_image_ = 0;  // rebind on next use
   return *scratch_;
+}
+
+void Draw2D::blit(int x, int y, const Image& img) {
+  // Crop to the clip (the blit ignores the scissor: with it, GL may not take the copy path).
+  int x0 = std::max(x, 0), x1 = std::min(x + img.width, width_);
+  int y0 = std::max(y, 0), y1 = std::min(y + img.height, height_);  // rows from the top
+  if (clipped_) {
+    x0 = std::max(x0, clip_[0]), x1 = std::min(x1, clip_[0] + clip_[2]);
+    y0 = std::max(y0, height_ - clip_[1] - clip_[3]), y1 = std::min(y1, height_ - clip_[1]);
+  }
+  if (x1 <= x0 || y1 <= y0) return;
+  flush();
+  const int w = x1 - x0, h = y1 - y0;
+  blit_rows_.resize(static_cast<size_t>(w) * h * 4);
+  for (int r = 0; r < h; ++r) {
+    const std::uint8_t* src = img.row(img.bottom_up ? img.height - 1 - (y0 - y + r) : y0 - y + r) + (x0 - x) * 4;
+    std::copy(src, src + w * 4, blit_rows_.data() + static_cast<size_t>(h - 1 - r) * w * 4);
+  }
+  if (!blit_texture_) {
+    blit_texture_ = std::make_unique<Texture>();
+    glGenFramebuffers(1, &blit_fbo_);
+  }
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, blit_texture_->id());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, blit_rows_.data());
+  glActiveTexture(GL_TEXTURE0);
+  bound_image_ = 0;
+  GLint draw_fb = 0, read_fb = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_fb);
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_fb);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, blit_fbo_);
+  glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, blit_texture_->id(), 0);
+  glDisable(GL_SCISSOR_TEST);
+  glBlitFramebuffer(0, 0, w, h, x0, height_ - y1, x1, height_ - y0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  if (clipped_) glEnable(GL_SCISSOR_TEST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_fb));
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw_fb));
 }
 
 void Draw2D::image(const Rect& dst, const Texture& tex, float u0, float v0, float u1, float v1) {

@@ -76,6 +76,10 @@ class Draw2D {
   // Uploads `img` into the layer's scratch texture (flushing first: batched quads may still
   // sample its old content) and returns it for image().
   const Texture& upload_image(const Image& img);
+  // Copies the opaque top-down image `img` unscaled to the framebuffer with its top-left pixel
+  // at (x, y), cropped to the clip; no blending. A same-size blit is a memory copy on llvmpipe,
+  // where shading the same pixels costs about 10 ns each.
+  void blit(int x, int y, const Image& img);
   // Draws texels [u0, u1) x [v0, v1) of `tex` (in texels) stretched over `dst`. Quads of one
   // texture batch together: a whole image in a few triangles instead of a quad per cell.
   void image(const Rect& dst, const Texture& tex, float u0, float v0, float u1, float v1);
@@ -105,7 +109,9 @@ class Draw2D {
   GLuint program_ = 0, vao_ = 0, vbo_ = 0, atlas_ = 0;
   GLint viewport_loc_ = -1;
   GLuint bound_image_ = 0;  // texture on unit 1 for the current batch
-  std::unique_ptr<Texture> scratch_;
+  std::unique_ptr<Texture> scratch_, blit_texture_;
+  GLuint blit_fbo_ = 0;
+  std::vector<std::uint8_t> blit_rows_;  // the image's rows bottom-up, as GL stores them
   int width_ = 0, height_ = 0;
   bool clipped_ = false;
   GLint clip_[4] = {0, 0, 0, 0};  // the scissor box of set_clip(), GL rows from the bottom
