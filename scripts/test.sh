@@ -7,4 +7,5 @@ bash scripts/install-deps.sh >/tmp/crawlerlab-install.log 2>&1 || { cat /tmp/cra
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
 cd build
-exec xvfb-run -a ctest --output-on-failure -j"$(nproc)"
+# No label summary: the run ends with CTest's "N% tests passed" line and its total time.
+exec xvfb-run -a ctest --output-on-failure --no-label-summary -j"$(nproc)"

@@ -65,9 +65,15 @@ TEST(VideoCommand, SpecErrorsNameTheField) {
   write_file_atomic(spec, "[[crawler]]\npolicy = \"pulse\"\nsukers = 12\n");
   EXPECT_EQ(run("video " + spec.string() + " --out " + (out_dir() / "s.mp4").string(), &err), 2);
   EXPECT_NE(err.find("crawler[0].sukers"), std::string::npos) << err;
-  // The architectures video needs training runs: a clear error with the command that makes them.
-  EXPECT_EQ(run("video videos/supplementary3_architectures.toml --out " + (out_dir() / "s3.mp4").string(), &err), 2);
-  EXPECT_NE(err.find("crawlerlab train"), std::string::npos) << err;
+  // A spec that plays a missing training run (as videos/supplementary3_architectures.toml does
+  // before its runs exist): a clear error with the command that makes the run. The run path is
+  // in the test's own folder so that runs a user made in out/ do not change the outcome.
+  write_file_atomic(spec, "[[crawler]]\nrun = \"" + (out_dir() / "no-such-run").string() +
+                              "\"\ntrain_command = \"crawlerlab train --arch hive --suckers 12\"\n");
+  fs::remove(out_dir() / "s3.mp4");
+  EXPECT_EQ(run("video " + spec.string() + " --out " + (out_dir() / "s3.mp4").string(), &err), 2);
+  EXPECT_NE(err.find("crawlerlab train --arch hive"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out_dir() / "s3.mp4"));
 }
 
 TEST(KymographCommand, WritesPngAndMatrices) {

@@ -27,9 +27,11 @@ TEST(NiceTicks, CoverTheRangeWithRoundSteps) {
 TEST(LinePlot, MarkersLandWhereTheFrameMapsTheData) {
   auto& g = test::gl();
   LinePlot plot;
-  plot.title = "speed vs suckers";
-  plot.x_label = "Ns";
-  plot.y_label = "v";
+  // std::string(...) rather than a bare literal: a literal assignment here trips a false
+  // GCC 12 -Wrestrict warning.
+  plot.title = std::string("speed vs suckers");
+  plot.x_label = std::string("Ns");
+  plot.y_label = std::string("v");
   Series s;
   s.label = "hive";
   s.x = {5, 8, 12, 20};
