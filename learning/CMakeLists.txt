@@ -11,6 +11,7 @@ add_library(crawlerlab_learning STATIC
   policy_set.cpp
   q_learner.cpp
   q_table.cpp
+  redundancy.cpp
   robustness.cpp
   train_params.cpp
   trainer.cpp

@@ -24,6 +24,7 @@ set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.S PROPER
 
 add_library(crawlerlab_render STATIC
   assets.cpp
+  category_plot.cpp
   colors.cpp
   crawler_scene.cpp
   draw2d.cpp

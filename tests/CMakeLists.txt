@@ -18,3 +18,6 @@ if(TARGET crawlerlab_render AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeL
 endif()
 add_subdirectory(ui)
 add_subdirectory(cli)
+if(TARGET crawlerlab_render)
+  add_subdirectory(reproduce)
+endif()

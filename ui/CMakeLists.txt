@@ -37,6 +37,13 @@ add_executable(crawlerlab
   cmd_video.cpp
   cmd_reproduce.cpp
   reproduce/appendix.cpp
+  reproduce/fig2.cpp
+  reproduce/fig3.cpp
+  reproduce/fig4.cpp
+  reproduce/fig5.cpp
+  reproduce/fig6.cpp
+  reproduce/report.cpp
+  reproduce/runs.cpp
   playback.cpp
   video_spec.cpp
 )

@@ -264,10 +264,4 @@ void reproduce_appendix(const ReproduceOptions& o, RenderSession& gl) {
   write_report(dir, report);
 }
 
-std::filesystem::path write_report(const std::filesystem::path& dir, const std::string& text) {
-  const fs::path path = dir / "report.md";
-  write_file_atomic(path, text);
-  return path;
-}
-
 }  // namespace crawlerlab::cli

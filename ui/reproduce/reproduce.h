@@ -5,6 +5,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
+
+#include "learning/architecture.h"
 
 #include "ui/render_session.h"
 
@@ -20,6 +23,27 @@ struct ReproduceOptions {
 
 // Writes `text` as OUT/<figure>/report.md (atomically) and returns the path.
 std::filesystem::path write_report(const std::filesystem::path& dir, const std::string& text);
+
+// printf-formats one number (for report tables).
+std::string format_num(const char* format, double v);
+
+// Fig. 2: learning curves (G per episode, training and exploration) of the Ns = 12 runs.
+void reproduce_fig2(const ReproduceOptions& o, RenderSession& gl);
+// Fig. 3: vbar versus Ns for every architecture, with the reference policies.
+void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl);
+// Fig. 4: robustness of each architecture's best Ns = 12 policy; visit and adhesion maps.
+void reproduce_fig4(const ReproduceOptions& o, RenderSession& gl);
+// Fig. 5: redundancy: distinct policies, multiplicity of the most frequent, speed histograms.
+void reproduce_fig5(const ReproduceOptions& o, RenderSession& gl);
+// Fig. 6: kymographs, distinct spring words and compression-band velocity.
+void reproduce_fig6(const ReproduceOptions& o, RenderSession& gl);
+
+// The Ns values of Fig. 3.
+std::vector<int> fig3_suckers(bool quick);
+// Every run Fig. 3 needs (architecture, Ns, K).
+std::vector<ArchSpec> fig3_specs(bool quick);
+// The Ns = 12 runs that Figs. 2, 4, 5 and 6 analyse (one per architecture; a subset of Fig. 3's).
+std::vector<ArchSpec> ns12_specs(bool quick);
 
 // Appendix: periodic crawler vs theory, pulse vs small-adhesion theory, N != Ns importance.
 void reproduce_appendix(const ReproduceOptions& o, RenderSession& gl);

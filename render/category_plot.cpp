@@ -1,0 +1,40 @@
+// Bar charts over named categories (see category_plot.h).
+#include "render/category_plot.h"
+
+namespace crawlerlab::render {
+
+LinePlot category_bars(const std::string& title, const std::string& y_label, const std::vector<std::string>& categories,
+                       const std::vector<BarGroup>& groups) {
+  LinePlot p;
+  p.title = title;
+  p.y_label = y_label;
+  const double n = static_cast<double>(categories.size());
+  p.x_min = -0.6;
+  p.x_max = n - 0.4;
+  p.y_min = 0;
+  if (groups.size() == 1) {
+    // Plot bars are 0.8 * (x range / 20) wide for a one-point series; that is narrow but legible.
+    p.x_label = "";
+    for (size_t c = 0; c < categories.size(); ++c)
+      p.series.push_back({categories[c], {static_cast<double>(c)}, {groups[0].values[c]}, {}, series_color(static_cast<int>(c)),
+                          SeriesStyle::bars});
+    return p;
+  }
+  // One single-bar series per (group, category): plot.h sizes a lone bar to 4% of the x range,
+  // narrow enough for the groups to sit side by side; only a group's first bar is in the legend.
+  const double width = 0.8 / static_cast<double>(groups.size());
+  for (size_t g = 0; g < groups.size(); ++g)
+    for (size_t c = 0; c < categories.size(); ++c)
+      p.series.push_back({c == 0 ? groups[g].label : "",
+                          {static_cast<double>(c) - 0.4 + width * (static_cast<double>(g) + 0.5)},
+                          {groups[g].values[c]},
+                          {},
+                          series_color(static_cast<int>(g)),
+                          SeriesStyle::bars});
+  std::string names;
+  for (size_t c = 0; c < categories.size(); ++c) names += (c ? ", " : "") + std::to_string(c) + " = " + categories[c];
+  p.x_label = names;
+  return p;
+}
+
+}  // namespace crawlerlab::render

@@ -1,0 +1,25 @@
+// Bar charts over named categories (e.g. one bar per learning architecture, paper Figs. 4b, 4d
+// and 5a) on top of render/plot.h: each category is its own coloured series, so the legend
+// names the bars.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render/plot.h"
+
+namespace crawlerlab::render {
+
+// One group of bars: a label (legend) and one value per category.
+struct BarGroup {
+  std::string label;
+  std::vector<double> values;
+};
+
+// A plot with `categories` along x (at 0, 1, ...), one bar per group side by side in each
+// category (bars 4% of the x range wide: up to about 5 categories of 2 groups). With one
+// group, each category gets its own colour and legend entry instead.
+LinePlot category_bars(const std::string& title, const std::string& y_label, const std::vector<std::string>& categories,
+                       const std::vector<BarGroup>& groups);
+
+}  // namespace crawlerlab::render

@@ -1,0 +1,153 @@
+// `crawlerlab reproduce fig3|fig6 --quick` end to end: the files each figure documents exist and
+// parse, its plots are not blank, the properties of the paper that a quick run can show hold,
+// and --jobs 1 and --jobs 2 write identical data.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "engine/files.h"
+#include "render/png_sink.h"
+#include "run_cli.h"
+
+namespace crawlerlab {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_cli;
+
+using Table = std::vector<std::map<std::string, std::string>>;
+
+// Parses a CSV with a header; fails the test when a row has the wrong number of fields.
+Table read_csv(const fs::path& path) {
+  std::istringstream in(read_file(path));
+  std::string line;
+  std::vector<std::string> header;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> f;
+    std::string cell;
+    std::istringstream ss(l);
+    while (std::getline(ss, cell, ',')) f.push_back(cell);
+    return f;
+  };
+  std::getline(in, line);
+  header = split(line);
+  Table t;
+  while (std::getline(in, line)) {
+    const auto f = split(line);
+    EXPECT_EQ(f.size(), header.size()) << path << ": " << line;
+    std::map<std::string, std::string> row;
+    for (size_t i = 0; i < f.size() && i < header.size(); ++i) row[header[i]] = f[i];
+    t.push_back(row);
+  }
+  return t;
+}
+
+double num(const std::map<std::string, std::string>& row, const std::string& key) { return std::stod(row.at(key)); }
+
+// Every documented file exists; every plot has axes, text and data.
+void check_files_and_plots(const fs::path& root, const std::string& fig6_err) {
+  for (const char* f : {"fig3/fig3.csv", "fig3/references.csv", "fig3/report.md", "fig3/fig3a_distributed.png",
+                        "fig3/fig3b_centralized.png", "fig6/fig6.csv", "fig6/report.md", "fig6/fig6b_spring_words.png",
+                        "fig6/fig6c_band_velocity.png", "fig6/fig6a_kymograph_central.png",
+                        "fig6/fig6a_kymograph_random_deterministic.png", "fig6/fig6a_spring_bits_hive.npy"})
+    EXPECT_TRUE(fs::is_regular_file(root / "j1" / f)) << f;
+  for (const auto& e : fs::recursive_directory_iterator(root / "j1")) {
+    if (e.path().extension() != ".png" || e.path().string().find("/runs/") != std::string::npos) continue;
+    const render::Image img = render::read_png(e.path());
+    ASSERT_GT(img.width, 100) << e.path();
+    // Not blank: a plot has axes, text and data, so many pixels differ from the background.
+    std::set<std::uint32_t> colours;
+    long long non_background = 0;
+    const std::uint8_t* bg = img.rgba.data();
+    for (size_t i = 0; i + 3 < img.rgba.size(); i += 4) {
+      colours.insert(static_cast<std::uint32_t>(img.rgba[i] << 16 | img.rgba[i + 1] << 8 | img.rgba[i + 2]));
+      non_background += img.rgba[i] != bg[0] || img.rgba[i + 1] != bg[1] || img.rgba[i + 2] != bg[2];
+    }
+    EXPECT_GT(colours.size(), 20u) << e.path();
+    EXPECT_GT(non_background, static_cast<long long>(img.width) * img.height / 50) << e.path();
+  }
+  const std::string report = read_file((root / "j1" / "fig3") / "report.md");
+  EXPECT_NE(report.find("| Ns of the fastest hive |"), std::string::npos);
+  EXPECT_NE(fig6_err.find("reused"), std::string::npos) << "fig6 should read back fig3's runs: " << fig6_err;
+}
+
+// The paper: pulse and hive speeds peak near Ns = 12, between the smallest and largest Ns.
+void check_peaks(const fs::path& root) {
+  const Table refs = read_csv((root / "j1" / "fig3") / "references.csv");
+  ASSERT_GE(refs.size(), 3u);
+  std::vector<double> pulse, hive;
+  for (const auto& r : refs) pulse.push_back(num(r, "pulse"));
+  std::map<int, double> hive_by_ns;
+  for (const auto& r : read_csv((root / "j1" / "fig3") / "fig3.csv"))
+    if (r.at("arch") == "hive") hive_by_ns[std::stoi(r.at("suckers"))] = num(r, "best_mean");
+  for (const auto& [n, v] : hive_by_ns) hive.push_back(v);
+  ASSERT_EQ(hive.size(), refs.size());
+  for (const auto* y : {&pulse, &hive}) {
+    const auto peak = std::max_element(y->begin(), y->end()) - y->begin();
+    EXPECT_GT(peak, 0);
+    EXPECT_LT(peak, static_cast<long>(y->size()) - 1);
+  }
+}
+
+// The paper: centralised control (cc with 2 centres) beats the hive at Ns = 12.
+void check_cc2_beats_hive(const fs::path& root) {
+  double hive = NAN, cc2 = NAN;
+  for (const auto& r : read_csv((root / "j1" / "fig3") / "fig3.csv")) {
+    if (r.at("suckers") != "12") continue;
+    if (r.at("arch") == "hive") hive = num(r, "best_mean");
+    if (r.at("arch") == "cc" && r.at("centers") == "2") cc2 = num(r, "best_mean");
+  }
+  EXPECT_NEAR(hive, 0.0157906744, 1e-9);  // the hive learns pi_H
+  EXPECT_GT(cc2, hive);
+}
+
+// The paper: the best central policy visits few spring words, a random deterministic one more.
+void check_spring_words(const fs::path& root) {
+  std::map<std::string, double> words;
+  for (const auto& r : read_csv((root / "j1" / "fig6") / "fig6.csv")) words[r.at("policy")] = num(r, "distinct_spring_words");
+  ASSERT_TRUE(words.count("central") && words.count("random deterministic"));
+  EXPECT_GT(words["random deterministic"], words["central"]);
+  EXPECT_LE(words["random deterministic"], 2048);
+}
+
+// Data files and the runs behind them are identical for --jobs 1 and --jobs 2.
+void check_jobs_independence(const fs::path& root) {
+  for (const char* f : {"fig3.csv", "references.csv"})
+    EXPECT_EQ(read_file((root / "j1" / "fig3") / f), read_file((root / "j2" / "fig3") / f)) << f;
+  // Every run's stored policies, too (the folders hold the same runs).
+  for (const auto& e : fs::directory_iterator(root / "j2" / "runs"))
+    for (const char* f : {"policies.csv", "policies.npy", "learning_curve.csv"})
+      EXPECT_EQ(read_file(e.path() / f), read_file(root / "j1" / "runs" / e.path().filename() / f)) << e.path() << f;
+}
+
+TEST(ReproduceQuick, Fig3AndFig6ShowThePapersPropertiesForAnyJobs) {
+  // CTest runs each TEST in its own process, so one TEST makes the runs (about a minute on 2
+  // cores) and the checks are functions over them.
+  const fs::path root = testing::fresh_temp_dir("reproduce_quick");
+  for (int jobs : {1, 2}) {
+    // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on chains of string temporaries.
+    std::string args = "reproduce fig3 --quick --jobs ";
+    std::string folder = "j";
+    folder.append(std::to_string(jobs));
+    args.append(std::to_string(jobs)).append(" --out ").append((root / folder).string());
+    const auto r = run_cli(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  // fig6 reads the Ns = 12 runs that fig3 trained: it must reuse them.
+  const auto fig6 = run_cli("reproduce fig6 --quick --jobs 2 --out " + (root / "j1").string());
+  ASSERT_EQ(fig6.exit_code, 0) << fig6.err;
+  check_files_and_plots(root, fig6.err);
+  check_peaks(root);
+  check_cc2_beats_hive(root);
+  check_spring_words(root);
+  check_jobs_independence(root);
+  std::error_code ec;
+  fs::remove_all(root, ec);
+}
+
+}  // namespace
+}  // namespace crawlerlab

@@ -1,0 +1,47 @@
+// Trained runs that the figures share. Each (architecture, Ns, K, quick) gets one Trainer run
+// folder under OUT/runs/, seeded from the base seed and the spec alone, so fig3, fig4, fig5,
+// fig6 and fig2 read the same trainings, and a reproduce that was interrupted resumes: complete
+// runs are read back, interrupted ones continue from their checkpoint.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "learning/policy_set.h"
+#include "learning/train_params.h"
+#include "learning/trainer.h"
+#include "ui/reproduce/reproduce.h"
+
+namespace crawlerlab::cli {
+
+// What a figure reads from one completed run.
+struct RunResult {
+  TrainParams params;
+  std::filesystem::path dir;
+  PolicySet policies;            // unique policies, multiplicities, velocities
+  BestStats best;                // over params.best_count
+  int converged_episode = -1;    // -1: no plateau in any attempt
+  int attempts = 1;
+  long long learning_steps = 0;
+  double learning_seconds = 0;   // wall time of training + exploration (all sessions)
+  double eval_seconds = 0;       // wall time of evaluating the unique policies (this session)
+  bool reused = false;           // read back from an earlier reproduce
+
+  // The fastest unique policy.
+  const StoredPolicy& best_policy() const { return policies.policies()[static_cast<size_t>(policies.best())]; }
+};
+
+// The training parameters of a reproduce run (the paper's protocol; shortened under --quick).
+TrainParams reproduce_train_params(const ArchSpec& arch, const ReproduceOptions& o);
+// Folder name of the run, e.g. "cc-ns12-k2-seed123-quick".
+std::string run_name(const TrainParams& p, bool quick);
+// Trains (or reads back, or resumes) every spec, `o.jobs` at a time; results in spec order.
+std::vector<RunResult> ensure_runs(const std::vector<ArchSpec>& specs, const ReproduceOptions& o);
+// Reads a run folder's learning_curve.csv.
+std::vector<CurveRow> read_learning_curve(const std::filesystem::path& dir);
+// A short label for plots and tables: "hive", "cc K=2", "central".
+std::string arch_label(const ArchSpec& a);
+
+}  // namespace crawlerlab::cli
