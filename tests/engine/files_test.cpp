@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+#include <unistd.h>
 
 namespace crawlerlab {
 namespace {
@@ -11,7 +13,10 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_dir() {
-  fs::path d = fs::temp_directory_path() / ("crawlerlab_files_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  // One folder per test and process: CTest runs these tests in parallel.
+  fs::path d = fs::temp_directory_path() /
+               ("crawlerlab_files_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                "_" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d;
 }

@@ -22,7 +22,8 @@ fs::path out_dir() {
 
 // Runs crawlerlab with `args`; returns the exit code and fills `err` with its stderr.
 int run(const std::string& args, std::string* err = nullptr) {
-  const fs::path log = out_dir() / "stderr.txt";
+  // One log per test: CTest runs the tests of this file in parallel processes.
+  const fs::path log = out_dir() / (std::string("stderr_") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt");
   const std::string cmd = std::string("LP_NUM_THREADS=1 ") + CRAWLERLAB_EXE + " " + args + " >/dev/null 2>" + log.string();
   const int status = std::system(cmd.c_str());
   if (err) *err = read_file(log);
