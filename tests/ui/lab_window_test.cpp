@@ -76,7 +76,12 @@ void expect_lab_frame(const fs::path& png) {
 
 TEST(LabWindow, ScreenshotUnderXvfbShowsPanelAndCrawler) {
   const fs::path png = output("lab-window.png");
-  const std::string cmd = std::string("xvfb-run -a ") + CRAWLERLAB_EXE + " ui --frames 60 --play --screenshot " +
+  // The suite runs under `xvfb-run -a ctest` (scripts/test.sh): use its display. Starting a second
+  // Xvfb per test races with other starts under load ("cannot open display :100"), so only a
+  // run without a display starts its own.
+  const char* display = std::getenv("DISPLAY");
+  const std::string launcher = display && *display ? "" : "xvfb-run -a ";
+  const std::string cmd = launcher + CRAWLERLAB_EXE + " ui --frames 60 --play --screenshot " +
                           png.string() + " --out " + (fs::path(CRAWLERLAB_TEST_OUTPUT_DIR) / "exports").string();
   ASSERT_EQ(run(cmd), 0) << cmd;
   expect_lab_frame(png);

@@ -163,7 +163,7 @@ int loop(LabState& state, LabUi& ui, const LabRunOptions& opt, Screen& screen, r
     }
     views.render(state, ui);
     screen.bind();
-    render::ImGuiRenderer::clear(screen.width, screen.height, pal.background);
+    render::ImGuiRenderer::clear(screen.width, screen.height, pal.panel);  // under transparent windows (lab_style)
     renderer.render();
     exporter.run(state, ui, views, screen);
     if (last && !opt.screenshot.empty()) {

@@ -22,7 +22,10 @@ void apply_theme() {
   s.WindowPadding = ImVec2(10, 8);
   const render::Palette pal;
   ImVec4* c = s.Colors;
-  c[ImGuiCol_WindowBg] = rgba(pal.panel);
+  // Transparent window backgrounds over a frame cleared to the panel colour (the windows tile
+  // the screen): ImGui then skips each window's full-size blended quad, which on llvmpipe costs
+  // about 10 ns a pixel, more than half of a 1280x820 frame.
+  c[ImGuiCol_WindowBg] = rgba(pal.panel, 0.0f);
   c[ImGuiCol_Text] = rgba(pal.text);
   c[ImGuiCol_TextDisabled] = rgba(pal.muted_text);
   c[ImGuiCol_Border] = rgba(pal.grid);
