@@ -48,7 +48,6 @@ Draw2D::Draw2D(const Font& font) : font_(font) {
   viewport_loc_ = glGetUniformLocation(program_, "u_viewport");
   glUseProgram(program_);
   glUniform1i(glGetUniformLocation(program_, "u_atlas"), 0);
-  glUniform1i(glGetUniformLocation(program_, "u_image"), 1);
 
   glGenVertexArrays(1, &vao_);
   glGenBuffers(1, &vbo_);
@@ -79,6 +78,7 @@ Draw2D::Draw2D(const Font& font) : font_(font) {
 
 Draw2D::~Draw2D() {
   if (blit_fbo_) glDeleteFramebuffers(1, &blit_fbo_);
+  if (blit_texture_) glDeleteTextures(1, &blit_texture_);
   glDeleteTextures(1, &atlas_);
   glDeleteBuffers(1, &vbo_);
   glDeleteVertexArrays(1, &vao_);
@@ -90,7 +90,6 @@ void Draw2D::begin(int width, int height, Color bg) {
   height_ = height;
   batch_.clear();
   clipped_ = false;
-  bound_image_ = 0;
   glViewport(0, 0, width, height);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
@@ -155,40 +154,6 @@ bool Draw2D::fill_by_clear(const Rect& r, Color c) {
   return true;
 }
 
-Texture::Texture() {
-  // Unit 1 holds images; unit 0 keeps the font atlas bound.
-  glActiveTexture(GL_TEXTURE1);
-  glGenTextures(1, &id_);
-  glBindTexture(GL_TEXTURE_2D, id_);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glActiveTexture(GL_TEXTURE0);
-}
-
-Texture::~Texture() { glDeleteTextures(1, &id_); }
-
-void Texture::upload(const Image& img) {
-  const Image td = img.bottom_up ? top_down(img) : Image{};
-  const Image& src = img.bottom_up ? td : img;
-  glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D, id_);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, src.width, src.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, src.rgba.data());
-  glActiveTexture(GL_TEXTURE0);
-  width_ = src.width;
-  height_ = src.height;
-}
-
-const Texture& Draw2D::upload_image(const Image& img) {
-  flush();
-  if (!scratch_) scratch_ = std::make_unique<Texture>();
-  scratch_->upload(img);
-  bound_image_ = 0;  // rebind on next use
-  return *scratch_;
-}
-
 void Draw2D::blit(int x, int y, const Image& img) {
   // Crop to the clip (the blit ignores the scissor: with it, GL may not take the copy path).
   int x0 = std::max(x, 0), x1 = std::min(x + img.width, width_);
@@ -205,39 +170,29 @@ void Draw2D::blit(int x, int y, const Image& img) {
     const std::uint8_t* src = img.row(img.bottom_up ? img.height - 1 - (y0 - y + r) : y0 - y + r) + (x0 - x) * 4;
     std::copy(src, src + w * 4, blit_rows_.data() + static_cast<size_t>(h - 1 - r) * w * 4);
   }
+  // The source texture lives on unit 1 so that unit 0 keeps the font atlas bound.
+  glActiveTexture(GL_TEXTURE1);
   if (!blit_texture_) {
-    blit_texture_ = std::make_unique<Texture>();
+    glGenTextures(1, &blit_texture_);
+    glBindTexture(GL_TEXTURE_2D, blit_texture_);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glGenFramebuffers(1, &blit_fbo_);
   }
-  glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D, blit_texture_->id());
+  glBindTexture(GL_TEXTURE_2D, blit_texture_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, blit_rows_.data());
   glActiveTexture(GL_TEXTURE0);
-  bound_image_ = 0;
   GLint draw_fb = 0, read_fb = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_fb);
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_fb);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, blit_fbo_);
-  glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, blit_texture_->id(), 0);
+  glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, blit_texture_, 0);
   glDisable(GL_SCISSOR_TEST);
   glBlitFramebuffer(0, 0, w, h, x0, height_ - y1, x1, height_ - y0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   if (clipped_) glEnable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_fb));
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw_fb));
-}
-
-void Draw2D::image(const Rect& dst, const Texture& tex, float u0, float v0, float u1, float v1) {
-  if (tex.width() == 0 || tex.height() == 0) return;
-  if (bound_image_ != tex.id()) {
-    flush();
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, tex.id());
-    glActiveTexture(GL_TEXTURE0);
-    bound_image_ = tex.id();
-  }
-  const float sw = 1.0f / tex.width(), sh = 1.0f / tex.height();
-  quad(dst.x, dst.y, dst.right(), dst.bottom(), u0 * sw, v0 * sh, u1 * sw, v1 * sh, {255, 255, 255, 255}, -2);
 }
 
 void Draw2D::flush() {

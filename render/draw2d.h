@@ -6,7 +6,6 @@
 #pragma once
 
 #include <cstdint>
-#include <memory>
 #include <string_view>
 #include <vector>
 
@@ -27,24 +26,6 @@ struct Rect {
 
 // Horizontal placement of text relative to the x given.
 enum class Align { left, center, right };
-
-// An RGBA image uploaded for Draw2D::image (nearest sampling, so texels stay crisp).
-class Texture {
- public:
-  Texture();
-  ~Texture();
-  Texture(const Texture&) = delete;
-  Texture& operator=(const Texture&) = delete;
-  // Uploads `img` (top-down rows), replacing what the texture held.
-  void upload(const Image& img);
-  int width() const { return width_; }
-  int height() const { return height_; }
-  GLuint id() const { return id_; }
-
- private:
-  GLuint id_ = 0;
-  int width_ = 0, height_ = 0;
-};
 
 class Draw2D {
  public:
@@ -73,16 +54,10 @@ class Draw2D {
   void disc(float cx, float cy, float radius, Color c);
   // Fills a triangle (flat shapes such as markers and arrow heads).
   void triangle(float x0, float y0, float x1, float y1, float x2, float y2, Color c);
-  // Uploads `img` into the layer's scratch texture (flushing first: batched quads may still
-  // sample its old content) and returns it for image().
-  const Texture& upload_image(const Image& img);
   // Copies the opaque top-down image `img` unscaled to the framebuffer with its top-left pixel
   // at (x, y), cropped to the clip; no blending. A same-size blit is a memory copy on llvmpipe,
   // where shading the same pixels costs about 10 ns each.
   void blit(int x, int y, const Image& img);
-  // Draws texels [u0, u1) x [v0, v1) of `tex` (in texels) stretched over `dst`. Quads of one
-  // texture batch together: a whole image in a few triangles instead of a quad per cell.
-  void image(const Rect& dst, const Texture& tex, float u0, float v0, float u1, float v1);
   // Draws UTF-8 text with the top of its line at y; returns its width.
   float text(float x, float y, std::string_view s, float size, Color c, Align align = Align::left);
   // Draws text vertically centred on y.
@@ -108,9 +83,7 @@ class Draw2D {
   const Font& font_;
   GLuint program_ = 0, vao_ = 0, vbo_ = 0, atlas_ = 0;
   GLint viewport_loc_ = -1;
-  GLuint bound_image_ = 0;  // texture on unit 1 for the current batch
-  std::unique_ptr<Texture> scratch_, blit_texture_;
-  GLuint blit_fbo_ = 0;
+  GLuint blit_texture_ = 0, blit_fbo_ = 0;  // made on the first blit()
   std::vector<std::uint8_t> blit_rows_;  // the image's rows bottom-up, as GL stores them
   int width_ = 0, height_ = 0;
   bool clipped_ = false;

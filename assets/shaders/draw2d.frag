@@ -1,22 +1,18 @@
 #version 330 core
 // draw2d: glyphs (v_radius == 0) sample the font atlas; solid shapes (v_radius < 0) skip the
 // texture fetch, the costliest part on llvmpipe; discs (v_radius > 0, v_uv in [-1, 1]) get an
-// antialiased edge one pixel wide; images (v_radius == -2) sample an RGBA texture, nearest.
+// antialiased edge one pixel wide.
 in vec2 v_uv;
 in vec4 v_color;
 in float v_radius;
 
 uniform sampler2D u_atlas;
-uniform sampler2D u_image;
 
 out vec4 frag_color;
 
 void main() {
   float coverage;
-  if (v_radius < -1.5) {
-    frag_color = texture(u_image, v_uv) * v_color;
-    return;
-  } else if (v_radius < 0.0) {
+  if (v_radius < 0.0) {
     coverage = 1.0;
   } else if (v_radius > 0.0) {
     coverage = clamp((1.0 - length(v_uv)) * v_radius + 0.5, 0.0, 1.0);
