@@ -34,8 +34,9 @@ double ring_displacement(const CrawlerParams& p, std::complex<double> U, int n, 
   return std::imag(U * std::exp(I * (p.omega * t - wave_number(p) * n)));
 }
 
-double small_adhesion_speed_shape(const CrawlerParams& p) {
-  const double N = wavelength_of(p);
+double small_adhesion_speed_shape(const CrawlerParams& p) { return small_adhesion_speed_shape(p, wavelength_of(p)); }
+
+double small_adhesion_speed_shape(const CrawlerParams& p, double N) {
   const double w = p.omega * p.zeta0 * N * N / (4 * std::numbers::pi * std::numbers::pi * p.kappa);
   return w / std::sqrt(1 + w * w * w * w);
 }

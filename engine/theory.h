@@ -31,6 +31,8 @@ double ring_displacement(const CrawlerParams& p, std::complex<double> U, int n, 
 
 // Small-adhesion theory (Tanaka et al.): speed shape w / sqrt(1 + w^4), w = omega zeta0 N^2 / (4 pi^2 kappa).
 double small_adhesion_speed_shape(const CrawlerParams& p);
+// The same at a real-valued wavelength N (for smooth theory curves).
+double small_adhesion_speed_shape(const CrawlerParams& p, double wavelength);
 
 // N at which the small-adhesion speed peaks: 2 pi sqrt(kappa / (omega zeta0)).
 double small_adhesion_optimal_wavelength(const CrawlerParams& p);

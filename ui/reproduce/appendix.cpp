@@ -152,11 +152,9 @@ std::string pulse_theory(const fs::path& dir, RenderSession& gl, const Reproduce
     // The theory is smooth in N: draw it on a fine grid, scaled so its peak meets the simulation's.
     double fine_max = 0;
     for (int j = 0; j <= 200; ++j) {
-      const CrawlerParams q;
       const double n = ns.front() + (ns.back() - ns.front()) * j / 200.0;
-      const double w = q.omega * q.zeta0 * n * n / (4 * M_PI * M_PI * q.kappa);
       fine_n.push_back(n);
-      scaled.push_back(w / std::sqrt(1 + w * w * w * w));
+      scaled.push_back(small_adhesion_speed_shape(CrawlerParams{}, n));
       fine_max = std::max(fine_max, scaled.back());
     }
     for (double& s : scaled) s *= y[best] / fine_max;
