@@ -20,6 +20,12 @@ class TrajectoryHash {
     for (auto bit : c.spring_bits()) mix(bit);
     for (auto a : c.adhesion()) mix(a);
   }
+  // Mixes the bits of one double into the hash.
+  void add_bits(double x) {
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    mix(b);
+  }
   // The hash so far.
   std::uint64_t value() const { return h_; }
 
