@@ -24,24 +24,6 @@ void Cpg::set_time(double t) {
   fill();
 }
 
-void Cpg::advance(double t_new) {
-  if (++since_sync_ >= kResync) {
-    set_time(t_new);
-    return;
-  }
-  const double c = cos_wt_ * cos_step_ - sin_wt_ * sin_step_;
-  const double s = sin_wt_ * cos_step_ + cos_wt_ * sin_step_;
-  cos_wt_ = c;
-  sin_wt_ = s;
-  fill();
-}
-
-void Cpg::fill() {
-  // sin(wt - phi) = sin(wt) cos(phi) - cos(wt) sin(phi)
-  const int n = static_cast<int>(rest_.size());
-  for (int k = 0; k < n; ++k) rest_[k] = x0_ + a_ * (sin_wt_ * cos_phi_[k] - cos_wt_ * sin_phi_[k]);
-}
-
 double Cpg::direct_rest_length(int k, double t) const {
   return x0_ + a_ * std::sin(omega_ * t - kw_ * (k + 1));
 }

@@ -20,7 +20,18 @@ class Cpg {
   // Sets the phase to time t and fills the rest lengths.
   void set_time(double t);
   // Advances the phase from t to t_new = t + dt (t_new is the caller's accumulated time).
-  void advance(double t_new);
+  // Inline: it runs once per crawler step, inside the training loop.
+  void advance(double t_new) {
+    if (++since_sync_ >= kResync) {
+      set_time(t_new);
+      return;
+    }
+    const double c = cos_wt_ * cos_step_ - sin_wt_ * sin_step_;
+    const double s = sin_wt_ * cos_step_ + cos_wt_ * sin_step_;
+    cos_wt_ = c;
+    sin_wt_ = s;
+    fill();
+  }
 
   // Rest length of every spring at the current time.
   const double* rest_lengths() const { return rest_.data(); }
@@ -28,7 +39,16 @@ class Cpg {
   double direct_rest_length(int k, double t) const;
 
  private:
-  void fill();
+  void fill() {
+    // sin(wt - phi) = sin(wt) cos(phi) - cos(wt) sin(phi). Locals, so that the stores to rest_
+    // cannot alias the coefficients and the loop vectorises.
+    const int n = static_cast<int>(rest_.size());
+    const double x0 = x0_, a = a_, sw = sin_wt_, cw = cos_wt_;
+    const double* cp = cos_phi_.data();
+    const double* sp = sin_phi_.data();
+    double* r = rest_.data();
+    for (int k = 0; k < n; ++k) r[k] = x0 + a * (sw * cp[k] - cw * sp[k]);
+  }
   double x0_, a_, omega_, kw_;
   double cos_wt_ = 1, sin_wt_ = 0, cos_step_, sin_step_;
   int since_sync_ = 0;

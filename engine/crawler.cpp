@@ -5,12 +5,6 @@
 
 namespace crawlerlab {
 
-namespace {
-// Positions are checked for finiteness this often: often enough to stop within a fraction of a
-// CPG period of a blow-up, rare enough to cost nothing in the hot loop.
-constexpr long long kFiniteCheckEvery = 64;
-}  // namespace
-
 Crawler::Crawler(const CrawlerParams& p)
     : p_(p), springs_(spring_count(p)), cpg_(p, spring_count(p)) {
   if (auto err = validate(p); !err.empty()) throw std::invalid_argument(err);
@@ -56,70 +50,6 @@ void Crawler::reset() {
 }
 
 double Crawler::tension(int k) const { return ext_[k] - cpg_.rest_lengths()[k]; }
-
-void Crawler::step(std::span<const std::uint8_t> adhesion) {
-  const int ns = p_.suckers;
-  const int nk = springs_;
-  const double* rest = cpg_.rest_lengths();
-  double* x = x_.data();
-  double* e = ext_.data();  // extensions x_{k+1} - x_k of the old positions
-  const std::uint8_t* a = adhesion.data();
-  const double kappa = p_.kappa;
-
-  // Net spring force on each sucker from the old positions (Jacobi style): T_k = e_k - l_k(t).
-  double t_prev = p_.periodic ? e[nk - 1] - rest[nk - 1] : 0.0;  // T_{-1} = 0 for the open crawler
-  double sum = 0;
-  if (p_.mass > 0) {
-    double* v = v_.data();
-    for (int i = 0; i < ns; ++i) {
-      const double ti = (i < nk) ? e[i] - rest[i] : 0.0;
-      const int s = a[i] != 0;
-      // Exponential integrator for the friction: exact for constant force, stable for any m,
-      // and equal to the overdamped Euler step in the limit m -> 0.
-      v[i] = v[i] * decay_[s] + gain_[s] * (kappa * (ti - t_prev));
-      x[i] += p_.dt * v[i];
-      sum += x[i];
-      t_prev = ti;
-    }
-  } else {
-    const double m0 = mobility_[0], m1 = mobility_[1];
-    for (int i = 0; i < ns - 1; ++i) {
-      const double ti = e[i] - rest[i];
-      x[i] += (a[i] ? m1 : m0) * (kappa * (ti - t_prev));
-      sum += x[i];
-      t_prev = ti;
-    }
-    const double t_last = p_.periodic ? e[nk - 1] - rest[nk - 1] : 0.0;
-    x[ns - 1] += (a[ns - 1] ? m1 : m0) * (kappa * (t_last - t_prev));
-    sum += x[ns - 1];
-  }
-  std::copy(a, a + ns, adhesion_.begin());
-
-  const double cm_new = sum / ns;
-  velocity_ = (cm_new - cm_) / p_.dt;
-  cm_ = cm_new;
-  observe(rest);
-  t_ += p_.dt;
-  ++steps_;
-  cpg_.advance(t_);
-  if (steps_ % kFiniteCheckEvery == 0 || !std::isfinite(cm_)) check_finite();
-}
-
-void Crawler::observe(const double* rest) {
-  // New extensions against the rest lengths at the step's start time.
-  const double* x = x_.data();
-  double* e = ext_.data();
-  std::uint8_t* bits = bits_.data();
-  const int ns = p_.suckers;
-  for (int k = 0; k < ns - 1; ++k) {
-    e[k] = x[k + 1] - x[k];
-    bits[k] = (e[k] - rest[k]) >= 0;
-  }
-  if (p_.periodic) {
-    e[ns - 1] = x[0] + ring_offset_ - x[ns - 1];
-    bits[ns - 1] = (e[ns - 1] - rest[ns - 1]) >= 0;
-  }
-}
 
 void Crawler::update_extensions() {
   const int ns = p_.suckers;

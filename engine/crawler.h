@@ -5,6 +5,8 @@
 // share one state; only the integrator kernel differs.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <stdexcept>
@@ -33,6 +35,12 @@ class Crawler {
 
   // Advances one step with adhesion[i] in {0, 1} (1 = adhere), size suckers().
   void step(std::span<const std::uint8_t> adhesion);
+  // Advances one step, asking choose(i) for the adhesion bit (0 or 1) of sucker i, in order
+  // i = 0..Ns-1, as it integrates: a learner decides its actions inside the physics loop.
+  // kUnpredictable (training's exploring actions): pick the mobility by table lookup, which
+  // costs a load, instead of a branch, which costs a pipeline flush whenever it is mispredicted.
+  template <bool kUnpredictable, class Choose>
+  void step_choosing(Choose&& choose);
   // Advances `n` steps with no sucker adhering (equilibration).
   void idle_steps(int n);
 
@@ -69,6 +77,9 @@ class Crawler {
  private:
   void observe(const double* rest_at_start);
   void check_finite() const;
+  // Positions are checked for finiteness this often: often enough to stop within a fraction of
+  // a CPG period of a blow-up, rare enough to cost nothing in the hot loop.
+  static constexpr long long kFiniteCheckEvery = 64;
   void update_extensions();
 
   CrawlerParams p_;
@@ -83,5 +94,78 @@ class Crawler {
   double t_ = 0, cm_ = 0, velocity_ = 0;
   long long steps_ = 0;
 };
+
+inline void Crawler::step(std::span<const std::uint8_t> adhesion) {
+  const std::uint8_t* a = adhesion.data();
+  step_choosing<false>([a](int i) { return static_cast<std::uint32_t>(a[i] != 0); });
+}
+
+template <bool kUnpredictable, class Choose>
+inline void Crawler::step_choosing(Choose&& choose) {
+  const int ns = p_.suckers;
+  const int nk = springs_;
+  const double* rest = cpg_.rest_lengths();
+  double* x = x_.data();
+  double* e = ext_.data();  // extensions x_{k+1} - x_k of the old positions
+  std::uint8_t* adhesion = adhesion_.data();
+  const double kappa = p_.kappa;
+
+  // Net spring force on each sucker from the old positions (Jacobi style): T_k = e_k - l_k(t),
+  // with T_{-1} = 0 and T_{Ns-1} = 0 for the open crawler (the ring closes on its last spring).
+  double t_prev = p_.periodic ? e[nk - 1] - rest[nk - 1] : 0.0;
+  double sum = 0;
+  if (p_.mass > 0) {
+    double* v = v_.data();
+    for (int i = 0; i < ns; ++i) {
+      const std::uint32_t s = choose(i);
+      adhesion[i] = static_cast<std::uint8_t>(s);
+      const double ti = (i < nk) ? e[i] - rest[i] : 0.0;
+      // Exponential integrator for the friction: exact for constant force, stable for any m,
+      // and equal to the overdamped Euler step in the limit m -> 0.
+      v[i] = v[i] * decay_[s] + gain_[s] * (kappa * (ti - t_prev));
+      x[i] += p_.dt * v[i];
+      sum += x[i];
+      t_prev = ti;
+    }
+  } else {
+    const double mob[2] = {mobility_[0], mobility_[1]};
+    for (int i = 0; i < ns; ++i) {
+      const std::uint32_t s = choose(i);
+      adhesion[i] = static_cast<std::uint8_t>(s);
+      const double ti = (i < nk) ? e[i] - rest[i] : 0.0;
+      double m;
+      if constexpr (kUnpredictable) m = mob[s];
+      else m = s ? mob[1] : mob[0];
+      x[i] += m * (kappa * (ti - t_prev));
+      sum += x[i];
+      t_prev = ti;
+    }
+  }
+
+  const double cm_new = sum / ns;
+  velocity_ = (cm_new - cm_) / p_.dt;
+  cm_ = cm_new;
+  observe(rest);
+  t_ += p_.dt;
+  ++steps_;
+  cpg_.advance(t_);
+  if (steps_ % kFiniteCheckEvery == 0 || !std::isfinite(cm_)) check_finite();
+}
+
+inline void Crawler::observe(const double* rest) {
+  // New extensions against the rest lengths at the step's start time.
+  const double* x = x_.data();
+  double* e = ext_.data();
+  std::uint8_t* bits = bits_.data();
+  const int ns = p_.suckers;
+  for (int k = 0; k < ns - 1; ++k) {
+    e[k] = x[k + 1] - x[k];
+    bits[k] = (e[k] - rest[k]) >= 0;
+  }
+  if (p_.periodic) {
+    e[ns - 1] = x[0] + ring_offset_ - x[ns - 1];
+    bits[ns - 1] = (e[ns - 1] - rest[ns - 1]) >= 0;
+  }
+}
 
 }  // namespace crawlerlab

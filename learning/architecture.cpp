@@ -81,11 +81,8 @@ class SuckerAgents : public Architecture {
       : Architecture(s, std::move(table_of), table_shapes(s)), hive_(s.kind == ArchKind::hive) {}
 
   void observe(std::span<const std::uint8_t> bits, std::span<std::uint32_t> states) const override {
-    const int ns = spec().suckers;
     // Hive rows are the named states (tail 4-5, head 6-7); distributed rows are local.
-    states[0] = (hive_ ? kTailPush : 0) + bits[0];
-    for (int i = 1; i < ns - 1; ++i) states[i] = (static_cast<std::uint32_t>(bits[i - 1]) << 1) | bits[i];
-    states[ns - 1] = (hive_ ? kHeadPush : 0) + bits[ns - 2];
+    sucker_states(bits.data(), spec().suckers, hive_ ? kTailPush : 0, hive_ ? kHeadPush : 0, states.data());
   }
   void actuate(std::span<const std::uint32_t> actions, std::span<std::uint8_t> adhesion) const override {
     for (size_t i = 0; i < actions.size(); ++i) adhesion[i] = static_cast<std::uint8_t>(actions[i]);

@@ -77,6 +77,16 @@ class Architecture {
 // Builds the architecture; throws std::invalid_argument with validate()'s message.
 std::unique_ptr<Architecture> make_architecture(const ArchSpec& spec);
 
+// Sucker architectures' observation: the local state of every sucker from the spring bits
+// (engine/local_state.h), the tail's row offset by `tail_row` and the head's by `head_row`.
+// Inline: the training loop calls it every step.
+inline void sucker_states(const std::uint8_t* bits, int suckers, std::uint32_t tail_row, std::uint32_t head_row,
+                          std::uint32_t* states) {
+  states[0] = tail_row + bits[0];
+  for (int i = 1; i < suckers - 1; ++i) states[i] = (static_cast<std::uint32_t>(bits[i - 1]) << 1) | bits[i];
+  states[suckers - 1] = head_row + bits[suckers - 2];
+}
+
 // Sucker architectures: the table row of sucker i in named state s (engine/local_state.h).
 // hive rows are the named states; distributed rows are local to the sucker's own table
 // (tail: base|<- 0, base|-> 1; inner: the 4 inner states; head: ->|tip 0, <-|tip 1).

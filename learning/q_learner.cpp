@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "engine/local_state.h"
+
 namespace crawlerlab {
 
 QLearner::QLearner(const Architecture& arch, double gamma) : arch_(arch), gamma_(gamma) {
@@ -57,12 +59,14 @@ void QLearner::set_thresholds() {
 void QLearner::train(Crawler& c, Rng& rng, long long steps) {
   bool binary = true;
   for (const auto& t : tables_) binary = binary && t.actions() == 2;
-  if (binary) train_loop<true>(c, rng, steps);
-  else train_loop<false>(c, rng, steps);
+  const ArchKind kind = arch_.spec().kind;
+  if (kind == ArchKind::hive || kind == ArchKind::distributed) train_loop<true, true>(c, rng, steps);
+  else if (binary) train_loop<false, true>(c, rng, steps);
+  else train_loop<false, false>(c, rng, steps);
 }
 
-template <bool kBinary>
-void QLearner::train_loop(Crawler& c, Rng& rng, long long steps) {
+template <bool kSuckers, bool kBinary>
+void QLearner::train_loop(Crawler& c, Rng& rng_out, long long steps) {
   const int agents = arch_.agents();
   const int* table_of = arch_.tables_of_agents().data();
   QTable* tables = tables_.data();
@@ -74,53 +78,85 @@ void QLearner::train_loop(Crawler& c, Rng& rng, long long steps) {
     base[static_cast<size_t>(g)] = tables_[static_cast<size_t>(table_of[g])].data();
     alpha[static_cast<size_t>(g)] = alpha_[static_cast<size_t>(table_of[g])];
   }
+  // A local generator whose address is never taken: through a reference its state would be
+  // stored and reloaded around every byte store (which might alias it), a chain of memory round
+  // trips in the hot loop. Written back below, also when the crawler throws.
+  Rng rng = rng_out;
   const std::uint64_t* thr = threshold_.data();
   const double gamma = gamma_;
   std::uint32_t* s = state_.data();
   std::uint32_t* s2 = next_.data();
   std::uint32_t* a = action_.data();
-  // The states are a function of the crawler's bits, so a checkpoint needs no learner state.
-  arch_.observe(c.spring_bits(), state_);
-  for (long long step = 0; step < steps; ++step) {
-    // Drawn for every agent, exploring or not, so the stream does not depend on Q.
-    if constexpr (kBinary) {
-      std::uint64_t r = 0;
-      for (int g = 0; g < agents; ++g) {
-        if ((g & 1) == 0) r = rng.next();
-        const std::uint32_t half = static_cast<std::uint32_t>(r >> (32 * (g & 1)));
-        const double* q = base[g] + 2 * s[g];
-        const std::uint32_t greedy = q[1] > q[0] ? 1u : 0u;  // ties to action 0
-        a[g] = (half >> 1) < thr[g] ? (half & 1u) : greedy;
-      }
-    } else {
-      for (int g = 0; g < agents; ++g) {
-        const QTable& q = tables[table_of[g]];
-        const std::uint64_t r = rng.next();
-        const std::uint32_t random = static_cast<std::uint32_t>(r & (q.actions() - 1));
-        a[g] = (r >> (64 - kWideBits)) < thr[g] ? random : q.greedy(s[g]);
-      }
-    }
-    arch_.actuate({a, static_cast<size_t>(agents)}, adhesion_);
-    c.step(adhesion_);
-    const double reward = c.reward();
-    arch_.observe(c.spring_bits(), {s2, static_cast<size_t>(agents)});
-    // In agent order: with a shared table, later agents see earlier agents' updates.
-    for (int g = 0; g < agents; ++g) {
-      if constexpr (kBinary) {
-        double* q = base[g];
-        const double next_max = std::max(q[2 * s2[g]], q[2 * s2[g] + 1]);
-        double& v = q[2 * s[g] + a[g]];
-        v += alpha[g] * (reward + gamma * next_max - v);
-      } else {
-        QTable& q = tables[table_of[g]];
-        if (alpha[g] != 0) q.update(s[g], a[g], alpha[g], reward + gamma * q.max(s2[g]));
-      }
-    }
-    std::swap(s, s2);
+  std::uint8_t* adhesion = adhesion_.data();
+  const int ns = c.suckers();
+  std::uint32_t tail_row = 0, head_row = 0;
+  if constexpr (kSuckers) {
+    tail_row = sucker_row(arch_.spec().kind, ns, 0, kTailPush);
+    head_row = sucker_row(arch_.spec().kind, ns, ns - 1, kHeadPush);
   }
+  // The states are a function of the crawler's bits, so a checkpoint needs no learner state.
+  auto observe = [&](std::uint32_t* states) {
+    if constexpr (kSuckers) sucker_states(c.spring_bits().data(), ns, tail_row, head_row, states);
+    else arch_.observe(c.spring_bits(), {states, static_cast<size_t>(agents)});
+  };
+  // Two-action agents: half a 64-bit draw each, agents 2j and 2j+1 sharing draw j.
+  auto binary_action = [&](int g, std::uint64_t& r) {
+    if ((g & 1) == 0) r = rng.next();
+    const std::uint32_t half = static_cast<std::uint32_t>(r >> (32 * (g & 1)));
+    const double* q = base[g] + 2 * s[g];
+    const std::uint32_t greedy = q[1] > q[0] ? 1u : 0u;  // ties to action 0
+    // Masks, not a conditional: compilers turn that into a branch on the exploration draw,
+    // mispredicted at every exploring step.
+    const std::uint32_t explore = 0u - static_cast<std::uint32_t>((half >> 1) < thr[g]);
+    return (half & explore & 1u) | (greedy & ~explore);
+  };
+  observe(s);
+  try {
+    for (long long step = 0; step < steps; ++step) {
+      // Drawn for every agent, exploring or not, so the stream does not depend on Q.
+      std::uint64_t r = 0;
+      if constexpr (kSuckers) {
+        // Agent i is sucker i: each action is chosen inside the crawler's physics loop.
+        c.step_choosing<true>([&](int i) { return a[i] = binary_action(i, r); });
+      } else {
+        for (int g = 0; g < agents; ++g) {
+          if constexpr (kBinary) {
+            a[g] = binary_action(g, r);
+          } else {
+            const QTable& q = tables[table_of[g]];
+            r = rng.next();
+            const std::uint32_t random = static_cast<std::uint32_t>(r & (q.actions() - 1));
+            a[g] = (r >> (64 - kWideBits)) < thr[g] ? random : q.greedy(s[g]);
+          }
+        }
+        arch_.actuate({a, static_cast<size_t>(agents)}, adhesion_);
+        c.step_choosing<true>([adhesion](int i) { return static_cast<std::uint32_t>(adhesion[i]); });
+      }
+      const double reward = c.reward();
+      observe(s2);
+      // In agent order: with a shared table, later agents see earlier agents' updates.
+      for (int g = 0; g < agents; ++g) {
+        if constexpr (kBinary) {
+          double* q = base[g];
+          const double next_max = std::max(q[2 * s2[g]], q[2 * s2[g] + 1]);
+          double& v = q[2 * s[g] + a[g]];
+          v += alpha[g] * (reward + gamma * next_max - v);
+        } else {
+          QTable& q = tables[table_of[g]];
+          if (alpha[g] != 0) q.update(s[g], a[g], alpha[g], reward + gamma * q.max(s2[g]));
+        }
+      }
+      std::swap(s, s2);
+    }
+  } catch (...) {
+    rng_out = rng;
+    throw;
+  }
+  rng_out = rng;
 }
 
-template void QLearner::train_loop<true>(Crawler&, Rng&, long long);
-template void QLearner::train_loop<false>(Crawler&, Rng&, long long);
+template void QLearner::train_loop<true, true>(Crawler&, Rng&, long long);
+template void QLearner::train_loop<false, true>(Crawler&, Rng&, long long);
+template void QLearner::train_loop<false, false>(Crawler&, Rng&, long long);
 
 }  // namespace crawlerlab

@@ -41,7 +41,9 @@ class QLearner {
   double gamma() const { return gamma_; }
 
  private:
-  template <bool kBinary>
+  // kSuckers: hive and distributed, whose observation and actuation are inlined (the hot loop
+  // of the two); kBinary: every table has two actions.
+  template <bool kSuckers, bool kBinary>
   void train_loop(Crawler& c, Rng& rng, long long steps);
   void set_thresholds();
 
