@@ -1,4 +1,4 @@
-// `crawlerlab reproduce fig3|fig6 --quick` end to end: the files each figure documents exist and
+// `crawlerlab reproduce fig3|fig6|appendix --quick` end to end: the files each figure documents exist and
 // parse, its plots are not blank, the properties of the paper that a quick run can show hold,
 // and --jobs 1 and --jobs 2 write identical data.
 #include <gtest/gtest.h>
@@ -114,6 +114,26 @@ void check_spring_words(const fs::path& root) {
   EXPECT_LE(words["random deterministic"], 2048);
 }
 
+// Appendix C: each learner has a row per N, from a run trained at that N.
+void check_learned_periodicity(const fs::path& root, const std::string& err) {
+  std::map<std::string, std::set<int>> rows;
+  for (const auto& r : read_csv((root / "j1" / "appendix") / "periodicity_importance.csv")) {
+    rows[r.at("policy")].insert(std::stoi(r.at("N")));
+    const int most = std::stoi(r.at("most_important"));
+    EXPECT_TRUE(most >= 0 && most < 12) << r.at("policy");
+  }
+  for (const char* name : {"reference-hive", "pulse", "hive (learned)", "cc K=2 (learned)"})
+    EXPECT_EQ(rows[name], (std::set<int>{6, 12, 24})) << name;
+  int trained_at_n = 0;
+  for (const auto& e : fs::directory_iterator(root / "j1" / "runs"))
+    if (e.path().filename().string().find("-wavelength") != std::string::npos) {
+      ++trained_at_n;
+      EXPECT_TRUE(fs::is_regular_file(e.path() / "best_policy.json")) << e.path();
+    }
+  EXPECT_EQ(trained_at_n, 4);  // 2 learners x N = 6, 24
+  EXPECT_NE(err.find("reused"), std::string::npos) << "N = Ns = 12 should reuse fig3's runs: " << err;
+}
+
 // Data files and the runs behind them are identical for --jobs 1 and --jobs 2.
 void check_jobs_independence(const fs::path& root) {
   for (const char* f : {"fig3.csv", "references.csv"})
@@ -140,6 +160,10 @@ TEST(ReproduceQuick, Fig3AndFig6ShowThePapersPropertiesForAnyJobs) {
   // fig6 reads the Ns = 12 runs that fig3 trained: it must reuse them.
   const auto fig6 = run_cli("reproduce fig6 --quick --jobs 2 --out " + (root / "j1").string());
   ASSERT_EQ(fig6.exit_code, 0) << fig6.err;
+  // The appendix trains hive and cc K=2 at N = 6 and 24 and reuses fig3's N = Ns = 12 runs.
+  const auto appendix = run_cli("reproduce appendix --quick --jobs 2 --out " + (root / "j1").string());
+  ASSERT_EQ(appendix.exit_code, 0) << appendix.err;
+  check_learned_periodicity(root, appendix.err);
   check_files_and_plots(root, fig6.err);
   check_peaks(root);
   check_cc2_beats_hive(root);

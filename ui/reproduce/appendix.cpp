@@ -11,12 +11,14 @@
 #include "engine/theory.h"
 #include "learning/evaluation.h"
 #include "learning/fixed_policies.h"
+#include "learning/greedy_policy.h"
 #include "learning/parallel.h"
 #include "learning/robustness.h"
 #include "render/plot.h"
 #include "render/png_sink.h"
 #include "ui/cli.h"
 #include "ui/reproduce/reproduce.h"
+#include "ui/reproduce/runs.h"
 
 namespace crawlerlab::cli {
 
@@ -173,21 +175,42 @@ std::string pulse_theory(const fs::path& dir, RenderSession& gl, const Reproduce
   return r.str();
 }
 
-// (C) Ns = 12, varying N: importance of each sucker (speed drop when it alone fails).
+// The learned architectures of (C): every one the paper shows but central, whose 2^11 x 2^12
+// table takes minutes per periodicity.
+std::vector<ArchSpec> periodicity_learners(bool quick) {
+  if (quick) return {{ArchKind::hive, 12, 1}, {ArchKind::cc, 12, 2}};
+  return {{ArchKind::hive, 12, 1}, {ArchKind::distributed, 12, 1}, {ArchKind::cc_hive, 12, 2}, {ArchKind::cc, 12, 2}};
+}
+
+// (C) Ns = 12, varying N: importance of each sucker (speed drop when it alone fails), for the
+// fixed policies and for each architecture's best policy learned at that N.
 std::string periodicity_importance(const fs::path& dir, RenderSession& gl, const ReproduceOptions& o) {
   const std::vector<int> wavelengths = o.quick ? std::vector<int>{6, 12, 24} : std::vector<int>{3, 4, 6, 8, 10, 12, 16, 20, 24};
-  const std::vector<std::string> policies = {"reference-hive", "pulse"};
+  const std::vector<std::string> fixed = {"reference-hive", "pulse"};
+  const auto learners = periodicity_learners(o.quick);
   const int ns = 12;
+  // runs[w][k]: learner k trained at wavelength w.
+  std::vector<std::vector<RunResult>> runs;
+  for (int w : wavelengths) runs.push_back(ensure_runs(learners, o, w));
+  std::vector<std::string> policies = fixed;
+  for (const auto& a : learners) policies.push_back(arch_label(a) + " (learned)");
   RobustnessOptions ro;
   ro.steps = o.quick ? 5000 : 20000;
   ro.seeds = o.quick ? 2 : 5;
   ro.seed = o.seed;
   std::vector<std::vector<double>> importance(wavelengths.size() * policies.size());
   parallel_for(static_cast<int>(importance.size()), o.jobs, [&](int job) {
+    const size_t w = static_cast<size_t>(job) / policies.size(), k = static_cast<size_t>(job) % policies.size();
     CrawlerParams p;
     p.suckers = ns;
-    p.wavelength = wavelengths[static_cast<size_t>(job) / policies.size()];
-    auto policy = make_fixed_policy(policies[static_cast<size_t>(job) % policies.size()], p);
+    p.wavelength = wavelengths[w];
+    std::unique_ptr<Controller> policy;
+    if (k < fixed.size()) {
+      policy = make_fixed_policy(fixed[k], p);
+    } else {
+      const RunResult& r = runs[w][k - fixed.size()];
+      policy = std::make_unique<GreedyController>(r.best_policy().policy, policies[k]);
+    }
     std::vector<double> drop;
     const SpeedStats intact = speed_under_failures(p, *policy, 0, {}, ro);
     for (int i = 0; i < ns; ++i) {
@@ -201,12 +224,14 @@ std::string periodicity_importance(const fs::path& dir, RenderSession& gl, const
   csv += ",most_important\n";
   std::ostringstream r;
   r << "### C. CPG periodicity N != Ns and sucker importance (paper Fig. 12)\n\n"
-    << "Speed drop when one sucker alone fails (random actions), Ns = 12; the sucker whose failure costs most:\n\n"
+    << "Speed drop when one sucker alone fails (random actions), Ns = 12; the sucker whose failure costs most.\n"
+    << "Learned columns: the best policy of a run trained at that N (`../runs/*-wavelengthN-*`).\n\n"
     << "| N |";
   for (auto& name : policies) r << " " << name << " |";
   r << "\n|---|";
   for (size_t k = 0; k < policies.size(); ++k) r << "---|";
   r << "\n";
+  int head_when_long = 0, cells_long = 0, head_when_short = 0, cells_short = 0;
   for (size_t w = 0; w < wavelengths.size(); ++w) {
     r << "| " << wavelengths[w] << " |";
     for (size_t k = 0; k < policies.size(); ++k) {
@@ -215,17 +240,26 @@ std::string periodicity_importance(const fs::path& dir, RenderSession& gl, const
       for (int i = 1; i < ns; ++i)
         if (d[static_cast<size_t>(i)] > d[static_cast<size_t>(best)]) best = i;
       r << " " << (best == ns - 1 ? std::string("head") : "sucker " + std::to_string(best)) << " |";
-      csv += policies[k] + "," + std::to_string(wavelengths[w]);
+      if (k >= fixed.size()) {
+        (wavelengths[w] >= ns ? cells_long : cells_short) += 1;
+        if (best == ns - 1) (wavelengths[w] >= ns ? head_when_long : head_when_short) += 1;
+      }
+      csv += csv_field(policies[k]) + "," + std::to_string(wavelengths[w]);
       // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on "," + std::string temporaries.
       for (double x : d) csv.append(",").append(format_exact(x));
       csv.append(",").append(std::to_string(best)).append("\n");
     }
     r << "\n";
   }
+  r << "\nLearned policies with the head most important: " << head_when_long << " of " << cells_long
+    << " for N >= Ns, " << head_when_short << " of " << cells_short << " for N < Ns.\n";
   write_file_atomic(dir / "periodicity_importance.csv", csv);
   for (size_t k = 0; k < policies.size(); ++k) {
     render::HeatMap m;
     m.title = "Speed drop when one sucker fails, " + policies[k] + ", Ns = 12";
+    std::string tag = k < fixed.size() ? fixed[k] : arch_label(learners[k - fixed.size()]);
+    for (auto& ch : tag)
+      if (ch == ' ' || ch == '=') ch = '_';
     m.x_label = "failing sucker (0 = tail, 11 = head)";
     m.y_label = "CPG periodicity N";
     m.colorbar_label = "drop";
@@ -236,13 +270,13 @@ std::string periodicity_importance(const fs::path& dir, RenderSession& gl, const
       for (double x : importance[w * policies.size() + k]) m.values.push_back(x);
     }
     for (int i = 0; i < ns; ++i) m.col_labels.push_back(std::to_string(i));
-    const std::string file = "periodicity_importance_" + policies[k] + ".png";
+    const std::string file = "periodicity_importance_" + tag + ".png";
     render::write_png(dir / file, render::render_heat_map(gl.draw, m, 900, 520));
     r << "\n![" << policies[k] << "](" << file << ")\n";
   }
   r << "\nThe paper (learned policies of every architecture): the head is the most important sucker\n"
     << "whenever N >= Ns; for N < Ns the most important sucker varies with policy and N.\n"
-    << "These rows use the fixed policies; learned policies join once their runs exist.\n\n";
+    << "Central is not trained here: its 2^11 x 2^12 table takes minutes for each N.\n\n";
   return r.str();
 }
 

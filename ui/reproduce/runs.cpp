@@ -29,8 +29,9 @@ std::vector<std::string> split(const std::string& line, char sep = ',') {
 }
 
 // The run's seed depends on the spec only, never on which figure asked first.
-std::uint64_t run_seed(const ArchSpec& a, std::uint64_t base) {
-  const auto key = static_cast<std::uint64_t>(static_cast<int>(a.kind)) * 1000000u +
+std::uint64_t run_seed(const ArchSpec& a, int wavelength, std::uint64_t base) {
+  const auto key = static_cast<std::uint64_t>(wavelength) * 1000000000u +
+                   static_cast<std::uint64_t>(static_cast<int>(a.kind)) * 1000000u +
                    static_cast<std::uint64_t>(a.suckers) * 1000u + static_cast<std::uint64_t>(a.centers);
   return derive_seed(base, key);
 }
@@ -135,11 +136,14 @@ RunResult train_one(const TrainParams& p, const fs::path& dir) {
 
 }  // namespace
 
-TrainParams reproduce_train_params(const ArchSpec& arch, const ReproduceOptions& o) {
+TrainParams reproduce_train_params(const ArchSpec& arch, const ReproduceOptions& o, int wavelength) {
   TrainParams p;
   p.arch = arch;
   p.crawler.suckers = arch.suckers;
-  p.seed = run_seed(arch, o.seed);
+  // N = Ns is the default crawler: the same run folder and seed as without a wavelength.
+  if (wavelength == arch.suckers) wavelength = 0;
+  p.crawler.wavelength = wavelength;
+  p.seed = run_seed(arch, wavelength, o.seed);
   if (o.quick) {
     // A third of the schedule, one attempt and 50 exploration episodes: seconds per run, still
     // long enough for hive to find pi_H and cc K=2 to beat it at Ns = 12.
@@ -162,15 +166,16 @@ TrainParams reproduce_train_params(const ArchSpec& arch, const ReproduceOptions&
 std::string run_name(const TrainParams& p, bool quick) {
   std::string name = std::string(arch_name(p.arch.kind)) + "-ns" + std::to_string(p.crawler.suckers);
   if (p.arch.kind == ArchKind::cc || p.arch.kind == ArchKind::cc_hive) name += "-k" + std::to_string(p.arch.centers);
+  if (p.crawler.wavelength != 0) name += "-wavelength" + std::to_string(p.crawler.wavelength);
   name += "-seed" + std::to_string(p.seed);
   return quick ? name + "-quick" : name;
 }
 
-std::vector<RunResult> ensure_runs(const std::vector<ArchSpec>& specs, const ReproduceOptions& o) {
+std::vector<RunResult> ensure_runs(const std::vector<ArchSpec>& specs, const ReproduceOptions& o, int wavelength) {
   std::vector<RunResult> results(specs.size());
   std::vector<TrainParams> params;
   for (const auto& s : specs) {
-    params.push_back(reproduce_train_params(s, o));
+    params.push_back(reproduce_train_params(s, o, wavelength));
     const std::string err = validate(params.back());
     if (!err.empty()) throw UsageError("reproduce: " + arch_label(s) + " Ns=" + std::to_string(s.suckers) + ": " + err);
   }
@@ -185,8 +190,9 @@ std::vector<RunResult> ensure_runs(const std::vector<ArchSpec>& specs, const Rep
     std::lock_guard lock(m);
     const auto& r = results[static_cast<size_t>(i)];
     char line[200];
-    std::snprintf(line, sizeof line, "runs: %d/%zu %s Ns=%d %s (best %.4g)", ++finished, specs.size(),
-                  arch_label(p.arch).c_str(), p.crawler.suckers, r.reused ? "reused" : "trained",
+    const std::string n = p.crawler.wavelength != 0 ? " N=" + std::to_string(p.crawler.wavelength) : "";
+    std::snprintf(line, sizeof line, "runs: %d/%zu %s Ns=%d%s %s (best %.4g)", ++finished, specs.size(),
+                  arch_label(p.arch).c_str(), p.crawler.suckers, n.c_str(), r.reused ? "reused" : "trained",
                   r.best_policy().velocity);
     progress.update(line);
   });
