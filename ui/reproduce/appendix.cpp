@@ -87,7 +87,7 @@ std::string periodic_head(const fs::path& dir, RenderSession& gl) {
   render::write_png(dir / "periodic_head.png", render::render_line_plot(gl.draw, plot, 1000, 560));
 
   std::ostringstream r;
-  r << "### A. Periodic crawler without adhesion (paper Fig. 10)\n\n"
+  r << "### A. Periodic crawler without adhesion (paper Fig. 8)\n\n"
     << "![periodic head](periodic_head.png)\n\n"
     << "| quantity | measured | paper |\n|---|---|---|\n"
     << "| max deviation from the exact discrete travelling wave (x0) | " << fmt("%.2e", worst_exact)
@@ -136,7 +136,7 @@ std::string pulse_theory(const fs::path& dir, RenderSession& gl, const Reproduce
   write_file_atomic(dir / "pulse_theory.csv", csv);
 
   std::ostringstream r;
-  r << "### B. Pulse policy against the small-adhesion theory (paper Fig. 11)\n\n";
+  r << "### B. Pulse policy against the small-adhesion theory (paper Fig. 9)\n\n";
   const double theory_peak = small_adhesion_optimal_wavelength(CrawlerParams{});
   r << "| crawler | N at the fastest pulse | theory N_max = 2 pi sqrt(kappa/(omega zeta0)) |\n|---|---|---|\n";
   const char* names[] = {"periodic, eps = 1", "periodic, eps = inf", "finite, eps = inf"};
@@ -223,7 +223,7 @@ std::string periodicity_importance(const fs::path& dir, RenderSession& gl, const
   for (int i = 0; i < ns; ++i) csv += ",drop_sucker_" + std::to_string(i);
   csv += ",most_important\n";
   std::ostringstream r;
-  r << "### C. CPG periodicity N != Ns and sucker importance (paper Fig. 12)\n\n"
+  r << "### C. CPG periodicity N != Ns and sucker importance (paper Fig. 10)\n\n"
     << "Speed drop when one sucker alone fails (random actions), Ns = 12; the sucker whose failure costs most.\n"
     << "Learned columns: the best policy of a run trained at that N (`../runs/*-wavelengthN-*`).\n\n"
     << "| N |";
