@@ -137,7 +137,8 @@ void draw_crawler(Draw2D& d, const Crawler& c, const Recorder* history, const Re
   }
 
   // Centre of mass: a marker above the body and a trail of where it was (dots every 10 time units).
-  const float cm_y = std::round(cy - m.block_h * 0.5f - ts * 1.3f - 12);
+  // In a short area (stacked panels) the marker moves down rather than leave the area.
+  const float cm_y = std::max(std::round(cy - m.block_h * 0.5f - ts * 1.3f - 12), std::round(area.y + 12));
   const float cm_x = screen_x(area, view, c.center_of_mass());
   if (history && history->size() > 1) {
     const auto& ht = history->time();
