@@ -2,6 +2,12 @@
 // reacts to them, bad settings are refused with a message, history stays bounded, and a hive
 // policy reads as a named-state table.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "engine/files.h"
 
 #include "learning/fixed_policies.h"
 #include "ui/lab/lab_state.h"
@@ -66,6 +72,28 @@ TEST(LabState, HistoryStaysBounded) {
   for (int k = 0; k < 5 * LabState::kHistorySteps + 7; ++k) state.step();
   EXPECT_GE(state.history().size(), static_cast<std::size_t>(LabState::kHistorySteps));
   EXPECT_LT(state.history().size(), static_cast<std::size_t>(2 * LabState::kHistorySteps));
+}
+
+TEST(LabState, LoadedHivePolicyFileCanBeSaved) {
+  // A hive file plays as a shared local policy; the lab still knows it as a learned policy.
+  const auto path = std::filesystem::temp_directory_path() / ("lab_hive_policy_" + std::to_string(::getpid()) + ".json");
+  write_file_atomic(path, R"({"format": "crawlerlab-policy", "version": 1, "arch": "hive", "suckers": 12,
+    "tables": [{"->|<-": 0, "->|->": 1, "<-|<-": 1, "<-|->": 0,
+                "base|<-": 1, "base|->": 0, "->|tip": 0, "<-|tip": 1}]})");
+  LabSettings s;
+  s.controller = ControllerKind::file;
+  s.policy_path = path.string();
+  LabState state(s);
+  const GreedyPolicy* p = state.played_policy();
+  ASSERT_NE(p, nullptr) << state.status();
+  EXPECT_EQ(p->spec.kind, ArchKind::hive);
+  ASSERT_EQ(p->actions.size(), 1u);
+  EXPECT_EQ(p->actions[0], (std::vector<std::uint32_t>{0, 1, 1, 0, 1, 0, 0, 1}));
+  // Back to a fixed policy: nothing learned to save.
+  s.controller = ControllerKind::fixed;
+  ASSERT_EQ(state.apply(s), "") << state.status();
+  EXPECT_EQ(state.played_policy(), nullptr);
+  std::filesystem::remove(path);
 }
 
 TEST(PolicyTable, HivePolicyReadsAsNamedStates) {

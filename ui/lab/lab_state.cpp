@@ -9,6 +9,7 @@
 #include "learning/fixed_policies.h"
 #include "ui/cli.h"
 #include "ui/policy_arg.h"
+#include "ui/policy_file.h"
 
 namespace crawlerlab::lab {
 
@@ -63,6 +64,7 @@ std::string LabState::apply(const LabSettings& s) {
   const CrawlerParams p = crawler_params(s);
   if (auto err = validate(p); !err.empty()) return status_ = err;
   std::unique_ptr<Controller> controller;
+  std::optional<GreedyPolicy> file_policy;
   try {
     switch (s.controller) {
       case ControllerKind::fixed:
@@ -72,6 +74,8 @@ std::string LabState::apply(const LabSettings& s) {
       case ControllerKind::file:
         if (s.policy_path.empty()) return status_ = "policy: give a policy file or a run folder";
         controller = cli::make_policy_arg(s.policy_path, p, "policy");
+        if (const std::string src = cli::policy_source(s.policy_path, "policy"); cli::is_policy_file(src))
+          file_policy = cli::load_policy_file(src, "policy").policy;
         break;
       case ControllerKind::train: {
         const TrainParams tp = train_params(s);
@@ -94,6 +98,7 @@ std::string LabState::apply(const LabSettings& s) {
   settings_ = s;
   crawler_ = std::move(crawler);
   controller_ = std::move(controller);
+  file_policy_ = std::move(file_policy);
   overrides_.assign(static_cast<size_t>(p.suckers), SuckerOverride::none);
   random_failures_ = 0;
   status_ = "showing " + controller_name() + ", Ns = " + std::to_string(p.suckers);
@@ -253,8 +258,8 @@ std::string LabState::controller_name() const {
 }
 
 const GreedyPolicy* LabState::played_policy() const {
-  auto* g = dynamic_cast<const GreedyController*>(controller_.get());
-  return g ? &g->policy() : nullptr;
+  if (auto* g = dynamic_cast<const GreedyController*>(controller_.get())) return &g->policy();
+  return file_policy_ ? &*file_policy_ : nullptr;
 }
 
 }  // namespace crawlerlab::lab

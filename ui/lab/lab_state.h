@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -144,6 +145,9 @@ class LabState {
   LabSettings settings_;
   std::unique_ptr<Crawler> crawler_;
   std::unique_ptr<Controller> controller_;
+  // The policy of a loaded policy file: hive files play as a LocalPolicy, which is not a
+  // GreedyController, and must still be savable.
+  std::optional<GreedyPolicy> file_policy_;
   std::unique_ptr<FailureInjector> failures_;
   Recorder history_a_, history_b_;  // staggered: cleared at 2 kHistorySteps, kHistorySteps apart
   Rng rng_;
