@@ -28,7 +28,7 @@ double now_seconds() {
 }
 }  // namespace
 
-Progress::Progress(bool quiet) : quiet_(quiet), tty_(::isatty(2) != 0) {}
+Progress::Progress(bool quiet, bool sparse) : quiet_(quiet), tty_(!sparse && ::isatty(2) != 0) {}
 
 void Progress::update(const std::string& line) {
   if (quiet_) return;

@@ -53,8 +53,9 @@ void write_json(const std::filesystem::path& path, const nlohmann::json& j);
 // most one line every few seconds; nothing when quiet.
 class Progress {
  public:
-  // `quiet` silences it (e.g. under --json when stderr is not a terminal).
-  explicit Progress(bool quiet = false);
+  // `quiet` silences it; `sparse` (e.g. under --json) prints a line every few seconds even on
+  // a terminal, as it always does to logs and pipes, instead of a live line.
+  explicit Progress(bool quiet = false, bool sparse = false);
   // Shows `line` now or later, depending on the throttle.
   void update(const std::string& line);
   // Prints the final line and a newline.

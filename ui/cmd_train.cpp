@@ -174,7 +174,8 @@ int run_train(const TrainOptions& o) {
     trainer = std::make_unique<Trainer>(p, dir);
   }
 
-  Progress progress;  // a terminal gets a live line, logs and pipes one line every few seconds
+  // A terminal gets a live line; logs, pipes and --json runs one line every few seconds.
+  Progress progress(false, o.json);
   TrainHooks hooks;
   hooks.should_stop = [] { return g_interrupted != 0; };
   hooks.on_episode = [&](const EpisodeInfo& info) {
