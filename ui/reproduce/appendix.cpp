@@ -257,9 +257,7 @@ std::string periodicity_importance(const fs::path& dir, RenderSession& gl, const
   for (size_t k = 0; k < policies.size(); ++k) {
     render::HeatMap m;
     m.title = "Speed drop when one sucker fails, " + policies[k] + ", Ns = 12";
-    std::string tag = k < fixed.size() ? fixed[k] : arch_label(learners[k - fixed.size()]);
-    for (auto& ch : tag)
-      if (ch == ' ' || ch == '=') ch = '_';
+    const std::string tag = file_tag(k < fixed.size() ? fixed[k] : arch_label(learners[k - fixed.size()]));
     m.x_label = "failing sucker (0 = tail, 11 = head)";
     m.y_label = "CPG periodicity N";
     m.colorbar_label = "drop";

@@ -78,9 +78,7 @@ void reproduce_fig2(const ReproduceOptions& o, RenderSession& gl) {
   std::string csv = "arch,attempts,converged_episode,steps_per_episode,learning_steps\n";
   for (const auto& run : runs) {
     const auto curve = read_learning_curve(run.dir);
-    std::string tag = arch_label(run.params.arch);
-    for (auto& c : tag)
-      if (c == ' ' || c == '=') c = '_';
+    const std::string tag = file_tag(arch_label(run.params.arch));
     // The run's own learning_curve.csv is the data; a copy sits beside the plot.
     write_file_atomic(dir / ("fig2_curve_" + tag + ".csv"), read_file(run.dir / "learning_curve.csv"));
     render::write_png(dir / ("fig2_curve_" + tag + ".png"), render::render_line_plot(gl.draw, curve_plot(run, curve), 1000, 560));
@@ -97,9 +95,7 @@ void reproduce_fig2(const ReproduceOptions& o, RenderSession& gl) {
     << "longer episodes; at the plateau (about episode 1000-1500) the exploration phase raises alpha and\n"
     << "epsilon a little and stores one policy per episode without leaving the plateau.\n\n";
   for (const auto& run : runs) {
-    std::string tag = arch_label(run.params.arch);
-    for (auto& c : tag)
-      if (c == ' ' || c == '=') c = '_';
+    const std::string tag = file_tag(arch_label(run.params.arch));
     r << "![" << arch_label(run.params.arch) << "](fig2_curve_" << tag << ".png)\n";
   }
   r << "\n";

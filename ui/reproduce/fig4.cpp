@@ -31,13 +31,6 @@ struct Analysis {
   VisitMap visits;
 };
 
-std::string file_tag(const ArchSpec& a) {
-  std::string s = arch_label(a);
-  for (auto& c : s)
-    if (c == ' ' || c == '=') c = '_';
-  return s;
-}
-
 void write_visit_maps(const fs::path& dir, RenderSession& gl, const ArchSpec& a, const VisitMap& v) {
   const int n = v.suckers;
   for (int which = 0; which < 2; ++which) {
@@ -63,7 +56,7 @@ void write_visit_maps(const fs::path& dir, RenderSession& gl, const ArchSpec& a,
       }
     }
     for (int i = 0; i < n; ++i) m.col_labels.push_back(std::to_string(i));
-    const std::string file = std::string(which == 0 ? "fig4e_visits_" : "fig4e_adhesion_") + file_tag(a) + ".png";
+    const std::string file = std::string(which == 0 ? "fig4e_visits_" : "fig4e_adhesion_") + file_tag(arch_label(a)) + ".png";
     render::write_png(dir / file, render::render_heat_map(gl.draw, m, 900, 480));
   }
 }
@@ -184,8 +177,8 @@ void reproduce_fig4(const ReproduceOptions& o, RenderSession& gl) {
     << "cannot be in). The paper: visit patterns are similar across architectures; adhesion is binary\n"
     << "for sucker agents and fractional for control centres.\n\n";
   for (const auto& run : runs)
-    r << "![visits " << arch_label(run.params.arch) << "](fig4e_visits_" << file_tag(run.params.arch) << ".png) "
-      << "![adhesion " << arch_label(run.params.arch) << "](fig4e_adhesion_" << file_tag(run.params.arch) << ".png)\n";
+    r << "![visits " << arch_label(run.params.arch) << "](fig4e_visits_" << file_tag(arch_label(run.params.arch)) << ".png) "
+      << "![adhesion " << arch_label(run.params.arch) << "](fig4e_adhesion_" << file_tag(arch_label(run.params.arch)) << ".png)\n";
   r << "\n";
   write_report(dir, r.str());
 }

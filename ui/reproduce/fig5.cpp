@@ -55,10 +55,7 @@ void reproduce_fig5(const ReproduceOptions& o, RenderSession& gl) {
       hcsv.append(labels.back()).append(",").append(format_exact(h.centers[b])).append(",");
       hcsv.append(std::to_string(h.stored[b])).append(",").append(std::to_string(h.unique[b])).append("\n");
     }
-    std::string tag = labels.back();
-    for (auto& c : tag)
-      if (c == ' ' || c == '=') c = '_';
-    render::write_png(dir / ("fig5_histogram_" + tag + ".png"), render::render_line_plot(gl.draw, p, 900, 520));
+    render::write_png(dir / ("fig5_histogram_" + file_tag(labels.back()) + ".png"), render::render_line_plot(gl.draw, p, 900, 520));
   }
   write_file_atomic(dir / "fig5.csv", csv);
   write_file_atomic(dir / "fig5_histograms.csv", hcsv);
@@ -79,12 +76,7 @@ void reproduce_fig5(const ReproduceOptions& o, RenderSession& gl) {
   r << "\nThe paper (501 stored): central converges 116 times to its best policy and stores 384 other\n"
     << "policies that are only slightly slower; sucker agents store fewer distinct policies, with large\n"
     << "peaks at the best one and a few much slower ones near zero speed.\n\n";
-  for (const auto& l : labels) {
-    std::string tag = l;
-    for (auto& c : tag)
-      if (c == ' ' || c == '=') c = '_';
-    r << "![" << l << "](fig5_histogram_" << tag << ".png)\n";
-  }
+  for (const auto& l : labels) r << "![" << l << "](fig5_histogram_" << file_tag(l) << ".png)\n";
   r << "\n";
   write_report(dir, r.str());
 }

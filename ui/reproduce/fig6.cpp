@@ -69,9 +69,7 @@ void reproduce_fig6(const ReproduceOptions& o, RenderSession& gl) {
     const bool random = i == static_cast<int>(runs.size());
     const GreedyPolicy& policy = random ? random_policy : runs[static_cast<size_t>(i)].best_policy().policy;
     p.label = random ? "random deterministic" : arch_label(runs[static_cast<size_t>(i)].params.arch);
-    p.tag = p.label;
-    for (auto& c : p.tag)
-      if (c == ' ' || c == '=') c = '_';
+    p.tag = file_tag(p.label);
     GreedyController c(policy, p.label);
     p.rec = std::make_unique<Recorder>(crawler.suckers, crawler.suckers - 1);
     EvalOptions eo;

@@ -226,4 +226,10 @@ std::string arch_label(const ArchSpec& a) {
   return s;
 }
 
+std::string file_tag(std::string label) {
+  for (auto& c : label)
+    if (c == ' ' || c == '=') c = '_';
+  return label;
+}
+
 }  // namespace crawlerlab::cli

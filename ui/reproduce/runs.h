@@ -45,5 +45,7 @@ std::vector<RunResult> ensure_runs(const std::vector<ArchSpec>& specs, const Rep
 std::vector<CurveRow> read_learning_curve(const std::filesystem::path& dir);
 // A short label for plots and tables: "hive", "cc K=2", "central".
 std::string arch_label(const ArchSpec& a);
+// A label as part of a file name: spaces and '=' become '_' ("cc K=2" -> "cc_K_2").
+std::string file_tag(std::string label);
 
 }  // namespace crawlerlab::cli
