@@ -31,9 +31,11 @@ find_package(nlohmann_json REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(benchmark REQUIRED)
 
-# Modules: engine <- learning <- ui; engine <- render <- ui --------------------
+# Modules: io <- engine <- learning <- store <- ui; engine, io <- render <- ui ---
+add_subdirectory(io)
 add_subdirectory(engine)
 add_subdirectory(learning)
+add_subdirectory(store)
 if(CRAWLERLAB_BUILD_RENDER)
   add_subdirectory(render)
 endif()

@@ -3,7 +3,6 @@ add_library(crawlerlab_engine STATIC
   cpg.cpp
   crawler.cpp
   failures.cpp
-  files.cpp
   params.cpp
   recorder.cpp
   theory.cpp

@@ -1,8 +1,5 @@
 #include "engine/recorder.h"
 
-#include <string>
-
-#include "engine/files.h"
 
 namespace crawlerlab {
 
@@ -27,20 +24,6 @@ void Recorder::clear() {
   adhesion_.clear();
   bits_.clear();
   failing_.clear();
-}
-
-void Recorder::write(const std::filesystem::path& dir) const {
-  const size_t n = size();
-  std::string csv = "step,t,cm,v\n";
-  for (size_t i = 0; i < n; ++i)
-    csv += std::to_string(i + 1) + "," + format_exact(time_[i]) + "," + format_exact(cm_[i]) + "," +
-           format_exact(v_[i]) + "\n";
-  write_file_atomic(dir / "trajectory.csv", csv);
-  const size_t ns = static_cast<size_t>(suckers_), nk = static_cast<size_t>(springs_);
-  write_npy<double>(dir / "positions.npy", x_, {n, ns});
-  write_npy<std::uint8_t>(dir / "adhesion.npy", adhesion_, {n, ns});
-  write_npy<std::uint8_t>(dir / "spring_bits.npy", bits_, {n, nk});
-  write_npy<std::uint8_t>(dir / "failing.npy", failing_, {n, ns});
 }
 
 }  // namespace crawlerlab

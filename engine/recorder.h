@@ -1,9 +1,8 @@
 // Per-step recording of a trajectory: time, CM, velocity, positions, adhesion, spring bits and
-// failing suckers. Scenes draw from it; the CLI writes it as NPY/CSV.
+// failing suckers. Scenes draw from it; store/recording.h writes it as NPY/CSV.
 #pragma once
 
 #include <cstdint>
-#include <filesystem>
 #include <span>
 #include <vector>
 
@@ -35,9 +34,6 @@ class Recorder {
   const std::vector<std::uint8_t>& spring_bits() const { return bits_; }
   // Row-major (steps x suckers).
   const std::vector<std::uint8_t>& failing() const { return failing_; }
-
-  // Writes trajectory.csv (step, t, cm, v) and positions/adhesion/spring_bits/failing .npy into dir.
-  void write(const std::filesystem::path& dir) const;
 
  private:
   int suckers_, springs_;

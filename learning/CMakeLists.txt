@@ -17,4 +17,4 @@ add_library(crawlerlab_learning STATIC
   trainer.cpp
   visits.cpp
 )
-target_link_libraries(crawlerlab_learning PUBLIC crawlerlab_engine)
+target_link_libraries(crawlerlab_learning PUBLIC crawlerlab_engine crawlerlab_io)

@@ -1,8 +1,5 @@
 #include "learning/checkpoint_io.h"
 
-#include <cerrno>
-#include <cstdio>
-#include <unistd.h>
 
 namespace crawlerlab {
 
@@ -10,21 +7,11 @@ namespace fs = std::filesystem;
 
 void write_checkpoint_file(const fs::path& path, const std::string& head,
                            const std::vector<std::span<const double>>& tables) {
-  fs::path tmp = path;
-  tmp += ".tmp" + std::to_string(::getpid());
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw FileError("cannot write " + path.string() + ": " + std::strerror(errno));
-  bool ok = std::fwrite(head.data(), 1, head.size(), f) == head.size();
-  for (const auto& t : tables) ok = ok && std::fwrite(t.data(), sizeof(double), t.size(), f) == t.size();
-  ok = (std::fclose(f) == 0) && ok;
-  std::error_code ec;
-  if (ok) fs::rename(tmp, path, ec);
-  if (!ok || ec) {
-    fs::remove(tmp, ec);
-    throw FileError("cannot write " + path.string());
-  }
+  AtomicFile f(path);
+  f.write(head);
+  for (const auto& t : tables) f.write(t.data(), t.size() * sizeof(double));
+  f.commit();
 }
-
 CheckpointReader::CheckpointReader(const fs::path& path) : path_(path), in_(path, std::ios::binary) {
   if (!in_) throw FileError("cannot read " + path.string() + ": no checkpoint there");
   in_.seekg(0, std::ios::end);

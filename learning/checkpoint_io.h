@@ -12,7 +12,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "engine/files.h"
+#include "io/atomic_file.h"
 
 namespace crawlerlab {
 

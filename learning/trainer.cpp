@@ -5,7 +5,8 @@
 #include <cstring>
 #include <sstream>
 
-#include "engine/files.h"
+#include "io/npy.h"
+#include "io/csv.h"
 #include "learning/checkpoint_io.h"
 
 namespace crawlerlab {

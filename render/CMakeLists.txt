@@ -47,7 +47,7 @@ target_include_directories(crawlerlab_render SYSTEM PRIVATE ${STB_INCLUDE_DIRS} 
 # libimgui.a provides the font atlas (ImFontAtlas; stb_truetype from libstb); only its core objects are pulled in.
 target_link_directories(crawlerlab_render PUBLIC ${IMGUI_LIBRARY_DIRS})
 target_link_libraries(crawlerlab_render
-  PUBLIC crawlerlab_engine crawlerlab_glad PkgConfig::OSMESA PkgConfig::LIBAV Threads::Threads
+  PUBLIC crawlerlab_engine crawlerlab_io crawlerlab_glad PkgConfig::OSMESA PkgConfig::LIBAV Threads::Threads
   PRIVATE ${IMGUI_LIBRARIES})
 
 # The lab's GL pieces (ui/lab): Dear ImGui's OpenGL3 backend compiled against glad (it then

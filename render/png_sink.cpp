@@ -8,7 +8,7 @@
 #define STBI_ONLY_PNG
 #include <stb_image.h>
 
-#include "engine/files.h"
+#include "io/atomic_file.h"
 
 namespace crawlerlab::render {
 

@@ -11,7 +11,7 @@ extern "C" {
 #include <algorithm>
 #include <stdexcept>
 
-#include "engine/files.h"
+#include "io/atomic_file.h"
 
 namespace crawlerlab::render {
 
@@ -170,15 +170,13 @@ VideoSink::VideoSink(std::filesystem::path path, VideoParams params)
   // progress and errors.
   av_log_set_level(AV_LOG_ERROR);
   codec_ = resolve_codec(params_);
-  temp_ = path_;
-  temp_ += ".tmp";
+  file_ = std::make_unique<AtomicFile>(path_, false);
   enc_ = std::make_unique<Encoder>();
   try {
-    enc_->open(temp_, params_, codec_);
+    enc_->open(file_->temp_path(), params_, codec_);
   } catch (...) {
     enc_.reset();
-    std::error_code ec;
-    std::filesystem::remove(temp_, ec);
+    file_.reset();
     throw;
   }
   worker_ = std::thread([this] { work(); });
@@ -194,8 +192,7 @@ VideoSink::~VideoSink() {
   if (worker_.joinable()) worker_.join();
   if (!finished_) {
     enc_.reset();
-    std::error_code ec;
-    std::filesystem::remove(temp_, ec);
+    file_.reset();  // removes the unfinished temporary
   }
 }
 
@@ -229,9 +226,7 @@ void VideoSink::finish() {
   if (worker_.joinable()) worker_.join();
   if (error_) std::rethrow_exception(error_);
   enc_.reset();
-  std::error_code ec;
-  std::filesystem::rename(temp_, path_, ec);
-  if (ec) throw FileError("cannot rename " + temp_.string() + " to " + path_.string() + ": " + ec.message());
+  file_->commit();
   finished_ = true;
 }
 

@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "io/atomic_file.h"
 #include "render/image.h"
 
 namespace crawlerlab::render {
@@ -57,7 +58,8 @@ class VideoSink {
   struct Encoder;
   void work();
 
-  std::filesystem::path path_, temp_;
+  std::filesystem::path path_;
+  std::unique_ptr<AtomicFile> file_;  // the temporary the encoder writes, renamed on finish()
   VideoParams params_;
   std::string codec_;
   std::unique_ptr<Encoder> enc_;

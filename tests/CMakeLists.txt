@@ -11,6 +11,7 @@ function(crawlerlab_test name)
                        PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(io)
 add_subdirectory(engine)
 add_subdirectory(learning)
 if(TARGET crawlerlab_render AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)

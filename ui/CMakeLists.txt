@@ -8,7 +8,7 @@ add_library(crawlerlab_cli STATIC
   policy_file.cpp
   train_config.cpp
 )
-target_link_libraries(crawlerlab_cli PUBLIC crawlerlab_learning CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(crawlerlab_cli PUBLIC crawlerlab_store CLI11::CLI11 nlohmann_json::nlohmann_json
                       tomlplusplus::tomlplusplus)
 
 # The interactive lab (ui/lab): its model, panel and frame loop, a library so tests drive it.

@@ -5,7 +5,7 @@
 #include <iostream>
 #include <unistd.h>
 
-#include "engine/files.h"
+#include "io/atomic_file.h"
 
 namespace crawlerlab::cli {
 

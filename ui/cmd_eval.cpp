@@ -5,7 +5,7 @@
 #include <memory>
 #include <sstream>
 
-#include "engine/files.h"
+#include "io/npy.h"
 #include "learning/policy_set.h"
 #include "ui/cli.h"
 #include "ui/config.h"

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "engine/files.h"
+#include "io/npy.h"
 #include "render/kymograph_scene.h"
 #include "render/png_sink.h"
 #include "render/render_target.h"

@@ -7,7 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "engine/files.h"
+#include "io/csv.h"
+#include "io/atomic_file.h"
 
 #include "ui/cli.h"
 #include "ui/reproduce/reproduce.h"

@@ -3,7 +3,8 @@
 #include <cmath>
 #include <memory>
 
-#include "engine/files.h"
+#include "io/atomic_file.h"
+#include "store/recording.h"
 #include "engine/recorder.h"
 #include "learning/evaluation.h"
 #include "learning/fixed_policies.h"
@@ -74,7 +75,7 @@ int run_simulate(const SimulateOptions& o) {
     for (int i : failures.persistent) persistent.push_back(i);
     cfg.insert("fail_sucker", persistent);
     write_file_atomic(dir / "config.toml", toml_text(cfg));
-    recorder.write(dir);
+    write_recording(dir, recorder);
     write_json(dir / "summary.json", j);
   }
   if (o.json) {

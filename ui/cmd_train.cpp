@@ -10,7 +10,7 @@
 #include <optional>
 #include <unistd.h>
 
-#include "engine/files.h"
+#include "io/atomic_file.h"
 #include "learning/fixed_policies.h"
 #include "learning/trainer.h"
 #include "ui/cli.h"

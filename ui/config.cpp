@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "engine/files.h"
+#include "io/atomic_file.h"
 #include "ui/cli.h"
 
 namespace crawlerlab::cli {

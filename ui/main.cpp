@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "engine/crawler.h"
-#include "engine/files.h"
+#include "io/atomic_file.h"
 #include "ui/cli.h"
 
 int main(int argc, char** argv) {

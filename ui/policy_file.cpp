@@ -2,7 +2,7 @@
 
 #include <set>
 
-#include "engine/files.h"
+#include "io/atomic_file.h"
 #include "engine/local_state.h"
 #include "ui/cli.h"
 #include "ui/config.h"

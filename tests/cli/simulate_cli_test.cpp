@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/files.h"
+#include "io/npy.h"
 #include "run_cli.h"
 
 namespace crawlerlab {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <map>
 
-#include "engine/files.h"
+#include "io/atomic_file.h"
 #include "learning/evaluation.h"
 #include "learning/fixed_policies.h"
 #include "learning/trainer.h"

@@ -21,7 +21,7 @@ target_compile_definitions(plot_tests PRIVATE
 if(TARGET crawlerlab)
   crawlerlab_test(render_cli_tests
     SOURCES cli_test.cpp
-    LIBS crawlerlab_engine PkgConfig::LIBAV
+    LIBS crawlerlab_engine crawlerlab_io PkgConfig::LIBAV
     LABELS render)
   target_compile_definitions(render_cli_tests PRIVATE
     CRAWLERLAB_EXE="$<TARGET_FILE:crawlerlab>"

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/files.h"
+#include "io/npy.h"
 #include "video_probe.h"
 
 namespace crawlerlab::render::test {

@@ -2,7 +2,7 @@
 // frames give the same bytes, and an abandoned video leaves no file.
 #include <gtest/gtest.h>
 
-#include "engine/files.h"
+#include "io/atomic_file.h"
 #include "render/render_target.h"
 #include "render/video_frame.h"
 #include "render/video_sink.h"

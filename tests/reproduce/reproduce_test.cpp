@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "engine/files.h"
+#include "io/npy.h"
 #include "render/png_sink.h"
 #include "run_cli.h"
 

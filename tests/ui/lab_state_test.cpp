@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/files.h"
+#include "io/atomic_file.h"
 
 #include "learning/fixed_policies.h"
 #include "ui/lab/lab_state.h"

@@ -7,7 +7,7 @@
 #include <memory>
 #include <thread>
 
-#include "engine/files.h"
+#include "io/atomic_file.h"
 #include "render/gl_context.h"
 #include "render/imgui_renderer.h"
 #include "render/png_sink.h"

@@ -6,7 +6,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "engine/files.h"
+#include "io/csv.h"
+#include "io/atomic_file.h"
 #include "engine/local_state.h"
 #include "engine/theory.h"
 #include "learning/evaluation.h"

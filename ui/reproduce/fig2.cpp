@@ -4,7 +4,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "engine/files.h"
+#include "io/csv.h"
+#include "io/atomic_file.h"
 #include "render/plot.h"
 #include "render/png_sink.h"
 #include "ui/cli.h"

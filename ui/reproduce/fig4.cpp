@@ -3,7 +3,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "engine/files.h"
+#include "io/csv.h"
+#include "io/atomic_file.h"
 #include "engine/local_state.h"
 #include "learning/evaluation.h"
 #include "learning/greedy_policy.h"

@@ -2,7 +2,8 @@
 // the exploration phase stored, how often the most frequent one, and their speed histograms.
 #include <sstream>
 
-#include "engine/files.h"
+#include "io/csv.h"
+#include "io/atomic_file.h"
 #include "learning/redundancy.h"
 #include "render/category_plot.h"
 #include "render/plot.h"

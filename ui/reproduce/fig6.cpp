@@ -4,7 +4,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "engine/files.h"
+#include "io/npy.h"
+#include "io/csv.h"
 #include "engine/random.h"
 #include "learning/evaluation.h"
 #include "learning/greedy_policy.h"

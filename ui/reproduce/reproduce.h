@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "io/csv.h"
 #include "learning/architecture.h"
 
 #include "ui/render_session.h"
@@ -23,9 +24,6 @@ struct ReproduceOptions {
 
 // Writes `text` as OUT/<figure>/report.md (atomically) and returns the path.
 std::filesystem::path write_report(const std::filesystem::path& dir, const std::string& text);
-
-// printf-formats one number (for report tables).
-std::string format_num(const char* format, double v);
 
 // Fig. 2: learning curves (G per episode, training and exploration) of the Ns = 12 runs.
 void reproduce_fig2(const ReproduceOptions& o, RenderSession& gl);

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "engine/files.h"
+#include "io/npy.h"
 #include "engine/random.h"
 #include "learning/parallel.h"
 #include "ui/cli.h"

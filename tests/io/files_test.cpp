@@ -1,5 +1,5 @@
 // NPY files round-trip and atomic writes leave no temporary behind.
-#include "engine/files.h"
+#include "io/npy.h"
 
 #include <gtest/gtest.h>
 

@@ -1,0 +1,8 @@
+# io: file formats (atomic writes, NPY, CSV, number formats). std only; every module that
+# writes files uses it, and it knows nothing of crawlers.
+add_library(crawlerlab_io STATIC
+  atomic_file.cpp
+  csv.cpp
+  npy.cpp
+)
+target_include_directories(crawlerlab_io PUBLIC ${PROJECT_SOURCE_DIR})

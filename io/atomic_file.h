@@ -1,0 +1,57 @@
+// The one atomic file writer: every file CrawlerLab writes goes to a uniquely named temporary
+// beside its target and is renamed into place when complete, so a killed process leaves
+// complete files or none, and two processes writing the same target never share a temporary.
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+#include <initializer_list>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace crawlerlab {
+
+// Thrown for any file that cannot be written or read.
+class FileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A file being written atomically: bytes go to temp_path() until commit() renames it onto the
+// target. Destroyed uncommitted (an exception, an abandoned render), it removes the temporary.
+class AtomicFile {
+ public:
+  // Prepares a temporary for `target` (".NAME.tmp<pid>-<n>" in the same folder). With
+  // `open_stream`, opens it for write(); a writer with its own I/O (libav) passes false.
+  explicit AtomicFile(std::filesystem::path target, bool open_stream = true);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  // Appends bytes to the temporary; throws FileError naming the target on a short write.
+  void write(const void* data, std::size_t n);
+  void write(std::string_view bytes) { write(bytes.data(), bytes.size()); }
+  // Closes the temporary and renames it onto the target; throws FileError (and removes the
+  // temporary) when that fails.
+  void commit();
+
+  const std::filesystem::path& target() const { return target_; }
+  const std::filesystem::path& temp_path() const { return temp_; }
+
+ private:
+  [[noreturn]] void fail(const std::string& why);
+  std::filesystem::path target_, temp_;
+  std::FILE* f_ = nullptr;
+  bool committed_ = false;
+};
+
+// Writes `bytes` to `path` atomically.
+void write_file_atomic(const std::filesystem::path& path, std::string_view bytes);
+// Writes the concatenation of `parts` atomically, without joining them in memory first (a
+// central Q table is gigabytes).
+void write_file_atomic(const std::filesystem::path& path, std::initializer_list<std::string_view> parts);
+// Reads a whole file; throws FileError naming the path when it cannot.
+std::string read_file(const std::filesystem::path& path);
+
+}  // namespace crawlerlab

@@ -1,0 +1,4 @@
+crawlerlab_test(io_tests
+  SOURCES files_test.cpp
+  LIBS crawlerlab_io
+  LABELS io)
