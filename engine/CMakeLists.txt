@@ -6,6 +6,7 @@ add_library(crawlerlab_engine STATIC
   params.cpp
   recorder.cpp
   theory.cpp
+  theory_check.cpp
 )
 target_include_directories(crawlerlab_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crawlerlab_engine PUBLIC Eigen3::Eigen)
