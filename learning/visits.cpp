@@ -8,6 +8,12 @@
 
 namespace crawlerlab {
 
+bool can_be_in_state(int suckers, int i, int s, bool ring) {
+  if (ring) return s < kTailPush;
+  if (s < kTailPush) return i > 0 && i < suckers - 1;
+  return s < kHeadPush ? i == 0 : i == suckers - 1;
+}
+
 VisitMap visit_map(const Recorder& rec, bool ring) {
   const int ns = rec.suckers(), nk = rec.springs();
   VisitMap m;

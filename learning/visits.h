@@ -17,6 +17,11 @@ struct VisitMap {
   std::vector<double> adhesion_prob;  // suckers x 8: P(adhere | sucker i in state s); NaN if never visited
 };
 
+// Whether sucker i of `suckers` can be in named state s at all: inner states only inside the
+// open crawler, tail states only at sucker 0, head states only at the last; on the ring every
+// sucker is inner.
+bool can_be_in_state(int suckers, int i, int s, bool ring = false);
+
 // Visit map of a recorded trajectory. The state of step t is the observation the policy acted
 // on, i.e. the spring bits recorded at step t-1 (the first step is skipped).
 VisitMap visit_map(const Recorder& rec, bool ring = false);

@@ -43,5 +43,36 @@ TEST(Robustness, SameSeedSameNumbers) {
   EXPECT_EQ(a.std, b.std);
 }
 
+TEST(SuckerImportance, IsTheDropOfFig4cWhereverItIsRead) {
+  // Fig. 4c (analyse_robustness) and the appendix (sucker_importance) measure one thing.
+  CrawlerParams p;
+  p.suckers = 6;
+  auto policy = make_fixed_policy("reference-hive", p);
+  RobustnessOptions opt;
+  opt.steps = 3000;
+  opt.seeds = 2;
+  const RobustnessReport r = analyse_robustness(p, *policy, opt);
+  const SuckerImportance s = sucker_importance(p, *policy, r.intact, opt);
+  ASSERT_EQ(s.drop.size(), 6u);
+  for (size_t i = 0; i < s.drop.size(); ++i) {
+    EXPECT_EQ(s.drop[i], r.importance[i]);
+    EXPECT_EQ(s.by_sucker[i].mean, r.by_sucker[i].mean);
+  }
+  EXPECT_EQ(s.most_important, r.most_important);
+  for (double d : s.drop) EXPECT_LE(d, s.drop[static_cast<size_t>(s.most_important)]);
+}
+
+TEST(SuckerImportance, UndefinedForAPolicyThatDoesNotMove) {
+  CrawlerParams p;
+  p.suckers = 5;
+  auto policy = make_fixed_policy("reference-hive", p);
+  RobustnessOptions opt;
+  opt.steps = 500;
+  opt.seeds = 1;
+  const SuckerImportance s = sucker_importance(p, *policy, SpeedStats{}, opt);
+  for (double d : s.drop) EXPECT_TRUE(std::isnan(d));
+  EXPECT_EQ(s.most_important, 0);
+}
+
 }  // namespace
 }  // namespace crawlerlab

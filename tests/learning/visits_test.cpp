@@ -63,5 +63,21 @@ TEST(BandVelocity, IdleRingCarriesTheCpgWave) {
   }
 }
 
+TEST(CanBeInState, MatchesTheStatesAVisitMapEverSees) {
+  // Every visited (sucker, state) cell is possible; on the open crawler, the impossible ones stay at 0.
+  CrawlerParams p;
+  p.suckers = 7;
+  const Recorder rec = record("random", p, 20000);
+  const VisitMap m = visit_map(rec);
+  for (int i = 0; i < p.suckers; ++i)
+    for (int s = 0; s < kNamedStates; ++s) {
+      const double f = m.frequency[static_cast<size_t>(i * kNamedStates + s)];
+      if (can_be_in_state(p.suckers, i, s)) EXPECT_GT(f, 0.0) << "sucker " << i << " state " << s;
+      else EXPECT_EQ(f, 0.0) << "sucker " << i << " state " << s;
+    }
+  EXPECT_TRUE(can_be_in_state(7, 0, kInnerPullPull, true));
+  EXPECT_FALSE(can_be_in_state(7, 0, kTailPush, true));
+}
+
 }  // namespace
 }  // namespace crawlerlab
