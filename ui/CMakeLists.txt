@@ -37,11 +37,17 @@ add_executable(crawlerlab
   cmd_video.cpp
   cmd_reproduce.cpp
   reproduce/appendix.cpp
+  reproduce/appendix_data.cpp
   reproduce/fig2.cpp
+  reproduce/fig2_data.cpp
   reproduce/fig3.cpp
+  reproduce/fig3_data.cpp
   reproduce/fig4.cpp
+  reproduce/fig4_data.cpp
   reproduce/fig5.cpp
+  reproduce/fig5_data.cpp
   reproduce/fig6.cpp
+  reproduce/fig6_data.cpp
   reproduce/report.cpp
   reproduce/runs.cpp
   playback.cpp

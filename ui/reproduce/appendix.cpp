@@ -3,21 +3,17 @@
 // function of N, with finite (eps = 1) and infinite adhesion; (C) for Ns = 12, which sucker
 // matters most when N != Ns.
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "io/csv.h"
 #include "io/atomic_file.h"
-#include "engine/local_state.h"
-#include "engine/theory.h"
-#include "learning/evaluation.h"
+#include "engine/theory_check.h"
 #include "learning/fixed_policies.h"
 #include "learning/greedy_policy.h"
-#include "learning/parallel.h"
-#include "learning/robustness.h"
 #include "render/plot.h"
 #include "render/png_sink.h"
 #include "ui/cli.h"
+#include "ui/reproduce/appendix_data.h"
 #include "ui/reproduce/reproduce.h"
 #include "ui/reproduce/runs.h"
 
@@ -30,48 +26,22 @@ using render::SeriesStyle;
 
 namespace {
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
 // (A) Head of a 10-sucker ring, a = x0/3, against the exact and continuum waves.
 std::string periodic_head(const fs::path& dir, RenderSession& gl) {
   CrawlerParams p;
   p.suckers = 10;
   p.periodic = true;
   p.amplitude_fraction = 1.0 / 3.0;
-  Crawler c(p);
-  c.idle_steps(20000);  // transients decay as (1 - dt 4 sin^2(pi/10))^n: gone by 20000 steps
-  const int head = p.suckers - 1;
-  const double x0 = length_scale(p);
-  const auto Ue = ring_wave_discrete(p), Uc = ring_wave_continuum(p);
-  const int steps = static_cast<int>(3 * 2 * M_PI / p.omega / p.dt);
-  std::vector<double> t, sim, exact, cont;
-  // The head's time-averaged position is its rest site plus the ring's conserved offset (the
-  // mean of x_n - n x0; the wave itself has zero mean over the ring).
-  double offset = 0;
-  for (int n = 0; n < p.suckers; ++n) offset += c.positions()[n] - n * x0;
-  const double mean = offset / p.suckers + head * x0;
-  std::vector<double> raw;
-  for (int s = 0; s < steps; ++s) {
-    c.idle_steps(1);
-    raw.push_back(c.positions()[head]);
-    t.push_back(c.time());
-  }
-  std::string csv = "t,head_sim,head_exact,head_continuum\n";
-  double worst_exact = 0, worst_cont = 0;
-  for (int s = 0; s < steps; ++s) {
-    sim.push_back((raw[s] - mean) / x0);
-    exact.push_back(ring_displacement(p, Ue, head, t[s]) / x0);
-    cont.push_back(ring_displacement(p, Uc, head, t[s]) / x0);
-    worst_exact = std::max(worst_exact, std::abs(sim.back() - exact.back()));
-    worst_cont = std::max(worst_cont, std::abs(sim.back() - cont.back()));
-    csv += format_exact(t[s]) + "," + format_exact(sim.back()) + "," + format_exact(exact.back()) + "," +
-           format_exact(cont.back()) + "\n";
-  }
-  write_file_atomic(dir / "periodic_head.csv", csv);
+  // Transients decay as (1 - dt 4 sin^2(pi/10))^n: gone by 20000 steps.
+  const HeadTrace h = periodic_head_trace(p, 20000, 3);
+  const auto& t = h.t;
+  CsvWriter csv({"t", "head_sim", "head_exact", "head_continuum"});
+  for (size_t s = 0; s < t.size(); ++s) csv.row(t[s], h.simulated[s], h.exact[s], h.continuum[s]);
+  write_file_atomic(dir / "periodic_head.csv", csv.text());
+  // The same crawler open-ended, where no closed form exists: its exact steady state is a linear solve.
+  CrawlerParams open = p;
+  open.periodic = false;
+  const double worst_open = steady_state_deviation(open, 20000);
 
   LinePlot plot;
   plot.title = "Periodic crawler, Ns = N = 10, a = x0/3, no adhesion: head position";
@@ -80,10 +50,10 @@ std::string periodic_head(const fs::path& dir, RenderSession& gl) {
   Series s_sim{"simulation", {}, {}, {}, render::series_color(1), SeriesStyle::markers};
   for (size_t i = 0; i < t.size(); i += 25) {
     s_sim.x.push_back(t[i]);
-    s_sim.y.push_back(sim[i]);
+    s_sim.y.push_back(h.simulated[i]);
   }
-  plot.series.push_back({"continuum theory u0(s, t)", t, cont, {}, render::series_color(0), SeriesStyle::lines});
-  plot.series.push_back({"exact discrete ring", t, exact, {}, render::series_color(2), SeriesStyle::dashed});
+  plot.series.push_back({"continuum theory u0(s, t)", t, h.continuum, {}, render::series_color(0), SeriesStyle::lines});
+  plot.series.push_back({"exact discrete ring", t, h.exact, {}, render::series_color(2), SeriesStyle::dashed});
   plot.series.push_back(s_sim);
   render::write_png(dir / "periodic_head.png", render::render_line_plot(gl.draw, plot, 1000, 560));
 
@@ -91,13 +61,16 @@ std::string periodic_head(const fs::path& dir, RenderSession& gl) {
   r << "### A. Periodic crawler without adhesion (paper Fig. 8)\n\n"
     << "![periodic head](periodic_head.png)\n\n"
     << "| quantity | measured | paper |\n|---|---|---|\n"
-    << "| max deviation from the exact discrete travelling wave (x0) | " << fmt("%.2e", worst_exact)
+    << "| max deviation from the exact discrete travelling wave (x0) | " << format_num("%.2e", h.worst_exact)
     << " | (not given) |\n"
-    << "| max deviation from the continuum formula (x0) | " << fmt("%.4f", worst_cont)
+    << "| max deviation from the continuum formula (x0) | " << format_num("%.4f", h.worst_continuum)
     << " | \"extremely good\" agreement |\n"
-    << "| amplitude, simulation / continuum | " << fmt("%.4f", std::abs(Ue) / std::abs(Uc)) << " | ~1 |\n\n"
+    << "| amplitude, simulation / continuum | " << format_num("%.4f", h.amplitude_ratio) << " | ~1 |\n"
+    << "| open crawler, same parameters: max deviation of any sucker from its exact steady state (x0) | "
+    << format_num("%.2e", worst_open) << " | (not given) |\n\n"
     << "The continuum formula is sampled at s/x0 = n + 1/2 (MODEL.md's k+1 phase puts spring k's phase at\n"
-    << "site k+1); the remaining gap is the discreteness of the ring and the Euler time step.\n\n";
+    << "site k+1); the remaining gap is the discreteness of the ring and the Euler time step. The open crawler's\n"
+    << "steady state has no closed form; it is the solution of an Ns x Ns complex linear system (engine/theory.h).\n\n";
   return r.str();
 }
 
@@ -106,68 +79,31 @@ std::string pulse_theory(const fs::path& dir, RenderSession& gl, const Reproduce
   std::vector<int> ns = o.quick ? std::vector<int>{6, 10, 14, 20, 28, 40}
                                 : std::vector<int>{4, 6, 8, 10, 12, 14, 16, 18, 20, 24, 28, 32, 40, 50, 60};
   const long long steps = o.quick ? 5000 : 20000;
-  const std::vector<double> eps = {1.0, INFINITY};
-  std::vector<double> v(ns.size() * eps.size()), finite(ns.size());
-  parallel_for(static_cast<int>(v.size() + ns.size()), o.jobs, [&](int job) {
-    CrawlerParams p;
-    EvalOptions opt;
-    opt.steps = steps;
-    if (job < static_cast<int>(v.size())) {
-      p.suckers = ns[static_cast<size_t>(job) / eps.size()];
-      p.periodic = true;
-      p.adhesion_eps = eps[static_cast<size_t>(job) % eps.size()];
-      PulsePolicy pulse(p);
-      v[static_cast<size_t>(job)] = evaluate(p, pulse, opt).velocity;
-    } else {
-      const size_t i = static_cast<size_t>(job) - v.size();
-      p.suckers = ns[i];
-      PulsePolicy pulse(p);
-      finite[i] = evaluate(p, pulse, opt).velocity;
-    }
-  });
-  std::string csv = "N,v_ring_eps1,v_ring_eps_inf,v_finite_eps_inf,theory_shape\n";
-  std::vector<double> shape;
-  for (size_t i = 0; i < ns.size(); ++i) {
-    CrawlerParams p;
-    p.suckers = ns[i];
-    shape.push_back(small_adhesion_speed_shape(p));
-    csv += std::to_string(ns[i]) + "," + format_exact(v[2 * i]) + "," + format_exact(v[2 * i + 1]) + "," +
-           format_exact(finite[i]) + "," + format_exact(shape.back()) + "\n";
-  }
-  write_file_atomic(dir / "pulse_theory.csv", csv);
+  const PulseTheory pt = pulse_theory_data(ns, steps, o.jobs);
+  CsvWriter csv({"N", "v_ring_eps1", "v_ring_eps_inf", "v_finite_eps_inf", "theory_shape"});
+  for (size_t i = 0; i < ns.size(); ++i)
+    csv.row(ns[i], pt.crawlers[0].velocity[i], pt.crawlers[1].velocity[i], pt.crawlers[2].velocity[i], pt.shape[i]);
+  write_file_atomic(dir / "pulse_theory.csv", csv.text());
 
   std::ostringstream r;
   r << "### B. Pulse policy against the small-adhesion theory (paper Fig. 9)\n\n";
-  const double theory_peak = small_adhesion_optimal_wavelength(CrawlerParams{});
   r << "| crawler | N at the fastest pulse | theory N_max = 2 pi sqrt(kappa/(omega zeta0)) |\n|---|---|---|\n";
-  const char* names[] = {"periodic, eps = 1", "periodic, eps = inf", "finite, eps = inf"};
-  for (int k = 0; k < 3; ++k) {
-    std::vector<double> y;
-    for (size_t i = 0; i < ns.size(); ++i) y.push_back(k < 2 ? v[2 * i + static_cast<size_t>(k)] : finite[i]);
-    size_t best = 0;
-    for (size_t i = 1; i < y.size(); ++i)
-      if (y[i] > y[best]) best = i;
+  for (size_t k = 0; k < pt.crawlers.size(); ++k) {
+    const PulseTheory::Crawler& c = pt.crawlers[k];
+    const std::vector<double>& y = c.velocity;
+    const size_t best = c.fastest;
     LinePlot plot;
-    plot.title = std::string("Pulse policy, ") + names[k] + ": speed vs N";
+    plot.title = "Pulse policy, " + c.name + ": speed vs N";
     plot.x_label = "N = Ns";
     plot.y_label = "vbar (x0 per unit time)";
-    std::vector<double> x(ns.begin(), ns.end()), fine_n, scaled;
-    // The theory is smooth in N: draw it on a fine grid, scaled so its peak meets the simulation's.
-    double fine_max = 0;
-    for (int j = 0; j <= 200; ++j) {
-      const double n = ns.front() + (ns.back() - ns.front()) * j / 200.0;
-      fine_n.push_back(n);
-      scaled.push_back(small_adhesion_speed_shape(CrawlerParams{}, n));
-      fine_max = std::max(fine_max, scaled.back());
-    }
-    for (double& s : scaled) s *= y[best] / fine_max;
+    const std::vector<double> x(ns.begin(), ns.end());
     plot.series.push_back({"simulation", x, y, {}, render::series_color(1), SeriesStyle::markers});
-    plot.series.push_back({"theory w/sqrt(1+w^4), scaled to the peak", fine_n, scaled, {}, render::series_color(0),
+    plot.series.push_back({"theory w/sqrt(1+w^4), scaled to the peak", c.theory_n, c.theory_scaled, {}, render::series_color(0),
                            SeriesStyle::lines});
     const std::string file = k == 0 ? "pulse_theory_eps1.png" : (k == 1 ? "pulse_theory_eps_inf.png" : "pulse_finite.png");
     render::write_png(dir / file, render::render_line_plot(gl.draw, plot, 900, 560));
-    r << "| " << names[k] << " | " << ns[best] << " (vbar " << fmt("%.4g", y[best]) << ") | " << fmt("%.1f", theory_peak)
-      << " |\n";
+    r << "| " << c.name << " | " << ns[best] << " (vbar " << format_num("%.4g", y[best]) << ") | "
+      << format_num("%.1f", pt.theory_peak) << " |\n";
   }
   r << "\n![eps = 1](pulse_theory_eps1.png) ![eps = inf](pulse_theory_eps_inf.png) ![finite](pulse_finite.png)\n\n"
     << "The paper: the pulse has the theory's qualitative shape (a maximum in N and a decay for large N),\n"
@@ -199,30 +135,23 @@ std::string periodicity_importance(const fs::path& dir, RenderSession& gl, const
   ro.steps = o.quick ? 5000 : 20000;
   ro.seeds = o.quick ? 2 : 5;
   ro.seed = o.seed;
-  std::vector<std::vector<double>> importance(wavelengths.size() * policies.size());
-  parallel_for(static_cast<int>(importance.size()), o.jobs, [&](int job) {
-    const size_t w = static_cast<size_t>(job) / policies.size(), k = static_cast<size_t>(job) % policies.size();
-    CrawlerParams p;
-    p.suckers = ns;
-    p.wavelength = wavelengths[w];
-    std::unique_ptr<Controller> policy;
-    if (k < fixed.size()) {
-      policy = make_fixed_policy(fixed[k], p);
-    } else {
-      const RunResult& r = runs[w][k - fixed.size()];
-      policy = std::make_unique<GreedyController>(r.best_policy().policy, policies[k]);
+  std::vector<std::vector<PolicyMaker>> makers(wavelengths.size());
+  for (size_t w = 0; w < wavelengths.size(); ++w)
+    for (size_t k = 0; k < policies.size(); ++k) {
+      if (k < fixed.size()) {
+        makers[w].push_back([name = fixed[k]](const CrawlerParams& p) { return make_fixed_policy(name, p); });
+      } else {
+        const RunResult& run = runs[w][k - fixed.size()];
+        makers[w].push_back([&run, name = policies[k]](const CrawlerParams&) -> std::unique_ptr<Controller> {
+          return std::make_unique<GreedyController>(run.best_policy().policy, name);
+        });
+      }
     }
-    std::vector<double> drop;
-    const SpeedStats intact = speed_under_failures(p, *policy, 0, {}, ro);
-    for (int i = 0; i < ns; ++i) {
-      const SpeedStats s = speed_under_failures(p, *policy, 0, {i}, ro);
-      drop.push_back(intact.mean != 0 ? 1.0 - s.mean / intact.mean : NAN);
-    }
-    importance[static_cast<size_t>(job)] = drop;
-  });
-  std::string csv = "policy,N";
-  for (int i = 0; i < ns; ++i) csv += ",drop_sucker_" + std::to_string(i);
-  csv += ",most_important\n";
+  const PeriodicityImportance imp = periodicity_importance_data(ns, wavelengths, policies, makers, ro, o.jobs);
+  std::vector<std::string> header = {"policy", "N"};
+  for (int i = 0; i < ns; ++i) header.push_back("drop_sucker_" + std::to_string(i));
+  header.push_back("most_important");
+  CsvWriter csv(header);
   std::ostringstream r;
   r << "### C. CPG periodicity N != Ns and sucker importance (paper Fig. 10)\n\n"
     << "Speed drop when one sucker alone fails (random actions), Ns = 12; the sucker whose failure costs most.\n"
@@ -236,25 +165,20 @@ std::string periodicity_importance(const fs::path& dir, RenderSession& gl, const
   for (size_t w = 0; w < wavelengths.size(); ++w) {
     r << "| " << wavelengths[w] << " |";
     for (size_t k = 0; k < policies.size(); ++k) {
-      const auto& d = importance[w * policies.size() + k];
-      int best = 0;
-      for (int i = 1; i < ns; ++i)
-        if (d[static_cast<size_t>(i)] > d[static_cast<size_t>(best)]) best = i;
+      const SuckerImportance& cell = imp.at(w, k);
+      const int best = cell.most_important;
       r << " " << (best == ns - 1 ? std::string("head") : "sucker " + std::to_string(best)) << " |";
       if (k >= fixed.size()) {
         (wavelengths[w] >= ns ? cells_long : cells_short) += 1;
         if (best == ns - 1) (wavelengths[w] >= ns ? head_when_long : head_when_short) += 1;
       }
-      csv += csv_field(policies[k]) + "," + std::to_string(wavelengths[w]);
-      // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on "," + std::string temporaries.
-      for (double x : d) csv.append(",").append(format_exact(x));
-      csv.append(",").append(std::to_string(best)).append("\n");
+      csv.field(policies[k]).field(wavelengths[w]).fields(cell.drop).field(best).end_row();
     }
     r << "\n";
   }
   r << "\nLearned policies with the head most important: " << head_when_long << " of " << cells_long
     << " for N >= Ns, " << head_when_short << " of " << cells_short << " for N < Ns.\n";
-  write_file_atomic(dir / "periodicity_importance.csv", csv);
+  write_file_atomic(dir / "periodicity_importance.csv", csv.text());
   for (size_t k = 0; k < policies.size(); ++k) {
     render::HeatMap m;
     m.title = "Speed drop when one sucker fails, " + policies[k] + ", Ns = 12";
@@ -266,7 +190,7 @@ std::string periodicity_importance(const fs::path& dir, RenderSession& gl, const
     m.cols = ns;
     for (size_t w = 0; w < wavelengths.size(); ++w) {
       m.row_labels.push_back("N = " + std::to_string(wavelengths[w]));
-      for (double x : importance[w * policies.size() + k]) m.values.push_back(x);
+      for (double x : imp.at(w, k).drop) m.values.push_back(x);
     }
     for (int i = 0; i < ns; ++i) m.col_labels.push_back(std::to_string(i));
     const std::string file = "periodicity_importance_" + tag + ".png";

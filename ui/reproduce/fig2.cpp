@@ -9,6 +9,7 @@
 #include "render/plot.h"
 #include "render/png_sink.h"
 #include "ui/cli.h"
+#include "ui/reproduce/fig2_data.h"
 #include "ui/reproduce/reproduce.h"
 #include "ui/reproduce/runs.h"
 
@@ -22,43 +23,23 @@ using render::SeriesStyle;
 namespace {
 
 // One plot per run: x is the episode counted over the whole run (attempts, then exploration).
-LinePlot curve_plot(const RunResult& run, const std::vector<CurveRow>& curve) {
+LinePlot curve_plot(const RunResult& run, const Fig2Curve& curve) {
   LinePlot p;
   p.title = "Fig. 2: learning curve, " + arch_label(run.params.arch) + ", Ns = 12";
   p.x_label = "episode (all attempts, then policy exploration)";
   p.y_label = "G = mean over states of max_a Q";
-  const size_t tables = curve.empty() ? 0 : curve.front().g.size();
-  std::vector<Series> parts;  // one per (phase/attempt, table)
-  int key = -1;
-  double plateau_x = NAN;
-  for (size_t e = 0; e < curve.size(); ++e) {
-    const CurveRow& row = curve[e];
-    const int k = row.phase == TrainPhase::training ? row.attempt : 0;
-    if (k != key) {
-      if (row.phase == TrainPhase::exploration) plateau_x = static_cast<double>(e);
-      key = k;
-      for (size_t t = 0; t < tables; ++t) {
-        std::string label;
-        if (t == 0) label = k > 0 ? "training, attempt " + std::to_string(k) : "policy exploration";
-        if (t == 0 && tables > 1) label += " (" + std::to_string(tables) + " tables)";
-        parts.push_back({label, {}, {}, {}, render::series_color(k > 0 ? k - 1 : 5), SeriesStyle::lines});
-      }
-    }
-    for (size_t t = 0; t < tables; ++t) {
-      Series& s = parts[parts.size() - tables + t];
-      s.x.push_back(static_cast<double>(e + 1));
-      s.y.push_back(row.g[t]);
+  for (const CurveSegment& seg : curve.segments) {
+    const int k = seg.attempt;
+    for (size_t t = 0; t < seg.g.size(); ++t) {
+      std::string label;
+      if (t == 0) label = k > 0 ? "training, attempt " + std::to_string(k) : "policy exploration";
+      if (t == 0 && seg.g.size() > 1) label += " (" + std::to_string(seg.g.size()) + " tables)";
+      p.series.push_back({label, seg.episode, seg.g[t], {}, render::series_color(k > 0 ? k - 1 : 5), SeriesStyle::lines});
     }
   }
-  p.series = parts;
-  if (std::isfinite(plateau_x)) {
-    double lo = INFINITY, hi = -INFINITY;
-    for (const auto& r : curve)
-      for (double g : r.g) {
-        lo = std::min(lo, g);
-        hi = std::max(hi, g);
-      }
-    p.series.push_back({"end of training (plateau or last attempt)", {plateau_x, plateau_x}, {lo, hi}, {},
+  if (std::isfinite(curve.plateau_episode)) {
+    const double x = curve.plateau_episode;
+    p.series.push_back({"end of training (plateau or last attempt)", {x, x}, {curve.g_min, curve.g_max}, {},
                         render::rgb(0xd62728), SeriesStyle::dashed});
   }
   return p;
@@ -76,22 +57,20 @@ void reproduce_fig2(const ReproduceOptions& o, RenderSession& gl) {
   r << "## Fig. 2: the training protocol (Ns = 12)\n\n"
     << "| architecture | steps per episode (first attempt) | attempts | plateau at episode | training + exploration steps | "
        "wall seconds |\n|---|---|---|---|---|---|\n";
-  std::string csv = "arch,attempts,converged_episode,steps_per_episode,learning_steps\n";
+  CsvWriter csv({"arch", "attempts", "converged_episode", "steps_per_episode", "learning_steps"});
   for (const auto& run : runs) {
-    const auto curve = read_learning_curve(run.dir);
+    const Fig2Curve curve = fig2_curve(read_learning_curve(run.dir));
     const std::string tag = file_tag(arch_label(run.params.arch));
     // The run's own learning_curve.csv is the data; a copy sits beside the plot.
     write_file_atomic(dir / ("fig2_curve_" + tag + ".csv"), read_file(run.dir / "learning_curve.csv"));
     render::write_png(dir / ("fig2_curve_" + tag + ".png"), render::render_line_plot(gl.draw, curve_plot(run, curve), 1000, 560));
-    const long long steps = curve.empty() ? 0 : curve.front().steps;
+    const long long steps = curve.steps_per_episode;
     r << "| " << arch_label(run.params.arch) << " | " << steps << " | " << run.attempts << " | "
       << (run.converged_episode > 0 ? std::to_string(run.converged_episode) : std::string("none")) << " | "
       << run.learning_steps << " | " << format_num("%.1f", run.learning_seconds) << " |\n";
-    csv.append(arch_label(run.params.arch)).append(",").append(std::to_string(run.attempts)).append(",");
-    csv.append(std::to_string(run.converged_episode)).append(",").append(std::to_string(steps)).append(",");
-    csv.append(std::to_string(run.learning_steps)).append("\n");
+    csv.row(arch_label(run.params.arch), run.attempts, run.converged_episode, steps, run.learning_steps);
   }
-  write_file_atomic(dir / "fig2.csv", csv);
+  write_file_atomic(dir / "fig2.csv", csv.text());
   r << "\nThe paper: G rises and flattens; without a plateau by episode 1500 the protocol restarts with\n"
     << "longer episodes; at the plateau (about episode 1000-1500) the exploration phase raises alpha and\n"
     << "epsilon a little and stores one policy per episode without leaving the plateau.\n\n";

@@ -5,13 +5,10 @@
 
 #include "io/csv.h"
 #include "io/atomic_file.h"
-#include "engine/random.h"
-#include "learning/evaluation.h"
-#include "learning/fixed_policies.h"
-#include "learning/parallel.h"
 #include "render/plot.h"
 #include "render/png_sink.h"
 #include "ui/cli.h"
+#include "ui/reproduce/fig3_data.h"
 #include "ui/reproduce/reproduce.h"
 #include "ui/reproduce/runs.h"
 
@@ -23,43 +20,6 @@ using render::Series;
 using render::SeriesStyle;
 
 namespace {
-
-// Reference policies: their speed at each Ns (random ones averaged over seeds).
-struct References {
-  std::vector<double> random, semi_random, pulse;
-};
-
-References reference_speeds(const std::vector<int>& ns, const ReproduceOptions& o) {
-  const std::vector<std::string> names = {"random", "semi-random", "pulse"};
-  const int seeds = o.quick ? 2 : 5;
-  std::vector<double> v(ns.size() * names.size() * static_cast<size_t>(seeds));
-  parallel_for(static_cast<int>(v.size()), o.jobs, [&](int job) {
-    const size_t j = static_cast<size_t>(job);
-    CrawlerParams p;
-    p.suckers = ns[j / (names.size() * seeds)];
-    auto policy = make_fixed_policy(names[(j / seeds) % names.size()], p);
-    EvalOptions opt;
-    opt.seed = derive_seed(o.seed ^ 0xF163u, j);
-    v[j] = evaluate(p, *policy, opt).velocity;
-  });
-  References r;
-  std::vector<double>* out[] = {&r.random, &r.semi_random, &r.pulse};
-  for (size_t i = 0; i < ns.size(); ++i)
-    for (size_t k = 0; k < names.size(); ++k) {
-      double sum = 0;
-      for (int s = 0; s < seeds; ++s) sum += v[(i * names.size() + k) * seeds + static_cast<size_t>(s)];
-      out[k]->push_back(sum / seeds);
-    }
-  return r;
-}
-
-// Index of the largest value (the first of equals).
-size_t argmax(const std::vector<double>& y) {
-  size_t b = 0;
-  for (size_t i = 1; i < y.size(); ++i)
-    if (y[i] > y[b]) b = i;
-  return b;
-}
 
 void add_references(LinePlot& plot, const std::vector<int>& ns, const References& ref) {
   const std::vector<double> x(ns.begin(), ns.end());
@@ -102,31 +62,24 @@ void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   const auto runs = ensure_runs(specs, o);
   Progress progress;
   progress.done("fig3: reference policies");
-  const References ref = reference_speeds(ns, o);
+  const References ref = reference_speeds(ns, o.quick ? 2 : 5, o.seed, o.jobs);
 
-  std::string csv = "arch,centers,suckers,best_mean,best_std,best_count,best_velocity,unique_policies,converged_episode,"
-                    "learning_steps\n";
+  CsvWriter csv({"arch", "centers", "suckers", "best_mean", "best_std", "best_count", "best_velocity", "unique_policies",
+                 "converged_episode", "learning_steps"});
   // Wall times go to their own file: every other data file is identical for any --jobs.
-  std::string times = "arch,centers,suckers,learning_seconds,eval_seconds\n";
+  CsvWriter times({"arch", "centers", "suckers", "learning_seconds", "eval_seconds"});
   for (const auto& r : runs) {
-    csv.append(arch_name(r.params.arch.kind)).append(",").append(std::to_string(r.params.arch.centers));
-    csv.append(",").append(std::to_string(r.params.crawler.suckers)).append(",").append(format_exact(r.best.mean));
-    csv.append(",").append(format_exact(r.best.std)).append(",").append(std::to_string(r.best.count));
-    csv.append(",").append(format_exact(r.best_policy().velocity));
-    csv.append(",").append(std::to_string(r.policies.policies().size()));
-    csv.append(",").append(std::to_string(r.converged_episode)).append(",").append(std::to_string(r.learning_steps)).append("\n");
-    times.append(arch_name(r.params.arch.kind)).append(",").append(std::to_string(r.params.arch.centers)).append(",");
-    times.append(std::to_string(r.params.crawler.suckers)).append(",").append(format_num("%.3f", r.learning_seconds));
-    times.append(",").append(format_num("%.3f", r.eval_seconds)).append("\n");
+    const std::string_view arch = arch_name(r.params.arch.kind);
+    csv.row(arch, r.params.arch.centers, r.params.crawler.suckers, r.best.mean, r.best.std, r.best.count,
+            r.best_policy().velocity, r.policies.policies().size(), r.converged_episode, r.learning_steps);
+    times.row(arch, r.params.arch.centers, r.params.crawler.suckers, format_num("%.3f", r.learning_seconds),
+              format_num("%.3f", r.eval_seconds));
   }
-  write_file_atomic(dir / "fig3.csv", csv);
-  write_file_atomic(dir / "timings.csv", times);
-  std::string rcsv = "suckers,random,semi_random,pulse\n";
-  for (size_t i = 0; i < ns.size(); ++i) {
-    rcsv.append(std::to_string(ns[i])).append(",").append(format_exact(ref.random[i]));
-    rcsv.append(",").append(format_exact(ref.semi_random[i])).append(",").append(format_exact(ref.pulse[i])).append("\n");
-  }
-  write_file_atomic(dir / "references.csv", rcsv);
+  write_file_atomic(dir / "fig3.csv", csv.text());
+  write_file_atomic(dir / "timings.csv", times.text());
+  CsvWriter rcsv({"suckers", "random", "semi_random", "pulse"});
+  for (size_t i = 0; i < ns.size(); ++i) rcsv.row(ns[i], ref.random[i], ref.semi_random[i], ref.pulse[i]);
+  write_file_atomic(dir / "references.csv", rcsv.text());
 
   // One series per (architecture, K): best-250 mean with its standard deviation as error bar.
   auto series_of = [&](ArchKind kind, int centers, int color, SeriesStyle style, double shift) {

@@ -6,15 +6,11 @@
 #include "io/csv.h"
 #include "io/atomic_file.h"
 #include "engine/local_state.h"
-#include "learning/evaluation.h"
-#include "learning/greedy_policy.h"
-#include "learning/parallel.h"
-#include "learning/robustness.h"
-#include "learning/visits.h"
 #include "render/category_plot.h"
 #include "render/plot.h"
 #include "render/png_sink.h"
 #include "ui/cli.h"
+#include "ui/reproduce/fig4_data.h"
 #include "ui/reproduce/reproduce.h"
 #include "ui/reproduce/runs.h"
 
@@ -26,11 +22,6 @@ using render::Series;
 using render::SeriesStyle;
 
 namespace {
-
-struct Analysis {
-  RobustnessReport robust;
-  VisitMap visits;
-};
 
 void write_visit_maps(const fs::path& dir, RenderSession& gl, const ArchSpec& a, const VisitMap& v) {
   const int n = v.suckers;
@@ -52,8 +43,7 @@ void write_visit_maps(const fs::path& dir, RenderSession& gl, const ArchSpec& a,
       for (int i = 0; i < n; ++i) {
         const double x = src[static_cast<size_t>(i * kNamedStates + s)];
         // States a sucker cannot be in (inner states at the ends, end states inside) stay blank.
-        const bool possible = s < 4 ? (i > 0 && i < n - 1) : (s < 6 ? i == 0 : i == n - 1);
-        m.values.push_back(possible ? x : NAN);
+        m.values.push_back(can_be_in_state(n, i, s) ? x : NAN);
       }
     }
     for (int i = 0; i < n; ++i) m.col_labels.push_back(std::to_string(i));
@@ -71,53 +61,34 @@ void reproduce_fig4(const ReproduceOptions& o, RenderSession& gl) {
   const auto runs = ensure_runs(specs, o);
   Progress progress;
   progress.done("fig4: robustness of the best Ns = 12 policies");
-  std::vector<Analysis> an(runs.size());
-  parallel_for(static_cast<int>(runs.size()), o.jobs, [&](int i) {
-    const RunResult& r = runs[static_cast<size_t>(i)];
-    RobustnessOptions ro;
-    ro.seeds = o.quick ? 3 : 5;
-    ro.seed = o.seed;
-    GreedyController c(r.best_policy().policy, arch_label(r.params.arch));
-    an[static_cast<size_t>(i)].robust = analyse_robustness(r.params.crawler, c, ro);
-    Recorder rec(r.params.crawler.suckers, r.params.crawler.suckers - 1);
-    EvalOptions eo;
-    eo.recorder = &rec;
-    evaluate(r.params.crawler, c, eo);
-    an[static_cast<size_t>(i)].visits = visit_map(rec);
-  });
+  std::vector<LabelledPolicy> policies;
+  for (const auto& r : runs) policies.push_back({arch_label(r.params.arch), r.params.crawler, r.best_policy().policy});
+  const std::vector<Fig4Policy> an = fig4_data(policies, o.quick ? 3 : 5, o.seed, o.jobs);
 
   const int ns = runs.front().params.crawler.suckers;
   std::vector<std::string> labels;
-  for (const auto& r : runs) labels.push_back(arch_label(r.params.arch));
+  for (const auto& x : an) labels.push_back(x.label);
   // Data: one CSV per panel, one row per architecture (or per architecture and x).
-  std::string a_csv = "arch,failing,mean,std\n", c_csv = "arch,sucker,mean,std,importance\n",
-              s_csv = "arch,intact,relative_one_failure,most_important,head_drop\n",
-              e_csv = "arch,sucker,state,frequency,adhesion_prob\n";
+  CsvWriter a_csv({"arch", "failing", "mean", "std"}), c_csv({"arch", "sucker", "mean", "std", "importance"}),
+      s_csv({"arch", "intact", "relative_one_failure", "most_important", "head_drop"}),
+      e_csv({"arch", "sucker", "state", "frequency", "adhesion_prob"});
   for (size_t k = 0; k < runs.size(); ++k) {
     const auto& rb = an[k].robust;
-    for (size_t f = 0; f < rb.by_failures.size(); ++f) {
-      a_csv.append(labels[k]).append(",").append(std::to_string(f)).append(",").append(format_exact(rb.by_failures[f].mean));
-      a_csv.append(",").append(format_exact(rb.by_failures[f].std)).append("\n");
-    }
-    for (size_t i = 0; i < rb.by_sucker.size(); ++i) {
-      c_csv.append(labels[k]).append(",").append(std::to_string(i)).append(",").append(format_exact(rb.by_sucker[i].mean));
-      c_csv.append(",").append(format_exact(rb.by_sucker[i].std)).append(",").append(format_exact(rb.importance[i])).append("\n");
-    }
-    s_csv.append(labels[k]).append(",").append(format_exact(rb.intact.mean)).append(",");
-    s_csv.append(format_exact(rb.relative_one_failure)).append(",").append(std::to_string(rb.most_important));
-    s_csv.append(",").append(format_exact(rb.head_drop)).append("\n");
+    for (size_t f = 0; f < rb.by_failures.size(); ++f) a_csv.row(labels[k], f, rb.by_failures[f].mean, rb.by_failures[f].std);
+    for (size_t i = 0; i < rb.by_sucker.size(); ++i)
+      c_csv.row(labels[k], i, rb.by_sucker[i].mean, rb.by_sucker[i].std, rb.importance[i]);
+    s_csv.row(labels[k], rb.intact.mean, rb.relative_one_failure, rb.most_important, rb.head_drop);
     const auto& v = an[k].visits;
     for (int i = 0; i < v.suckers; ++i)
       for (int s = 0; s < kNamedStates; ++s) {
         const size_t j = static_cast<size_t>(i * kNamedStates + s);
-        e_csv.append(labels[k]).append(",").append(std::to_string(i)).append(",").append(csv_field(named_state_name(s)));
-        e_csv.append(",").append(format_exact(v.frequency[j])).append(",").append(format_exact(v.adhesion_prob[j])).append("\n");
+        e_csv.row(labels[k], i, named_state_name(s), v.frequency[j], v.adhesion_prob[j]);
       }
   }
-  write_file_atomic(dir / "fig4a_failures.csv", a_csv);
-  write_file_atomic(dir / "fig4c_importance.csv", c_csv);
-  write_file_atomic(dir / "fig4_summary.csv", s_csv);
-  write_file_atomic(dir / "fig4e_visits.csv", e_csv);
+  write_file_atomic(dir / "fig4a_failures.csv", a_csv.text());
+  write_file_atomic(dir / "fig4c_importance.csv", c_csv.text());
+  write_file_atomic(dir / "fig4_summary.csv", s_csv.text());
+  write_file_atomic(dir / "fig4e_visits.csv", e_csv.text());
 
   LinePlot a;
   a.title = "Fig. 4a: speed vs number of failing suckers (random actions), Ns = 12";

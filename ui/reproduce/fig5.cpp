@@ -4,11 +4,11 @@
 
 #include "io/csv.h"
 #include "io/atomic_file.h"
-#include "learning/redundancy.h"
 #include "render/category_plot.h"
 #include "render/plot.h"
 #include "render/png_sink.h"
 #include "ui/cli.h"
+#include "ui/reproduce/fig5_data.h"
 #include "ui/reproduce/reproduce.h"
 #include "ui/reproduce/runs.h"
 
@@ -25,27 +25,25 @@ void reproduce_fig5(const ReproduceOptions& o, RenderSession& gl) {
   const auto runs = ensure_runs(ns12_specs(o.quick), o);
   Progress progress;
   progress.done("fig5: redundancy of the learned policies");
+  std::vector<Fig5Row> rows;
+  for (const auto& run : runs) rows.push_back(fig5_row(arch_label(run.params.arch), run.policies));
   std::vector<std::string> labels;
   std::vector<double> unique, frequent;
-  std::string csv = "arch,stored,unique_policies,most_frequent_multiplicity,most_frequent_velocity,best_velocity,best_multiplicity\n";
-  std::string hcsv = "arch,bin_center,stored,unique\n";
+  CsvWriter csv({"arch", "stored", "unique_policies", "most_frequent_multiplicity", "most_frequent_velocity",
+                 "best_velocity", "best_multiplicity"});
+  CsvWriter hcsv({"arch", "bin_center", "stored", "unique"});
   std::ostringstream r;
   r << "## Fig. 5: redundancy of the learned policies (Ns = 12)\n\n";
-  for (const auto& run : runs) {
-    const auto& ps = run.policies.policies();
-    const auto& mf = ps[static_cast<size_t>(run.policies.most_frequent())];
-    const auto& best = run.best_policy();
-    labels.push_back(arch_label(run.params.arch));
-    unique.push_back(static_cast<double>(ps.size()));
-    frequent.push_back(mf.multiplicity);
-    csv.append(labels.back()).append(",").append(std::to_string(run.policies.total())).append(",");
-    csv.append(std::to_string(ps.size())).append(",").append(std::to_string(mf.multiplicity)).append(",");
-    csv.append(format_exact(mf.velocity)).append(",").append(format_exact(best.velocity)).append(",");
-    csv.append(std::to_string(best.multiplicity)).append("\n");
+  for (const Fig5Row& row : rows) {
+    labels.push_back(row.label);
+    unique.push_back(static_cast<double>(row.unique));
+    frequent.push_back(row.most_frequent_multiplicity);
+    csv.row(row.label, row.stored, row.unique, row.most_frequent_multiplicity, row.most_frequent_velocity,
+            row.best_velocity, row.best_multiplicity);
 
-    const SpeedHistogram h = speed_histogram(run.policies, 30);
+    const SpeedHistogram& h = row.histogram;
     LinePlot p;
-    p.title = "Fig. 5: speeds of the " + std::to_string(run.policies.total()) + " stored policies, " + labels.back();
+    p.title = "Fig. 5: speeds of the " + std::to_string(row.stored) + " stored policies, " + row.label;
     p.x_label = "vbar (x0 per unit time)";
     p.y_label = "policies per bin";
     p.series.push_back({"stored (with multiplicity)", h.centers, {}, {}, render::series_color(1), SeriesStyle::bars});
@@ -53,13 +51,12 @@ void reproduce_fig5(const ReproduceOptions& o, RenderSession& gl) {
     for (size_t b = 0; b < h.centers.size(); ++b) {
       p.series[0].y.push_back(h.stored[b]);
       p.series[1].y.push_back(h.unique[b]);
-      hcsv.append(labels.back()).append(",").append(format_exact(h.centers[b])).append(",");
-      hcsv.append(std::to_string(h.stored[b])).append(",").append(std::to_string(h.unique[b])).append("\n");
+      hcsv.row(row.label, h.centers[b], h.stored[b], h.unique[b]);
     }
-    render::write_png(dir / ("fig5_histogram_" + file_tag(labels.back()) + ".png"), render::render_line_plot(gl.draw, p, 900, 520));
+    render::write_png(dir / ("fig5_histogram_" + file_tag(row.label) + ".png"), render::render_line_plot(gl.draw, p, 900, 520));
   }
-  write_file_atomic(dir / "fig5.csv", csv);
-  write_file_atomic(dir / "fig5_histograms.csv", hcsv);
+  write_file_atomic(dir / "fig5.csv", csv.text());
+  write_file_atomic(dir / "fig5_histograms.csv", hcsv.text());
   render::write_png(dir / "fig5a_counts.png",
                     render::render_line_plot(gl.draw,
                                              render::category_bars("Fig. 5a: distinct policies and multiplicity of the most frequent",
@@ -68,12 +65,9 @@ void reproduce_fig5(const ReproduceOptions& o, RenderSession& gl) {
                                              1000, 560));
   r << "![counts](fig5a_counts.png)\n\n"
     << "| architecture | stored | distinct | most frequent stored | its vbar | best vbar |\n|---|---|---|---|---|---|\n";
-  for (size_t k = 0; k < runs.size(); ++k) {
-    const auto& ps = runs[k].policies.policies();
-    const auto& mf = ps[static_cast<size_t>(runs[k].policies.most_frequent())];
-    r << "| " << labels[k] << " | " << runs[k].policies.total() << " | " << ps.size() << " | " << mf.multiplicity << " | "
-      << format_num("%.5f", mf.velocity) << " | " << format_num("%.5f", runs[k].best_policy().velocity) << " |\n";
-  }
+  for (const Fig5Row& row : rows)
+    r << "| " << row.label << " | " << row.stored << " | " << row.unique << " | " << row.most_frequent_multiplicity << " | "
+      << format_num("%.5f", row.most_frequent_velocity) << " | " << format_num("%.5f", row.best_velocity) << " |\n";
   r << "\nThe paper (501 stored): central converges 116 times to its best policy and stores 384 other\n"
     << "policies that are only slightly slower; sucker agents store fewer distinct policies, with large\n"
     << "peaks at the best one and a few much slower ones near zero speed.\n\n";

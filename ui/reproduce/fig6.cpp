@@ -6,18 +6,13 @@
 
 #include "io/npy.h"
 #include "io/csv.h"
-#include "engine/random.h"
-#include "learning/evaluation.h"
-#include "learning/greedy_policy.h"
-#include "learning/parallel.h"
-#include "learning/redundancy.h"
-#include "learning/visits.h"
 #include "render/category_plot.h"
 #include "render/kymograph_scene.h"
 #include "render/plot.h"
 #include "render/png_sink.h"
 #include "render/render_target.h"
 #include "ui/cli.h"
+#include "ui/reproduce/fig6_data.h"
 #include "ui/reproduce/reproduce.h"
 #include "ui/reproduce/runs.h"
 
@@ -28,13 +23,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int kWindow = 1300;  // kymograph steps shown: two CPG periods (2 pi / omega / dt = 628 steps each)
-
-struct Played {
-  std::string label, tag;
-  double velocity = 0, band_velocity = NAN;
-  std::size_t words = 0;
-  std::unique_ptr<Recorder> rec;
-};
 
 void draw_kymograph_png(const fs::path& file, RenderSession& gl, const Recorder& rec, const std::string& title, double dt) {
   // The first kWindow steps of the recording, as their own recorder-free channels.
@@ -62,42 +50,29 @@ void reproduce_fig6(const ReproduceOptions& o, RenderSession& gl) {
   Progress progress;
   progress.done("fig6: kymographs, spring words, band velocity");
   const CrawlerParams crawler = runs.front().params.crawler;
-  // The random deterministic policy: one random action word per state of a single centre.
-  const GreedyPolicy random_policy = random_greedy_policy({ArchKind::central, crawler.suckers, 1}, derive_seed(o.seed, 0xF166u));
-  std::vector<Played> played(runs.size() + 1);
-  parallel_for(static_cast<int>(played.size()), o.jobs, [&](int i) {
-    Played& p = played[static_cast<size_t>(i)];
-    const bool random = i == static_cast<int>(runs.size());
-    const GreedyPolicy& policy = random ? random_policy : runs[static_cast<size_t>(i)].best_policy().policy;
-    p.label = random ? "random deterministic" : arch_label(runs[static_cast<size_t>(i)].params.arch);
-    p.tag = file_tag(p.label);
-    GreedyController c(policy, p.label);
-    p.rec = std::make_unique<Recorder>(crawler.suckers, crawler.suckers - 1);
-    EvalOptions eo;
-    eo.recorder = p.rec.get();
-    p.velocity = evaluate(crawler, c, eo).velocity;
-    p.words = distinct_spring_words(*p.rec);
-    p.band_velocity = compression_band_velocity(*p.rec, crawler.dt);
-  });
-  const double cpg = crawler.omega * wavelength_of(crawler) / (2 * M_PI);
+  std::vector<std::pair<std::string, GreedyPolicy>> learned;
+  for (const auto& r : runs) learned.emplace_back(arch_label(r.params.arch), r.best_policy().policy);
+  const Fig6Data data = fig6_data(crawler, learned, o.seed, o.jobs);
+  const auto& played = data.policies;
+  const double cpg = data.cpg_velocity;
 
-  std::string csv = "policy,velocity,distinct_spring_words,band_velocity,cpg_velocity\n";
+  CsvWriter csv({"policy", "velocity", "distinct_spring_words", "band_velocity", "cpg_velocity"});
   std::vector<std::string> labels;
   std::vector<double> words, bands;
   for (const auto& p : played) {
-    csv.append(csv_field(p.label)).append(",").append(format_exact(p.velocity)).append(",").append(std::to_string(p.words));
-    csv.append(",").append(format_exact(p.band_velocity)).append(",").append(format_exact(cpg)).append("\n");
+    const std::string tag = file_tag(p.label);
+    csv.row(p.label, p.velocity, p.words, p.band_velocity, cpg);
     labels.push_back(p.label);
     words.push_back(static_cast<double>(p.words));
     bands.push_back(std::isfinite(p.band_velocity) ? p.band_velocity : 0);
-    draw_kymograph_png(dir / ("fig6a_kymograph_" + p.tag + ".png"), gl, *p.rec,
+    draw_kymograph_png(dir / ("fig6a_kymograph_" + tag + ".png"), gl, *p.rec,
                        "Fig. 6a: " + p.label + ", Ns = 12 (vbar " + format_num("%.4f", p.velocity) + ")", crawler.dt);
     const size_t n = static_cast<size_t>(kWindow);
-    write_npy<std::uint8_t>(dir / ("fig6a_spring_bits_" + p.tag + ".npy"),
+    write_npy<std::uint8_t>(dir / ("fig6a_spring_bits_" + tag + ".npy"),
                             std::span(p.rec->spring_bits()).first(n * static_cast<size_t>(p.rec->springs())),
                             {n, static_cast<size_t>(p.rec->springs())});
   }
-  write_file_atomic(dir / "fig6.csv", csv);
+  write_file_atomic(dir / "fig6.csv", csv.text());
   render::write_png(dir / "fig6b_spring_words.png",
                     render::render_line_plot(gl.draw,
                                              render::category_bars("Fig. 6b: distinct global spring words in 20000 steps (of 2048)",
@@ -121,7 +96,7 @@ void reproduce_fig6(const ReproduceOptions& o, RenderSession& gl) {
     << "time (CPG: 0.19099); the random deterministic policy shows no clear band; the best central policy\n"
     << "visits only 26 of the 2048 spring words, every other policy more.\n\n"
     << "![words](fig6b_spring_words.png)\n![bands](fig6c_band_velocity.png)\n\n";
-  for (const auto& p : played) r << "![" << p.label << "](fig6a_kymograph_" << p.tag << ".png)\n";
+  for (const auto& p : played) r << "![" << p.label << "](fig6a_kymograph_" << file_tag(p.label) << ".png)\n";
   r << "\nData: `fig6.csv`; the kymograph windows as `fig6a_spring_bits_*.npy` (steps x springs).\n\n";
   write_report(dir, r.str());
 }

@@ -1,0 +1,127 @@
+// The figures' pure computations (ui/reproduce/*_data.h), without GL or trained runs: shapes,
+// orders and the properties each figure's writer relies on.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/theory.h"
+#include "learning/redundancy.h"
+#include "ui/reproduce/appendix_data.h"
+#include "ui/reproduce/fig2_data.h"
+#include "ui/reproduce/fig3_data.h"
+#include "ui/reproduce/fig4_data.h"
+#include "ui/reproduce/fig5_data.h"
+#include "ui/reproduce/fig6_data.h"
+#include "learning/fixed_policies.h"
+
+namespace crawlerlab::cli {
+namespace {
+
+CurveRow row(TrainPhase phase, int attempt, std::vector<double> g) {
+  CurveRow r;
+  r.phase = phase;
+  r.attempt = attempt;
+  r.steps = 3000;
+  r.g = std::move(g);
+  return r;
+}
+
+TEST(Fig2Curve, SplitsAttemptsAndExploration) {
+  const std::vector<CurveRow> curve = {row(TrainPhase::training, 1, {0.1, 0.2}), row(TrainPhase::training, 1, {0.3, 0.1}),
+                                       row(TrainPhase::training, 2, {0.0, 0.4}), row(TrainPhase::exploration, 2, {0.5, 0.6}),
+                                       row(TrainPhase::exploration, 2, {0.7, -0.1})};
+  const Fig2Curve c = fig2_curve(curve);
+  ASSERT_EQ(c.segments.size(), 3u);
+  EXPECT_EQ(c.segments[0].attempt, 1);
+  EXPECT_EQ(c.segments[1].attempt, 2);
+  EXPECT_EQ(c.segments[2].attempt, 0);
+  EXPECT_EQ(c.segments[2].episode, (std::vector<double>{4, 5}));
+  EXPECT_EQ(c.segments[2].g[1], (std::vector<double>{0.6, -0.1}));
+  EXPECT_EQ(c.plateau_episode, 3.0);
+  EXPECT_EQ(c.g_min, -0.1);
+  EXPECT_EQ(c.g_max, 0.7);
+  EXPECT_EQ(c.steps_per_episode, 3000);
+  EXPECT_TRUE(std::isnan(fig2_curve({row(TrainPhase::training, 1, {0.1})}).plateau_episode));
+}
+
+TEST(Fig3, ReferenceSpeedsDoNotDependOnJobs) {
+  const std::vector<int> ns = {5, 8};
+  const References a = reference_speeds(ns, 1, 7, 1), b = reference_speeds(ns, 1, 7, 2);
+  EXPECT_EQ(a.pulse, b.pulse);
+  EXPECT_EQ(a.random, b.random);
+  ASSERT_EQ(a.semi_random.size(), 2u);
+  EXPECT_GT(a.pulse[0], std::abs(a.random[0]));  // the heuristic beats random actions
+  EXPECT_EQ(argmax({1, 3, 3, 2}), 1u);
+}
+
+TEST(Fig4, AnalysesEachPolicyInOrder) {
+  CrawlerParams p;
+  p.suckers = 6;
+  const GreedyPolicy a = random_greedy_policy({ArchKind::hive, 6, 1}, 1), b = random_greedy_policy({ArchKind::hive, 6, 1}, 2);
+  const auto d = fig4_data({{"a", p, a}, {"b", p, b}}, 1, 3, 2);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d[1].label, "b");
+  EXPECT_EQ(d[0].robust.by_sucker.size(), 6u);
+  EXPECT_EQ(d[0].visits.suckers, 6);
+  double total = 0;
+  for (double f : d[0].visits.frequency) total += f;
+  EXPECT_NEAR(total, 6.0, 1e-9);  // each sucker is in exactly one state each step
+}
+
+TEST(Fig5, SummarisesAPolicySet) {
+  PolicySet set;
+  GreedyPolicy g = random_greedy_policy({ArchKind::hive, 6, 1}, 1);
+  set.add_stored({g, 3, 0, 0.01});
+  set.add_stored({random_greedy_policy({ArchKind::hive, 6, 1}, 2), 5, 1, 0.002});
+  const Fig5Row r = fig5_row("hive", set);
+  EXPECT_EQ(r.stored, 8);
+  EXPECT_EQ(r.unique, 2u);
+  EXPECT_EQ(r.most_frequent_multiplicity, 5);
+  EXPECT_EQ(r.most_frequent_velocity, 0.002);
+  EXPECT_EQ(r.best_velocity, 0.01);
+  EXPECT_EQ(r.best_multiplicity, 3);
+  ASSERT_EQ(r.histogram.centers.size(), static_cast<size_t>(kFig5Bins));
+  EXPECT_EQ(r.histogram.stored.back(), 3);
+}
+
+TEST(Fig6, PlaysThePoliciesThenARandomOne) {
+  CrawlerParams p;
+  const Fig6Data d = fig6_data(p, {{"hive", random_greedy_policy({ArchKind::hive, 12, 1}, 4)}}, 1, 2);
+  ASSERT_EQ(d.policies.size(), 2u);
+  EXPECT_EQ(d.policies[0].label, "hive");
+  EXPECT_EQ(d.policies[1].label, kRandomDeterministic);
+  EXPECT_EQ(d.cpg_velocity, cpg_phase_velocity(p));
+  for (const auto& x : d.policies) {
+    EXPECT_GT(x.words, 0u);
+    EXPECT_LE(x.words, 2048u);
+    ASSERT_TRUE(x.rec);
+    EXPECT_GT(x.rec->size(), 0u);
+  }
+}
+
+TEST(Appendix, PulseTheoryPeaksInsideTheRange) {
+  const PulseTheory t = pulse_theory_data({6, 12, 40}, 3000, 2);
+  ASSERT_EQ(t.crawlers.size(), 3u);
+  for (const auto& c : t.crawlers) {
+    ASSERT_EQ(c.velocity.size(), 3u);
+    EXPECT_EQ(c.fastest, argmax(c.velocity));
+    // The scaled theory meets the simulation's peak.
+    double top = 0;
+    for (double v : c.theory_scaled) top = std::max(top, v);
+    EXPECT_NEAR(top, c.velocity[c.fastest], 1e-12 * std::abs(c.velocity[c.fastest]));
+  }
+  EXPECT_NEAR(t.theory_peak, small_adhesion_optimal_wavelength(CrawlerParams{}), 0);
+}
+
+TEST(Appendix, PeriodicityImportanceRatesEveryCell) {
+  RobustnessOptions ro;
+  ro.steps = 1000;
+  ro.seeds = 1;
+  const PolicyMaker pulse = [](const CrawlerParams& p) { return make_fixed_policy("pulse", p); };
+  const auto d = periodicity_importance_data(6, {3, 6}, {"pulse"}, {{pulse}, {pulse}}, ro, 2);
+  ASSERT_EQ(d.cells.size(), 2u);
+  EXPECT_EQ(d.at(1, 0).drop.size(), 6u);
+}
+
+}  // namespace
+}  // namespace crawlerlab::cli
