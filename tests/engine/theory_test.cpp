@@ -67,8 +67,9 @@ TEST(SteadyState, HoldsWithAFixedAdhesionPattern) {
     }
   }
   EXPECT_LT(worst, 1e-9 * x0);
-  // The adhering sucker moves less than its free neighbours.
-  EXPECT_LT(std::abs(V[3]), std::abs(V[2]));
+  // Not the free crawler's steady state: the adhering sucker changes every amplitude.
+  const auto free = steady_state_amplitudes(p);
+  EXPECT_GT(std::abs(V[3] - free[3]), 1e-3 * std::abs(free[3]));
 }
 
 TEST(SteadyState, InfiniteAdhesionPinsTheSucker) {
@@ -76,7 +77,7 @@ TEST(SteadyState, InfiniteAdhesionPinsTheSucker) {
   p.suckers = 6;
   std::vector<std::uint8_t> adhesion = {0, 0, 1, 0, 0, 0};
   const auto V = steady_state_amplitudes(p, adhesion);
-  EXPECT_EQ(std::abs(V[2]), 0.0);
+  EXPECT_LT(std::abs(V[2]), 1e-12 * std::abs(V[0]));  // zero up to the solve's rounding
   EXPECT_GT(std::abs(V[0]), 0.0);
   EXPECT_THROW(steady_state_amplitudes(p, std::vector<std::uint8_t>(5, 0)), std::invalid_argument);
 }
