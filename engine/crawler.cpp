@@ -7,7 +7,7 @@ namespace crawlerlab {
 
 Crawler::Crawler(const CrawlerParams& p)
     : p_(p), springs_(spring_count(p)), cpg_(p, spring_count(p)) {
-  if (auto err = validate(p); !err.empty()) throw std::invalid_argument(err);
+  if (auto err = validate(p); !err.empty()) throw std::invalid_argument(err.message);
   const double zeta_adh = std::isinf(p.adhesion_eps) ? INFINITY : p.zeta0 * (1.0 + p.adhesion_eps);
   const double zeta[2] = {p.zeta0, zeta_adh};
   for (int s = 0; s < 2; ++s) {

@@ -2,7 +2,10 @@
 #pragma once
 
 #include <limits>
+#include <span>
 #include <string>
+
+#include "engine/fields.h"
 
 namespace crawlerlab {
 
@@ -20,7 +23,7 @@ struct CrawlerParams {
   double dt = 0.1;               // time step
   int equilibration_steps = 1000;  // idle steps before any measurement
   double mass = 0.0;             // 0 = overdamped, > 0 = damped
-  double adhesion_eps = std::numeric_limits<double>::infinity();  // zeta = zeta0 (1 + eps)
+  double adhesion_eps = std::numeric_limits<double>::infinity();  // zeta = zeta0 (1 + eps); eps > 0, inf = infinite
   bool periodic = false;         // ring crawler of paper Appendix A
 };
 
@@ -39,7 +42,10 @@ inline Dynamics dynamics_of(const CrawlerParams& p) { return p.mass > 0 ? Dynami
 // Returns the number of springs: Ns - 1, or Ns for the periodic ring.
 inline int spring_count(const CrawlerParams& p) { return p.periodic ? p.suckers : p.suckers - 1; }
 
-// Returns an empty string when the parameters are usable, else a message naming the field.
-std::string validate(const CrawlerParams& p);
+// The fields of CrawlerParams, in configuration order ([crawler] in config.toml).
+std::span<const Field<CrawlerParams>> crawler_fields();
+
+// An empty error when the parameters are usable, else the first offending field and why.
+FieldError validate(const CrawlerParams& p);
 
 }  // namespace crawlerlab

@@ -2,6 +2,7 @@
 # writes files uses it, and it knows nothing of crawlers.
 add_library(crawlerlab_io STATIC
   atomic_file.cpp
+  binary.cpp
   csv.cpp
   npy.cpp
 )

@@ -18,6 +18,13 @@ class FileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Bad input from a user: a value, option or file field that fails its check. The message names
+// the option or field; the command line turns it into exit code 2.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // A file being written atomically: bytes go to temp_path() until commit() renames it onto the
 // target. Destroyed uncommitted (an exception, an abandoned render), it removes the temporary.
 class AtomicFile {

@@ -2,7 +2,6 @@
 # protocol, evaluation and analyses. Depends on engine only.
 add_library(crawlerlab_learning STATIC
   architecture.cpp
-  checkpoint_io.cpp
   evaluation.cpp
   fixed_policies.cpp
   greedy_policy.cpp

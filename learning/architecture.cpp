@@ -21,16 +21,21 @@ std::optional<ArchKind> arch_from_name(std::string_view name) {
   return std::nullopt;
 }
 
-std::string validate(const ArchSpec& s) {
-  if (s.suckers < 3) return "suckers must be >= 3 for learning (a tail, an inner sucker and a head)";
+FieldError validate(const ArchSpec& s) {
+  if (s.suckers < 3) return {"suckers", "suckers must be >= 3 for learning (a tail, an inner sucker and a head)"};
   if (!has_centers(s.kind)) return {};
-  if (s.kind == ArchKind::central && s.centers != 1) return "centers must be 1 for central";
-  if (s.centers < 1 || s.centers > s.suckers) return "centers must be in 1..suckers";
+  if (s.kind == ArchKind::central && s.centers != 1) return {"centers", "centers must be 1 for central"};
+  if (s.centers < 1 || s.centers > s.suckers) return {"centers", "centers must be in 1..suckers"};
   if (s.suckers % s.centers != 0)
-    return "centers (" + std::to_string(s.centers) + ") must divide suckers (" + std::to_string(s.suckers) + ")";
+    return {"centers", "centers (" + std::to_string(s.centers) + ") must divide suckers (" + std::to_string(s.suckers) + ")"};
   const int n = s.suckers / s.centers;
-  if ((1ull << n) > kQTableMaxActions)
-    return "suckers per centre (" + std::to_string(n) + ") must be <= 16: a centre has 2^n actions";
+  if ((1ull << n) > kQTableMaxActions) {
+    // Central has one centre by definition, so there the number of suckers is what to change.
+    const std::string what = "suckers per centre (" + std::to_string(n) + ") must be <= 16: a centre has 2^n actions";
+    if (s.kind == ArchKind::central) return {"suckers", "suckers must be <= 16 for central: " + what};
+    return {"centers", "centers (" + std::to_string(s.centers) + ") too few for " + std::to_string(s.suckers) +
+                           " suckers: " + what};
+  }
   return {};
 }
 
@@ -126,7 +131,7 @@ class ControlCentres : public Architecture {
 std::unique_ptr<Architecture> make_architecture(const ArchSpec& spec) {
   ArchSpec s = spec;
   if (s.kind == ArchKind::central) s.centers = 1;
-  if (auto err = validate(s); !err.empty()) throw std::invalid_argument(err);
+  if (auto err = validate(s); !err.empty()) throw std::invalid_argument(err.message);
   if (!has_centers(s.kind)) {
     std::vector<int> table_of(static_cast<size_t>(s.suckers), 0);
     if (s.kind == ArchKind::distributed)

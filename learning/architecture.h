@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/fields.h"
+
 namespace crawlerlab {
 
 enum class ArchKind { distributed, hive, cc, cc_hive, central };
@@ -38,9 +40,9 @@ struct TableShape {
   std::uint32_t states = 0, actions = 0;
 };
 
-// Returns an empty string when the spec can be built (K divides Ns, tables within
-// kQTableMaxActions), else a message starting with the offending field ("centers", "suckers").
-std::string validate(const ArchSpec& spec);
+// An empty error when the spec can be built (K divides Ns, tables within kQTableMaxActions),
+// else the offending field ("centers", "suckers") and why.
+FieldError validate(const ArchSpec& spec);
 // The tables the spec needs, in table order.
 std::vector<TableShape> table_shapes(const ArchSpec& spec);
 // Total memory of those tables, in bytes (learning/q_table.h).

@@ -16,7 +16,7 @@ GreedyPolicy greedy_policy(const QLearner& learner) {
 }
 
 std::string validate(const GreedyPolicy& p) {
-  if (auto err = validate(p.spec); !err.empty()) return err;
+  if (auto err = validate(p.spec); !err.empty()) return err.message;
   const auto shapes = table_shapes(p.spec);
   if (p.actions.size() != shapes.size())
     return "tables: expected " + std::to_string(shapes.size()) + " tables, found " + std::to_string(p.actions.size());

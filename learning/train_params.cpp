@@ -1,28 +1,76 @@
 #include "learning/train_params.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
 namespace crawlerlab {
 
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Bounds beyond which step and episode counts would overflow the counters they feed.
+constexpr double kMaxSteps = 1e15, kMaxEpisodes = 1e7;
+using F = Field<TrainParams>;
+#define REF(member) [](TrainParams& p) -> FieldRef { return &p.member; }
+const std::array<F, 24> kTrainFields = {{
+    {"centers", REF(centers), "Control centres K (cc, cc-hive; must divide Ns)", 0, 4096, "must be in 1..suckers"},
+    {"seed", REF(seed), "The run's one random seed (default 1)", 0, 18446744073709551615.0, "must be an integer >= 0"},
+    {"gamma", REF(gamma), "Discount factor", 0, 1, "must be in [0, 1)", "", false, true},
+    {"epsilon_start", REF(schedule.epsilon_start), "Exploration rate at episode 1", 0, 1, "must be in [0, 1]"},
+    {"epsilon_end", REF(schedule.epsilon_end), "Exploration rate from schedule_episodes on", 0, 1, "must be in [0, 1]"},
+    {"alpha_start", REF(schedule.alpha_start), "Learning rate at episode 1", 0, 1, "must be in [0, 1]"},
+    {"alpha_end", REF(schedule.alpha_end), "Learning rate from schedule_episodes on", 0, 1, "must be in [0, 1]"},
+    {"schedule_episodes", REF(schedule.episodes), "Episodes over which the rates decrease linearly", 1, kMaxEpisodes,
+     "must be in 1..10000000"},
+    {"max_episodes", REF(max_episodes), "Episodes per attempt", 1, kMaxEpisodes, "must be in 1..10000000"},
+    {"max_attempts", REF(max_attempts), "Attempts (retries with longer episodes) before giving up", 1, 1000,
+     "must be in 1..1000"},
+    {"steps_per_episode", REF(steps_per_episode), "Steps per training episode (0: the architecture's default)", 1,
+     kMaxSteps, "must be >= 1"},
+    {"retry_extra_steps", REF(retry_extra_steps), "Steps added to each episode on a retry (0: default)", 0, kMaxSteps,
+     "must be >= 0"},
+    {"plateau_start", REF(plateau.start), "First episode of the plateau test", 1, kMaxEpisodes, "must be >= 1"},
+    {"plateau_window", REF(plateau.window), "Episodes per mean of the plateau test", 1, kMaxEpisodes, "must be >= 1"},
+    {"plateau_threshold", REF(plateau.threshold), "Plateau when the rounded distance is <= this (0: default)", 0,
+     kInf, "must be > 0", "", true, true},
+    {"plateau_decimals", REF(plateau.decimals), "Decimals the plateau distance is rounded to", 0, 15,
+     "must be in 0..15"},
+    {"exploration_episodes", REF(exploration_episodes), "Episodes of the policy-exploration phase", 0, kMaxEpisodes,
+     "must be >= 0"},
+    {"exploration_steps", REF(exploration_steps), "Steps per exploration episode (0: default)", 1, kMaxSteps,
+     "must be >= 1"},
+    {"exploration_alpha", REF(exploration_alpha), "Learning rate while exploring (< 0: default)", 0, 1,
+     "must be in [0, 1]"},
+    {"exploration_epsilon", REF(exploration_epsilon), "Exploration rate while exploring (< 0: default)", 0, 1,
+     "must be in [0, 1]"},
+    {"eval_steps", REF(eval_steps), "Greedy steps of each policy's evaluation", 1, kMaxSteps, "must be >= 1"},
+    {"best_count", REF(best_count), "Policies in the best-half statistics", 1, 2147483647, "must be >= 1"},
+    {"max_table_gb", REF(max_table_gb), "Refuse Q tables larger than this many GB", 0, kInf, "must be > 0", "", true},
+    {"checkpoint_seconds", REF(checkpoint_seconds), "Seconds between checkpoints", 0, kInf, "must be >= 0", "", false,
+     true},
+}};
+#undef REF
+}  // namespace
+
+std::span<const Field<TrainParams>> train_fields() { return kTrainFields; }
+
 TrainParams resolve(TrainParams p) {
-  const ArchKind k = p.arch.kind;
-  p.arch.suckers = p.crawler.suckers;
-  if (k == ArchKind::central) p.arch.centers = 1;
-  if (!has_centers(k)) p.arch.centers = 0;
+  const ArchKind k = p.arch;
+  if (k == ArchKind::central) p.centers = 1;
+  if (!has_centers(k)) p.centers = 0;
   const bool centres = has_centers(k);
   if (p.steps_per_episode == 0) {
     switch (k) {
       case ArchKind::hive: p.steps_per_episode = 6000; break;
       case ArchKind::distributed: p.steps_per_episode = 54000; break;
       case ArchKind::central: p.steps_per_episode = 1000000; break;
-      case ArchKind::cc_hive: p.steps_per_episode = p.arch.centers == 2 ? 60000 : 20000; break;
-      case ArchKind::cc: p.steps_per_episode = p.arch.centers == 2 ? 100000 : 20000; break;
+      case ArchKind::cc_hive: p.steps_per_episode = p.centers == 2 ? 60000 : 20000; break;
+      case ArchKind::cc: p.steps_per_episode = p.centers == 2 ? 100000 : 20000; break;
     }
   }
   if (p.retry_extra_steps == 0) p.retry_extra_steps = centres ? 20000 : 6000;
   if (p.exploration_steps == 0) p.exploration_steps = centres ? 20000 : 6000;
-  if (p.plateau_threshold == 0) p.plateau_threshold = k == ArchKind::central ? 0.005 : 0.01;
+  if (p.plateau.threshold == 0) p.plateau.threshold = k == ArchKind::central ? 0.005 : 0.01;
   struct Rates { double alpha, epsilon; };
   const Rates r = k == ArchKind::hive ? Rates{0.001, 0.01}
                 : k == ArchKind::distributed ? Rates{0.005, 0.006}
@@ -34,45 +82,20 @@ TrainParams resolve(TrainParams p) {
   return p;
 }
 
-namespace {
-bool rate(double v) { return std::isfinite(v) && v >= 0 && v <= 1; }
-}  // namespace
-
-std::string validate(const TrainParams& p) {
+FieldError validate(const TrainParams& p) {
   if (auto err = validate(p.crawler); !err.empty()) return err;
-  if (p.crawler.periodic) return "periodic: training supports the open crawler only";
-  ArchSpec spec = p.arch;
-  spec.suckers = p.crawler.suckers;
-  if (auto err = validate(spec); !err.empty()) return err;
-  if (!(std::isfinite(p.gamma) && p.gamma >= 0 && p.gamma < 1)) return "gamma must be in [0, 1)";
-  if (!rate(p.epsilon_start)) return "epsilon_start must be in [0, 1]";
-  if (!rate(p.epsilon_end)) return "epsilon_end must be in [0, 1]";
-  if (!rate(p.alpha_start)) return "alpha_start must be in [0, 1]";
-  if (!rate(p.alpha_end)) return "alpha_end must be in [0, 1]";
-  if (!rate(p.exploration_alpha)) return "exploration_alpha must be in [0, 1]";
-  if (!rate(p.exploration_epsilon)) return "exploration_epsilon must be in [0, 1]";
-  if (p.schedule_episodes < 1) return "schedule_episodes must be >= 1";
-  if (p.max_episodes < 1) return "max_episodes must be >= 1";
-  if (p.max_attempts < 1) return "max_attempts must be >= 1";
-  if (p.steps_per_episode < 1) return "steps_per_episode must be >= 1";
-  if (p.retry_extra_steps < 0) return "retry_extra_steps must be >= 0";
-  if (p.plateau_start < 1) return "plateau_start must be >= 1";
-  if (p.plateau_window < 1) return "plateau_window must be >= 1";
-  if (!(std::isfinite(p.plateau_threshold) && p.plateau_threshold > 0)) return "plateau_threshold must be > 0";
-  if (p.plateau_decimals < 0 || p.plateau_decimals > 15) return "plateau_decimals must be in 0..15";
-  if (p.exploration_episodes < 0) return "exploration_episodes must be >= 0";
-  if (p.exploration_steps < 1) return "exploration_steps must be >= 1";
-  if (p.eval_steps < 1) return "eval_steps must be >= 1";
-  if (p.best_count < 1) return "best_count must be >= 1";
-  if (!(std::isfinite(p.checkpoint_seconds) && p.checkpoint_seconds >= 0)) return "checkpoint_seconds must be >= 0";
-  if (!(p.max_table_gb > 0)) return "max_table_gb must be > 0";
-  const double bytes = table_memory_bytes(spec);
+  if (p.crawler.periodic) return {"periodic", "periodic: training supports the open crawler only"};
+  if ((p.arch == ArchKind::cc || p.arch == ArchKind::cc_hive) && p.centers == 0)
+    return {"centers", "centers: required for " + std::string(arch_name(p.arch)) + " (K control centres, dividing suckers)"};
+  if (auto err = validate(p.spec()); !err.empty()) return err;
+  if (auto err = check_fields(p, train_fields()); !err.empty()) return err;
+  const double bytes = table_memory_bytes(p.spec());
   if (bytes > p.max_table_gb * 1e9) {
     char buf[256];
     std::snprintf(buf, sizeof buf,
                   "max_table_gb is %g GB, but the Q tables of %s on %d suckers would need %.3g GB (%.0f bytes): refused",
-                  p.max_table_gb, std::string(arch_name(spec.kind)).c_str(), spec.suckers, bytes / 1e9, bytes);
-    return buf;
+                  p.max_table_gb, std::string(arch_name(p.arch)).c_str(), p.crawler.suckers, bytes / 1e9, bytes);
+    return {"max_table_gb", buf};
   }
   return {};
 }

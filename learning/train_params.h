@@ -1,35 +1,45 @@
 // Every parameter of the training protocol (MODEL.md sections 5-6), with the paper's values as
 // defaults. Fields left at 0 (or negative, for rates) take the architecture's default in
-// resolve(); the resolved values are what a run records.
+// resolve(); the resolved values are what a run records. The number of suckers lives in one
+// place, crawler.suckers; spec() derives the architecture from it.
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 
+#include "engine/fields.h"
 #include "engine/params.h"
 #include "learning/architecture.h"
+#include "learning/plateau.h"
+#include "learning/schedule.h"
 
 namespace crawlerlab {
 
+// The decreasing rates of the first episodes (MODEL.md 6).
+struct ScheduleParams {
+  double epsilon_start = 0.9, epsilon_end = 0.001;
+  double alpha_start = 0.1, alpha_end = 0.001;
+  int episodes = 1000;  // episodes over which the rates decrease linearly
+
+  LinearSchedule epsilon() const { return {epsilon_start, epsilon_end, episodes}; }
+  LinearSchedule alpha() const { return {alpha_start, alpha_end, episodes}; }
+};
+
 struct TrainParams {
-  ArchSpec arch;
+  ArchKind arch = ArchKind::hive;
+  int centers = 0;  // control centres K: required for cc and cc-hive, 1 for central, 0 otherwise
   CrawlerParams crawler;
   std::uint64_t seed = 1;
 
   double gamma = 0.999;
-  double epsilon_start = 0.9, epsilon_end = 0.001;
-  double alpha_start = 0.1, alpha_end = 0.001;
-  int schedule_episodes = 1000;   // episodes over which the rates decrease linearly
+  ScheduleParams schedule;
   int max_episodes = 1500;        // per attempt
   int max_attempts = 5;
   long long steps_per_episode = 0;  // 0: hive 6000, distributed 54000, cc-hive K=2 60000,
                                     // cc K=2 100000, central 1000000, other cc 20000
   long long retry_extra_steps = 0;  // 0: 6000 for sucker agents, 20000 for control centres
-
-  int plateau_start = 1000;
-  int plateau_window = 100;
-  double plateau_threshold = 0;   // 0: 0.01, central 0.005
-  int plateau_decimals = 2;
+  PlateauParams plateau{1000, 100, 0, 2};  // threshold 0: 0.01, central 0.005
 
   int exploration_episodes = 500;
   long long exploration_steps = 0;  // 0: 6000 for sucker agents, 20000 for control centres
@@ -41,12 +51,19 @@ struct TrainParams {
 
   double max_table_gb = 8.0;      // refuse tables larger than this (GB = 1e9 bytes)
   double checkpoint_seconds = 60; // also checkpoint at the first episode boundary after this
+
+  // The architecture these parameters train: arch and centers on crawler.suckers suckers.
+  ArchSpec spec() const { return {arch, crawler.suckers, centers}; }
 };
+
+// The numeric fields of TrainParams ([training] in config.toml, one option each); `arch` is a
+// name and is read and written beside them.
+std::span<const Field<TrainParams>> train_fields();
 
 // Fills every architecture-dependent default (the sentinel values above).
 TrainParams resolve(TrainParams p);
-// Returns an empty string when the resolved parameters are usable, else a message starting with
-// the offending field name (e.g. "centers ...", "max_table_gb ..."). Checks the table memory.
-std::string validate(const TrainParams& p);
+// An empty error when the resolved parameters are usable, else the offending field and why:
+// the crawler's fields, the architecture's, the protocol's, and the table memory.
+FieldError validate(const TrainParams& p);
 
 }  // namespace crawlerlab

@@ -1,25 +1,19 @@
-// The training protocol of MODEL.md section 6: scheduled episodes on one continuous trajectory,
-// the plateau test (per agent for distributed, which freezes converged agents), retries with
-// longer episodes, policy exploration storing one greedy policy per episode, and evaluation of
-// the unique policies. Checkpoints at episode boundaries make a run resumable bit for bit.
-//
-// Files it writes into its folder (CSV/NPY; the CLI adds config.toml, JSON policy, summary):
-//   learning_curve.csv  phase, attempt, episode, steps, epsilon, alpha, G_0 .. G_{T-1}
-//   policies.csv        id, multiplicity, velocity, first_episode (exploration episode, 0 = end of training)
-//   policies.npy        int32 (unique policies x all table rows): greedy action of each row
-//   q_table_<t>.npy     final Q of table t (states x actions)
-//   checkpoint.bin      the whole state at the last checkpoint; removed when the run completes
+// The training protocol of MODEL.md section 6, in memory: scheduled episodes on one continuous
+// trajectory, the plateau test (per agent for distributed, which freezes converged agents),
+// retries with longer episodes, policy exploration storing one greedy policy per episode, and
+// evaluation of the unique policies. The caller advances it one episode at a time and decides
+// what to do between episodes (report, checkpoint, stop, draw); store/run_folder.h runs it into
+// a run folder, the lab drives it directly. save() and load() make a run resumable bit for bit.
 #pragma once
 
 #include <cstdint>
-#include <filesystem>
-#include <functional>
 #include <memory>
-#include <string>
+#include <span>
 #include <vector>
 
 #include "engine/crawler.h"
 #include "engine/random.h"
+#include "io/binary.h"
 #include "learning/architecture.h"
 #include "learning/plateau.h"
 #include "learning/policy_set.h"
@@ -31,7 +25,7 @@ namespace crawlerlab {
 
 enum class TrainPhase : int { training = 0, exploration = 1, done = 2 };
 
-// One row of learning_curve.csv.
+// One row of the learning curve: an episode's rates and G of every table at its end.
 struct CurveRow {
   TrainPhase phase = TrainPhase::training;
   int attempt = 1, episode = 0;
@@ -40,33 +34,34 @@ struct CurveRow {
   std::vector<double> g;  // one per table
 };
 
-// What the progress callback sees after each episode.
-struct EpisodeInfo {
-  const CurveRow* row = nullptr;
-  int frozen_tables = 0, tables = 0;
-  double steps_per_second = 0;   // training steps per wall second in this session
-  double eta_seconds = 0;        // to the end of the run if it converges at the earliest
+// What one call of Trainer::advance() did.
+struct EpisodeReport {
+  const CurveRow* row = nullptr;  // the episode's row of the curve
+  int frozen_tables = 0, tables = 0;  // as the episode ended
+  bool finished = false;          // that was the last episode: the policies are evaluated
 };
-
-struct TrainHooks {
-  std::function<void(const EpisodeInfo&)> on_episode;  // after every episode
-  std::function<bool()> should_stop;                   // polled at episode boundaries
-};
-
-enum class TrainStatus { done, interrupted };
 
 class Trainer {
  public:
-  // A new run of the resolved, validated parameters `p`, writing into `dir` (which must exist).
-  Trainer(const TrainParams& p, std::filesystem::path dir);
+  // A new run of the resolved, validated parameters `p`.
+  explicit Trainer(const TrainParams& p);
   ~Trainer();
-  // Continues the run whose checkpoint is in `dir`; `p` must be the run's parameters. Throws
-  // FileError when the checkpoint is missing or does not match `p`.
-  static std::unique_ptr<Trainer> resume(const TrainParams& p, std::filesystem::path dir);
 
-  // Runs until the end or until hooks.should_stop() returns true at a checkpointable episode
-  // boundary (then the folder holds a checkpoint and run() returns interrupted).
-  TrainStatus run(const TrainHooks& hooks = {});
+  // Plays the next episode (training or exploration); after the last exploration episode it
+  // also evaluates the stored policies, and done() becomes true.
+  EpisodeReport advance();
+  bool done() const { return phase_ == TrainPhase::done; }
+  // True where save() can be taken: the engine's CPG re-synchronises its rotation from the
+  // exact time every Cpg::kResync steps, and restoring elsewhere would not give the same bits.
+  bool checkpointable() const;
+  // Learning steps left if the run converges at the earliest (for an ETA).
+  double steps_left_at_best() const;
+
+  // (whole state) => (scalars appended to `w`, the Q tables to write after them, in order).
+  std::vector<std::span<const double>> save(BinaryWriter& w) const;
+  // (a reader positioned after what save() wrote first) => the state; throws FileError when it
+  // does not fit these parameters.
+  void load(BinaryReader& r);
 
   const TrainParams& params() const { return p_; }
   TrainPhase phase() const { return phase_; }
@@ -76,34 +71,29 @@ class Trainer {
   const std::vector<CurveRow>& curve() const { return curve_; }
   const PolicySet& policies() const { return policies_; }
   const QLearner& learner() const { return *learner_; }
-  // Training and exploration steps so far, and the wall seconds they took (all sessions).
+  // Training and exploration steps so far and the wall seconds they took (all sessions).
   long long learning_steps() const { return learning_steps_; }
   double learning_seconds() const { return learning_seconds_; }
+  // Wall seconds of the final evaluation of the unique policies.
+  double eval_seconds() const { return eval_seconds_; }
 
  private:
-  Trainer(const TrainParams& p, std::filesystem::path dir, bool fresh);
   void start_attempt();
   void start_exploration();
-  bool checkpointable() const;
-  void write_checkpoint() const;
-  void read_checkpoint();
-  void write_curve() const;
-  void write_results() const;
+  void train_steps(long long steps);
   CurveRow episode_row(double epsilon, double alpha, long long steps) const;
 
   TrainParams p_;
-  std::filesystem::path dir_;
   std::unique_ptr<Architecture> arch_;
   std::unique_ptr<QLearner> learner_;
   Crawler crawler_;
   Rng rng_;
-  PlateauParams plateau_;
   LinearSchedule epsilon_, alpha_;
 
   TrainPhase phase_ = TrainPhase::training;
   int attempt_ = 1, episode_ = 0, converged_episode_ = -1;
   long long steps_per_episode_ = 0, learning_steps_ = 0;
-  double learning_seconds_ = 0;
+  double learning_seconds_ = 0, eval_seconds_ = 0;
   std::vector<std::vector<double>> g_;  // per table, this attempt
   std::vector<CurveRow> curve_;
   PolicySet policies_;

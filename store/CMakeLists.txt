@@ -1,6 +1,11 @@
-# store: what runs leave on disk and read back (recordings; run folders, configurations and
-# policy files as they move here). Depends on engine, learning and io.
+# store: what runs leave on disk and read back: run folders (store/run_folder.h), their
+# configurations as TOML, policy files as JSON, recordings as CSV/NPY. Depends on engine,
+# learning and io; the commands and the figures read and write runs only through it.
 add_library(crawlerlab_store STATIC
+  config_toml.cpp
+  policy_file.cpp
   recording.cpp
+  run_folder.cpp
 )
-target_link_libraries(crawlerlab_store PUBLIC crawlerlab_learning crawlerlab_io)
+target_link_libraries(crawlerlab_store PUBLIC crawlerlab_learning crawlerlab_io nlohmann_json::nlohmann_json
+                      tomlplusplus::tomlplusplus)

@@ -3,10 +3,7 @@
 
 add_library(crawlerlab_cli STATIC
   cli.cpp
-  config.cpp
   policy_arg.cpp
-  policy_file.cpp
-  train_config.cpp
 )
 target_link_libraries(crawlerlab_cli PUBLIC crawlerlab_store CLI11::CLI11 nlohmann_json::nlohmann_json
                       tomlplusplus::tomlplusplus)

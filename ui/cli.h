@@ -10,16 +10,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "io/atomic_file.h"
+
 namespace crawlerlab::cli {
 
 // Exit codes of DESIGN.md: 0 success, 2 bad usage or input, 1 anything else.
 inline constexpr int kExitOk = 0, kExitFailure = 1, kExitUsage = 2;
 
-// Bad usage or bad input: the message names the option or field; exits with code 2.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// Bad usage or bad input: the message names the option or field; exits with code 2. The
+// library's InputError (store/, io/) is the same type, so a bad file field exits 2 too.
+using UsageError = crawlerlab::InputError;
 
 // What a parsed subcommand runs; returns the exit code.
 using Action = std::function<int()>;

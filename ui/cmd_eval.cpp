@@ -5,12 +5,11 @@
 #include <memory>
 #include <sstream>
 
-#include "io/npy.h"
+#include "learning/evaluation.h"
 #include "learning/policy_set.h"
+#include "store/policy_file.h"
+#include "store/run_folder.h"
 #include "ui/cli.h"
-#include "ui/config.h"
-#include "ui/policy_file.h"
-#include "ui/train_config.h"
 
 namespace crawlerlab::cli {
 
@@ -23,59 +22,18 @@ struct EvalCmdOptions {
   bool json = false;
 };
 
-// Reads policies.csv: id, multiplicity, velocity, first_episode.
-std::vector<StoredPolicy> read_policy_rows(const fs::path& path) {
-  std::string text;
-  try {
-    text = read_file(path);
-  } catch (const FileError& e) {
-    throw UsageError(std::string("RUN_DIR: ") + e.what());
-  }
-  std::istringstream in(text);
-  std::string line;
-  std::getline(in, line);
-  if (line != "id,multiplicity,velocity,first_episode") throw UsageError("RUN_DIR: " + path.string() + ": unexpected header");
-  std::vector<StoredPolicy> rows;
-  int n = 1;
-  while (std::getline(in, line)) {
-    ++n;
-    StoredPolicy s;
-    int id = -1;
-    if (std::sscanf(line.c_str(), "%d,%d,%lf,%d", &id, &s.multiplicity, &s.velocity, &s.first_episode) != 4 ||
-        id != static_cast<int>(rows.size()))
-      throw UsageError("RUN_DIR: " + path.string() + ":" + std::to_string(n) + ": malformed row");
-    rows.push_back(s);
-  }
-  return rows;
-}
-
 int eval_run(const fs::path& dir, bool json) {
-  TrainParams p;
-  apply_train_document(parse_toml_file(dir / "config.toml", "RUN_DIR"), p, "RUN_DIR " + (dir / "config.toml").string());
-  p = resolve(p);
-  if (auto err = validate(p); !err.empty()) throw UsageError("RUN_DIR: " + (dir / "config.toml").string() + ": " + err);
-  auto rows = read_policy_rows(dir / "policies.csv");
-  NpyArray flat;
+  const RunFolder run = RunFolder::open(dir, "RUN_DIR");
+  const TrainParams& p = run.params();
+  if (!run.complete()) throw UsageError("RUN_DIR: " + dir.string() + " holds an incomplete run (no summary.json; continue it with train --resume)");
+  PolicySet set;
   try {
-    flat = read_npy(dir / "policies.npy");
+    set = run.read_policies();
   } catch (const FileError& e) {
     throw UsageError(std::string("RUN_DIR: ") + e.what());
   }
-  if (flat.shape.size() != 2 || flat.shape[0] != rows.size())
-    throw UsageError("RUN_DIR: policies.npy does not match policies.csv");
-  PolicySet set;
   std::vector<double> stored;
-  for (size_t i = 0; i < rows.size(); ++i) {
-    std::vector<std::int32_t> row(flat.shape[1]);
-    for (size_t c = 0; c < row.size(); ++c) row[c] = static_cast<std::int32_t>(flat.data[i * flat.shape[1] + c]);
-    try {
-      rows[i].policy = unflatten(p.arch, row);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError("RUN_DIR: policies.npy row " + std::to_string(i) + ": " + e.what());
-    }
-    stored.push_back(rows[i].velocity);
-    set.add_stored(rows[i]);
-  }
+  for (const auto& s : set.policies()) stored.push_back(s.velocity);
   EvalOptions eo;
   eo.steps = p.eval_steps;
   set.evaluate_all(p.crawler, eo);
@@ -89,9 +47,9 @@ int eval_run(const fs::path& dir, bool json) {
   }
   const auto& best = set.policies()[static_cast<size_t>(set.best())];
   nlohmann::json j = {{"run", dir.string()},
-                      {"arch", std::string(arch_name(p.arch.kind))},
+                      {"arch", std::string(arch_name(p.arch))},
                       {"suckers", p.crawler.suckers},
-                      {"centers", p.arch.centers},
+                      {"centers", p.centers},
                       {"unique_policies", set.policies().size()},
                       {"best_policy_id", set.best()},
                       {"best_velocity", best.velocity},

@@ -8,7 +8,8 @@
 #include "render/png_sink.h"
 #include "render/render_target.h"
 #include "ui/cli.h"
-#include "ui/config.h"
+#include "ui/field_options.h"
+#include "store/config_toml.h"
 #include "ui/playback.h"
 #include "ui/render_session.h"
 
@@ -25,7 +26,7 @@ struct KymographOptions {
 };
 
 int run_kymograph(const KymographOptions& o) {
-  require_valid(o.crawler.params, crawler_options());
+  require_valid(validate(o.crawler.params));
   if (o.steps < 1 || o.steps > 10000000) throw UsageError("--steps: must be 1..10000000");
   if (o.figure.cell_width < 1 || o.figure.cell_height < 1) throw UsageError("--cell-width/--cell-height: must be positive");
   if (o.figure.stride < 1) throw UsageError("--stride: must be positive");

@@ -9,7 +9,8 @@
 #include "learning/evaluation.h"
 #include "learning/fixed_policies.h"
 #include "ui/cli.h"
-#include "ui/config.h"
+#include "ui/field_options.h"
+#include "store/config_toml.h"
 #include "ui/policy_arg.h"
 
 namespace crawlerlab::cli {
@@ -17,7 +18,7 @@ namespace crawlerlab::cli {
 namespace {
 
 struct SimulateOptions {
-  CrawlerParams params;
+  GivenFields crawler;  // [crawler] fields given as options
   std::string policy = "reference-hive";
   long long steps = 20000;
   std::uint64_t seed = 1;
@@ -28,8 +29,9 @@ struct SimulateOptions {
 };
 
 int run_simulate(const SimulateOptions& o) {
-  CrawlerParams p = o.params;
-  require_valid(p, crawler_options());
+  CrawlerParams p;
+  apply_given(o.crawler, crawler_fields(), p);
+  require_valid(validate(p));
   if (o.steps < 1) throw UsageError("--steps: must be a positive integer");
   FailureSpec failures;
   if (o.fail >= 0) failures.random_count = o.fail;
@@ -93,19 +95,13 @@ int run_simulate(const SimulateOptions& o) {
 void add_simulate_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<SimulateOptions>();
   auto* sub = app.add_subcommand("simulate", "Play a policy on a crawler (1000 idle steps, then --steps) and print its speed");
-  sub->add_option("--suckers,-n", o->params.suckers, "Number of suckers Ns (2..4096)")->capture_default_str();
   sub->add_option("--policy,-p", o->policy,
                   "Fixed policy (reference-hive, reference-hive-hat, pulse, semi-random, random, idle) or a policy file")
       ->capture_default_str();
   sub->add_option("--steps", o->steps, "Measured steps after equilibration")->capture_default_str();
   sub->add_option("--seed", o->seed, "Random seed (random policies, failures)")->capture_default_str();
-  sub->add_option("--wavelength", o->params.wavelength, "CPG periodicity N in suckers (default: Ns)")
-      ->check(CLI::Range(1, 100000));
-  sub->add_flag("--periodic", o->params.periodic, "Periodic (ring) crawler of the paper's Appendix A");
-  sub->add_option("--mass", o->params.mass, "Sucker mass m (0 = overdamped)")->capture_default_str();
-  sub->add_option("--adhesion", o->params.adhesion_eps, "Finite adhesion eps: zeta = zeta0 (1 + eps) (default inf)");
-  sub->add_option("--dt", o->params.dt, "Time step")->capture_default_str();
-  sub->add_option("--equilibration", o->params.equilibration_steps, "Idle steps before measuring")->capture_default_str();
+  // Every [crawler] field is an option (--suckers, --wavelength, --periodic, --mass, ...).
+  add_field_options(sub, crawler_fields(), o->crawler);
   auto* fail = sub->add_option("--fail", o->fail, "Number of random failing suckers, redrawn every step");
   sub->add_option("--fail-sucker", o->fail_sucker, "Index of a persistently failing sucker (repeatable)")->excludes(fail);
   sub->add_option("--out,-o", o->out, "Folder for config.toml, summary.json, trajectory.csv and NPY matrices");

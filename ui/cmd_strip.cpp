@@ -7,7 +7,8 @@
 #include "render/png_sink.h"
 #include "render/strip.h"
 #include "ui/cli.h"
-#include "ui/config.h"
+#include "ui/field_options.h"
+#include "store/config_toml.h"
 #include "ui/playback.h"
 #include "ui/render_session.h"
 
@@ -24,7 +25,7 @@ struct StripOptions {
 };
 
 int run_strip(const StripOptions& o) {
-  require_valid(o.crawler.params, crawler_options());
+  require_valid(validate(o.crawler.params));
   if (o.frames < 1 || o.frames > 100) throw UsageError("--frames: must be 1..100");
   const long long every = std::llround(o.interval / o.crawler.params.dt);
   if (every < 1) throw UsageError("--interval: must be at least one time step");

@@ -1,12 +1,15 @@
 // `crawlerlab ui`: the interactive lab (Dear ImGui), in a window or headless for screenshots.
 // It parses, sets up a LabState as the options say, and runs the lab's frame loop.
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "learning/fixed_policies.h"
 #include "render/window_context.h"
 #include "ui/cli.h"
+#include "ui/field_options.h"
 #include "ui/lab/lab_app.h"
 #include "ui/lab/lab_state.h"
 
@@ -18,7 +21,7 @@ struct UiOptions {
   lab::LabRunOptions run;
   std::string size = "1280x820";
   int suckers = 12, wavelength = 0;
-  double mass = 0, adhesion = 0;
+  double mass = 0, adhesion = std::numeric_limits<double>::infinity();
   bool periodic = false;
   std::string policy = "reference-hive";
   std::string train;
@@ -34,13 +37,21 @@ struct UiOptions {
 };
 
 lab::LabSettings settings_of(const UiOptions& o) {
+  // The crawler options mean what they mean everywhere (engine/params.cpp's checks).
+  CrawlerParams probe;
+  probe.suckers = o.suckers;
+  probe.wavelength = o.wavelength;
+  probe.mass = o.mass;
+  probe.adhesion_eps = o.adhesion;
+  probe.periodic = o.periodic;
+  require_valid(validate(probe));
   lab::LabSettings s;
   s.suckers = o.suckers;
   s.wavelength = o.wavelength;
   s.seed = o.seed;
   if (o.periodic) s.dynamics = lab::DynamicsKind::periodic;
   if (o.mass > 0) s.dynamics = lab::DynamicsKind::damped, s.mass = o.mass;
-  if (o.adhesion > 0) s.dynamics = lab::DynamicsKind::finite_adhesion, s.adhesion_eps = o.adhesion;
+  if (std::isfinite(o.adhesion)) s.dynamics = lab::DynamicsKind::finite_adhesion, s.adhesion_eps = o.adhesion;
   bool fixed = false;
   for (auto n : fixed_policy_names()) fixed = fixed || n == o.policy;
   if (fixed) {
@@ -105,7 +116,7 @@ void add_ui_command(CLI::App& app, Action& action) {
   cmd->add_option("--suckers", o->suckers, "Ns")->capture_default_str();
   cmd->add_option("--wavelength", o->wavelength, "N, in suckers (0: N = Ns)");
   cmd->add_option("--mass", o->mass, "Damped dynamics with this mass");
-  cmd->add_option("--adhesion", o->adhesion, "Finite adhesion eps");
+  cmd->add_option("--adhesion", o->adhesion, "Finite adhesion eps > 0 (default inf: infinite adhesion)");
   cmd->add_flag("--periodic", o->periodic, "The periodic ring crawler");
   cmd->add_option("--policy", o->policy, "Fixed policy name or policy file / run folder")->capture_default_str();
   cmd->add_option("--train", o->train, "Train this architecture live: distributed|hive|cc|cc-hive|central");

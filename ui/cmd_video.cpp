@@ -8,7 +8,8 @@
 #include "render/video_frame.h"
 #include "render/video_sink.h"
 #include "ui/cli.h"
-#include "ui/config.h"
+#include "ui/field_options.h"
+#include "store/config_toml.h"
 #include "ui/playback.h"
 #include "ui/render_session.h"
 #include "ui/video_spec.h"
@@ -34,7 +35,7 @@ VideoSpec resolve(const VideoOptions& o) {
     s = o.video;
     s.crawlers = {o.crawler};
     s.title = o.title;
-    require_valid(o.crawler.params, crawler_options());
+    require_valid(validate(o.crawler.params));
   } else {
     if (given(o, "--policy") || given(o, "--run") || given(o, "--suckers"))
       throw UsageError("--policy/--run/--suckers: not with a spec file (the spec names its crawlers)");

@@ -5,7 +5,7 @@
 #include "learning/fixed_policies.h"
 #include "learning/greedy_policy.h"
 #include "ui/cli.h"
-#include "ui/policy_file.h"
+#include "store/policy_file.h"
 
 namespace crawlerlab::cli {
 

@@ -4,7 +4,7 @@
 
 #include "render/video_sink.h"
 #include "ui/cli.h"
-#include "ui/config.h"
+#include "store/config_toml.h"
 
 namespace crawlerlab::cli {
 
@@ -29,7 +29,7 @@ PlaybackSpec parse_crawler(const toml::table& t, const std::string& where) {
   }
   if (t.contains("policy") && t.contains("run")) throw UsageError(where + ": give policy or run, not both");
   apply_toml(params, s.params, where);
-  if (auto err = validate(s.params); !err.empty()) throw UsageError(where + ": " + err);
+  if (auto err = validate(s.params); !err.empty()) throw UsageError(where + ": " + err.field + ": " + err.message);
   if (auto err = validate(s.failures, s.params.suckers); !err.empty()) throw UsageError(where + ": " + err);
   return s;
 }

@@ -50,35 +50,37 @@ TEST(Architecture, CentresUseFirstSpringAndFirstSuckerAsMostSignificantBits) {
 }
 
 TEST(Architecture, CentersMustDivideSuckers) {
-  EXPECT_NE(validate(ArchSpec{ArchKind::cc, 12, 5}).find("centers"), std::string::npos);
+  EXPECT_EQ(validate(ArchSpec{ArchKind::cc, 12, 5}).field, "centers");
   EXPECT_TRUE(validate(ArchSpec{ArchKind::cc, 12, 4}).empty());
   EXPECT_THROW(make_architecture({ArchKind::cc, 12, 5}), std::invalid_argument);
 }
 
 TEST(TrainParams, CentralAt15FitsAndAt16IsRefused) {
   TrainParams p;
-  p.arch.kind = ArchKind::central;
+  p.arch = ArchKind::central;
   p.crawler.suckers = 15;
-  EXPECT_TRUE(validate(resolve(p)).empty()) << validate(resolve(p));
-  EXPECT_NEAR(table_memory_bytes(resolve(p).arch), 5.37e9, 0.01e9);
+  EXPECT_TRUE(validate(resolve(p)).empty()) << validate(resolve(p)).message;
+  EXPECT_NEAR(table_memory_bytes(resolve(p).spec()), 5.37e9, 0.01e9);
   p.crawler.suckers = 16;
-  const std::string err = validate(resolve(p));
-  EXPECT_EQ(err.rfind("max_table_gb", 0), 0u) << err;
-  EXPECT_NE(err.find("21.5 GB"), std::string::npos) << err;
+  const FieldError err = validate(resolve(p));
+  EXPECT_EQ(err.field, "max_table_gb") << err.message;
+  EXPECT_NE(err.message.find("21.5 GB"), std::string::npos) << err.message;
 }
 
 TEST(TrainParams, ResolveFillsTheArchitectureDefaults) {
   TrainParams p;
-  p.arch = {ArchKind::cc, 12, 2};
+  p.arch = ArchKind::cc;
+  p.centers = 2;
   p = resolve(p);
   EXPECT_EQ(p.steps_per_episode, 100000);
   EXPECT_EQ(p.exploration_steps, 20000);
   EXPECT_EQ(p.exploration_alpha, 0.01);
   p = TrainParams{};
-  p.arch.kind = ArchKind::central;
+  p.arch = ArchKind::central;
   p = resolve(p);
   EXPECT_EQ(p.steps_per_episode, 1000000);
-  EXPECT_EQ(p.plateau_threshold, 0.005);
+  EXPECT_EQ(p.centers, 1);
+  EXPECT_EQ(p.plateau.threshold, 0.005);
   EXPECT_EQ(p.exploration_epsilon, 0.1);
 }
 

@@ -15,7 +15,7 @@
 #include "render/video_sink.h"
 #include "render/window_context.h"
 #include "ui/cli.h"
-#include "ui/policy_file.h"
+#include "store/policy_file.h"
 #include "ui/lab/lab_style.h"
 #include "ui/lab/lab_views.h"
 
@@ -195,7 +195,7 @@ void Exporter::save_policy(LabState& state, LabUi& ui, const fs::path& dir) {
   }
   const fs::path path = next_path(dir, "lab-policy", "json");
   // No velocity: the lab's read-out is not the evaluation protocol (`crawlerlab eval` measures it).
-  cli::write_json(path, cli::policy_json(*p, std::nullopt, &state.crawler().params()));
+  cli::write_json(path, policy_json(*p, std::nullopt, &state.crawler().params()));
   done(ui, state, "policy", path);
 }
 

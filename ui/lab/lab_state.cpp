@@ -9,7 +9,7 @@
 #include "learning/fixed_policies.h"
 #include "ui/cli.h"
 #include "ui/policy_arg.h"
-#include "ui/policy_file.h"
+#include "store/policy_file.h"
 
 namespace crawlerlab::lab {
 
@@ -48,7 +48,8 @@ CrawlerParams crawler_params(const LabSettings& s) {
 TrainParams train_params(const LabSettings& s) {
   TrainParams p;
   p.crawler = crawler_params(s);
-  p.arch = {s.arch, s.suckers, s.arch == ArchKind::central ? 1 : s.centers};
+  p.arch = s.arch;
+  p.centers = s.arch == ArchKind::central ? 1 : s.centers;
   p.seed = s.seed;
   p.steps_per_episode = s.steps_per_episode;
   return resolve(p);
@@ -62,7 +63,7 @@ LabState::~LabState() = default;
 
 std::string LabState::apply(const LabSettings& s) {
   const CrawlerParams p = crawler_params(s);
-  if (auto err = validate(p); !err.empty()) return status_ = err;
+  if (auto err = validate(p); !err.empty()) return status_ = err.message;
   std::unique_ptr<Controller> controller;
   std::optional<GreedyPolicy> file_policy;
   try {
@@ -74,12 +75,12 @@ std::string LabState::apply(const LabSettings& s) {
       case ControllerKind::file:
         if (s.policy_path.empty()) return status_ = "policy: give a policy file or a run folder";
         controller = cli::make_policy_arg(s.policy_path, p, "policy");
-        if (const std::string src = cli::policy_source(s.policy_path, "policy"); cli::is_policy_file(src))
-          file_policy = cli::load_policy_file(src, "policy").policy;
+        if (const std::string src = cli::policy_source(s.policy_path, "policy"); is_policy_file(src))
+          file_policy = load_policy_file(src, "policy").policy;
         break;
       case ControllerKind::train: {
         const TrainParams tp = train_params(s);
-        if (auto err = validate(tp); !err.empty()) return status_ = err;
+        if (auto err = validate(tp); !err.empty()) return status_ = err.message;
         controller = make_fixed_policy("idle", p);  // until the first episode's greedy policy
         break;
       }
@@ -198,12 +199,12 @@ void LabState::set_random_failures(int f) {
 std::string LabState::start_training() {
   if (settings_.controller != ControllerKind::train) return status_ = "training: choose 'train live' as the controller";
   const TrainParams tp = train_params(settings_);
-  if (auto err = validate(tp); !err.empty()) return status_ = err;
+  if (auto err = validate(tp); !err.empty()) return status_ = err.message;
   trainer_.reset();
   snapshot_ = {};
   trainer_ = std::make_unique<TrainerThread>(tp);
   trainer_->set_episode_rate_limit(rate_limit_);
-  status_ = "training " + std::string(arch_name(tp.arch.kind)) + ", " + std::to_string(tp.steps_per_episode) +
+  status_ = "training " + std::string(arch_name(tp.arch)) + ", " + std::to_string(tp.steps_per_episode) +
             " steps per episode";
   return {};
 }

@@ -10,24 +10,12 @@ namespace crawlerlab::lab {
 namespace fs = std::filesystem;
 
 namespace {
-// Unwinds the worker out of Trainer::run() when the lab stops a run (no checkpoint is wanted).
-struct StopRequested {};
-
 double now_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
-
-fs::path fresh_temp_dir() {
-  static std::atomic<int> counter{0};
-  const fs::path base = fs::temp_directory_path();
-  for (;;) {
-    fs::path dir = base / ("crawlerlab-lab-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    if (fs::create_directory(dir)) return dir;
-  }
-}
 }  // namespace
 
-TrainerThread::TrainerThread(const TrainParams& p) : params_(p), dir_(fresh_temp_dir()) {
+TrainerThread::TrainerThread(const TrainParams& p) : params_(p) {
   worker_ = std::thread([this] { work(); });
 }
 
@@ -39,8 +27,6 @@ TrainerThread::~TrainerThread() {
   }
   cv_.notify_all();
   if (worker_.joinable()) worker_.join();
-  std::error_code ec;
-  fs::remove_all(dir_, ec);
 }
 
 void TrainerThread::pause() { paused_ = true; }
@@ -64,8 +50,8 @@ bool TrainerThread::wait_for_episodes(int episodes, double timeout_s) const {
                       [&] { return snap_.finished || static_cast<int>(snap_.g.size()) >= episodes; });
 }
 
-void TrainerThread::on_episode(const Trainer& trainer, const EpisodeInfo& info) {
-  const CurveRow& row = *info.row;
+bool TrainerThread::on_episode(const Trainer& trainer, const EpisodeReport& report, double steps_per_second) {
+  const CurveRow& row = *report.row;
   double g = 0;
   for (double v : row.g) g += v;
   g /= row.g.empty() ? 1.0 : static_cast<double>(row.g.size());
@@ -79,10 +65,10 @@ void TrainerThread::on_episode(const Trainer& trainer, const EpisodeInfo& info) 
     snap_.phase = row.phase;
     snap_.attempt = row.attempt;
     snap_.episode = row.episode;
-    snap_.frozen_tables = info.frozen_tables;
-    snap_.tables = info.tables;
+    snap_.frozen_tables = report.frozen_tables;
+    snap_.tables = report.tables;
     snap_.steps = trainer.learning_steps();
-    snap_.steps_per_second = info.steps_per_second;
+    snap_.steps_per_second = steps_per_second;
     snap_.version = ++version_;
   }
   cv_.notify_all();
@@ -97,11 +83,9 @@ void TrainerThread::on_episode(const Trainer& trainer, const EpisodeInfo& info) 
     }
   }
   last_episode_time_ = now_seconds();
-  {
-    std::unique_lock lock(mu_);
-    cv_.wait(lock, [&] { return !paused_ || stop_; });
-  }
-  if (stop_) throw StopRequested{};
+  std::unique_lock lock(mu_);
+  cv_.wait(lock, [&] { return !paused_ || stop_; });
+  return !stop_;
 }
 
 void TrainerThread::work() {
@@ -111,12 +95,16 @@ void TrainerThread::work() {
   setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
 #endif
   try {
-    Trainer trainer(params_, dir_);
-    last_episode_time_ = now_seconds();
-    TrainHooks hooks;
-    hooks.on_episode = [&](const EpisodeInfo& info) { on_episode(trainer, info); };
-    trainer.run(hooks);
-  } catch (const StopRequested&) {
+    // The lab drives the trainer in memory, one episode at a time: no folder, nothing to clean.
+    Trainer trainer(params_);
+    const double start = now_seconds();
+    last_episode_time_ = start;
+    while (!trainer.done() && !stop_) {
+      const EpisodeReport report = trainer.advance();
+      const double t = now_seconds();
+      const double sps = t > start ? static_cast<double>(trainer.learning_steps()) / (t - start) : 0.0;
+      if (!on_episode(trainer, report, sps)) break;
+    }
   } catch (const std::exception& e) {
     std::lock_guard lock(mu_);
     snap_.error = e.what();

@@ -6,7 +6,6 @@
 
 #include <atomic>
 #include <condition_variable>
-#include <filesystem>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -36,9 +35,9 @@ struct TrainSnapshot {
 
 class TrainerThread {
  public:
-  // Starts training with resolved, validated parameters `p` in a fresh temporary folder.
+  // Starts training with resolved, validated parameters `p`, in memory.
   explicit TrainerThread(const TrainParams& p);
-  // Stops the worker at its next episode boundary and removes the temporary folder.
+  // Stops the worker at its next episode boundary.
   ~TrainerThread();
   TrainerThread(const TrainerThread&) = delete;
   TrainerThread& operator=(const TrainerThread&) = delete;
@@ -62,10 +61,10 @@ class TrainerThread {
 
  private:
   void work();
-  void on_episode(const Trainer& trainer, const EpisodeInfo& info);
+  // Publishes the episode, then waits out the pacing and any pause; false when told to stop.
+  bool on_episode(const Trainer& trainer, const EpisodeReport& report, double steps_per_second);
 
   TrainParams params_;
-  std::filesystem::path dir_;
   mutable std::mutex mu_;
   mutable std::condition_variable cv_;
   TrainSnapshot snap_;

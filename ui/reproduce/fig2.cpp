@@ -25,7 +25,7 @@ namespace {
 // One plot per run: x is the episode counted over the whole run (attempts, then exploration).
 LinePlot curve_plot(const RunResult& run, const Fig2Curve& curve) {
   LinePlot p;
-  p.title = "Fig. 2: learning curve, " + arch_label(run.params.arch) + ", Ns = 12";
+  p.title = "Fig. 2: learning curve, " + arch_label(run.params.spec()) + ", Ns = 12";
   p.x_label = "episode (all attempts, then policy exploration)";
   p.y_label = "G = mean over states of max_a Q";
   for (const CurveSegment& seg : curve.segments) {
@@ -60,23 +60,23 @@ void reproduce_fig2(const ReproduceOptions& o, RenderSession& gl) {
   CsvWriter csv({"arch", "attempts", "converged_episode", "steps_per_episode", "learning_steps"});
   for (const auto& run : runs) {
     const Fig2Curve curve = fig2_curve(read_learning_curve(run.dir));
-    const std::string tag = file_tag(arch_label(run.params.arch));
+    const std::string tag = file_tag(arch_label(run.params.spec()));
     // The run's own learning_curve.csv is the data; a copy sits beside the plot.
     write_file_atomic(dir / ("fig2_curve_" + tag + ".csv"), read_file(run.dir / "learning_curve.csv"));
     render::write_png(dir / ("fig2_curve_" + tag + ".png"), render::render_line_plot(gl.draw, curve_plot(run, curve), 1000, 560));
     const long long steps = curve.steps_per_episode;
-    r << "| " << arch_label(run.params.arch) << " | " << steps << " | " << run.attempts << " | "
+    r << "| " << arch_label(run.params.spec()) << " | " << steps << " | " << run.attempts << " | "
       << (run.converged_episode > 0 ? std::to_string(run.converged_episode) : std::string("none")) << " | "
       << run.learning_steps << " | " << format_num("%.1f", run.learning_seconds) << " |\n";
-    csv.row(arch_label(run.params.arch), run.attempts, run.converged_episode, steps, run.learning_steps);
+    csv.row(arch_label(run.params.spec()), run.attempts, run.converged_episode, steps, run.learning_steps);
   }
   write_file_atomic(dir / "fig2.csv", csv.text());
   r << "\nThe paper: G rises and flattens; without a plateau by episode 1500 the protocol restarts with\n"
     << "longer episodes; at the plateau (about episode 1000-1500) the exploration phase raises alpha and\n"
     << "epsilon a little and stores one policy per episode without leaving the plateau.\n\n";
   for (const auto& run : runs) {
-    const std::string tag = file_tag(arch_label(run.params.arch));
-    r << "![" << arch_label(run.params.arch) << "](fig2_curve_" << tag << ".png)\n";
+    const std::string tag = file_tag(arch_label(run.params.spec()));
+    r << "![" << arch_label(run.params.spec()) << "](fig2_curve_" << tag << ".png)\n";
   }
   r << "\n";
   write_report(dir, r.str());

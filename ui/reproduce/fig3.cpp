@@ -69,10 +69,10 @@ void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   // Wall times go to their own file: every other data file is identical for any --jobs.
   CsvWriter times({"arch", "centers", "suckers", "learning_seconds", "eval_seconds"});
   for (const auto& r : runs) {
-    const std::string_view arch = arch_name(r.params.arch.kind);
-    csv.row(arch, r.params.arch.centers, r.params.crawler.suckers, r.best.mean, r.best.std, r.best.count,
+    const std::string_view arch = arch_name(r.params.arch);
+    csv.row(arch, r.params.centers, r.params.crawler.suckers, r.best.mean, r.best.std, r.best.count,
             r.best_policy().velocity, r.policies.policies().size(), r.converged_episode, r.learning_steps);
-    times.row(arch, r.params.arch.centers, r.params.crawler.suckers, format_num("%.3f", r.learning_seconds),
+    times.row(arch, r.params.centers, r.params.crawler.suckers, format_num("%.3f", r.learning_seconds),
               format_num("%.3f", r.eval_seconds));
   }
   write_file_atomic(dir / "fig3.csv", csv.text());
@@ -85,7 +85,7 @@ void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   auto series_of = [&](ArchKind kind, int centers, int color, SeriesStyle style, double shift) {
     Series s{arch_label({kind, 0, centers}), {}, {}, {}, render::series_color(color), style};
     for (const auto& r : runs)
-      if (r.params.arch.kind == kind && (!has_centers(kind) || r.params.arch.centers == centers)) {
+      if (r.params.arch == kind && (!has_centers(kind) || r.params.centers == centers)) {
         s.x.push_back(r.params.crawler.suckers + shift);  // scattered sideways so error bars do not overlap
         s.y.push_back(r.best.mean);
         s.err.push_back(r.best.std);
@@ -123,7 +123,7 @@ void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   // The numbers the paper states, beside ours.
   auto find = [&](ArchKind k, int n, int c) -> const RunResult* {
     for (const auto& r : runs)
-      if (r.params.arch.kind == k && r.params.crawler.suckers == n && (!has_centers(k) || r.params.arch.centers == c))
+      if (r.params.arch == k && r.params.crawler.suckers == n && (!has_centers(k) || r.params.centers == c))
         return &r;
     return nullptr;
   };

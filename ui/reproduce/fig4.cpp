@@ -62,7 +62,7 @@ void reproduce_fig4(const ReproduceOptions& o, RenderSession& gl) {
   Progress progress;
   progress.done("fig4: robustness of the best Ns = 12 policies");
   std::vector<LabelledPolicy> policies;
-  for (const auto& r : runs) policies.push_back({arch_label(r.params.arch), r.params.crawler, r.best_policy().policy});
+  for (const auto& r : runs) policies.push_back({arch_label(r.params.spec()), r.params.crawler, r.best_policy().policy});
   const std::vector<Fig4Policy> an = fig4_data(policies, o.quick ? 3 : 5, o.seed, o.jobs);
 
   const int ns = runs.front().params.crawler.suckers;
@@ -129,7 +129,7 @@ void reproduce_fig4(const ReproduceOptions& o, RenderSession& gl) {
     c.series.push_back(s);
   }
   render::write_png(dir / "fig4c_importance.png", render::render_line_plot(gl.draw, c, 1000, 600));
-  for (size_t k = 0; k < runs.size(); ++k) write_visit_maps(dir, gl, runs[k].params.arch, an[k].visits);
+  for (size_t k = 0; k < runs.size(); ++k) write_visit_maps(dir, gl, runs[k].params.spec(), an[k].visits);
 
   std::ostringstream r;
   r << "## Fig. 4: robustness of the best Ns = 12 policies\n\n"
@@ -149,8 +149,8 @@ void reproduce_fig4(const ReproduceOptions& o, RenderSession& gl) {
     << "cannot be in). The paper: visit patterns are similar across architectures; adhesion is binary\n"
     << "for sucker agents and fractional for control centres.\n\n";
   for (const auto& run : runs)
-    r << "![visits " << arch_label(run.params.arch) << "](fig4e_visits_" << file_tag(arch_label(run.params.arch)) << ".png) "
-      << "![adhesion " << arch_label(run.params.arch) << "](fig4e_adhesion_" << file_tag(arch_label(run.params.arch)) << ".png)\n";
+    r << "![visits " << arch_label(run.params.spec()) << "](fig4e_visits_" << file_tag(arch_label(run.params.spec())) << ".png) "
+      << "![adhesion " << arch_label(run.params.spec()) << "](fig4e_adhesion_" << file_tag(arch_label(run.params.spec())) << ".png)\n";
   r << "\n";
   write_report(dir, r.str());
 }

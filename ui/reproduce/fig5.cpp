@@ -26,7 +26,7 @@ void reproduce_fig5(const ReproduceOptions& o, RenderSession& gl) {
   Progress progress;
   progress.done("fig5: redundancy of the learned policies");
   std::vector<Fig5Row> rows;
-  for (const auto& run : runs) rows.push_back(fig5_row(arch_label(run.params.arch), run.policies));
+  for (const auto& run : runs) rows.push_back(fig5_row(arch_label(run.params.spec()), run.policies));
   std::vector<std::string> labels;
   std::vector<double> unique, frequent;
   CsvWriter csv({"arch", "stored", "unique_policies", "most_frequent_multiplicity", "most_frequent_velocity",

@@ -51,7 +51,7 @@ void reproduce_fig6(const ReproduceOptions& o, RenderSession& gl) {
   progress.done("fig6: kymographs, spring words, band velocity");
   const CrawlerParams crawler = runs.front().params.crawler;
   std::vector<std::pair<std::string, GreedyPolicy>> learned;
-  for (const auto& r : runs) learned.emplace_back(arch_label(r.params.arch), r.best_policy().policy);
+  for (const auto& r : runs) learned.emplace_back(arch_label(r.params.spec()), r.best_policy().policy);
   const Fig6Data data = fig6_data(crawler, learned, o.seed, o.jobs);
   const auto& played = data.policies;
   const double cpg = data.cpg_velocity;

@@ -11,7 +11,7 @@
 #include "engine/params.h"
 #include "learning/greedy_policy.h"
 
-namespace crawlerlab::cli {
+namespace crawlerlab {
 
 // A policy file's contents.
 struct PolicyFile {
@@ -23,11 +23,11 @@ struct PolicyFile {
 // The JSON document of a policy (with its velocity and crawler when given).
 nlohmann::json policy_json(const GreedyPolicy& p, std::optional<double> velocity = {},
                            const CrawlerParams* crawler = nullptr);
-// Parses a policy document; throws UsageError naming `where` and the offending field.
+// Parses a policy document; throws InputError naming `where` and the offending field.
 PolicyFile parse_policy_json(const nlohmann::json& j, const std::string& where);
-// Reads and parses a policy file; throws UsageError naming `option` and the file.
+// Reads and parses a policy file; throws InputError naming `option` and the file.
 PolicyFile load_policy_file(const std::filesystem::path& path, const std::string& option);
 // True when `arg` looks like a policy file path rather than a policy name (ends in .json or exists).
 bool is_policy_file(const std::string& arg);
 
-}  // namespace crawlerlab::cli
+}  // namespace crawlerlab

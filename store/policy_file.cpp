@@ -1,13 +1,12 @@
-#include "ui/policy_file.h"
+#include "store/policy_file.h"
 
 #include <set>
 
 #include "io/atomic_file.h"
 #include "engine/local_state.h"
-#include "ui/cli.h"
-#include "ui/config.h"
+#include "store/config_toml.h"
 
-namespace crawlerlab::cli {
+namespace crawlerlab {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -43,18 +42,18 @@ json crawler_json(const CrawlerParams& p) {
 }
 
 CrawlerParams crawler_from_json(const json& j, const std::string& where) {
-  if (!j.is_object()) throw UsageError(where + ": expected an object");
+  if (!j.is_object()) throw InputError(where + ": expected an object");
   toml::table t;
   for (auto& [k, v] : j.items()) {
     if (v.is_boolean()) t.insert(k, v.get<bool>());
     else if (v.is_number_integer()) t.insert(k, v.get<int64_t>());
     else if (v.is_number()) t.insert(k, v.get<double>());
     else if (v == "inf") t.insert(k, std::numeric_limits<double>::infinity());
-    else throw UsageError(where + "." + k + ": expected a number or boolean");
+    else throw InputError(where + "." + k + ": expected a number or boolean");
   }
   CrawlerParams p;
   apply_toml(t, p, where);
-  if (auto err = validate(p); !err.empty()) throw UsageError(where + ": " + err);
+  if (auto err = validate(p); !err.empty()) throw InputError(where + "." + err.field + ": " + err.message);
   return p;
 }
 }  // namespace
@@ -87,66 +86,66 @@ json policy_json(const GreedyPolicy& p, std::optional<double> velocity, const Cr
 }
 
 PolicyFile parse_policy_json(const json& j, const std::string& where) {
-  if (!j.is_object()) throw UsageError(where + ": expected a JSON object");
+  if (!j.is_object()) throw InputError(where + ": expected a JSON object");
   auto field = [&](const char* name) -> const json& {
-    if (!j.contains(name)) throw UsageError(where + ": missing field '" + name + "'");
+    if (!j.contains(name)) throw InputError(where + ": missing field '" + name + "'");
     return j.at(name);
   };
-  if (field("format") != kFormat) throw UsageError(where + ".format: expected \"" + std::string(kFormat) + "\"");
-  if (field("version") != 1) throw UsageError(where + ".version: only version 1 is supported");
+  if (field("format") != kFormat) throw InputError(where + ".format: expected \"" + std::string(kFormat) + "\"");
+  if (field("version") != 1) throw InputError(where + ".version: only version 1 is supported");
   const json& arch = field("arch");
   const auto kind = arch.is_string() ? arch_from_name(arch.get<std::string>()) : std::nullopt;
-  if (!kind) throw UsageError(where + ".arch: expected one of distributed, hive, cc, cc-hive, central");
+  if (!kind) throw InputError(where + ".arch: expected one of distributed, hive, cc, cc-hive, central");
   PolicyFile f;
   GreedyPolicy& p = f.policy;
   p.spec.kind = *kind;
   const json& ns = field("suckers");
-  if (!ns.is_number_integer()) throw UsageError(where + ".suckers: expected an integer");
+  if (!ns.is_number_integer()) throw InputError(where + ".suckers: expected an integer");
   p.spec.suckers = ns.get<int>();
   if (has_centers(*kind)) {
     const json& k = field("centers");
-    if (!k.is_number_integer()) throw UsageError(where + ".centers: expected an integer");
+    if (!k.is_number_integer()) throw InputError(where + ".centers: expected an integer");
     p.spec.centers = k.get<int>();
   } else {
     p.spec.centers = 0;
   }
-  if (auto err = validate(p.spec); !err.empty()) throw UsageError(where + "." + err);
+  if (auto err = validate(p.spec); !err.empty()) throw InputError(where + "." + err.field + ": " + err.message);
   const auto shapes = table_shapes(p.spec);
   const json& tables = field("tables");
   if (!tables.is_array() || tables.size() != shapes.size())
-    throw UsageError(where + ".tables: expected an array of " + std::to_string(shapes.size()) + " tables for " +
+    throw InputError(where + ".tables: expected an array of " + std::to_string(shapes.size()) + " tables for " +
                      std::string(arch_name(*kind)) + " on " + std::to_string(p.spec.suckers) + " suckers");
   const int n = has_centers(*kind) ? p.spec.suckers / p.spec.centers : 0;
   for (size_t t = 0; t < shapes.size(); ++t) {
     const std::string tw = where + ".tables[" + std::to_string(t) + "]";
     const json& table = tables[t];
     if (!table.is_object() || table.size() != shapes[t].states)
-      throw UsageError(tw + ": expected an object of " + std::to_string(shapes[t].states) + " states");
+      throw InputError(tw + ": expected an object of " + std::to_string(shapes[t].states) + " states");
     std::vector<std::uint32_t> actions(shapes[t].states);
     for (std::uint32_t row = 0; row < shapes[t].states; ++row) {
       const std::string key = has_centers(*kind)
                                   ? bit_word(row, n - 1)
                                   : std::string(named_state_name(sucker_row_state(*kind, p.spec.suckers, static_cast<int>(t), row)));
-      if (!table.contains(key)) throw UsageError(tw + ": missing state \"" + key + "\"");
+      if (!table.contains(key)) throw InputError(tw + ": missing state \"" + key + "\"");
       const json& v = table.at(key);
       if (has_centers(*kind)) {
         const auto w = v.is_string() ? parse_word(v.get<std::string>(), n) : std::nullopt;
-        if (!w) throw UsageError(tw + ".\"" + key + "\": expected a string of " + std::to_string(n) + " bits");
+        if (!w) throw InputError(tw + ".\"" + key + "\": expected a string of " + std::to_string(n) + " bits");
         actions[row] = *w;
       } else {
-        if (!v.is_number_integer() || (v != 0 && v != 1)) throw UsageError(tw + ".\"" + key + "\": expected 0 or 1");
+        if (!v.is_number_integer() || (v != 0 && v != 1)) throw InputError(tw + ".\"" + key + "\": expected 0 or 1");
         actions[row] = v.get<std::uint32_t>();
       }
     }
     p.actions.push_back(std::move(actions));
   }
   if (j.contains("velocity")) {
-    if (!j["velocity"].is_number()) throw UsageError(where + ".velocity: expected a number");
+    if (!j["velocity"].is_number()) throw InputError(where + ".velocity: expected a number");
     f.velocity = j["velocity"].get<double>();
   }
   if (j.contains("crawler")) {
     f.crawler = crawler_from_json(j["crawler"], where + ".crawler");
-    if (f.crawler->suckers != p.spec.suckers) throw UsageError(where + ".crawler.suckers: differs from suckers");
+    if (f.crawler->suckers != p.spec.suckers) throw InputError(where + ".crawler.suckers: differs from suckers");
   }
   return f;
 }
@@ -156,13 +155,13 @@ PolicyFile load_policy_file(const fs::path& path, const std::string& option) {
   try {
     text = read_file(path);
   } catch (const FileError& e) {
-    throw UsageError(option + ": " + e.what());
+    throw InputError(option + ": " + e.what());
   }
   json j;
   try {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
-    throw UsageError(option + ": " + path.string() + ": not valid JSON (" + e.what() + ")");
+    throw InputError(option + ": " + path.string() + ": not valid JSON (" + e.what() + ")");
   }
   return parse_policy_json(j, option + ": " + path.string());
 }
@@ -172,4 +171,4 @@ bool is_policy_file(const std::string& arg) {
   return (arg.size() > 5 && arg.ends_with(".json")) || fs::is_regular_file(arg, ec);
 }
 
-}  // namespace crawlerlab::cli
+}  // namespace crawlerlab

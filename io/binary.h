@@ -1,6 +1,6 @@
-// Binary checkpoint files: native-endian fields and vectors, the bulk (Q tables) streamed,
-// written to a temporary file and renamed into place so a killed run keeps the last complete
-// checkpoint.
+// Binary state files (checkpoints): native-endian fields and vectors. A writer collects the
+// small fields in memory; the bulk (Q tables) is streamed after them by the caller. A reader
+// streams from a file and refuses to read past its end.
 #pragma once
 
 #include <cstdint>
@@ -16,7 +16,7 @@
 
 namespace crawlerlab {
 
-class CheckpointWriter {
+class BinaryWriter {
  public:
   // Appends n raw bytes.
   void put_raw(const void* p, std::size_t n) {
@@ -41,14 +41,10 @@ class CheckpointWriter {
   std::string bytes_;
 };
 
-// Writes `head` then every table's doubles to `path` atomically; throws FileError.
-void write_checkpoint_file(const std::filesystem::path& path, const std::string& head,
-                           const std::vector<std::span<const double>>& tables);
-
-class CheckpointReader {
+class BinaryReader {
  public:
   // Opens `path`; throws FileError naming it when it cannot.
-  explicit CheckpointReader(const std::filesystem::path& path);
+  explicit BinaryReader(const std::filesystem::path& path);
   // Reads n raw bytes; throws FileError on a truncated file.
   void get_raw(void* p, std::size_t n);
   // Reads one value.
@@ -69,10 +65,12 @@ class CheckpointReader {
   }
   // Throws FileError unless every byte was read.
   void expect_end();
+  // Bytes left to read.
+  std::uint64_t remaining() const { return size_ - pos_; }
+  // Throws FileError naming the file and `why`.
+  [[noreturn]] void fail(const std::string& why) const;
 
  private:
-  std::uint64_t remaining() const { return size_ - pos_; }
-  [[noreturn]] void fail(const std::string& why) const;
   std::filesystem::path path_;
   std::ifstream in_;
   std::uint64_t size_ = 0, pos_ = 0;

@@ -1,0 +1,341 @@
+#include "store/run_folder.h"
+
+#include <chrono>
+#include <cstring>
+#include <sstream>
+
+#include "io/atomic_file.h"
+#include "io/binary.h"
+#include "io/csv.h"
+#include "io/npy.h"
+#include "store/config_toml.h"
+#include "store/policy_file.h"
+
+namespace crawlerlab {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+constexpr char kMagic[8] = {'C', 'R', 'L', 'B', 'C', 'K', '0', '2'};
+
+// FNV-1a of the configuration's text: a checkpoint resumes only the configuration that wrote
+// it, and a field added to the tables is covered without anyone listing it here.
+std::uint64_t config_digest(const TrainParams& p) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char ch : toml_text(train_config_document(p))) h = (h ^ ch) * 0x100000001B3ull;
+  return h;
+}
+
+}  // namespace
+
+std::string run_name(const TrainParams& p) {
+  std::string name = std::string(arch_name(p.arch)) + "-ns" + std::to_string(p.crawler.suckers);
+  if (p.arch == ArchKind::cc || p.arch == ArchKind::cc_hive) name += "-k" + std::to_string(p.centers);
+  if (p.crawler.wavelength != 0 && p.crawler.wavelength != p.crawler.suckers)
+    name += "-wavelength" + std::to_string(p.crawler.wavelength);
+  return name + "-seed" + std::to_string(p.seed);
+}
+
+RunFolder RunFolder::create(const fs::path& dir, const TrainParams& p, const std::string& option) {
+  std::error_code ec;
+  if (fs::exists(dir / "checkpoint.bin", ec) || fs::exists(dir / "summary.json", ec))
+    throw InputError(option + ": " + dir.string() + " already holds a run (continue it with --resume, or choose another " +
+                     option + ")");
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw InputError(option + ": cannot create folder " + dir.string() + (ec ? ": " + ec.message() : ""));
+  write_file_atomic(dir / "config.toml", toml_text(train_config_document(p)));
+  return RunFolder(dir, p);
+}
+
+RunFolder RunFolder::open(const fs::path& dir, const std::string& option) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) throw InputError(option + ": no such folder " + dir.string());
+  if (!fs::is_directory(dir, ec)) throw InputError(option + ": " + dir.string() + " is not a folder");
+  if (!fs::is_regular_file(dir / "config.toml", ec))
+    throw InputError(option + ": " + dir.string() + " holds no run (no config.toml)");
+  TrainParams p;
+  const fs::path cfg = dir / "config.toml";
+  apply_train_document(parse_toml_file(cfg, option), p, option + " " + cfg.string(), true);
+  p = resolve(p);
+  if (auto err = validate(p); !err.empty()) throw InputError(option + ": " + cfg.string() + ": " + err.message);
+  return RunFolder(dir, p);
+}
+
+bool RunFolder::complete() const {
+  std::error_code ec;
+  return fs::is_regular_file(dir_ / "summary.json", ec);
+}
+
+bool RunFolder::has_checkpoint() const {
+  std::error_code ec;
+  return fs::is_regular_file(dir_ / "checkpoint.bin", ec);
+}
+
+// Checkpoint -----------------------------------------------------------------------------------
+
+void RunFolder::write_checkpoint(const Trainer& t) const {
+  write_curve(t);
+  BinaryWriter w;
+  w.put_raw(kMagic, sizeof kMagic);
+  w.put<std::uint64_t>(config_digest(params_));
+  const auto tables = t.save(w);
+  AtomicFile f(dir_ / "checkpoint.bin");
+  f.write(w.bytes());
+  for (const auto& q : tables) f.write(q.data(), q.size() * sizeof(double));
+  f.commit();
+}
+
+std::unique_ptr<Trainer> RunFolder::resume() const {
+  const fs::path path = dir_ / "checkpoint.bin";
+  BinaryReader r(path);
+  char magic[8];
+  r.get_raw(magic, sizeof magic);
+  if (std::memcmp(magic, kMagic, sizeof magic) != 0) r.fail("not a CrawlerLab checkpoint of this version");
+  if (r.get<std::uint64_t>() != config_digest(params_))
+    r.fail("the checkpoint was written with other parameters than " + (dir_ / "config.toml").string());
+  auto t = std::make_unique<Trainer>(params_);
+  t->load(r);
+  return t;
+}
+
+TrainStatus RunFolder::train(Trainer& t, const TrainHooks& hooks) const {
+  const double start = now_seconds();
+  const long long steps0 = t.learning_steps();
+  double last_checkpoint = start;
+  while (!t.done()) {
+    const EpisodeReport report = t.advance();
+    const double now = now_seconds();
+    if (hooks.on_episode) {
+      EpisodeInfo info;
+      info.report = &report;
+      info.steps_per_second = now > start ? static_cast<double>(t.learning_steps() - steps0) / (now - start) : 0.0;
+      info.eta_seconds = info.steps_per_second > 0 ? t.steps_left_at_best() / info.steps_per_second : 0.0;
+      hooks.on_episode(info);
+    }
+    if (t.done() || !t.checkpointable()) continue;
+    const bool stop = hooks.should_stop && hooks.should_stop();
+    if (stop || now - last_checkpoint >= params_.checkpoint_seconds) {
+      last_checkpoint = now;
+      write_checkpoint(t);
+    }
+    if (stop) return TrainStatus::interrupted;
+  }
+  write_results(t, now_seconds() - start);
+  std::error_code ec;
+  fs::remove(dir_ / "checkpoint.bin", ec);
+  return TrainStatus::done;
+}
+
+// Results --------------------------------------------------------------------------------------
+
+void RunFolder::write_curve(const Trainer& t) const {
+  std::ostringstream ss;
+  ss << "phase,attempt,episode,steps,epsilon,alpha";
+  const size_t tables = t.learner().tables().size();
+  for (size_t k = 0; k < tables; ++k) ss << ",G_" << k;
+  ss << "\n";
+  for (const auto& r : t.curve()) {
+    ss << (r.phase == TrainPhase::training ? "training" : "exploration") << ',' << r.attempt << ',' << r.episode << ','
+       << r.steps << ',' << format_exact(r.epsilon) << ',' << format_exact(r.alpha);
+    for (double g : r.g) ss << ',' << format_exact(g);
+    ss << "\n";
+  }
+  write_file_atomic(dir_ / "learning_curve.csv", ss.str());
+}
+
+void RunFolder::write_results(const Trainer& t, double wall_seconds) const {
+  write_curve(t);
+  std::ostringstream ss;
+  ss << "id,multiplicity,velocity,first_episode\n";
+  const auto& ps = t.policies().policies();
+  std::vector<std::int32_t> flat;
+  for (size_t i = 0; i < ps.size(); ++i) {
+    ss << i << ',' << ps[i].multiplicity << ',' << format_exact(ps[i].velocity) << ',' << ps[i].first_episode << "\n";
+    const auto row = flatten(ps[i].policy);
+    flat.insert(flat.end(), row.begin(), row.end());
+  }
+  write_file_atomic(dir_ / "policies.csv", ss.str());
+  const size_t cols = ps.empty() ? 0 : flat.size() / ps.size();
+  write_npy<std::int32_t>(dir_ / "policies.npy", flat, {ps.size(), cols});
+  const auto& tables = t.learner().tables();
+  for (size_t k = 0; k < tables.size(); ++k)
+    write_npy<double>(dir_ / ("q_table_" + std::to_string(k) + ".npy"), tables[k].values(),
+                      {tables[k].states(), tables[k].actions()});
+  const StoredPolicy& best = ps[static_cast<size_t>(t.policies().best())];
+  write_file_atomic(best_policy_path(), policy_json(best.policy, best.velocity, &params_.crawler).dump(2) + "\n");
+  nlohmann::json j = to_json(summarize(t, wall_seconds));
+  j["best_policy"] = policy_json(best.policy, best.velocity);
+  write_file_atomic(dir_ / "summary.json", j.dump(2) + "\n");  // last: its presence marks a complete run
+}
+
+RunSummary summarize(const Trainer& t, double wall_seconds) {
+  const TrainParams& p = t.params();
+  const PolicySet& set = t.policies();
+  const auto& ps = set.policies();
+  const int best = set.best(), frequent = set.most_frequent();
+  const BestStats stats = best_stats(set, p.best_count);
+  RunSummary s;
+  s.arch = std::string(arch_name(p.arch));
+  s.suckers = p.crawler.suckers;
+  s.centers = p.centers;
+  s.seed = p.seed;
+  s.converged_episode = t.converged_episode() > 0 ? t.converged_episode() : -1;
+  s.attempts = t.attempts();
+  s.steps_per_episode = t.curve().empty() ? 0 : t.curve().front().steps;
+  for (const auto& r : t.curve())
+    if (r.phase == TrainPhase::training) s.final_steps_per_episode = r.steps;
+  s.stored_policies = set.total();
+  s.unique_policies = static_cast<int>(ps.size());
+  s.best_policy_id = best;
+  s.best_velocity = ps[static_cast<size_t>(best)].velocity;
+  s.best_multiplicity = ps[static_cast<size_t>(best)].multiplicity;
+  s.most_frequent_policy_id = frequent;
+  s.most_frequent_multiplicity = ps[static_cast<size_t>(frequent)].multiplicity;
+  s.most_frequent_velocity = ps[static_cast<size_t>(frequent)].velocity;
+  s.best_half_count = stats.count;
+  s.best_half_mean = stats.mean;
+  s.best_half_std = stats.std;
+  s.learning_steps = t.learning_steps();
+  s.learning_seconds = t.learning_seconds();
+  s.eval_seconds = t.eval_seconds();
+  s.steps_per_second = s.learning_seconds > 0 ? static_cast<double>(s.learning_steps) / s.learning_seconds : 0.0;
+  s.wall_seconds = wall_seconds;
+  return s;
+}
+
+nlohmann::json to_json(const RunSummary& s) {
+  nlohmann::json j;
+  j["arch"] = s.arch;
+  j["suckers"] = s.suckers;
+  j["centers"] = s.centers;
+  j["seed"] = s.seed;
+  j["converged"] = s.converged_episode > 0;
+  j["converged_episode"] = s.converged_episode > 0 ? nlohmann::json(s.converged_episode) : nlohmann::json(nullptr);
+  j["attempts"] = s.attempts;
+  j["steps_per_episode"] = s.steps_per_episode;
+  j["final_steps_per_episode"] = s.final_steps_per_episode;
+  j["stored_policies"] = s.stored_policies;
+  j["unique_policies"] = s.unique_policies;
+  j["best_policy_id"] = s.best_policy_id;
+  j["best_velocity"] = s.best_velocity;
+  j["best_multiplicity"] = s.best_multiplicity;
+  j["most_frequent_policy_id"] = s.most_frequent_policy_id;
+  j["most_frequent_multiplicity"] = s.most_frequent_multiplicity;
+  j["most_frequent_velocity"] = s.most_frequent_velocity;
+  j["best_half_count"] = s.best_half_count;
+  j["best_half_mean"] = s.best_half_mean;
+  j["best_half_std"] = s.best_half_std;
+  j["learning_steps"] = s.learning_steps;
+  j["learning_seconds"] = s.learning_seconds;
+  j["eval_seconds"] = s.eval_seconds;
+  j["steps_per_second"] = s.steps_per_second;
+  j["wall_seconds"] = s.wall_seconds;
+  return j;
+}
+
+RunSummary summary_from_json(const nlohmann::json& j, const std::string& where) {
+  RunSummary s;
+  try {
+    s.arch = j.at("arch").get<std::string>();
+    s.suckers = j.at("suckers").get<int>();
+    s.centers = j.at("centers").get<int>();
+    s.seed = j.at("seed").get<std::uint64_t>();
+    s.converged_episode = j.at("converged_episode").is_null() ? -1 : j.at("converged_episode").get<int>();
+    s.attempts = j.at("attempts").get<int>();
+    s.steps_per_episode = j.at("steps_per_episode").get<long long>();
+    s.final_steps_per_episode = j.at("final_steps_per_episode").get<long long>();
+    s.stored_policies = j.at("stored_policies").get<int>();
+    s.unique_policies = j.at("unique_policies").get<int>();
+    s.best_policy_id = j.at("best_policy_id").get<int>();
+    s.best_velocity = j.at("best_velocity").get<double>();
+    s.best_multiplicity = j.at("best_multiplicity").get<int>();
+    s.most_frequent_policy_id = j.at("most_frequent_policy_id").get<int>();
+    s.most_frequent_multiplicity = j.at("most_frequent_multiplicity").get<int>();
+    s.most_frequent_velocity = j.at("most_frequent_velocity").get<double>();
+    s.best_half_count = j.at("best_half_count").get<int>();
+    s.best_half_mean = j.at("best_half_mean").get<double>();
+    s.best_half_std = j.at("best_half_std").get<double>();
+    s.learning_steps = j.at("learning_steps").get<long long>();
+    s.learning_seconds = j.at("learning_seconds").get<double>();
+    s.eval_seconds = j.at("eval_seconds").get<double>();
+    s.steps_per_second = j.at("steps_per_second").get<double>();
+    s.wall_seconds = j.at("wall_seconds").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(where + ": " + e.what());
+  }
+  return s;
+}
+
+RunSummary RunFolder::read_summary() const {
+  const fs::path path = dir_ / "summary.json";
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_file(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path.string() + ": not valid JSON (" + e.what() + ")");
+  }
+  return summary_from_json(j, path.string());
+}
+
+PolicySet RunFolder::read_policies() const {
+  const fs::path csv_path = dir_ / "policies.csv";
+  std::istringstream csv(read_file(csv_path));
+  const NpyArray npy = read_npy(dir_ / "policies.npy");
+  std::string line;
+  std::getline(csv, line);
+  if (line != "id,multiplicity,velocity,first_episode") throw InputError(csv_path.string() + ": unexpected header");
+  if (npy.shape.size() != 2) throw InputError((dir_ / "policies.npy").string() + ": expected a matrix");
+  PolicySet set;
+  const size_t cols = npy.shape[1];
+  for (size_t row = 0; std::getline(csv, line); ++row) {
+    StoredPolicy s;
+    int id = -1;
+    if (std::sscanf(line.c_str(), "%d,%d,%lf,%d", &id, &s.multiplicity, &s.velocity, &s.first_episode) != 4 ||
+        id != static_cast<int>(row))
+      throw InputError(csv_path.string() + ":" + std::to_string(row + 2) + ": malformed row");
+    if (row >= npy.shape[0]) throw InputError((dir_ / "policies.npy").string() + ": fewer rows than policies.csv");
+    std::vector<std::int32_t> flat(cols);
+    for (size_t c = 0; c < cols; ++c) flat[c] = static_cast<std::int32_t>(npy.data[row * cols + c]);
+    try {
+      s.policy = unflatten(params_.spec(), flat);
+    } catch (const std::invalid_argument& e) {
+      throw InputError((dir_ / "policies.npy").string() + " row " + std::to_string(row) + ": " + e.what());
+    }
+    set.add_stored(s);
+  }
+  if (set.policies().size() != npy.shape[0]) throw InputError((dir_ / "policies.npy").string() + ": does not match policies.csv");
+  return set;
+}
+
+std::vector<CurveRow> RunFolder::read_curve() const {
+  const fs::path path = dir_ / "learning_curve.csv";
+  std::istringstream csv(read_file(path));
+  std::string line;
+  std::getline(csv, line);
+  std::vector<CurveRow> rows;
+  while (std::getline(csv, line)) {
+    const auto f = split_csv_line(line);
+    if (f.size() < 7) throw InputError(path.string() + ": malformed row " + std::to_string(rows.size() + 2));
+    CurveRow r;
+    r.phase = f[0] == "training" ? TrainPhase::training : TrainPhase::exploration;
+    try {
+      r.attempt = std::stoi(f[1]);
+      r.episode = std::stoi(f[2]);
+      r.steps = std::stoll(f[3]);
+      r.epsilon = std::stod(f[4]);
+      r.alpha = std::stod(f[5]);
+      for (size_t k = 6; k < f.size(); ++k) r.g.push_back(std::stod(f[k]));
+    } catch (const std::exception&) {
+      throw InputError(path.string() + ": malformed row " + std::to_string(rows.size() + 2));
+    }
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+}  // namespace crawlerlab

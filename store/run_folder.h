@@ -1,0 +1,108 @@
+// A training run on disk. Every command that writes or reads a run goes through here: `train`,
+// `eval`, `reproduce`, `--policy DIR` / `--run DIR`; the lab trains in memory instead.
+//
+//   config.toml         the resolved configuration ([crawler], [training]); written first
+//   learning_curve.csv  phase, attempt, episode, steps, epsilon, alpha, G_0 .. G_{T-1}
+//   checkpoint.bin      the trainer's state at the last checkpoint, with a digest of
+//                       config.toml; removed when the run completes
+//   policies.csv        id, multiplicity, velocity, first_episode (0 = end of training)
+//   policies.npy        int32 (unique policies x all table rows): greedy action of each row
+//   q_table_<t>.npy     final Q of table t (states x actions)
+//   best_policy.json    the fastest policy as a policy file (store/policy_file.h)
+//   summary.json        RunSummary; written last, so its presence marks a complete run
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "learning/policy_set.h"
+#include "learning/train_params.h"
+#include "learning/trainer.h"
+
+namespace crawlerlab {
+
+// What summary.json says of a completed run (one schema for every writer).
+struct RunSummary {
+  std::string arch;
+  int suckers = 0, centers = 0;
+  std::uint64_t seed = 0;
+  int converged_episode = -1;  // -1 (null in the file): no attempt reached a plateau
+  int attempts = 1;
+  long long steps_per_episode = 0, final_steps_per_episode = 0;
+  int stored_policies = 0, unique_policies = 0;
+  int best_policy_id = 0, best_multiplicity = 0;
+  double best_velocity = 0;
+  int most_frequent_policy_id = 0, most_frequent_multiplicity = 0;
+  double most_frequent_velocity = 0;
+  int best_half_count = 0;
+  double best_half_mean = 0, best_half_std = 0;
+  long long learning_steps = 0;
+  double learning_seconds = 0, eval_seconds = 0, steps_per_second = 0, wall_seconds = 0;
+};
+
+// Progress of a run being trained into a folder, after each episode.
+struct EpisodeInfo {
+  const EpisodeReport* report = nullptr;
+  double steps_per_second = 0;  // learning steps per wall second in this session
+  double eta_seconds = 0;       // to the end of the run if it converges at the earliest
+};
+
+struct TrainHooks {
+  std::function<void(const EpisodeInfo&)> on_episode;  // after every episode
+  std::function<bool()> should_stop;                   // polled after every episode
+};
+
+enum class TrainStatus { done, interrupted };
+
+class RunFolder {
+ public:
+  // Starts a new run in `dir` (created, with parents): refuses a folder that already holds a
+  // run, then writes config.toml. Throws InputError naming `option`.
+  static RunFolder create(const std::filesystem::path& dir, const TrainParams& p, const std::string& option = "--out");
+  // Opens the run in `dir` and reads its config.toml; throws InputError naming `option` for a
+  // missing folder or a folder that holds no run.
+  static RunFolder open(const std::filesystem::path& dir, const std::string& option);
+
+  const std::filesystem::path& dir() const { return dir_; }
+  const TrainParams& params() const { return params_; }
+  // True when summary.json is there: every result file is complete.
+  bool complete() const;
+  bool has_checkpoint() const;
+  std::filesystem::path best_policy_path() const { return dir_ / "best_policy.json"; }
+
+  // Trains `t` (fresh, or resumed from this folder) to its end, checkpointing every
+  // checkpoint_seconds and when hooks.should_stop() says so; writes every result at the end.
+  TrainStatus train(Trainer& t, const TrainHooks& hooks = {}) const;
+  // The trainer at this folder's checkpoint; throws FileError when it is missing, corrupt or
+  // of another configuration.
+  std::unique_ptr<Trainer> resume() const;
+
+  // What a completed run holds: its summary, its policies with their counts and velocities.
+  RunSummary read_summary() const;
+  PolicySet read_policies() const;
+  std::vector<CurveRow> read_curve() const;
+
+ private:
+  RunFolder(std::filesystem::path dir, TrainParams p) : dir_(std::move(dir)), params_(std::move(p)) {}
+  void write_checkpoint(const Trainer& t) const;
+  void write_curve(const Trainer& t) const;
+  void write_results(const Trainer& t, double wall_seconds) const;
+
+  std::filesystem::path dir_;
+  TrainParams params_;
+};
+
+// The folder name of a run: "cc-ns12-k2-seed7" ("-wavelengthN" before the seed for N != Ns).
+std::string run_name(const TrainParams& p);
+// The summary of a finished trainer.
+RunSummary summarize(const Trainer& t, double wall_seconds);
+// summary.json's document, and back; from_json throws InputError naming `where`.
+nlohmann::json to_json(const RunSummary& s);
+RunSummary summary_from_json(const nlohmann::json& j, const std::string& where);
+
+}  // namespace crawlerlab

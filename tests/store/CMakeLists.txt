@@ -1,0 +1,4 @@
+crawlerlab_test(store_tests
+  SOURCES config_toml_test.cpp run_folder_test.cpp
+  LIBS crawlerlab_store
+  LABELS store)

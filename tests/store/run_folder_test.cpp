@@ -1,0 +1,168 @@
+// Run folders: a run trained into a folder, interrupted and resumed writes the same files as
+// one that was not; a checkpoint resumes only its own configuration; what is written reads
+// back as it was.
+#include "store/run_folder.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <unistd.h>
+
+#include "io/atomic_file.h"
+#include "store/config_toml.h"
+
+namespace crawlerlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("crawlerlab_run_folder_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+// A short protocol (same code paths, fewer and shorter episodes). Episode lengths are
+// multiples of 256 so that every boundary can be checkpointed.
+TrainParams short_params(ArchKind kind, int suckers, int centers) {
+  TrainParams p;
+  p.arch = kind;
+  p.centers = centers;
+  p.crawler.suckers = suckers;
+  p.seed = 42;
+  p.schedule.episodes = 60;
+  p.max_episodes = 90;
+  p.max_attempts = 2;
+  p.plateau.start = 60;
+  p.plateau.window = 15;
+  p.steps_per_episode = 512;
+  p.retry_extra_steps = 256;
+  p.exploration_episodes = 40;
+  p.exploration_steps = 512;
+  p.eval_steps = 2000;
+  p.best_count = 20;
+  p.checkpoint_seconds = 1e9;  // only when asked to stop
+  return resolve(p);
+}
+
+// Every file of the folder but summary.json, whose wall times differ from run to run.
+std::map<std::string, std::string> folder_files(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename() != "summary.json") files[e.path().filename().string()] = read_file(e.path());
+  return files;
+}
+
+class Resume : public ::testing::TestWithParam<ArchSpec> {};
+
+TEST_P(Resume, InterruptedTwiceAndResumedEqualsUninterrupted) {
+  const ArchSpec a = GetParam();
+  const TrainParams p = short_params(a.kind, a.suckers, a.centers);
+  const std::string name(arch_name(a.kind));
+  const fs::path whole = fresh_dir("whole_" + name), parts = fresh_dir("parts_" + name);
+  {
+    const RunFolder run = RunFolder::create(whole, p);
+    Trainer t(p);
+    ASSERT_EQ(run.train(t), TrainStatus::done);
+  }
+  // Stop once in training and once in exploration.
+  int boundaries = 0;
+  TrainHooks hooks;
+  hooks.should_stop = [&] { return ++boundaries == 30 || boundaries == 100; };
+  const RunFolder run = RunFolder::create(parts, p);
+  Trainer first(p);
+  ASSERT_EQ(run.train(first, hooks), TrainStatus::interrupted);
+  ASSERT_TRUE(run.has_checkpoint());
+  ASSERT_FALSE(run.complete());
+  ASSERT_TRUE(fs::exists(parts / "learning_curve.csv"));
+  auto second = RunFolder::open(parts, "--resume").resume();
+  ASSERT_EQ(run.train(*second, hooks), TrainStatus::interrupted);
+  ASSERT_EQ(second->phase(), TrainPhase::exploration);
+  auto third = RunFolder::open(parts, "--resume").resume();
+  ASSERT_EQ(run.train(*third, hooks), TrainStatus::done);
+
+  EXPECT_FALSE(run.has_checkpoint());
+  EXPECT_TRUE(run.complete());
+  const auto w = folder_files(whole), r = folder_files(parts);
+  ASSERT_EQ(w.size(), r.size());
+  for (const auto& [file, bytes] : w) {
+    ASSERT_TRUE(r.count(file)) << file;
+    EXPECT_TRUE(r.at(file) == bytes) << file << " differs after resume";
+  }
+  // The summary agrees with the trainer, wall times aside.
+  const RunSummary s = RunFolder::open(parts, "RUN").read_summary();
+  EXPECT_EQ(s.learning_steps, third->learning_steps());
+  EXPECT_EQ(s.unique_policies, static_cast<int>(third->policies().policies().size()));
+  EXPECT_EQ(s.best_velocity, third->policies().policies()[static_cast<size_t>(third->policies().best())].velocity);
+  fs::remove_all(whole);
+  fs::remove_all(parts);
+}
+
+INSTANTIATE_TEST_SUITE_P(Architectures, Resume,
+                         ::testing::Values(ArchSpec{ArchKind::hive, 5, 0}, ArchSpec{ArchKind::distributed, 5, 0},
+                                           ArchSpec{ArchKind::cc, 6, 2}),
+                         [](const auto& info) { return std::string(info.param.kind == ArchKind::hive ? "hive"
+                                                                   : info.param.kind == ArchKind::cc ? "cc"
+                                                                                                     : "distributed"); });
+
+TEST(RunFolder, CheckpointResumesOnlyItsOwnConfiguration) {
+  TrainParams p = short_params(ArchKind::hive, 5, 0);
+  const fs::path dir = fresh_dir("other");
+  const RunFolder run = RunFolder::create(dir, p);
+  TrainHooks hooks;
+  hooks.should_stop = [] { return true; };
+  Trainer t(p);
+  ASSERT_EQ(run.train(t, hooks), TrainStatus::interrupted);
+  // Any field of the configuration, here one the old hand-made digest did not list.
+  toml::table doc = train_config_document(p);
+  doc["training"].as_table()->insert_or_assign("checkpoint_seconds", 12.0);
+  write_file_atomic(dir / "config.toml", toml_text(doc));
+  EXPECT_THROW(RunFolder::open(dir, "--resume").resume(), FileError);
+  fs::remove_all(dir);
+}
+
+TEST(RunFolder, ReadsBackWhatItWrote) {
+  const TrainParams p = short_params(ArchKind::cc, 6, 2);
+  const fs::path dir = fresh_dir("readback");
+  const RunFolder run = RunFolder::create(dir, p);
+  EXPECT_THROW(RunFolder::create(dir, p), InputError) << "a folder holds one run";
+  Trainer t(p);
+  ASSERT_EQ(run.train(t), TrainStatus::done);
+  const RunFolder back = RunFolder::open(dir, "RUN_DIR");
+  EXPECT_EQ(toml_text(train_config_document(back.params())), toml_text(train_config_document(p)));
+  const PolicySet set = back.read_policies();
+  ASSERT_EQ(set.policies().size(), t.policies().policies().size());
+  for (size_t i = 0; i < set.policies().size(); ++i) {
+    EXPECT_EQ(set.policies()[i].policy.actions, t.policies().policies()[i].policy.actions);
+    EXPECT_EQ(set.policies()[i].velocity, t.policies().policies()[i].velocity);
+    EXPECT_EQ(set.policies()[i].multiplicity, t.policies().policies()[i].multiplicity);
+  }
+  const auto curve = back.read_curve();
+  ASSERT_EQ(curve.size(), t.curve().size());
+  EXPECT_EQ(curve.back().g, t.curve().back().g);
+  EXPECT_EQ(back.read_summary().converged_episode, t.converged_episode() > 0 ? t.converged_episode() : -1);
+  EXPECT_EQ(run_name(p), "cc-ns6-k2-seed42");
+  fs::remove_all(dir);
+}
+
+TEST(RunFolder, OpenNamesWhatIsMissing) {
+  const fs::path dir = fresh_dir("missing");
+  try {
+    RunFolder::open(dir, "--resume");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no such folder"), std::string::npos) << e.what();
+  }
+  fs::create_directories(dir);
+  try {
+    RunFolder::open(dir, "RUN_DIR");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds no run"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace crawlerlab

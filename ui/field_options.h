@@ -1,0 +1,52 @@
+// Command-line options made from the field tables (engine/fields.h): one option per field,
+// with the field's help, read as a TOML value like the same field in a configuration file.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <map>
+#include <set>
+#include <span>
+#include <string>
+
+#include "engine/fields.h"
+#include "store/config_toml.h"
+#include "ui/cli.h"
+
+namespace crawlerlab::cli {
+
+// Option texts given on the command line, by field name.
+using GivenFields = std::map<std::string, std::string>;
+
+// Adds an option per field of `fields` to `sub` except those in `skip`; what the user types is
+// kept in `given` (a boolean field becomes a flag).
+template <class S>
+void add_field_options(CLI::App* sub, std::span<const Field<S>> fields, GivenFields& given,
+                       const std::set<std::string>& skip = {}) {
+  S probe{};  // only to learn each field's type
+  for (const auto& f : fields) {
+    const std::string name(f.name);
+    if (skip.count(name) || f.option == "-") continue;
+    const std::string opt = field_option(f);
+    if (std::holds_alternative<bool*>(f.ref(probe))) {
+      sub->add_flag_callback(opt, [&given, name] { given[name] = "true"; }, std::string(f.help));
+    } else {
+      sub->add_option_function<std::string>(opt, [&given, name](const std::string& v) { given[name] = v; },
+                                            std::string(f.help));
+    }
+  }
+}
+
+// Sets the fields in `given` on `s`; throws UsageError naming the option.
+template <class S>
+void apply_given(const GivenFields& given, std::span<const Field<S>> fields, S& s) {
+  for (const auto& [name, text] : given)
+    if (const Field<S>* f = find_field(fields, name)) set_field_from_text(s, *f, text, field_option(*f));
+}
+
+// Throws UsageError naming the option that sets the offending field, when there is one.
+inline void require_valid(const FieldError& err) {
+  if (!err.empty()) throw UsageError(option_for(err) + ": " + err.message);
+}
+
+}  // namespace crawlerlab::cli
