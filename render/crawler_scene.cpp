@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "engine/speed.h"
 #include "render/layout.h"
 
 namespace crawlerlab::render {
@@ -36,8 +37,9 @@ double mean_speed(const Crawler& c, const Recorder& h) {
   if (h.size() == 0) return 0;
   const double dt = c.params().dt;
   const double t0 = h.time().front() - dt, cm0 = h.center_of_mass().front() - h.velocity().front() * dt;
-  const double span = c.time() - t0;
-  return span > 0 ? (c.center_of_mass() - cm0) / span / length_scale(c.params()) : 0;
+  // Whole steps since the state before the first record: vbar is defined over steps, not time.
+  const long long steps = std::llround((c.time() - t0) / dt);
+  return steps > 0 ? crawling_speed(c.params(), cm0, c.center_of_mass(), steps) : 0;
 }
 
 void draw_crawler(Draw2D& d, const Crawler& c, const Recorder* history, const Rect& area, const CrawlerView& view,
