@@ -13,6 +13,7 @@ add_library(crawlerlab_learning STATIC
   q_table.cpp
   redundancy.cpp
   robustness.cpp
+  rollout.cpp
   train_params.cpp
   trainer.cpp
   visits.cpp

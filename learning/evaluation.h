@@ -6,6 +6,7 @@
 #include "engine/failures.h"
 #include "engine/params.h"
 #include "engine/recorder.h"
+#include "engine/speed.h"
 #include "learning/controller.h"
 
 namespace crawlerlab {
@@ -27,10 +28,8 @@ struct EvalResult {
   double seconds = 0;             // wall time of the measured steps
 };
 
-// Plays `controller` on a fresh crawler: idle equilibration, then `steps` controlled steps.
+// Plays `controller` on a fresh crawler (a Rollout): idle equilibration, then `steps`
+// controlled steps; vbar is crawling_speed() (engine/speed.h).
 EvalResult evaluate(const CrawlerParams& p, Controller& controller, const EvalOptions& opt = {});
-
-// vbar of a displacement over `steps` steps.
-double crawling_speed(const CrawlerParams& p, double cm_start, double cm_end, long long steps);
 
 }  // namespace crawlerlab

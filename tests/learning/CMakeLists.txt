@@ -3,6 +3,11 @@ crawlerlab_test(learning_tests
   LIBS crawlerlab_learning
   LABELS learning)
 
+crawlerlab_test(rollout_tests
+  SOURCES rollout_test.cpp
+  LIBS crawlerlab_learning
+  LABELS learning)
+
 crawlerlab_test(analyses_tests
   SOURCES robustness_test.cpp visits_test.cpp parallel_test.cpp
   LIBS crawlerlab_learning

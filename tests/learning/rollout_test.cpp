@@ -1,0 +1,142 @@
+// One rollout for every player: it reproduces MODEL.md's reference speeds, draws its random
+// numbers exactly as the loop evaluate() used to run (controller, failures, step, record), is
+// deterministic per seed, records one row per step, and forced suckers override everything.
+#include "learning/rollout.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "engine/speed.h"
+#include "learning/evaluation.h"
+#include "learning/fixed_policies.h"
+
+namespace crawlerlab {
+namespace {
+
+CrawlerParams crawler(int suckers) {
+  CrawlerParams p;
+  p.suckers = suckers;
+  return p;
+}
+
+// The loop that evaluate(), the playback and the lab each ran before Rollout, kept as the spec.
+Recorder old_loop(const CrawlerParams& p, Controller& c, const FailureSpec& fs, std::uint64_t seed, long long steps) {
+  Crawler crawler(p);
+  Rng rng(seed);
+  FailureInjector failures(fs, p.suckers);
+  std::vector<std::uint8_t> adhesion(static_cast<size_t>(p.suckers), 0);
+  Recorder rec(p.suckers, spring_count(p));
+  crawler.idle_steps(p.equilibration_steps);
+  for (long long s = 0; s < steps; ++s) {
+    c.act(crawler, rng, adhesion);
+    failures.apply(adhesion, rng);
+    crawler.step(adhesion);
+    rec.record(crawler, failures.failing());
+  }
+  return rec;
+}
+
+Recorder rollout_record(const CrawlerParams& p, Controller& c, const FailureSpec& fs, std::uint64_t seed,
+                        long long steps) {
+  Recorder rec(p.suckers, spring_count(p));
+  Rollout r(p, c, fs, seed);
+  r.set_recorder(&rec);
+  r.equilibrate();
+  r.run(steps);
+  return rec;
+}
+
+void expect_same(const Recorder& a, const Recorder& b) {
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.positions(), b.positions());
+  EXPECT_EQ(a.center_of_mass(), b.center_of_mass());
+  EXPECT_EQ(a.adhesion(), b.adhesion());
+  EXPECT_EQ(a.spring_bits(), b.spring_bits());
+  EXPECT_EQ(a.failing(), b.failing());
+}
+
+double reference_hive_speed(int suckers) {
+  const CrawlerParams p = crawler(suckers);
+  auto policy = make_fixed_policy("reference-hive", p);
+  Rollout r(p, *policy);
+  r.equilibrate();
+  const double cm0 = r.crawler().center_of_mass();
+  r.run(20000);
+  return crawling_speed(p, cm0, r.crawler().center_of_mass(), 20000);
+}
+
+TEST(Rollout, ReferenceHiveMatchesModelSpeeds) {
+  EXPECT_NEAR(reference_hive_speed(5), 0.01069136508, 1e-9 * 0.01069136508);
+  EXPECT_NEAR(reference_hive_speed(12), 0.01579067440, 1e-9 * 0.01579067440);
+}
+
+TEST(Rollout, EvaluateIsARollout) {
+  const CrawlerParams p = crawler(12);
+  auto policy = make_fixed_policy("reference-hive", p);
+  EXPECT_EQ(evaluate(p, *policy).velocity, reference_hive_speed(12));
+}
+
+TEST(Rollout, DrawsAsTheOldLoopWithRandomPoliciesAndFailures) {
+  const CrawlerParams p = crawler(12);
+  FailureSpec fs;
+  fs.random_count = 2;
+  fs.persistent = {4};
+  for (const char* name : {"random", "semi-random", "pulse"}) {
+    auto a = make_fixed_policy(name, p), b = make_fixed_policy(name, p);
+    expect_same(old_loop(p, *a, fs, 7, 3000), rollout_record(p, *b, fs, 7, 3000));
+  }
+}
+
+TEST(Rollout, FailuresAreDeterministicPerSeed) {
+  const CrawlerParams p = crawler(12);
+  FailureSpec fs;
+  fs.random_count = 3;
+  auto policy = make_fixed_policy("reference-hive", p);
+  const Recorder a = rollout_record(p, *policy, fs, 11, 2000), b = rollout_record(p, *policy, fs, 11, 2000);
+  expect_same(a, b);
+  const Recorder c = rollout_record(p, *policy, fs, 12, 2000);
+  EXPECT_NE(a.failing(), c.failing());
+}
+
+TEST(Rollout, RecordsOneRowPerStepWithItsFailingSuckers) {
+  const CrawlerParams p = crawler(6);
+  FailureSpec fs;
+  fs.persistent = {2};
+  auto policy = make_fixed_policy("reference-hive", p);
+  const Recorder rec = rollout_record(p, *policy, fs, 1, 250);
+  ASSERT_EQ(rec.size(), 250u);
+  EXPECT_NEAR(rec.time().front(), (p.equilibration_steps + 1) * p.dt, 1e-9);
+  for (std::size_t s = 0; s < rec.size(); ++s)
+    for (int i = 0; i < p.suckers; ++i) ASSERT_EQ(rec.failing()[s * 6 + static_cast<size_t>(i)], i == 2 ? 1 : 0);
+}
+
+TEST(Rollout, ForcedSuckersOverrideControllerAndFailures) {
+  const CrawlerParams p = crawler(8);
+  FailureSpec fs;
+  fs.random_count = 8;  // every sucker plays random actions, then the hand decides
+  auto policy = make_fixed_policy("reference-hive", p);
+  Rollout r(p, *policy, fs, 3);
+  r.force(0, Forced::adhere);
+  r.force(7, Forced::release);
+  for (int s = 0; s < 300; ++s) {
+    r.step();
+    ASSERT_EQ(r.crawler().adhesion()[0], 1);
+    ASSERT_EQ(r.crawler().adhesion()[7], 0);
+  }
+}
+
+TEST(Rollout, ResetReplaysTheSameTrajectory) {
+  const CrawlerParams p = crawler(12);
+  Rollout r(p, make_fixed_policy("random", p), {}, 5);
+  r.equilibrate();
+  r.run(500);
+  const double cm = r.crawler().center_of_mass();
+  r.reset(5);
+  r.equilibrate();
+  r.run(500);
+  EXPECT_EQ(r.crawler().center_of_mass(), cm);
+}
+
+}  // namespace
+}  // namespace crawlerlab
