@@ -8,6 +8,7 @@ add_library(crawlerlab_learning STATIC
   greedy_policy.cpp
   local_policy.cpp
   plateau.cpp
+  policy_controller.cpp
   policy_set.cpp
   q_learner.cpp
   q_table.cpp

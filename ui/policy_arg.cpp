@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "learning/fixed_policies.h"
-#include "learning/greedy_policy.h"
+#include "learning/policy_controller.h"
 #include "ui/cli.h"
 #include "ui/policy_file.h"
 
@@ -18,34 +18,32 @@ std::string policy_source(const std::string& arg, const std::string& option) {
   return best.string();
 }
 
-std::unique_ptr<Controller> make_policy_arg(const std::string& name_or_path, const CrawlerParams& p,
-                                            const std::string& option) {
-  if (auto fixed = make_fixed_policy(name_or_path, p)) return fixed;
+PolicyArg resolve_policy_arg(const std::string& name_or_path, const CrawlerParams& p, const std::string& option) {
+  if (auto fixed = make_fixed_policy(name_or_path, p)) return {std::move(fixed), std::nullopt};
   const std::string arg = policy_source(name_or_path, option);
   if (is_policy_file(arg)) {
-    PolicyFile f = load_policy_file(arg, option);
+    GreedyPolicy policy = load_policy_file(arg, option).policy;
     // Captions and summaries name the architecture and the run (or file) it came from.
     const std::filesystem::path path(arg);
     const std::string source = path.filename() == "best_policy.json" && path.has_parent_path()
                                    ? path.parent_path().filename().string()
                                    : path.filename().string();
-    const std::string label = std::string(arch_name(f.policy.spec.kind)) + " policy (" + source + ")";
-    if (f.policy.spec.suckers != p.suckers)
-      throw UsageError(option + ": " + arg + " is a policy for " + std::to_string(f.policy.spec.suckers) +
-                       " suckers, the crawler has " + std::to_string(p.suckers) + " (--suckers)");
-    if (p.periodic && f.policy.spec.kind == ArchKind::distributed)
-      throw UsageError(option + ": a distributed policy has a tail and a head; it cannot play the periodic crawler");
-    if (f.policy.spec.kind == ArchKind::hive) {
-      // Played as a shared local policy, which also knows the periodic crawler's ring states.
-      StateActions shared{};
-      for (int st = 0; st < kNamedStates; ++st) shared[static_cast<size_t>(st)] = static_cast<std::uint8_t>(f.policy.actions[0][static_cast<size_t>(st)]);
-      return std::make_unique<LocalPolicy>(label, shared, p.suckers);
+    const std::string label = std::string(arch_name(policy.spec.kind)) + " policy (" + source + ")";
+    PolicyController played = make_policy_controller(policy, label, p);
+    switch (played.error) {
+      case PolicyMismatch::suckers: throw UsageError(option + ": " + arg + " " + played.message + " (--suckers)");
+      case PolicyMismatch::periodic: throw UsageError(option + ": " + played.message);
+      case PolicyMismatch::none: break;
     }
-    return std::make_unique<GreedyController>(std::move(f.policy), label);
+    return {std::move(played.controller), std::move(policy)};
   }
   std::string names;
   for (auto n : fixed_policy_names()) names += (names.empty() ? "" : ", ") + std::string(n);
   throw UsageError(option + ": unknown policy '" + arg + "' (expected one of " + names + ", or a policy file)");
+}
+
+std::unique_ptr<Controller> make_policy_arg(const std::string& arg, const CrawlerParams& p, const std::string& option) {
+  return resolve_policy_arg(arg, p, option).controller;
 }
 
 }  // namespace crawlerlab::cli

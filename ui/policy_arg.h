@@ -1,18 +1,31 @@
 // Resolving a --policy argument: a fixed policy name, a stored policy file, or a training run
-// folder (which plays its best_policy.json).
+// folder (which plays its best_policy.json). Turning a learned policy into a controller is
+// learning's (learning/policy_controller.h); this file resolves names and paths and turns the
+// mismatches into messages naming the option.
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "engine/params.h"
 #include "learning/controller.h"
+#include "learning/greedy_policy.h"
 
 namespace crawlerlab::cli {
+
+// A resolved --policy argument.
+struct PolicyArg {
+  std::unique_ptr<Controller> controller;
+  std::optional<GreedyPolicy> learned;  // the policy file's policy, when it came from one
+};
 
 // Returns `arg`, or for a training run folder the path of its best_policy.json; throws
 // UsageError naming `option` for a folder that holds no finished run.
 std::string policy_source(const std::string& arg, const std::string& option);
+
+// Resolves `arg` for crawlers `p`, reading a policy file once; throws UsageError naming `option`.
+PolicyArg resolve_policy_arg(const std::string& arg, const CrawlerParams& p, const std::string& option);
 
 // Returns the controller named by `arg` for crawlers `p`; throws UsageError naming `option`.
 std::unique_ptr<Controller> make_policy_arg(const std::string& arg, const CrawlerParams& p, const std::string& option);

@@ -4,7 +4,7 @@ crawlerlab_test(learning_tests
   LABELS learning)
 
 crawlerlab_test(rollout_tests
-  SOURCES rollout_test.cpp
+  SOURCES rollout_test.cpp policy_controller_test.cpp
   LIBS crawlerlab_learning
   LABELS learning)
 
