@@ -21,21 +21,11 @@ std::unique_ptr<Controller> resolve(const PlaybackSpec& s, const std::string& wh
 }  // namespace
 
 Playback::Playback(const PlaybackSpec& spec, const std::string& where)
-    : crawler_(spec.params),
-      recorder_(spec.params.suckers, spring_count(spec.params)),
-      controller_(resolve(spec, where)),
-      failures_(spec.failures, spec.params.suckers),
-      rng_(spec.seed),
-      adhesion_(static_cast<std::size_t>(spec.params.suckers), 0) {
-  caption_ = spec.caption.empty() ? controller_->name() + ", Ns = " + std::to_string(spec.params.suckers) : spec.caption;
-  crawler_.idle_steps(spec.params.equilibration_steps);
-}
-
-void Playback::step() {
-  controller_->act(crawler_, rng_, adhesion_);
-  failures_.apply(adhesion_, rng_);
-  crawler_.step(adhesion_);
-  recorder_.record(crawler_, failures_.failing());
+    : recorder_(spec.params.suckers, spring_count(spec.params)),
+      rollout_(spec.params, resolve(spec, where), spec.failures, spec.seed) {
+  caption_ = spec.caption.empty() ? policy_name() + ", Ns = " + std::to_string(spec.params.suckers) : spec.caption;
+  rollout_.set_recorder(&recorder_);
+  rollout_.equilibrate();
 }
 
 }  // namespace crawlerlab::cli

@@ -4,15 +4,12 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <memory>
 #include <string>
-#include <vector>
 
 #include "engine/crawler.h"
 #include "engine/failures.h"
-#include "engine/random.h"
 #include "engine/recorder.h"
-#include "learning/controller.h"
+#include "learning/rollout.h"
 
 namespace crawlerlab::cli {
 
@@ -32,23 +29,22 @@ class Playback {
   // Resolves the policy (UsageError naming `where` for an unknown policy or a missing run) and
   // equilibrates the crawler (params.equilibration_steps idle steps, not recorded).
   Playback(const PlaybackSpec& spec, const std::string& where);
+  // The rollout records into this object's recorder: neither copied nor moved.
+  Playback(const Playback&) = delete;
+  Playback& operator=(const Playback&) = delete;
 
   // Plays one step and records it.
-  void step();
+  void step() { rollout_.step(); }
 
-  const Crawler& crawler() const { return crawler_; }
+  const Crawler& crawler() const { return rollout_.crawler(); }
   const Recorder& recorder() const { return recorder_; }
   const std::string& caption() const { return caption_; }
-  std::string policy_name() const { return controller_->name(); }
-  bool has_failures() const { return !failures_.none(); }
+  std::string policy_name() const { return rollout_.controller().name(); }
+  bool has_failures() const { return rollout_.has_failures(); }
 
  private:
-  Crawler crawler_;
   Recorder recorder_;
-  std::unique_ptr<Controller> controller_;
-  FailureInjector failures_;
-  Rng rng_;
-  std::vector<std::uint8_t> adhesion_;
+  Rollout rollout_;
   std::string caption_;
 };
 
