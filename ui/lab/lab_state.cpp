@@ -5,11 +5,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include "learning/evaluation.h"
+#include "engine/speed.h"
 #include "learning/fixed_policies.h"
-#include "ui/cli.h"
 #include "ui/policy_arg.h"
-#include "ui/policy_file.h"
 
 namespace crawlerlab::lab {
 
@@ -71,12 +69,13 @@ std::string LabState::apply(const LabSettings& s) {
         controller = make_fixed_policy(s.fixed_policy, p);
         if (!controller) return status_ = "unknown policy '" + s.fixed_policy + "'";
         break;
-      case ControllerKind::file:
+      case ControllerKind::file: {
         if (s.policy_path.empty()) return status_ = "policy: give a policy file or a run folder";
-        controller = cli::make_policy_arg(s.policy_path, p, "policy");
-        if (const std::string src = cli::policy_source(s.policy_path, "policy"); cli::is_policy_file(src))
-          file_policy = cli::load_policy_file(src, "policy").policy;
+        cli::PolicyArg arg = cli::resolve_policy_arg(s.policy_path, p, "policy");
+        controller = std::move(arg.controller);
+        file_policy = std::move(arg.learned);
         break;
+      }
       case ControllerKind::train: {
         const TrainParams tp = train_params(s);
         if (auto err = validate(tp); !err.empty()) return status_ = err;
@@ -87,17 +86,16 @@ std::string LabState::apply(const LabSettings& s) {
   } catch (const std::exception& e) {
     return status_ = e.what();
   }
-  std::unique_ptr<Crawler> crawler;
+  std::unique_ptr<Rollout> rollout;
   try {
-    crawler = std::make_unique<Crawler>(p);
+    rollout = std::make_unique<Rollout>(p, std::move(controller));
   } catch (const std::exception& e) {
     return status_ = e.what();
   }
   trainer_.reset();
   snapshot_ = {};
   settings_ = s;
-  crawler_ = std::move(crawler);
-  controller_ = std::move(controller);
+  rollout_ = std::move(rollout);
   file_policy_ = std::move(file_policy);
   overrides_.assign(static_cast<size_t>(p.suckers), SuckerOverride::none);
   random_failures_ = 0;
@@ -109,42 +107,34 @@ std::string LabState::apply(const LabSettings& s) {
 void LabState::set_steps_per_frame(int n) { steps_per_frame_ = std::clamp(n, 1, 2000); }
 
 void LabState::reset() {
-  rng_.reseed(derive_seed(settings_.seed, kDisplayStream));
-  crawler_->reset();
-  crawler_->idle_steps(crawler_->params().equilibration_steps);
-  history_a_ = Recorder(crawler_->suckers(), crawler_->springs());
-  history_b_ = Recorder(crawler_->suckers(), crawler_->springs());
+  rollout_->reset(derive_seed(settings_.seed, kDisplayStream));
+  rollout_->equilibrate();
+  history_a_ = Recorder(crawler().suckers(), crawler().springs());
+  history_b_ = Recorder(crawler().suckers(), crawler().springs());
   std::fill(overrides_.begin(), overrides_.end(), SuckerOverride::none);
   random_failures_ = 0;
   steps_since_reset_ = 0;
-  adhesion_.assign(static_cast<size_t>(crawler_->suckers()), 0);
-  failing_.assign(static_cast<size_t>(crawler_->suckers()), 0);
-  rebuild_failures();
+  push_overrides();
 }
 
-void LabState::rebuild_failures() {
+void LabState::push_overrides() {
   FailureSpec spec;
   spec.random_count = random_failures_;
-  for (int i = 0; i < crawler_->suckers(); ++i)
-    if (overrides_[static_cast<size_t>(i)] == SuckerOverride::fail) spec.persistent.push_back(i);
-  failures_ = std::make_unique<FailureInjector>(spec, crawler_->suckers());
+  for (int i = 0; i < crawler().suckers(); ++i) {
+    const SuckerOverride o = overrides_[static_cast<size_t>(i)];
+    if (o == SuckerOverride::fail) spec.persistent.push_back(i);
+    rollout_->force(i, o == SuckerOverride::adhere    ? Forced::adhere
+                       : o == SuckerOverride::release ? Forced::release
+                                                      : Forced::none);
+  }
+  rollout_->set_failures(spec);
 }
 
 void LabState::step() {
-  controller_->act(*crawler_, rng_, adhesion_);
-  std::fill(failing_.begin(), failing_.end(), 0);
-  if (!failures_->none()) {
-    failures_->apply(adhesion_, rng_);
-    std::copy(failures_->failing().begin(), failures_->failing().end(), failing_.begin());
-  }
-  for (size_t i = 0; i < overrides_.size(); ++i) {
-    if (overrides_[i] == SuckerOverride::adhere) adhesion_[i] = 1;
-    if (overrides_[i] == SuckerOverride::release) adhesion_[i] = 0;
-  }
-  crawler_->step(adhesion_);
+  rollout_->step();
   ++steps_since_reset_;
-  history_a_.record(*crawler_, failing_);
-  history_b_.record(*crawler_, failing_);
+  history_a_.record(crawler(), failing());
+  history_b_.record(crawler(), failing());
   // Staggered windows: each restarts at 2 kHistorySteps, so one always holds kHistorySteps or more.
   if (history_a_.size() >= 2 * kHistorySteps) history_a_.clear();
   if (history_b_.size() >= 2 * kHistorySteps || (steps_since_reset_ == kHistorySteps && history_b_.size() > 0))
@@ -172,13 +162,13 @@ double LabState::recent_speed() const {
   if (n < 2) return 0;
   const long long w = std::min<long long>(kSpeedWindow, n - 1);
   const auto& cm = h.center_of_mass();
-  return crawling_speed(crawler_->params(), cm[static_cast<size_t>(n - 1 - w)], cm[static_cast<size_t>(n - 1)], w);
+  return crawling_speed(crawler().params(), cm[static_cast<size_t>(n - 1 - w)], cm[static_cast<size_t>(n - 1)], w);
 }
 
 void LabState::set_override(int i, SuckerOverride o) {
-  if (i < 0 || i >= crawler_->suckers()) return;
+  if (i < 0 || i >= crawler().suckers()) return;
   overrides_[static_cast<size_t>(i)] = o;
-  rebuild_failures();
+  push_overrides();
 }
 
 int LabState::override_count(SuckerOverride o) const {
@@ -187,12 +177,12 @@ int LabState::override_count(SuckerOverride o) const {
 
 void LabState::clear_overrides() {
   std::fill(overrides_.begin(), overrides_.end(), SuckerOverride::none);
-  rebuild_failures();
+  push_overrides();
 }
 
 void LabState::set_random_failures(int f) {
-  random_failures_ = std::clamp(f, 0, crawler_->suckers());
-  rebuild_failures();
+  random_failures_ = std::clamp(f, 0, crawler().suckers());
+  push_overrides();
 }
 
 std::string LabState::start_training() {
@@ -237,9 +227,9 @@ void LabState::take_snapshot() {
   else if (snapshot_.finished) status_ = "training finished after " + std::to_string(snapshot_.steps) + " steps";
   // The crawler on screen plays the run's current greedy policy.
   if (snapshot_.greedy) {
-    auto* played = dynamic_cast<GreedyController*>(controller_.get());
+    auto* played = dynamic_cast<GreedyController*>(&rollout_->controller());
     if (!played || !(played->policy() == *snapshot_.greedy))
-      controller_ = std::make_unique<GreedyController>(*snapshot_.greedy);
+      rollout_->set_controller(std::make_unique<GreedyController>(*snapshot_.greedy));
   }
 }
 
@@ -254,11 +244,11 @@ std::string LabState::controller_name() const {
   }
   if (settings_.controller == ControllerKind::file)
     return std::filesystem::path(settings_.policy_path).filename().string();
-  return controller_ ? controller_->name() : "none";
+  return rollout_ ? rollout_->controller().name() : "none";
 }
 
 const GreedyPolicy* LabState::played_policy() const {
-  if (auto* g = dynamic_cast<const GreedyController*>(controller_.get())) return &g->policy();
+  if (auto* g = dynamic_cast<const GreedyController*>(&rollout_->controller())) return &g->policy();
   return file_policy_ ? &*file_policy_ : nullptr;
 }
 

@@ -3,23 +3,22 @@
 // interventions on suckers, and the live training run. The panel (lab_panel.h) edits a LabState;
 // the window (lab_app.h) draws it; tests drive it directly or through the panel.
 //
-// One display step: (controller, crawler) => adhesion => failures (random f, suckers marked
-// failing) => forced adhere/release => crawler.step => history.
+// One display step is a Rollout step (learning/rollout.h): (controller, crawler) => adhesion =>
+// failures (random f, suckers marked failing) => forced adhere/release => crawler.step => history.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "engine/crawler.h"
-#include "engine/failures.h"
-#include "engine/random.h"
 #include "engine/recorder.h"
 #include "learning/architecture.h"
-#include "learning/controller.h"
 #include "learning/greedy_policy.h"
+#include "learning/rollout.h"
 #include "ui/lab/trainer_thread.h"
 
 namespace crawlerlab::lab {
@@ -121,11 +120,11 @@ class LabState {
   bool wait_for_episodes(int episodes, double timeout_s) const;
 
   // ---- Read-outs
-  const Crawler& crawler() const { return *crawler_; }
+  const Crawler& crawler() const { return rollout_->crawler(); }
   // The recent history (between kHistorySteps and twice that many steps, once played so long).
   const Recorder& history() const;
   // Failing suckers of the last step (random and marked), 1 = failing.
-  const std::vector<std::uint8_t>& failing() const { return failing_; }
+  std::span<const std::uint8_t> failing() const { return rollout_->failing(); }
   // vbar over the last kSpeedWindow steps (fewer at the start); 0 before two steps.
   double recent_speed() const;
   // Steps since the last reset (after equilibration).
@@ -139,23 +138,20 @@ class LabState {
   void set_status(std::string s) { status_ = std::move(s); }
 
  private:
-  void rebuild_failures();
+  // Hands the overrides and random failures to the rollout (failures start afresh).
+  void push_overrides();
   void take_snapshot();
 
   LabSettings settings_;
-  std::unique_ptr<Crawler> crawler_;
-  std::unique_ptr<Controller> controller_;
+  std::unique_ptr<Rollout> rollout_;  // the crawler on screen, its controller and failures
   // The policy of a loaded policy file: hive files play as a LocalPolicy, which is not a
   // GreedyController, and must still be savable.
   std::optional<GreedyPolicy> file_policy_;
-  std::unique_ptr<FailureInjector> failures_;
   Recorder history_a_, history_b_;  // staggered: cleared at 2 kHistorySteps, kHistorySteps apart
-  Rng rng_;
   bool playing_ = false;
   int steps_per_frame_ = 10;
   long long steps_since_reset_ = 0;
   std::vector<SuckerOverride> overrides_;
-  std::vector<std::uint8_t> adhesion_, failing_;
   int random_failures_ = 0;
   std::unique_ptr<TrainerThread> trainer_;
   TrainSnapshot snapshot_;
