@@ -7,11 +7,13 @@ add_library(crawlerlab_learning STATIC
   greedy_policy.cpp
   local_policy.cpp
   plateau.cpp
+  policy_controller.cpp
   policy_set.cpp
   q_learner.cpp
   q_table.cpp
   redundancy.cpp
   robustness.cpp
+  rollout.cpp
   train_params.cpp
   trainer.cpp
   visits.cpp
