@@ -15,3 +15,9 @@ if(TARGET crawlerlab_lab)
     CRAWLERLAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
   add_dependencies(lab_window_tests crawlerlab)
 endif()
+
+# Policy files (ui/policy_file.h): round trips for every architecture and errors naming the field.
+crawlerlab_test(policy_file_tests
+  SOURCES policy_file_test.cpp
+  LIBS crawlerlab_cli
+  LABELS ui)
