@@ -11,40 +11,49 @@ add_library(crawlerlab_cli STATIC
 target_link_libraries(crawlerlab_cli PUBLIC crawlerlab_store CLI11::CLI11 nlohmann_json::nlohmann_json
                       tomlplusplus::tomlplusplus)
 
-# The interactive lab (ui/lab): its model, panel and frame loop, a library so tests drive it.
-add_library(crawlerlab_lab STATIC
-  lab/lab_app.cpp
-  lab/lab_panel.cpp
-  lab/lab_state.cpp
-  lab/lab_style.cpp
-  lab/lab_views.cpp
-  lab/policy_table.cpp
-  lab/training_panel.cpp
-  lab/trainer_thread.cpp
-  lab/view_layout.cpp
-)
-target_link_libraries(crawlerlab_lab PUBLIC crawlerlab_cli crawlerlab_render_lab Threads::Threads)
-
+# The commands that need no GL; with CRAWLERLAB_BUILD_RENDER=OFF they are the whole program.
 add_executable(crawlerlab
   main.cpp
-  cmd_ui.cpp
   cmd_bench.cpp
   cmd_simulate.cpp
   cmd_train.cpp
   cmd_eval.cpp
-  cmd_kymograph.cpp
-  cmd_strip.cpp
-  cmd_video.cpp
-  cmd_reproduce.cpp
-  reproduce/appendix.cpp
-  reproduce/fig2.cpp
-  reproduce/fig3.cpp
-  reproduce/fig4.cpp
-  reproduce/fig5.cpp
-  reproduce/fig6.cpp
-  reproduce/report.cpp
-  reproduce/runs.cpp
-  playback.cpp
-  video_spec.cpp
 )
-target_link_libraries(crawlerlab PRIVATE crawlerlab_cli crawlerlab_lab crawlerlab_render crawlerlab_benchmarks benchmark::benchmark Threads::Threads)
+target_link_libraries(crawlerlab PRIVATE crawlerlab_cli crawlerlab_benchmarks benchmark::benchmark Threads::Threads)
+
+if(CRAWLERLAB_BUILD_RENDER)
+  # The interactive lab (ui/lab): its model, panel and frame loop, a library so tests drive it.
+  add_library(crawlerlab_lab STATIC
+    lab/lab_app.cpp
+    lab/lab_panel.cpp
+    lab/lab_state.cpp
+    lab/lab_style.cpp
+    lab/lab_views.cpp
+    lab/policy_table.cpp
+    lab/training_panel.cpp
+    lab/trainer_thread.cpp
+    lab/view_layout.cpp
+  )
+  target_link_libraries(crawlerlab_lab PUBLIC crawlerlab_cli crawlerlab_render_lab Threads::Threads)
+
+  # The commands that draw: video, kymograph, strip, ui and reproduce (its figures are plots).
+  target_sources(crawlerlab PRIVATE
+    cmd_ui.cpp
+    cmd_kymograph.cpp
+    cmd_strip.cpp
+    cmd_video.cpp
+    cmd_reproduce.cpp
+    reproduce/appendix.cpp
+    reproduce/fig2.cpp
+    reproduce/fig3.cpp
+    reproduce/fig4.cpp
+    reproduce/fig5.cpp
+    reproduce/fig6.cpp
+    reproduce/report.cpp
+    reproduce/runs.cpp
+    playback.cpp
+    video_spec.cpp
+  )
+  target_link_libraries(crawlerlab PRIVATE crawlerlab_lab crawlerlab_render)
+  target_compile_definitions(crawlerlab PRIVATE CRAWLERLAB_WITH_RENDER=1)
+endif()

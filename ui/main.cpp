@@ -1,11 +1,30 @@
 // crawlerlab: the command-line entry point. It parses, dispatches to one command and maps
-// errors to DESIGN.md's exit codes; the commands live in cmd_*.cpp.
+// errors to DESIGN.md's exit codes; the commands live in cmd_*.cpp. Built without the renderer
+// (CRAWLERLAB_BUILD_RENDER=OFF), the commands that draw are still listed but only say so.
 #include <cstdio>
 #include <iostream>
+#include <string>
 
 #include "engine/crawler.h"
 #include "io/atomic_file.h"
 #include "ui/cli.h"
+
+namespace {
+#ifndef CRAWLERLAB_WITH_RENDER
+// Registers `name` as a command that accepts anything and fails (exit 1): this build has no renderer.
+void add_unavailable_command(CLI::App& app, crawlerlab::cli::Action& action, const std::string& name) {
+  auto* sub = app.add_subcommand(name, "(not in this build: configured with CRAWLERLAB_BUILD_RENDER=OFF)");
+  sub->prefix_command();  // takes whatever follows, so any arguments get the same message
+  sub->callback([name, &action] {
+    action = [name] {
+      std::fprintf(stderr, "crawlerlab: %s: built without the renderer (configure with -DCRAWLERLAB_BUILD_RENDER=ON)\n",
+                   name.c_str());
+      return crawlerlab::cli::kExitFailure;
+    };
+  });
+}
+#endif
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace crawlerlab::cli;
@@ -17,11 +36,15 @@ int main(int argc, char** argv) {
   add_train_command(app, action);
   add_eval_command(app, action);
   add_bench_command(app, action);
+#ifdef CRAWLERLAB_WITH_RENDER
   add_video_command(app, action);
   add_kymograph_command(app, action);
   add_strip_command(app, action);
   add_ui_command(app, action);
   add_reproduce_command(app, action);
+#else
+  for (const char* name : {"video", "kymograph", "strip", "ui", "reproduce"}) add_unavailable_command(app, action, name);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
