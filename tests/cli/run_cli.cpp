@@ -1,11 +1,14 @@
 #include "run_cli.h"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
+#include <vector>
 
 namespace crawlerlab::testing {
 
@@ -37,6 +40,25 @@ CliResult run_cli(const std::string& args) {
   r.err = slurp(d / "err");
   fs::remove_all(d);
   return r;
+}
+
+std::string tiny_training(const std::string& args) {
+  static const char* const kOptions[][2] = {
+      {"--steps-per-episode", "200"}, {"--schedule-episodes", "20"},   {"--plateau-start", "20"},
+      {"--max-episodes", "30"},       {"--max-attempts", "1"},         {"--exploration-episodes", "5"},
+      {"--exploration-steps", "200"}, {"--eval-steps", "2000"},        {"--best-count", "3"}};
+  std::istringstream words(args);
+  std::vector<std::string> given;
+  for (std::string w; words >> w;) given.push_back(w);
+  std::string out;
+  for (const auto& [name, value] : kOptions)
+    if (std::find(given.begin(), given.end(), name) == given.end()) out += std::string(" ") + name + " " + value;
+  return out;
+}
+
+void train_tiny_run(const fs::path& dir, const std::string& extra) {
+  const CliResult r = run_cli("train --arch hive --suckers 5" + tiny_training(extra) + " " + extra + " --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
 }
 
 }  // namespace crawlerlab::testing

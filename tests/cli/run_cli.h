@@ -17,4 +17,13 @@ CliResult run_cli(const std::string& args);
 // A fresh empty folder under the system temp folder, removed by the caller.
 std::filesystem::path fresh_temp_dir(const std::string& name);
 
+// Training options for a protocol shortened to well under a second: a few hundred steps per
+// episode, 30 episodes, one attempt, 5 exploration episodes. Options that `args` gives are
+// left out (the command line takes each option once), so `args` can change any of them.
+std::string tiny_training(const std::string& args = "");
+
+// Trains a hive on 5 suckers with tiny_training(extra) and `extra` into `dir`; fails the
+// calling test (ASSERT) when the command does not succeed.
+void train_tiny_run(const std::filesystem::path& dir, const std::string& extra = "");
+
 }  // namespace crawlerlab::testing

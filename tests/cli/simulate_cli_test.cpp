@@ -102,7 +102,8 @@ TEST(SimulateCli, UnstableDtStopsWithAMessageNotNaN) {
 TEST(Cli, HelpListsTheCommands) {
   const auto r = run_cli("--help");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* c : {"simulate", "bench"}) EXPECT_NE(r.out.find(c), std::string::npos) << c;
+  for (const char* c : {"simulate", "train", "eval", "bench", "video", "kymograph", "strip", "ui", "reproduce"})
+    EXPECT_NE(r.out.find(std::string("\n  ") + c + " "), std::string::npos) << c << "\n" << r.out;
 }
 
 }  // namespace

@@ -20,9 +20,10 @@ target_compile_definitions(plot_tests PRIVATE
 
 if(TARGET crawlerlab)
   crawlerlab_test(render_cli_tests
-    SOURCES cli_test.cpp
-    LIBS crawlerlab_engine crawlerlab_io PkgConfig::LIBAV
+    SOURCES cli_test.cpp ../cli/run_cli.cpp
+    LIBS crawlerlab_engine crawlerlab_io PkgConfig::LIBAV nlohmann_json::nlohmann_json
     LABELS render)
+  target_include_directories(render_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli)
   target_compile_definitions(render_cli_tests PRIVATE
     CRAWLERLAB_EXE="$<TARGET_FILE:crawlerlab>"
     CRAWLERLAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")

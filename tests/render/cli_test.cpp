@@ -1,12 +1,16 @@
-// The video, kymograph and strip commands end to end: outputs exist and decode, the same command
-// gives the same bytes, and bad input exits with code 2 naming the option, leaving no file.
+// The video, kymograph, strip, reproduce and ui --headless commands end to end: outputs exist
+// and decode, the same command gives the same bytes, a trained run plays as its policy file
+// does, and bad input exits with code 2 naming the option, leaving no file.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "io/npy.h"
+#include "run_cli.h"
 #include "video_probe.h"
 
 namespace crawlerlab::render::test {
@@ -20,11 +24,12 @@ fs::path out_dir() {
   return d;
 }
 
-// Runs crawlerlab with `args`; returns the exit code and fills `err` with its stderr.
-int run(const std::string& args, std::string* err = nullptr) {
+// Runs crawlerlab with `args` (after the shell words `env`, e.g. "env -u DISPLAY"); returns the
+// exit code and fills `err` with its stderr.
+int run(const std::string& args, std::string* err = nullptr, const std::string& env = "") {
   // One log per test: CTest runs the tests of this file in parallel processes.
   const fs::path log = out_dir() / (std::string("stderr_") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt");
-  const std::string cmd = std::string("LP_NUM_THREADS=1 ") + CRAWLERLAB_EXE + " " + args + " >/dev/null 2>" + log.string();
+  const std::string cmd = "LP_NUM_THREADS=1 " + env + " " + CRAWLERLAB_EXE + " " + args + " >/dev/null 2>" + log.string();
   const int status = std::system(cmd.c_str());
   if (err) *err = read_file(log);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -95,6 +100,137 @@ TEST(StripCommand, WritesPngAndRefusesBadFrames) {
   std::string err;
   EXPECT_EQ(run("strip --policy pulse --frames 0 --out " + (out_dir() / "s0.png").string(), &err), 2);
   EXPECT_NE(err.find("--frames"), std::string::npos) << err;
+}
+
+// --- Playing a trained run (a tiny hive on 5 suckers, trained per test) -------------------
+
+// A tiny run in a fresh folder of its own; `run` below is then RUN/best_policy.json's crawler.
+fs::path tiny_run(const std::string& name) {
+  const fs::path dir = crawlerlab::testing::fresh_temp_dir(name);
+  crawlerlab::testing::train_tiny_run(dir / "run");
+  return dir;
+}
+
+TEST(RunPlayback, VideoOfARunIsTheVideoOfItsBestPolicy) {
+  const fs::path dir = tiny_run("render_video_run");
+  if (::testing::Test::HasFatalFailure()) return;
+  const std::string opts = " --suckers 5 --seconds 1 --fps 6 --size 160x120 --crf 28 --out ";
+  ASSERT_EQ(run("video --run " + (dir / "run").string() + opts + (dir / "run.mp4").string()), 0);
+  ASSERT_EQ(run("video --policy " + (dir / "run" / "best_policy.json").string() + opts + (dir / "file.mp4").string()), 0);
+  const Probe p = probe_video(dir / "run.mp4");
+  ASSERT_TRUE(p.ok);
+  EXPECT_EQ(p.width, 160);
+  EXPECT_EQ(p.height, 120);
+  EXPECT_EQ(p.frames, 6);
+  EXPECT_EQ(read_file(dir / "run.mp4"), read_file(dir / "file.mp4"));
+  fs::remove_all(dir);
+}
+
+TEST(RunPlayback, KymographOfARunHoldsTheBitsSimulateRecords) {
+  const fs::path dir = tiny_run("render_kymograph_run");
+  if (::testing::Test::HasFatalFailure()) return;
+  ASSERT_EQ(run("kymograph --run " + (dir / "run").string() + " --suckers 5 --steps 100 --out " + (dir / "k.png").string()), 0);
+  EXPECT_TRUE(fs::is_regular_file(dir / "k.png"));
+  const auto sim = crawlerlab::testing::run_cli("simulate --policy " + (dir / "run" / "best_policy.json").string() +
+                                                " --suckers 5 --steps 100 --out " + (dir / "sim").string());
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  EXPECT_EQ(read_npy(dir / "k.spring_bits.npy").shape, (std::vector<size_t>{100, 4}));
+  EXPECT_EQ(read_file(dir / "k.spring_bits.npy"), read_file(dir / "sim" / "spring_bits.npy"));
+  EXPECT_EQ(read_file(dir / "k.adhesion.npy"), read_file(dir / "sim" / "adhesion.npy"));
+  fs::remove_all(dir);
+}
+
+TEST(RunPlayback, StripOfARunIsTheStripOfItsBestPolicy) {
+  const fs::path dir = tiny_run("render_strip_run");
+  if (::testing::Test::HasFatalFailure()) return;
+  const std::string opts = " --suckers 5 --frames 2 --width 200 --panel-height 40 --out ";
+  ASSERT_EQ(run("strip --run " + (dir / "run").string() + opts + (dir / "run.png").string()), 0);
+  ASSERT_EQ(run("strip --policy " + (dir / "run" / "best_policy.json").string() + opts + (dir / "file.png").string()), 0);
+  EXPECT_GT(fs::file_size(dir / "run.png"), 0u);
+  EXPECT_EQ(read_file(dir / "run.png"), read_file(dir / "file.png"));
+  fs::remove_all(dir);
+}
+
+TEST(RunPlayback, BadRunOrOutExitsWithTwoAndWritesNothing) {
+  const fs::path dir = tiny_run("render_bad_run");
+  if (::testing::Test::HasFatalFailure()) return;
+  const std::string r = " --run " + (dir / "run").string() + " --suckers 5";
+  struct Case {
+    std::string args, names;
+  };
+  for (const Case& c : {
+           Case{"video --run " + (dir / "no-such-run").string() + " --seconds 1 --out " + (dir / "x.mp4").string(), "--run"},
+           Case{"kymograph --run " + (dir / "no-such-run").string() + " --out " + (dir / "x.png").string(), "--run"},
+           Case{"strip --run " + (dir / "no-such-run").string() + " --out " + (dir / "x.png").string(), "--run"},
+           // The run is a 5-sucker crawler; the default is 12.
+           Case{"kymograph --run " + (dir / "run").string() + " --out " + (dir / "x.png").string(), "--suckers"},
+           Case{"kymograph" + r + " --steps 10 --out /proc/no/such/dir/k.png", "--out"},
+           Case{"strip" + r + " --frames 2 --out /proc/no/such/dir/s.png", "--out"},
+           Case{"video" + r + " --seconds 1 --out /proc/no/such/dir/v.mp4", "--out"},
+       }) {
+    std::string err;
+    EXPECT_EQ(run(c.args, &err), 2) << c.args;
+    EXPECT_NE(err.find(c.names), std::string::npos) << c.args << ": " << err;
+  }
+  for (const char* f : {"x.mp4", "x.png", "x.spring_bits.npy", "no-such-run"}) EXPECT_FALSE(fs::exists(dir / f)) << f;
+  fs::remove_all(dir);
+}
+
+// --- reproduce: refusals (the figures themselves are tests/reproduce's) ----------------------
+
+TEST(ReproduceCommand, BadFigureOrOptionsExitWithTwoAndWriteNothing) {
+  const fs::path dir = crawlerlab::testing::fresh_temp_dir("render_reproduce_bad");
+  struct Case {
+    std::string args, names;
+  };
+  for (const Case& c : {Case{"reproduce fig9 --quick --out " + (dir / "out").string(), "fig9"},
+                        Case{"reproduce --quick --out " + (dir / "out").string(), "figure"},
+                        Case{"reproduce fig3 --quick", "--out"},
+                        Case{"reproduce fig3 --quick --jobs -1 --out " + (dir / "out").string(), "--jobs"},
+                        Case{"reproduce fig3 --quick --out /proc/no/such/dir", "--out"}}) {
+    std::string err;
+    EXPECT_EQ(run(c.args, &err), 2) << c.args;
+    EXPECT_NE(err.find(c.names), std::string::npos) << c.args << ": " << err;
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+  fs::remove_all(dir);
+}
+
+// --- ui --headless: no display needed --------------------------------------------------------
+
+const std::string kNoDisplay = "env -u DISPLAY -u WAYLAND_DISPLAY";
+
+TEST(UiHeadless, PlaysARunAndExportsItsPolicy) {
+  const fs::path dir = tiny_run("render_ui_run");
+  if (::testing::Test::HasFatalFailure()) return;
+  const std::string cmd = "ui --headless --frames 5 --size 640x480 --suckers 5 --policy " + (dir / "run").string() +
+                          " --screenshot " + (dir / "shot.png").string() + " --export --out " + (dir / "exports").string();
+  ASSERT_EQ(run(cmd, nullptr, kNoDisplay), 0) << cmd;
+  EXPECT_GT(fs::file_size(dir / "shot.png"), 0u);
+  EXPECT_TRUE(fs::is_regular_file(dir / "exports" / "lab-view-001.png"));
+  // The lab exports the policy it plays: the run's best policy.
+  const auto exported = nlohmann::json::parse(read_file(dir / "exports" / "lab-policy-001.json"));
+  const auto best = nlohmann::json::parse(read_file(dir / "run" / "best_policy.json"));
+  EXPECT_EQ(exported.at("arch"), best.at("arch"));
+  EXPECT_EQ(exported.at("tables"), best.at("tables"));
+  fs::remove_all(dir);
+}
+
+TEST(UiHeadless, BadOptionsExitWithTwoAndExportNothing) {
+  const fs::path dir = crawlerlab::testing::fresh_temp_dir("render_ui_bad");
+  struct Case {
+    std::string args, names;
+  };
+  for (const Case& c : {Case{"--size 64x48", "--size"}, Case{"--train swarm", "--train"},
+                        // These two name the field, not the option (ui: policy: ..., ui: suckers ...).
+                        Case{"--policy no-such-policy", "policy"}, Case{"--suckers 1", "suckers"}}) {
+    std::string err;
+    const std::string cmd = "ui --headless --frames 2 --export " + c.args + " --out " + (dir / "exports").string();
+    EXPECT_EQ(run(cmd, &err, kNoDisplay), 2) << cmd;
+    EXPECT_NE(err.find(c.names), std::string::npos) << cmd << ": " << err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "exports"));
+  fs::remove_all(dir);
 }
 
 }  // namespace
