@@ -14,9 +14,9 @@ using testing::run_cli;
 
 TEST(NoRenderCli, DrawingCommandsSayTheyAreNotBuilt) {
   const fs::path dir = testing::fresh_temp_dir("no_render");
-  for (const std::string& args : {"video --policy pulse --seconds 1 --out OUT/v.mp4", "kymograph --steps 10 --out OUT/k.png",
-                                 "strip --frames 2 --out OUT/s.png", "ui --headless --frames 1 --export --out OUT/lab",
-                                 "reproduce fig3 --quick --out OUT/fig"}) {
+  for (const char* args : {"video --policy pulse --seconds 1 --out OUT/v.mp4", "kymograph --steps 10 --out OUT/k.png",
+                           "strip --frames 2 --out OUT/s.png", "ui --headless --frames 1 --export --out OUT/lab",
+                           "reproduce fig3 --quick --out OUT/fig"}) {
     std::string a = args;
     a.replace(a.find("OUT"), 3, dir.string());
     const auto r = run_cli(a);
