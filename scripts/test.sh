@@ -4,6 +4,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh >/tmp/crawlerlab-install.log 2>&1 || { cat /tmp/crawlerlab-install.log; exit 1; }
+# First the build without the renderer (engine, learning, and the commands that need no GL),
+# and its tests, with no display at all.
+cmake -S . -B build-norender -DCMAKE_BUILD_TYPE=Release -DCRAWLERLAB_BUILD_RENDER=OFF
+cmake --build build-norender -j"$(nproc)"
+(cd build-norender && env -u DISPLAY ctest --output-on-failure --no-label-summary -j"$(nproc)")
+# Then the full build.
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
 cd build
