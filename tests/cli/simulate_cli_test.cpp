@@ -74,7 +74,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"NonNumericSuckers", "--suckers abc", "--suckers"},
                       BadInput{"NegativeSteps", "--steps -5", "--steps"},
                       BadInput{"UnknownPolicy", "--policy nonsense", "--policy"},
-                      BadInput{"ZeroWavelength", "--wavelength 0", "--wavelength"}, BadInput{"NanDt", "--dt nan", "--dt"},
+                      BadInput{"NegativeWavelength", "--wavelength -1", "--wavelength"}, BadInput{"ZeroAdhesion", "--adhesion 0", "--adhesion"}, BadInput{"NanDt", "--dt nan", "--dt"},
                       BadInput{"InfiniteMass", "--mass inf", "--mass"}, BadInput{"TooManyFailures", "--fail 13", "--fail"},
                       BadInput{"FailingSuckerOutOfRange", "--fail-sucker 12", "--fail-sucker"},
                       BadInput{"UnknownOption", "--no-such-option", "--no-such-option"},
@@ -102,7 +102,8 @@ TEST(SimulateCli, UnstableDtStopsWithAMessageNotNaN) {
 TEST(Cli, HelpListsTheCommands) {
   const auto r = run_cli("--help");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* c : {"simulate", "bench"}) EXPECT_NE(r.out.find(c), std::string::npos) << c;
+  for (const char* c : {"simulate", "train", "eval", "bench", "video", "kymograph", "strip", "ui", "reproduce"})
+    EXPECT_NE(r.out.find(std::string("\n  ") + c + " "), std::string::npos) << c << "\n" << r.out;
 }
 
 }  // namespace
