@@ -3,8 +3,10 @@
 every CSV, NPY, JSON and PNG byte for byte, except what measures wall time: timings.csv files,
 and JSON keys about seconds, speed of the machine, memory or the output path. Markdown
 reports carry wall times and are skipped. Prints each difference; exits 1 if there is any.
+With --schema, JSON files are compared on the keys both sides have (a -1 and a null episode
+count as equal) and the keys only one side has are listed: for a change of summary schema.
 
-    python3 scripts/compare-outputs.py OLD_DIR NEW_DIR
+    python3 scripts/compare-outputs.py [--schema] OLD_DIR NEW_DIR
 """
 import json
 import os
@@ -21,6 +23,22 @@ def scrub(v):
     return v
 
 
+def common(a, b):
+    """a and b restricted to their shared keys, and the keys only one of them has."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        keys = a.keys() & b.keys()
+        extra = sorted(a.keys() ^ b.keys())
+        ra, rb = {}, {}
+        for k in keys:
+            x, y, e = common(a[k], b[k])
+            ra[k], rb[k] = x, y
+            extra += [k + "." + n for n in e]
+        return ra, rb, extra
+    if a in (-1, None) and b in (-1, None):
+        return None, None, []
+    return a, b, []
+
+
 def files(root):
     out = set()
     for d, _, names in os.walk(root):
@@ -31,17 +49,23 @@ def files(root):
     return out
 
 
-def main(a, b):
+def main(a, b, schema=False):
     fa, fb = files(a), files(b)
     bad = 0
     for rel in sorted(fa ^ fb):
         print(("only in %s: " % (a if rel in fa else b)) + rel)
         bad += 1
     same = 0
+    schema_keys = set()
     for rel in sorted(fa & fb):
         pa, pb = os.path.join(a, rel), os.path.join(b, rel)
         if rel.endswith(".json"):
-            eq = scrub(json.load(open(pa))) == scrub(json.load(open(pb)))
+            ja, jb = scrub(json.load(open(pa))), scrub(json.load(open(pb)))
+            if schema:
+                ja, jb, extra = common(ja, jb)
+                for k in extra:
+                    schema_keys.add(k)
+            eq = ja == jb
         else:
             eq = open(pa, "rb").read() == open(pb, "rb").read()
         if eq:
@@ -49,11 +73,14 @@ def main(a, b):
         else:
             print("differs: " + rel)
             bad += 1
+    if schema_keys:
+        print("keys only one side's JSON has (schema): " + ", ".join(sorted(schema_keys)))
     print("%d files identical, %d differences" % (same, bad))
     return 1 if bad else 0
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
+    args = [x for x in sys.argv[1:] if x != "--schema"]
+    if len(args) != 2:
         sys.exit(__doc__)
-    sys.exit(main(sys.argv[1], sys.argv[2]))
+    sys.exit(main(args[0], args[1], "--schema" in sys.argv))

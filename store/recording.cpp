@@ -10,11 +10,9 @@ namespace crawlerlab {
 
 void write_recording(const std::filesystem::path& dir, const Recorder& rec) {
   const size_t n = rec.size();
-  std::string csv = "step,t,cm,v\n";
-  for (size_t i = 0; i < n; ++i)
-    csv += std::to_string(i + 1) + "," + format_exact(rec.time()[i]) + "," + format_exact(rec.center_of_mass()[i]) + "," +
-           format_exact(rec.velocity()[i]) + "\n";
-  write_file_atomic(dir / "trajectory.csv", csv);
+  CsvWriter csv({"step", "t", "cm", "v"});
+  for (size_t i = 0; i < n; ++i) csv.row(i + 1, rec.time()[i], rec.center_of_mass()[i], rec.velocity()[i]);
+  write_file_atomic(dir / "trajectory.csv", csv.text());
   const size_t ns = static_cast<size_t>(rec.suckers()), nk = static_cast<size_t>(rec.springs());
   write_npy<double>(dir / "positions.npy", rec.positions(), {n, ns});
   write_npy<std::uint8_t>(dir / "adhesion.npy", rec.adhesion(), {n, ns});

@@ -134,32 +134,27 @@ TrainStatus RunFolder::train(Trainer& t, const TrainHooks& hooks) const {
 // Results --------------------------------------------------------------------------------------
 
 void RunFolder::write_curve(const Trainer& t) const {
-  std::ostringstream ss;
-  ss << "phase,attempt,episode,steps,epsilon,alpha";
-  const size_t tables = t.learner().tables().size();
-  for (size_t k = 0; k < tables; ++k) ss << ",G_" << k;
-  ss << "\n";
+  std::vector<std::string> header = {"phase", "attempt", "episode", "steps", "epsilon", "alpha"};
+  for (size_t k = 0; k < t.learner().tables().size(); ++k) header.push_back("G_" + std::to_string(k));
+  CsvWriter csv(header);
   for (const auto& r : t.curve()) {
-    ss << (r.phase == TrainPhase::training ? "training" : "exploration") << ',' << r.attempt << ',' << r.episode << ','
-       << r.steps << ',' << format_exact(r.epsilon) << ',' << format_exact(r.alpha);
-    for (double g : r.g) ss << ',' << format_exact(g);
-    ss << "\n";
+    csv.field(r.phase == TrainPhase::training ? "training" : "exploration").field(r.attempt).field(r.episode);
+    csv.field(r.steps).field(r.epsilon).field(r.alpha).fields(r.g).end_row();
   }
-  write_file_atomic(dir_ / "learning_curve.csv", ss.str());
+  write_file_atomic(dir_ / "learning_curve.csv", csv.text());
 }
 
 void RunFolder::write_results(const Trainer& t, double wall_seconds) const {
   write_curve(t);
-  std::ostringstream ss;
-  ss << "id,multiplicity,velocity,first_episode\n";
+  CsvWriter csv({"id", "multiplicity", "velocity", "first_episode"});
   const auto& ps = t.policies().policies();
   std::vector<std::int32_t> flat;
   for (size_t i = 0; i < ps.size(); ++i) {
-    ss << i << ',' << ps[i].multiplicity << ',' << format_exact(ps[i].velocity) << ',' << ps[i].first_episode << "\n";
+    csv.row(i, ps[i].multiplicity, ps[i].velocity, ps[i].first_episode);
     const auto row = flatten(ps[i].policy);
     flat.insert(flat.end(), row.begin(), row.end());
   }
-  write_file_atomic(dir_ / "policies.csv", ss.str());
+  write_file_atomic(dir_ / "policies.csv", csv.text());
   const size_t cols = ps.empty() ? 0 : flat.size() / ps.size();
   write_npy<std::int32_t>(dir_ / "policies.npy", flat, {ps.size(), cols});
   const auto& tables = t.learner().tables();

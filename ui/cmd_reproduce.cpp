@@ -52,14 +52,14 @@ int run_reproduce(const ReproduceArgs& a) {
   make_output_dir(o.out);
   RenderSession gl;
   std::string report = "# Reproduction of \"Learning to crawl\"" + std::string(o.quick ? " (quick run)" : "") + "\n\n";
-  std::string timings = "figure,seconds\n";
+  CsvWriter timings({"figure", "seconds"});
   for (auto& [name, fn] : figures()) {
     if (!all && name != a.figure) continue;
     const auto t0 = std::chrono::steady_clock::now();
     fn(o, gl);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::fprintf(stderr, "%s: %.1f s\n", name.c_str(), s);
-    timings.append(name).append(",").append(format_exact(s)).append("\n");
+    timings.row(name, s);
     // Image links stay valid from OUT/: prefix them with the figure's folder.
     std::string section = read_file(o.out / name / "report.md"), fixed;
     for (size_t i = 0; i < section.size(); ++i) {
@@ -70,7 +70,7 @@ int run_reproduce(const ReproduceArgs& a) {
   }
   if (all) {
     write_report(o.out, report);
-    write_file_atomic(o.out / "timings.csv", timings);
+    write_file_atomic(o.out / "timings.csv", timings.text());
   }
   std::printf("wrote %s\n", o.out.string().c_str());
   return kExitOk;

@@ -10,6 +10,7 @@
 #include <optional>
 #include <unistd.h>
 
+#include "io/atomic_file.h"
 #include "learning/trainer.h"
 #include "store/config_toml.h"
 #include "store/run_folder.h"
@@ -133,9 +134,7 @@ int run_train(const TrainOptions& o) {
   const RunSummary s = folder->read_summary();
   progress.done("done: " + std::to_string(s.unique_policies) + " unique policies, best velocity " + std::to_string(s.best_velocity));
   if (o.json) {
-    nlohmann::json j = to_json(s);
-    j["out"] = folder->dir().string();
-    print_json(j);
+    print_json(nlohmann::json::parse(read_file(folder->dir() / "summary.json")));  // what the folder says, exactly
   } else {
     std::printf("%s on %d suckers: converged at episode %s after %d attempt(s); best velocity %.10g, best-%d mean %.6g +- %.3g; "
                 "%d unique policies; %.3g steps/s; %s\n",

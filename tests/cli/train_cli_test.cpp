@@ -109,10 +109,10 @@ TEST(TrainCli, SameSeedSameBytes) {
     if (std::string(f) == "summary.json") continue;
     EXPECT_EQ(read_file(dir / "a" / f), read_file(dir / "b" / f)) << f;
   }
-  // The summary differs only by its wall times and folder.
+  // The summary differs only by its wall times.
   json sa = json::parse(read_file(dir / "a" / "summary.json")), sb = json::parse(read_file(dir / "b" / "summary.json"));
   for (json* s : {&sa, &sb})
-    for (const char* k : {"learning_seconds", "steps_per_second", "wall_seconds", "out"}) s->erase(k);
+    for (const char* k : {"learning_seconds", "eval_seconds", "steps_per_second", "wall_seconds"}) s->erase(k);
   EXPECT_EQ(sa, sb);
   EXPECT_NE(read_file(dir / "a" / "learning_curve.csv"), read_file(dir / "c" / "learning_curve.csv"));
   fs::remove_all(dir);

@@ -66,10 +66,11 @@ TEST_P(Resume, InterruptedTwiceAndResumedEqualsUninterrupted) {
     Trainer t(p);
     ASSERT_EQ(run.train(t), TrainStatus::done);
   }
-  // Stop once in training and once in exploration.
-  int boundaries = 0;
+  // Stop once in training (the 30th boundary) and once in exploration (its first boundary).
+  int boundaries = 0, exploring = 0;
   TrainHooks hooks;
-  hooks.should_stop = [&] { return ++boundaries == 30 || boundaries == 100; };
+  hooks.on_episode = [&](const EpisodeInfo& info) { exploring += info.report->row->phase == TrainPhase::exploration; };
+  hooks.should_stop = [&] { return ++boundaries == 30 || exploring == 1; };
   const RunFolder run = RunFolder::create(parts, p);
   Trainer first(p);
   ASSERT_EQ(run.train(first, hooks), TrainStatus::interrupted);
@@ -126,9 +127,9 @@ TEST(RunFolder, ReadsBackWhatItWrote) {
   const TrainParams p = short_params(ArchKind::cc, 6, 2);
   const fs::path dir = fresh_dir("readback");
   const RunFolder run = RunFolder::create(dir, p);
-  EXPECT_THROW(RunFolder::create(dir, p), InputError) << "a folder holds one run";
   Trainer t(p);
   ASSERT_EQ(run.train(t), TrainStatus::done);
+  EXPECT_THROW(RunFolder::create(dir, p), InputError) << "a folder holds one run";
   const RunFolder back = RunFolder::open(dir, "RUN_DIR");
   EXPECT_EQ(toml_text(train_config_document(back.params())), toml_text(train_config_document(p)));
   const PolicySet set = back.read_policies();
