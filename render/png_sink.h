@@ -1,4 +1,4 @@
-// PNG files through stb_image_write / stb_image. Writes are atomic (engine/files.h).
+// PNG files through stb_image_write / stb_image. Writes are atomic (io/atomic_file.h).
 #pragma once
 
 #include <filesystem>

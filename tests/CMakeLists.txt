@@ -2,13 +2,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# crawlerlab_test(NAME SOURCES... LIBS libs...): one GoogleTest executable, its tests in CTest.
+# crawlerlab_test(NAME [SERIAL] SOURCES... LIBS libs...): one GoogleTest executable, its tests in CTest.
+# SERIAL: its tests run alone (RUN_SERIAL), for tests that share the suite's X display.
 function(crawlerlab_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "SERIAL" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main Threads::Threads)
+  set(serial FALSE)
+  if(T_SERIAL)
+    set(serial TRUE)
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+                       PROPERTIES LABELS "${T_LABELS}" RUN_SERIAL ${serial} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(io)

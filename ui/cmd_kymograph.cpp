@@ -32,8 +32,8 @@ int run_kymograph(const KymographOptions& o) {
   if (o.figure.stride < 1) throw UsageError("--stride: must be positive");
   if (o.steps / o.figure.stride * o.figure.cell_width > 15000)
     throw UsageError("--steps: " + std::to_string(o.steps) + " steps make an image over 15000 pixels wide; raise --stride");
+  Playback play(o.crawler, "--");  // resolves and checks the policy and failures first
   prepare_output_file(o.out, "--out", ".png");
-  Playback play(o.crawler, "--");
   for (long long s = 0; s < o.steps; ++s) play.step();
 
   const Recorder& r = play.recorder();

@@ -31,8 +31,8 @@ int run_strip(const StripOptions& o) {
   if (every < 1) throw UsageError("--interval: must be at least one time step");
   if (o.strip.width < 200 || o.strip.width > 8192) throw UsageError("--width: must be 200..8192");
   if (o.strip.panel_height < 40 || o.strip.panel_height > 2000) throw UsageError("--panel-height: must be 40..2000");
+  Playback play(o.crawler, "--");  // resolves and checks the policy and failures first
   prepare_output_file(o.out, "--out", ".png");
-  Playback play(o.crawler, "--");
   std::vector<Crawler> frames;
   for (int k = 0; k < o.frames; ++k) {
     if (k > 0)

@@ -55,11 +55,12 @@ VideoSpec resolve(const VideoOptions& o) {
 
 int run_video(const VideoOptions& o) {
   const VideoSpec s = resolve(o);
-  prepare_output_file(s.out, "--out", ".mp4");
+  // Every crawler's policy and failures are resolved and checked before the output folder exists.
   std::vector<std::unique_ptr<Playback>> plays;
   for (std::size_t i = 0; i < s.crawlers.size(); ++i)
     plays.push_back(std::make_unique<Playback>(
         s.crawlers[i], o.spec_file.empty() ? "--" : o.spec_file + ": crawler[" + std::to_string(i) + "]."));
+  prepare_output_file(s.out, "--out", ".mp4");
 
   RenderSession session;
   render::VideoParams vp;

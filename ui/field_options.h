@@ -15,6 +15,13 @@
 
 namespace crawlerlab::cli {
 
+// The type a field's option shows in --help.
+inline std::string field_type_name(const FieldRef& r) {
+  if (std::holds_alternative<double*>(r)) return "NUMBER";
+  if (std::holds_alternative<std::uint64_t*>(r)) return "UINT";
+  return "INT";
+}
+
 // Option texts given on the command line, by field name.
 using GivenFields = std::map<std::string, std::string>;
 
@@ -32,8 +39,23 @@ void add_field_options(CLI::App* sub, std::span<const Field<S>> fields, GivenFie
       sub->add_flag_callback(opt, [&given, name] { given[name] = "true"; }, std::string(f.help));
     } else {
       sub->add_option_function<std::string>(opt, [&given, name](const std::string& v) { given[name] = v; },
-                                            std::string(f.help));
+                                            std::string(f.help))
+          ->type_name(field_type_name(f.ref(probe)));
     }
+  }
+}
+
+// Adds an option for each field of `fields` named in `only`, which sets the field of `s` as it
+// is parsed (the value read as a TOML value; errors name the option).
+template <class S>
+void add_field_options_into(CLI::App* sub, std::span<const Field<S>> fields, S& s, const std::set<std::string>& only) {
+  for (const auto& f : fields) {
+    if (!only.count(std::string(f.name))) continue;
+    const Field<S>* field = &f;
+    sub->add_option_function<std::string>(
+           field_option(f), [&s, field](const std::string& v) { set_field_from_text(s, *field, v, field_option(*field)); },
+           std::string(f.help))
+        ->type_name(field_type_name(f.ref(s)));
   }
 }
 

@@ -10,6 +10,8 @@ namespace crawlerlab::cli {
 namespace {
 
 std::unique_ptr<Controller> resolve(const PlaybackSpec& s, const std::string& where) {
+  // Before anything indexes the suckers: a failing sucker outside the crawler is bad input.
+  if (auto err = validate(s.failures, s.params.suckers); !err.empty()) throw UsageError(where + "fail-sucker: " + err);
   if (s.run.empty()) return make_policy_arg(s.policy, s.params, where + "policy");
   if (!std::filesystem::is_directory(s.run))
     throw UsageError(where + "run: no training run folder '" + s.run + "'" +
@@ -32,6 +34,8 @@ Playback::Playback(const PlaybackSpec& spec, const std::string& where)
 
 #include <CLI/CLI.hpp>
 
+#include "ui/field_options.h"
+
 namespace crawlerlab::cli {
 
 void add_playback_options(CLI::App* sub, PlaybackSpec& s) {
@@ -39,8 +43,7 @@ void add_playback_options(CLI::App* sub, PlaybackSpec& s) {
                   "Fixed policy (reference-hive, reference-hive-hat, pulse, semi-random, random, idle) or a policy file")
       ->capture_default_str();
   sub->add_option("--run", s.run, "Training run folder: play its best policy");
-  sub->add_option("--suckers,-n", s.params.suckers, "Number of suckers Ns")->capture_default_str();
-  sub->add_option("--wavelength", s.params.wavelength, "CPG periodicity N in suckers (default: Ns)");
+  add_field_options_into(sub, crawler_fields(), s.params, {"suckers", "wavelength"});
   sub->add_option("--seed", s.seed, "Random seed (random policies, failures)")->capture_default_str();
   sub->add_option("--fail-sucker", s.failures.persistent, "Index of a persistently failing sucker (repeatable)");
 }

@@ -7,7 +7,7 @@
 //   caption = "..."          policy = "pulse" | "path/to/policy.json"   (or)   run = "out/runs/DIR"
 //   train_command = "..."    printed when `run` is missing
 //   seed = 1                 fail = 0          fail_sucker = [3]
-//   suckers = 12 ...         any field of the [crawler] configuration table (ui/config.h)
+//   suckers = 12 ...         any field of the [crawler] configuration table (store/config_toml.h)
 #pragma once
 
 #include <filesystem>

@@ -2,6 +2,8 @@
 // centres beat it, distributed agents freeze. (Run folders and resuming: tests/store.)
 #include <gtest/gtest.h>
 
+#include "tests/learning/short_protocol.h"
+
 #include "learning/evaluation.h"
 #include "learning/fixed_policies.h"
 #include "learning/trainer.h"
@@ -61,25 +63,8 @@ TEST(Trainer, TwoControlCentresBeatReferenceHive) {
   EXPECT_GT(best.velocity, kReferenceHive12);
 }
 
-// A short protocol: the same code paths, fewer and shorter episodes.
 TrainParams short_params(ArchKind kind, int suckers, int centers) {
-  TrainParams p;
-  p.arch = kind;
-  p.centers = centers;
-  p.crawler.suckers = suckers;
-  p.seed = 42;
-  p.schedule.episodes = 60;
-  p.max_episodes = 90;
-  p.max_attempts = 2;
-  p.plateau.start = 60;
-  p.plateau.window = 15;
-  p.steps_per_episode = 512;
-  p.retry_extra_steps = 256;
-  p.exploration_episodes = 40;
-  p.exploration_steps = 512;
-  p.eval_steps = 2000;
-  p.best_count = 20;
-  return resolve(p);
+  return testing::short_protocol(kind, suckers, centers);
 }
 
 TEST(Trainer, DistributedFreezesConvergedAgents) {

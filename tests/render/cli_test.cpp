@@ -62,6 +62,23 @@ TEST(VideoCommand, BadInputExitsWithTwoAndNoFile) {
   EXPECT_FALSE(fs::exists(out.string() + ".tmp"));
 }
 
+TEST(PlaybackCommands, FailingSuckerOutsideTheCrawlerExitsWithTwo) {
+  // These crashed (SIGSEGV, a double free, a heap overflow) before the range was checked.
+  const fs::path dir = out_dir() / "fail_sucker";
+  fs::remove_all(dir);
+  std::string err;
+  for (const std::string bad : {"1000000000", "-1", "12"}) {
+    EXPECT_EQ(run("kymograph --policy pulse --fail-sucker " + bad + " --out " + (dir / "k.png").string(), &err), 2) << bad;
+    EXPECT_NE(err.find("--fail-sucker"), std::string::npos) << err;
+    EXPECT_EQ(run("strip --policy pulse --fail-sucker " + bad + " --out " + (dir / "s.png").string(), &err), 2) << bad;
+    EXPECT_EQ(run("video --policy pulse --seconds 1 --fail-sucker " + bad + " --out " + (dir / "v.mp4").string(), &err), 2)
+        << bad;
+  }
+  EXPECT_FALSE(fs::exists(dir / "k.png"));
+  EXPECT_FALSE(fs::exists(dir / "s.png"));
+  EXPECT_FALSE(fs::exists(dir / "v.mp4"));
+}
+
 TEST(VideoCommand, SpecErrorsNameTheField) {
   const fs::path spec = out_dir() / "bad_spec.toml";
   write_file_atomic(spec, "title = \"x\"\nframerate = 3\n[[crawler]]\npolicy = \"pulse\"\n");

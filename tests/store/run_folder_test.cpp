@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/learning/short_protocol.h"
+
 #include <filesystem>
 #include <map>
 #include <unistd.h>
@@ -23,27 +25,8 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-// A short protocol (same code paths, fewer and shorter episodes). Episode lengths are
-// multiples of 256 so that every boundary can be checkpointed.
 TrainParams short_params(ArchKind kind, int suckers, int centers) {
-  TrainParams p;
-  p.arch = kind;
-  p.centers = centers;
-  p.crawler.suckers = suckers;
-  p.seed = 42;
-  p.schedule.episodes = 60;
-  p.max_episodes = 90;
-  p.max_attempts = 2;
-  p.plateau.start = 60;
-  p.plateau.window = 15;
-  p.steps_per_episode = 512;
-  p.retry_extra_steps = 256;
-  p.exploration_episodes = 40;
-  p.exploration_steps = 512;
-  p.eval_steps = 2000;
-  p.best_count = 20;
-  p.checkpoint_seconds = 1e9;  // only when asked to stop
-  return resolve(p);
+  return testing::short_protocol(kind, suckers, centers);
 }
 
 // Every file of the folder but summary.json, whose wall times differ from run to run.

@@ -6,7 +6,9 @@ if(TARGET crawlerlab_lab)
     LIBS crawlerlab_lab
     LABELS ui)
 
-  crawlerlab_test(lab_window_tests
+  # Serial: the window test opens the suite's Xvfb display, which refused it now and then
+  # ("Failed to open display :99") while the long reproduce test ran beside it.
+  crawlerlab_test(lab_window_tests SERIAL
     SOURCES lab_window_test.cpp
     LIBS crawlerlab_render
     LABELS ui)
