@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Installs every Debian package CrawlerLab needs to build, test, render and encode.
+# Installs every Debian package CrawlerLab needs to build, test, render and encode, and for the
+# sanitizer and fuzzing builds (clang, libFuzzer), cluster sweeps (Open MPI, Slurm), the Python
+# module (pybind11, numpy, pytest, nbclient) and profiling (perf).
 # Safe to re-run; needs root (or sudo) and Debian's package mirror.
 set -euo pipefail
 SUDO=""
@@ -17,4 +19,9 @@ $SUDO apt-get install -y -q --no-install-recommends \
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   xvfb xauth ffmpeg \
-  python3-glad
+  python3-glad \
+  clang libclang-rt-14-dev \
+  libopenmpi-dev openmpi-bin \
+  slurm-wlm munge \
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-nbclient python3-nbformat python3-ipykernel \
+  linux-perf
