@@ -29,6 +29,7 @@ find_package(PkgConfig REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tomlplusplus REQUIRED)
+find_package(ZLIB REQUIRED)  # CRC-32 of checkpoints (store/run_folder.cpp)
 find_package(benchmark REQUIRED)
 
 # Modules: io <- engine <- learning <- store <- ui; engine, io <- render <- ui ---

@@ -16,6 +16,17 @@ void Recorder::record(const Crawler& c, std::span<const std::uint8_t> failing) {
   else failing_.insert(failing_.end(), failing.begin(), failing.end());
 }
 
+void Recorder::reserve(std::size_t steps) {
+  const std::size_t n = size() + steps, ns = static_cast<std::size_t>(suckers_);
+  time_.reserve(n);
+  cm_.reserve(n);
+  v_.reserve(n);
+  x_.reserve(n * ns);
+  adhesion_.reserve(n * ns);
+  bits_.reserve(n * static_cast<std::size_t>(springs_));
+  failing_.reserve(n * ns);
+}
+
 void Recorder::clear() {
   time_.clear();
   cm_.clear();

@@ -19,6 +19,13 @@ class Recorder {
   void record(const Crawler& c, std::span<const std::uint8_t> failing = {});
   // Forgets every recorded step.
   void clear();
+  // Allocates room for `steps` more steps at once (no doubling: a long recording is sized once).
+  void reserve(std::size_t steps);
+  // Bytes one recorded step of this crawler holds in memory.
+  static std::size_t bytes_per_step(int suckers, int springs) {
+    return 4 * sizeof(double) + sizeof(double) * static_cast<std::size_t>(suckers) + 2 * static_cast<std::size_t>(suckers) +
+           static_cast<std::size_t>(springs);
+  }
 
   std::size_t size() const { return time_.size(); }
   int suckers() const { return suckers_; }

@@ -5,10 +5,12 @@ namespace crawlerlab {
 
 namespace fs = std::filesystem;
 
-BinaryReader::BinaryReader(const fs::path& path) : path_(path), in_(path, std::ios::binary) {
+BinaryReader::BinaryReader(const fs::path& path, std::uint64_t trailer) : path_(path), in_(path, std::ios::binary) {
   if (!in_) throw FileError("cannot read " + path.string() + ": no checkpoint there");
   in_.seekg(0, std::ios::end);
   size_ = static_cast<std::uint64_t>(in_.tellg());
+  if (size_ < trailer) throw FileError(path.string() + ": truncated checkpoint");
+  size_ -= trailer;
   in_.seekg(0);
 }
 

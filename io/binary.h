@@ -43,8 +43,9 @@ class BinaryWriter {
 
 class BinaryReader {
  public:
-  // Opens `path`; throws FileError naming it when it cannot.
-  explicit BinaryReader(const std::filesystem::path& path);
+  // Opens `path` to read all but its last `trailer` bytes (a checksum the caller checks);
+  // throws FileError naming it when it cannot.
+  explicit BinaryReader(const std::filesystem::path& path, std::uint64_t trailer = 0);
   // Reads n raw bytes; throws FileError on a truncated file.
   void get_raw(void* p, std::size_t n);
   // Reads one value.

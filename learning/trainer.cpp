@@ -1,7 +1,9 @@
 #include "learning/trainer.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace crawlerlab {
 
@@ -72,7 +74,25 @@ void Trainer::train_steps(long long steps) {
   learning_seconds_ += now_seconds() - t0;
 }
 
-EpisodeReport Trainer::advance() {
+bool Trainer::play_episode(long long total, const std::function<bool()>& pause) {
+  // About 10 ms of training at the engine's speed: a stop request waits no longer than that.
+  constexpr long long kChunk = 256LL * Cpg::kResync;
+  while (episode_done_ < total) {
+    long long n = total - episode_done_;
+    if (pause) {
+      // The chunk ends on a step count where the CPG has just re-synchronised: checkpointable.
+      const long long at = crawler_.step_count();
+      n = std::min(n, (at + kChunk) / Cpg::kResync * Cpg::kResync - at);
+    }
+    train_steps(n);
+    episode_done_ += n;
+    if (pause && episode_done_ < total && pause()) return false;
+  }
+  episode_done_ = 0;
+  return true;
+}
+
+EpisodeReport Trainer::advance(const std::function<bool()>& pause) {
   EpisodeReport report;
   const int tables = static_cast<int>(arch_->tables().size());
   report.tables = tables;
@@ -80,7 +100,11 @@ EpisodeReport Trainer::advance() {
     const int e = episode_ + 1;
     const double eps = epsilon_.at(e), alpha = alpha_.at(e);
     learner_->set_rates(alpha, eps);
-    train_steps(steps_per_episode_);
+    if (!play_episode(steps_per_episode_, pause)) {
+      for (int k = 0; k < tables; ++k) report.frozen_tables += learner_->frozen(k);
+      report.paused = true;
+      return report;
+    }
     episode_ = e;
     curve_.push_back(episode_row(eps, alpha, steps_per_episode_));
     for (int k = 0; k < tables; ++k) g_[static_cast<size_t>(k)].push_back(curve_.back().g[static_cast<size_t>(k)]);
@@ -111,7 +135,10 @@ EpisodeReport Trainer::advance() {
     }
   } else if (phase_ == TrainPhase::exploration) {
     learner_->set_rates(p_.exploration_alpha, p_.exploration_epsilon);
-    train_steps(p_.exploration_steps);
+    if (!play_episode(p_.exploration_steps, pause)) {
+      report.paused = true;
+      return report;
+    }
     ++episode_;
     curve_.push_back(episode_row(p_.exploration_epsilon, p_.exploration_alpha, p_.exploration_steps));
     policies_.add(greedy_policy(*learner_), episode_);
@@ -141,6 +168,7 @@ std::vector<std::span<const double>> Trainer::save(BinaryWriter& w) const {
   w.put<long long>(steps_per_episode_);
   w.put<long long>(learning_steps_);
   w.put<double>(learning_seconds_);
+  w.put<long long>(episode_done_);
   for (int i = 0; i < 4; ++i) w.put<std::uint64_t>(rng_.state()[i]);
   w.put_vector(std::vector<double>(crawler_.positions().begin(), crawler_.positions().end()));
   w.put_vector(std::vector<double>(crawler_.velocities().begin(), crawler_.velocities().end()));
@@ -175,7 +203,9 @@ std::vector<std::span<const double>> Trainer::save(BinaryWriter& w) const {
   return tables;
 }
 
-void Trainer::load(BinaryReader& r) {
+// Every field of a checkpoint is checked against the parameters and against the others: a
+// damaged file must be refused, never resumed into a garbage run or a crash.
+void Trainer::load_counters(BinaryReader& r) {
   const int phase = r.get<int>();
   if (phase != static_cast<int>(TrainPhase::training) && phase != static_cast<int>(TrainPhase::exploration))
     r.fail("corrupt checkpoint (phase " + std::to_string(phase) + ")");
@@ -186,12 +216,26 @@ void Trainer::load(BinaryReader& r) {
   steps_per_episode_ = r.get<long long>();
   learning_steps_ = r.get<long long>();
   learning_seconds_ = r.get<double>();
-  if (attempt_ < 1 || attempt_ > p_.max_attempts || episode_ < 0 ||
-      episode_ > (phase_ == TrainPhase::training ? p_.max_episodes : p_.exploration_episodes) ||
-      steps_per_episode_ < 1 || learning_steps_ < 0)
-    r.fail("corrupt checkpoint (counters out of range)");
+  episode_done_ = r.get<long long>();
+  const bool training = phase_ == TrainPhase::training;
+  const int episodes = training ? p_.max_episodes : p_.exploration_episodes;
+  if (attempt_ < 1 || attempt_ > p_.max_attempts) r.fail("corrupt checkpoint (attempt " + std::to_string(attempt_) + ")");
+  // An episode counter at its limit would have ended the attempt or the exploration.
+  if (episode_ < 0 || (episode_ >= episodes && episode_ > 0)) r.fail("corrupt checkpoint (episode " + std::to_string(episode_) + ")");
+  if (converged_episode_ != -1 && (training || converged_episode_ < 1 || converged_episode_ > p_.max_episodes))
+    r.fail("corrupt checkpoint (converged episode " + std::to_string(converged_episode_) + ")");
+  // The episode length is the parameters' own: the first attempt's plus one increment per retry.
+  if (steps_per_episode_ != p_.steps_per_episode + static_cast<long long>(attempt_ - 1) * p_.retry_extra_steps)
+    r.fail("corrupt checkpoint (steps per episode " + std::to_string(steps_per_episode_) + ")");
+  const long long episode_steps = training ? steps_per_episode_ : p_.exploration_steps;
+  if (episode_done_ < 0 || episode_done_ >= episode_steps)
+    r.fail("corrupt checkpoint (steps into the episode " + std::to_string(episode_done_) + ")");
+  if (learning_steps_ < 0 || !std::isfinite(learning_seconds_) || learning_seconds_ < 0)
+    r.fail("corrupt checkpoint (learning steps or seconds)");
   std::uint64_t s[4];
-  for (auto& v : s) v = r.get<std::uint64_t>();
+  bool nonzero = false;
+  for (auto& v : s) nonzero |= (v = r.get<std::uint64_t>()) != 0;
+  if (!nonzero) r.fail("corrupt checkpoint (random generator state is zero)");
   rng_.set_state(s);
   const auto x = r.get_vector<double>();
   const auto v = r.get_vector<double>();
@@ -201,34 +245,75 @@ void Trainer::load(BinaryReader& r) {
   if (x.size() != static_cast<size_t>(crawler_.suckers()) || v.size() != x.size() ||
       bits.size() != static_cast<size_t>(crawler_.springs()))
     r.fail("crawler state of the wrong size");
+  for (size_t i = 0; i < x.size(); ++i)
+    if (!std::isfinite(x[i]) || !std::isfinite(v[i])) r.fail("corrupt checkpoint (a sucker position is not finite)");
+  for (auto b : bits)
+    if (b > 1) r.fail("corrupt checkpoint (a spring bit is not 0 or 1)");
+  // Restored elsewhere than on a re-synchronisation of the CPG, the run would not continue bit for bit.
+  if (steps < 0 || steps > learning_steps_ || steps % Cpg::kResync != 0)
+    r.fail("corrupt checkpoint (crawler step " + std::to_string(steps) + ")");
+  const double expected_t = static_cast<double>(steps) * p_.crawler.dt;
+  if (!std::isfinite(t) || std::abs(t - expected_t) > 1e-6 * std::max(1.0, expected_t))
+    r.fail("corrupt checkpoint (crawler time)");
   crawler_.restore(x, v, bits, t, steps);
   const auto frozen = r.get_vector<std::uint8_t>();
   if (frozen.size() != learner_->tables().size()) r.fail("wrong number of tables");
   learner_->unfreeze_all();
-  for (size_t k = 0; k < frozen.size(); ++k)
+  for (size_t k = 0; k < frozen.size(); ++k) {
+    // Only a distributed agent freezes, and only in training: exploration unfreezes every agent.
+    if (frozen[k] > 1 || (frozen[k] && (!training || p_.arch != ArchKind::distributed)))
+      r.fail("corrupt checkpoint (frozen flags)");
     if (frozen[k]) learner_->freeze(static_cast<int>(k));
+  }
   g_.resize(r.get<std::uint64_t>());
   if (g_.size() != learner_->tables().size()) r.fail("wrong number of G curves");
-  for (auto& g : g_) g = r.get_vector<double>();
+  for (auto& g : g_) {
+    g = r.get_vector<double>();
+    if (g.size() > static_cast<size_t>(p_.max_episodes) || (training && g.size() != static_cast<size_t>(episode_)))
+      r.fail("corrupt checkpoint (G curve of " + std::to_string(g.size()) + " episodes)");
+    for (double value : g)
+      if (!std::isfinite(value)) r.fail("corrupt checkpoint (a G value is not finite)");
+  }
+}
+
+void Trainer::load_curve_and_policies(BinaryReader& r) {
   const auto rows = r.get<std::uint64_t>();
   if (rows > r.remaining()) r.fail("truncated checkpoint");
   curve_.resize(rows);
+  long long steps = episode_done_;
   for (auto& row : curve_) {
-    row.phase = static_cast<TrainPhase>(r.get<int>());
+    const int phase = r.get<int>();
+    if (phase != static_cast<int>(TrainPhase::training) && phase != static_cast<int>(TrainPhase::exploration))
+      r.fail("corrupt checkpoint (a learning-curve row's phase)");
+    row.phase = static_cast<TrainPhase>(phase);
     row.attempt = r.get<int>();
     row.episode = r.get<int>();
     row.steps = r.get<long long>();
     row.epsilon = r.get<double>();
     row.alpha = r.get<double>();
     row.g = r.get_vector<double>();
+    if (row.attempt < 1 || row.attempt > attempt_ || row.episode < 1 || row.steps < 1 || row.g.size() != g_.size() ||
+        !(row.epsilon >= 0 && row.epsilon <= 1) || !(row.alpha >= 0 && row.alpha <= 1))
+      r.fail("corrupt checkpoint (learning-curve row " + std::to_string(&row - curve_.data() + 1) + ")");
+    for (double value : row.g)
+      if (!std::isfinite(value)) r.fail("corrupt checkpoint (a G value is not finite)");
+    if (row.steps > std::numeric_limits<long long>::max() - steps) r.fail("corrupt checkpoint (step counts)");
+    steps += row.steps;
   }
+  // Every learning step belongs to a row of the curve or to the episode in progress.
+  if (steps != learning_steps_) r.fail("corrupt checkpoint (learning steps do not add up)");
   const auto n = r.get<std::uint64_t>();
   if (n > r.remaining()) r.fail("truncated checkpoint");
+  long long stored = 0;
   for (std::uint64_t i = 0; i < n; ++i) {
     StoredPolicy sp;
     sp.multiplicity = r.get<int>();
     sp.first_episode = r.get<int>();
     sp.velocity = r.get<double>();
+    if (sp.multiplicity < 1 || sp.first_episode < 0 || sp.first_episode > p_.exploration_episodes ||
+        !std::isfinite(sp.velocity))
+      r.fail("corrupt checkpoint (stored policy " + std::to_string(i) + ")");
+    stored += sp.multiplicity;
     try {
       sp.policy = unflatten(arch_->spec(), r.get_vector<std::int32_t>());
     } catch (const std::invalid_argument& e) {
@@ -236,7 +321,15 @@ void Trainer::load(BinaryReader& r) {
     }
     policies_.add_stored(sp);
   }
-  if (phase_ == TrainPhase::exploration && policies_.policies().empty()) r.fail("corrupt checkpoint (no policies)");
+  // Exploration stores the trained policy, then one per episode; training stores none.
+  const long long expected = phase_ == TrainPhase::exploration ? episode_ + 1LL : 0LL;
+  if (stored != expected)
+    r.fail("corrupt checkpoint (" + std::to_string(stored) + " stored policies, expected " + std::to_string(expected) + ")");
+}
+
+void Trainer::load(BinaryReader& r) {
+  load_counters(r);
+  load_curve_and_policies(r);
   for (auto& table : learner_->tables()) {
     std::vector<double> q(static_cast<size_t>(table.states()) * table.actions());
     r.get_raw(q.data(), q.size() * sizeof(double));

@@ -3,10 +3,12 @@
 // retries with longer episodes, policy exploration storing one greedy policy per episode, and
 // evaluation of the unique policies. The caller advances it one episode at a time and decides
 // what to do between episodes (report, checkpoint, stop, draw); store/run_folder.h runs it into
-// a run folder, the lab drives it directly. save() and load() make a run resumable bit for bit.
+// a run folder, the lab drives it directly. save() and load() make a run resumable bit for bit,
+// also in the middle of an episode (an episode of central is a million steps, 30 s and more).
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -39,6 +41,7 @@ struct EpisodeReport {
   const CurveRow* row = nullptr;  // the episode's row of the curve
   int frozen_tables = 0, tables = 0;  // as the episode ended
   bool finished = false;          // that was the last episode: the policies are evaluated
+  bool paused = false;            // advance() stopped inside the episode (row is null): save() now
 };
 
 class Trainer {
@@ -47,13 +50,17 @@ class Trainer {
   explicit Trainer(const TrainParams& p);
   ~Trainer();
 
-  // Plays the next episode (training or exploration); after the last exploration episode it
-  // also evaluates the stored policies, and done() becomes true.
-  EpisodeReport advance();
+  // Plays the next episode (training or exploration), or the rest of a paused one; after the
+  // last exploration episode it also evaluates the stored policies, and done() becomes true.
+  // With `pause`, the episode is played in chunks that end where save() can be taken, and
+  // advance() returns a paused report as soon as pause() says so between two chunks.
+  EpisodeReport advance(const std::function<bool()>& pause = {});
   bool done() const { return phase_ == TrainPhase::done; }
   // True where save() can be taken: the engine's CPG re-synchronises its rotation from the
   // exact time every Cpg::kResync steps, and restoring elsewhere would not give the same bits.
   bool checkpointable() const;
+  // Steps already played of the current episode (non-zero only after a paused advance()).
+  long long episode_progress() const { return episode_done_; }
   // Learning steps left if the run converges at the earliest (for an ETA).
   double steps_left_at_best() const;
 
@@ -81,6 +88,10 @@ class Trainer {
   void start_attempt();
   void start_exploration();
   void train_steps(long long steps);
+  // Plays what is left of an episode of `total` steps; false when pause() stopped it early.
+  bool play_episode(long long total, const std::function<bool()>& pause);
+  void load_counters(BinaryReader& r);
+  void load_curve_and_policies(BinaryReader& r);
   CurveRow episode_row(double epsilon, double alpha, long long steps) const;
 
   TrainParams p_;
@@ -93,6 +104,7 @@ class Trainer {
   TrainPhase phase_ = TrainPhase::training;
   int attempt_ = 1, episode_ = 0, converged_episode_ = -1;
   long long steps_per_episode_ = 0, learning_steps_ = 0;
+  long long episode_done_ = 0;  // steps played of the current episode
   double learning_seconds_ = 0, eval_seconds_ = 0;
   std::vector<std::vector<double>> g_;  // per table, this attempt
   std::vector<CurveRow> curve_;

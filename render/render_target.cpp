@@ -6,9 +6,14 @@
 
 namespace crawlerlab::render {
 
-RenderTarget::RenderTarget(int width, int height) : width_(width), height_(height) {
+int RenderTarget::max_side() {
   GLint max_size = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+  return static_cast<int>(max_size);
+}
+
+RenderTarget::RenderTarget(int width, int height) : width_(width), height_(height) {
+  const int max_size = max_side();
   if (width < 1 || height < 1 || width > max_size || height > max_size)
     throw GlError("render target " + std::to_string(width) + "x" + std::to_string(height) + " outside 1.." +
                   std::to_string(max_size));

@@ -12,6 +12,8 @@ class RenderTarget {
  public:
   // Creates a width x height colour target in the current context.
   RenderTarget(int width, int height);
+  // The largest width or height the current context can draw into.
+  static int max_side();
   ~RenderTarget();
   RenderTarget(const RenderTarget&) = delete;
   RenderTarget& operator=(const RenderTarget&) = delete;

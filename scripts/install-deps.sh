@@ -10,7 +10,7 @@ export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -q
 $SUDO apt-get install -y -q --no-install-recommends \
   build-essential cmake pkg-config git ca-certificates \
-  libeigen3-dev \
+  libeigen3-dev zlib1g-dev \
   libosmesa6-dev \
   libimgui-dev \
   libstb-dev \

@@ -8,4 +8,4 @@ add_library(crawlerlab_store STATIC
   run_folder.cpp
 )
 target_link_libraries(crawlerlab_store PUBLIC crawlerlab_learning crawlerlab_io nlohmann_json::nlohmann_json
-                      tomlplusplus::tomlplusplus)
+                      tomlplusplus::tomlplusplus PRIVATE ZLIB::ZLIB)

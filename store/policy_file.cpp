@@ -85,39 +85,40 @@ json policy_json(const GreedyPolicy& p, std::optional<double> velocity, const Cr
   return j;
 }
 
+// Field paths follow the file name after a colon ("f.json: tables[0]"), never glued to it.
 PolicyFile parse_policy_json(const json& j, const std::string& where) {
   if (!j.is_object()) throw InputError(where + ": expected a JSON object");
   auto field = [&](const char* name) -> const json& {
     if (!j.contains(name)) throw InputError(where + ": missing field '" + name + "'");
     return j.at(name);
   };
-  if (field("format") != kFormat) throw InputError(where + ".format: expected \"" + std::string(kFormat) + "\"");
-  if (field("version") != 1) throw InputError(where + ".version: only version 1 is supported");
+  if (field("format") != kFormat) throw InputError(where + ": format: expected \"" + std::string(kFormat) + "\"");
+  if (field("version") != 1) throw InputError(where + ": version: only version 1 is supported");
   const json& arch = field("arch");
   const auto kind = arch.is_string() ? arch_from_name(arch.get<std::string>()) : std::nullopt;
-  if (!kind) throw InputError(where + ".arch: expected one of distributed, hive, cc, cc-hive, central");
+  if (!kind) throw InputError(where + ": arch: expected one of distributed, hive, cc, cc-hive, central");
   PolicyFile f;
   GreedyPolicy& p = f.policy;
   p.spec.kind = *kind;
   const json& ns = field("suckers");
-  if (!ns.is_number_integer()) throw InputError(where + ".suckers: expected an integer");
+  if (!ns.is_number_integer()) throw InputError(where + ": suckers: expected an integer");
   p.spec.suckers = ns.get<int>();
   if (has_centers(*kind)) {
     const json& k = field("centers");
-    if (!k.is_number_integer()) throw InputError(where + ".centers: expected an integer");
+    if (!k.is_number_integer()) throw InputError(where + ": centers: expected an integer");
     p.spec.centers = k.get<int>();
   } else {
     p.spec.centers = 0;
   }
-  if (auto err = validate(p.spec); !err.empty()) throw InputError(where + "." + err.field + ": " + err.message);
+  if (auto err = validate(p.spec); !err.empty()) throw InputError(where + ": " + err.field + ": " + err.message);
   const auto shapes = table_shapes(p.spec);
   const json& tables = field("tables");
   if (!tables.is_array() || tables.size() != shapes.size())
-    throw InputError(where + ".tables: expected an array of " + std::to_string(shapes.size()) + " tables for " +
+    throw InputError(where + ": tables: expected an array of " + std::to_string(shapes.size()) + " tables for " +
                      std::string(arch_name(*kind)) + " on " + std::to_string(p.spec.suckers) + " suckers");
   const int n = has_centers(*kind) ? p.spec.suckers / p.spec.centers : 0;
   for (size_t t = 0; t < shapes.size(); ++t) {
-    const std::string tw = where + ".tables[" + std::to_string(t) + "]";
+    const std::string tw = where + ": tables[" + std::to_string(t) + "]";
     const json& table = tables[t];
     if (!table.is_object() || table.size() != shapes[t].states)
       throw InputError(tw + ": expected an object of " + std::to_string(shapes[t].states) + " states");
@@ -140,12 +141,12 @@ PolicyFile parse_policy_json(const json& j, const std::string& where) {
     p.actions.push_back(std::move(actions));
   }
   if (j.contains("velocity")) {
-    if (!j["velocity"].is_number()) throw InputError(where + ".velocity: expected a number");
+    if (!j["velocity"].is_number()) throw InputError(where + ": velocity: expected a number");
     f.velocity = j["velocity"].get<double>();
   }
   if (j.contains("crawler")) {
-    f.crawler = crawler_from_json(j["crawler"], where + ".crawler");
-    if (f.crawler->suckers != p.spec.suckers) throw InputError(where + ".crawler.suckers: differs from suckers");
+    f.crawler = crawler_from_json(j["crawler"], where + ": crawler");
+    if (f.crawler->suckers != p.spec.suckers) throw InputError(where + ": crawler.suckers: differs from suckers");
   }
   return f;
 }

@@ -1,7 +1,11 @@
 #include "store/run_folder.h"
 
+#include <zlib.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <fstream>
 #include <sstream>
 
 #include "io/atomic_file.h"
@@ -21,7 +25,46 @@ double now_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-constexpr char kMagic[8] = {'C', 'R', 'L', 'B', 'C', 'K', '0', '2'};
+// 03: the steps played of the episode in progress (checkpoints inside an episode) and a CRC-32
+// of everything before it as the file's last 4 bytes.
+constexpr char kMagic[8] = {'C', 'R', 'L', 'B', 'C', 'K', '0', '3'};
+constexpr std::size_t kChecksumBytes = sizeof(std::uint32_t);
+// The first checkpoint comes early, so that a run killed in its first minute, or a disk that is
+// full, is known within seconds; later ones every checkpoint_seconds.
+constexpr double kFirstCheckpointSeconds = 2;
+constexpr const char* kIncompleteMarker = "INCOMPLETE";
+
+// zlib's crc32 over any length (its length argument is 32-bit).
+std::uint32_t crc_update(std::uint32_t crc, const void* data, std::size_t n) {
+  const auto* p = static_cast<const Bytef*>(data);
+  while (n > 0) {
+    const auto chunk = static_cast<uInt>(std::min<std::size_t>(n, 1u << 30));
+    crc = static_cast<std::uint32_t>(crc32(crc, p, chunk));
+    p += chunk;
+    n -= chunk;
+  }
+  return crc;
+}
+
+// True when the checkpoint's last 4 bytes are the CRC-32 of the bytes before them.
+bool checksum_matches(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (!in || ec || size < kChecksumBytes) return false;
+  std::uint64_t left = size - kChecksumBytes;
+  std::vector<char> buf(1 << 20);
+  std::uint32_t crc = static_cast<std::uint32_t>(crc32(0, Z_NULL, 0));
+  while (left > 0) {
+    const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(left, buf.size()));
+    if (!in.read(buf.data(), static_cast<std::streamsize>(n))) return false;
+    crc = crc_update(crc, buf.data(), n);
+    left -= n;
+  }
+  std::uint32_t stored = 0;
+  in.read(reinterpret_cast<char*>(&stored), sizeof stored);
+  return in && stored == crc;
+}
 
 // FNV-1a of the configuration's text: a checkpoint resumes only the configuration that wrote
 // it, and a field added to the tables is covered without anyone listing it here.
@@ -48,6 +91,10 @@ RunFolder RunFolder::create(const fs::path& dir, const TrainParams& p, const std
                      option + ")");
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) throw InputError(option + ": cannot create folder " + dir.string() + (ec ? ": " + ec.message() : ""));
+  // Before anything else, so that a folder killed at any point says what it is.
+  write_file_atomic(dir / kIncompleteMarker,
+                    "This run is not finished. Continue it with: crawlerlab train --resume " + dir.string() +
+                        "\n(without checkpoint.bin, nothing was saved yet: train it again)\n");
   write_file_atomic(dir / "config.toml", toml_text(train_config_document(p)));
   return RunFolder(dir, p);
 }
@@ -76,6 +123,14 @@ bool RunFolder::has_checkpoint() const {
   return fs::is_regular_file(dir_ / "checkpoint.bin", ec);
 }
 
+std::string RunFolder::incomplete_message() const {
+  if (has_checkpoint())
+    return "holds an unfinished run (" + std::string(kIncompleteMarker) + "): continue it with crawlerlab train --resume " +
+           dir_.string();
+  return "holds an unfinished run (" + std::string(kIncompleteMarker) +
+         ") stopped before its first checkpoint: nothing to continue, train it again";
+}
+
 // Checkpoint -----------------------------------------------------------------------------------
 
 void RunFolder::write_checkpoint(const Trainer& t) const {
@@ -85,14 +140,22 @@ void RunFolder::write_checkpoint(const Trainer& t) const {
   w.put<std::uint64_t>(config_digest(params_));
   const auto tables = t.save(w);
   AtomicFile f(dir_ / "checkpoint.bin");
+  std::uint32_t crc = crc_update(static_cast<std::uint32_t>(crc32(0, Z_NULL, 0)), w.bytes().data(), w.bytes().size());
   f.write(w.bytes());
-  for (const auto& q : tables) f.write(q.data(), q.size() * sizeof(double));
+  for (const auto& q : tables) {
+    crc = crc_update(crc, q.data(), q.size() * sizeof(double));
+    f.write(q.data(), q.size() * sizeof(double));
+  }
+  f.write(&crc, sizeof crc);
   f.commit();
 }
 
 std::unique_ptr<Trainer> RunFolder::resume() const {
   const fs::path path = dir_ / "checkpoint.bin";
-  BinaryReader r(path);
+  if (!fs::is_regular_file(path)) throw FileError(path.string() + ": no checkpoint there");
+  // A damaged file is refused before any field is read; the file itself is left alone.
+  if (!checksum_matches(path)) throw FileError(path.string() + ": damaged checkpoint (its checksum does not match)");
+  BinaryReader r(path, kChecksumBytes);
   char magic[8];
   r.get_raw(magic, sizeof magic);
   if (std::memcmp(magic, kMagic, sizeof magic) != 0) r.fail("not a CrawlerLab checkpoint of this version");
@@ -106,9 +169,20 @@ std::unique_ptr<Trainer> RunFolder::resume() const {
 TrainStatus RunFolder::train(Trainer& t, const TrainHooks& hooks) const {
   const double start = now_seconds();
   const long long steps0 = t.learning_steps();
-  double last_checkpoint = start;
+  double next_checkpoint = start + std::min(kFirstCheckpointSeconds, params_.checkpoint_seconds);
+  // Latched: once asked to stop, the run stops, whatever the hook says when asked again.
+  bool stop_requested = false;
+  const auto stopping = [&] { return stop_requested = stop_requested || (hooks.should_stop && hooks.should_stop()); };
+  // Asked between chunks of an episode: a stop or a due checkpoint does not wait for its end.
+  const auto pause = [&] { return stopping() || now_seconds() >= next_checkpoint; };
   while (!t.done()) {
-    const EpisodeReport report = t.advance();
+    const EpisodeReport report = t.advance(pause);
+    if (report.paused) {
+      write_checkpoint(t);
+      next_checkpoint = now_seconds() + params_.checkpoint_seconds;
+      if (stopping()) return TrainStatus::interrupted;
+      continue;
+    }
     const double now = now_seconds();
     if (hooks.on_episode) {
       EpisodeInfo info;
@@ -118,16 +192,17 @@ TrainStatus RunFolder::train(Trainer& t, const TrainHooks& hooks) const {
       hooks.on_episode(info);
     }
     if (t.done() || !t.checkpointable()) continue;
-    const bool stop = hooks.should_stop && hooks.should_stop();
-    if (stop || now - last_checkpoint >= params_.checkpoint_seconds) {
-      last_checkpoint = now;
+    const bool stop = stopping();
+    if (stop || now >= next_checkpoint) {
       write_checkpoint(t);
+      next_checkpoint = now_seconds() + params_.checkpoint_seconds;
     }
     if (stop) return TrainStatus::interrupted;
   }
   write_results(t, now_seconds() - start);
   std::error_code ec;
   fs::remove(dir_ / "checkpoint.bin", ec);
+  fs::remove(dir_ / kIncompleteMarker, ec);
   return TrainStatus::done;
 }
 

@@ -1,10 +1,13 @@
 // A training run on disk. Every command that writes or reads a run goes through here: `train`,
 // `eval`, `reproduce`, `--policy DIR` / `--run DIR`; the lab trains in memory instead.
 //
-//   config.toml         the resolved configuration ([crawler], [training]); written first
-//   learning_curve.csv  phase, attempt, episode, steps, epsilon, alpha, G_0 .. G_{T-1}
-//   checkpoint.bin      the trainer's state at the last checkpoint, with a digest of
-//                       config.toml; removed when the run completes
+//   INCOMPLETE          written first, removed last: says how to continue a run not finished
+//   config.toml         the resolved configuration ([crawler], [training])
+//   learning_curve.csv  phase, attempt, episode, steps, epsilon, alpha, G_0 .. G_{T-1}; written
+//                       with every checkpoint
+//   checkpoint.bin      the trainer's state at the last checkpoint (also inside an episode), with
+//                       a digest of config.toml and a CRC-32; the first comes after 2 s, then
+//                       every checkpoint_seconds; removed when the run completes
 //   policies.csv        id, multiplicity, velocity, first_episode (0 = end of training)
 //   policies.npy        int32 (unique policies x all table rows): greedy action of each row
 //   q_table_<t>.npy     final Q of table t (states x actions)
@@ -54,7 +57,7 @@ struct EpisodeInfo {
 
 struct TrainHooks {
   std::function<void(const EpisodeInfo&)> on_episode;  // after every episode
-  std::function<bool()> should_stop;                   // polled after every episode
+  std::function<bool()> should_stop;                   // polled every few milliseconds
 };
 
 enum class TrainStatus { done, interrupted };
@@ -73,13 +76,17 @@ class RunFolder {
   // True when summary.json is there: every result file is complete.
   bool complete() const;
   bool has_checkpoint() const;
+  // For a folder that is not complete: what it holds and what to do ("holds an unfinished run
+  // (INCOMPLETE): continue it with ...").
+  std::string incomplete_message() const;
   std::filesystem::path best_policy_path() const { return dir_ / "best_policy.json"; }
 
   // Trains `t` (fresh, or resumed from this folder) to its end, checkpointing every
-  // checkpoint_seconds and when hooks.should_stop() says so; writes every result at the end.
+  // checkpoint_seconds and when hooks.should_stop() says so (within an episode too: it is polled
+  // every few milliseconds); writes every result at the end.
   TrainStatus train(Trainer& t, const TrainHooks& hooks = {}) const;
   // The trainer at this folder's checkpoint; throws FileError when it is missing, corrupt or
-  // of another configuration.
+  // of another configuration, and leaves the file as it is.
   std::unique_ptr<Trainer> resume() const;
 
   // What a completed run holds: its summary, its policies with their counts and velocities.

@@ -25,7 +25,7 @@ struct EvalCmdOptions {
 int eval_run(const fs::path& dir, bool json) {
   const RunFolder run = RunFolder::open(dir, "RUN_DIR");
   const TrainParams& p = run.params();
-  if (!run.complete()) throw UsageError("RUN_DIR: " + dir.string() + " holds an incomplete run (no summary.json; continue it with train --resume)");
+  if (!run.complete()) throw UsageError("RUN_DIR: " + dir.string() + " " + run.incomplete_message());
   PolicySet set;
   try {
     set = run.read_policies();

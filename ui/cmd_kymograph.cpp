@@ -28,7 +28,8 @@ struct KymographOptions {
 int run_kymograph(const KymographOptions& o) {
   require_valid(validate(o.crawler.params));
   if (o.steps < 1 || o.steps > 10000000) throw UsageError("--steps: must be 1..10000000");
-  if (o.figure.cell_width < 1 || o.figure.cell_height < 1) throw UsageError("--cell-width/--cell-height: must be positive");
+  if (o.figure.cell_width < 1) throw UsageError("--cell-width: must be positive");
+  if (o.figure.cell_height < 1) throw UsageError("--cell-height: must be positive");
   if (o.figure.stride < 1) throw UsageError("--stride: must be positive");
   if (o.steps / o.figure.stride * o.figure.cell_width > 15000)
     throw UsageError("--steps: " + std::to_string(o.steps) + " steps make an image over 15000 pixels wide; raise --stride");
@@ -47,6 +48,14 @@ int run_kymograph(const KymographOptions& o) {
 
   RenderSession session;
   const auto layout = render::kymograph_layout(channels, static_cast<int>(o.steps), kp);
+  // The options make the figure's size; the renderer's limit is named through them.
+  if (const int most = render::RenderTarget::max_side(); layout.height > most)
+    throw UsageError("--cell-height: the figure would be " + std::to_string(layout.height) + " pixels high (" +
+                     std::to_string(o.crawler.params.suckers) + " suckers), over the renderer's " + std::to_string(most) +
+                     "; lower --cell-height or --suckers");
+  else if (layout.width > most)
+    throw UsageError("--cell-width: the figure would be " + std::to_string(layout.width) + " pixels wide, over the renderer's " +
+                     std::to_string(most) + "; lower --cell-width or raise --stride");
   render::RenderTarget target(layout.width, layout.height);
   target.bind();
   render::draw_kymograph(session.draw, channels, static_cast<int>(o.steps), kp, layout);

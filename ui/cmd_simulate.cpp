@@ -17,12 +17,17 @@ namespace crawlerlab::cli {
 
 namespace {
 
+// 10^13 steps: about a week at the engine's speed; anything longer is a typo.
+constexpr long long kMaxSteps = 10'000'000'000'000LL;
+constexpr double kMaxRecordingBytes = 8e9;
+
 struct SimulateOptions {
   GivenFields crawler;  // [crawler] fields given as options
   std::string policy = "reference-hive";
   long long steps = 20000;
   std::uint64_t seed = 1;
-  int fail = -1;
+  int fail = 0;
+  bool fail_given = false;
   std::vector<int> fail_sucker;
   std::string out;
   bool json = false;
@@ -32,16 +37,27 @@ int run_simulate(const SimulateOptions& o) {
   CrawlerParams p;
   apply_given(o.crawler, crawler_fields(), p);
   require_valid(validate(p));
-  if (o.steps < 1) throw UsageError("--steps: must be a positive integer");
+  if (o.steps < 1 || o.steps > kMaxSteps)
+    throw UsageError("--steps: must be in 1.." + std::to_string(kMaxSteps) + " (got " + std::to_string(o.steps) + ")");
+  // A recording lives in memory until it is written: sized before anything runs.
+  const double record_bytes =
+      static_cast<double>(o.steps) * static_cast<double>(Recorder::bytes_per_step(p.suckers, spring_count(p)));
+  if (!o.out.empty() && record_bytes > kMaxRecordingBytes)
+    throw UsageError("--steps: recording " + std::to_string(o.steps) + " steps for --out needs " +
+                     std::to_string(static_cast<long long>(record_bytes / 1e9)) + " GB of memory (at most " +
+                     std::to_string(static_cast<long long>(kMaxRecordingBytes / 1e9)) +
+                     " GB); record fewer steps, or leave out --out");
   FailureSpec failures;
-  if (o.fail >= 0) failures.random_count = o.fail;
+  if (o.fail_given && o.fail < 0) throw UsageError("--fail: must be >= 0 (got " + std::to_string(o.fail) + ")");
+  if (o.fail_given) failures.random_count = o.fail;
   failures.persistent = o.fail_sucker;
   if (auto err = validate(failures, p.suckers); !err.empty())
-    throw UsageError((o.fail >= 0 ? "--fail: " : "--fail-sucker: ") + err);
+    throw UsageError((o.fail_given ? "--fail: " : "--fail-sucker: ") + err);
   auto policy = make_policy_arg(o.policy, p, "--policy");
   if (!o.out.empty()) make_output_dir(o.out);
 
   Recorder recorder(p.suckers, spring_count(p));
+  if (!o.out.empty()) recorder.reserve(static_cast<std::size_t>(o.steps));
   EvalOptions eo;
   eo.steps = o.steps;
   eo.seed = o.seed;
@@ -106,7 +122,10 @@ void add_simulate_command(CLI::App& app, Action& action) {
   sub->add_option("--fail-sucker", o->fail_sucker, "Index of a persistently failing sucker (repeatable)")->excludes(fail);
   sub->add_option("--out,-o", o->out, "Folder for config.toml, summary.json, trajectory.csv and NPY matrices");
   sub->add_flag("--json", o->json, "Print one JSON object on stdout");
-  sub->callback([o, &action] { action = [o] { return run_simulate(*o); }; });
+  sub->callback([o, sub, &action] {
+    o->fail_given = sub->count("--fail") > 0;
+    action = [o] { return run_simulate(*o); };
+  });
 }
 
 }  // namespace crawlerlab::cli

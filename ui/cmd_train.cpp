@@ -30,10 +30,11 @@ struct TrainOptions {
   GivenFields crawler, training;  // field -> command-line text, from the field tables
 };
 
-// Set by SIGINT, read by the trainer at episode boundaries. A signal handler can only reach a
+// Set by SIGINT, read by the trainer every few milliseconds. A signal handler can only reach a
 // variable of static storage, hence this one file-local flag.
+// SIGTERM too: it is what a batch scheduler sends at a job's time limit.
 volatile std::sig_atomic_t g_interrupted = 0;
-extern "C" void on_sigint(int) { g_interrupted = 1; }
+extern "C" void on_sigint(int sig) { g_interrupted = sig; }
 
 TrainParams params_from_options(const TrainOptions& o) {
   TrainParams p;
@@ -84,7 +85,7 @@ int run_train(const TrainOptions& o) {
     folder = RunFolder::open(o.resume, "--resume");
     if (!folder->has_checkpoint()) {
       if (folder->complete()) throw UsageError("--resume: " + o.resume + " holds a completed run");
-      throw UsageError("--resume: " + o.resume + " holds no checkpoint.bin");
+      throw UsageError("--resume: " + o.resume + " " + folder->incomplete_message());
     }
     try {
       trainer = folder->resume();
@@ -119,17 +120,20 @@ int run_train(const TrainOptions& o) {
   };
   g_interrupted = 0;
   auto previous = std::signal(SIGINT, on_sigint);
+  auto previous_term = std::signal(SIGTERM, on_sigint);
   TrainStatus status;
   try {
     status = folder->train(*trainer, hooks);
   } catch (...) {
     std::signal(SIGINT, previous);
+    std::signal(SIGTERM, previous_term);
     throw;
   }
   std::signal(SIGINT, previous);
+  std::signal(SIGTERM, previous_term);
   if (status == TrainStatus::interrupted) {
     progress.done("interrupted: checkpoint written; continue with: crawlerlab train --resume " + folder->dir().string());
-    return 130;  // the shell's code for a run stopped by SIGINT
+    return 128 + static_cast<int>(g_interrupted);  // the shell's code for a run stopped by that signal
   }
   const RunSummary s = folder->read_summary();
   progress.done("done: " + std::to_string(s.unique_policies) + " unique policies, best velocity " + std::to_string(s.best_velocity));

@@ -34,6 +34,7 @@ struct UiOptions {
   int fail = 0;
   std::vector<int> fail_sucker;
   std::string out = "lab-out";
+  bool frames_given = false;
 };
 
 lab::LabSettings settings_of(const UiOptions& o) {
@@ -76,9 +77,16 @@ int run_ui(UiOptions o) {
   if (std::sscanf(o.size.c_str(), "%dx%d", &o.run.width, &o.run.height) != 2 || o.run.width < 640 ||
       o.run.height < 480 || o.run.width > 8192 || o.run.height > 8192)
     throw UsageError("--size: expected WxH of at least 640x480, got '" + o.size + "'");
-  if (o.run.frames < 0) throw UsageError("--frames: must be >= 0");
-  if (o.run.headless && o.run.frames == 0) o.run.frames = 60;
-  if (!o.run.screenshot.empty() && o.run.frames == 0) o.run.frames = 60;
+  // Refused, never clamped: a value the lab cannot honour is a mistake the user should hear of.
+  if (o.frames_given && o.run.frames < 1) throw UsageError("--frames: must be >= 1");
+  if (!o.frames_given && (o.run.headless || !o.run.screenshot.empty())) o.run.frames = 60;
+  if (o.steps_per_frame < 1 || o.steps_per_frame > lab::LabState::kMaxStepsPerFrame)
+    throw UsageError("--steps-per-frame: must be in 1.." + std::to_string(lab::LabState::kMaxStepsPerFrame));
+  if (o.fail < 0 || o.fail > o.suckers)
+    throw UsageError("--fail: must be in 0.." + std::to_string(o.suckers) + " (the number of suckers)");
+  if (!(o.episode_rate >= 0) || !std::isfinite(o.episode_rate)) throw UsageError("--episode-rate: must be >= 0 (0: no limit)");
+  if (o.steps_per_episode < 0) throw UsageError("--steps-per-episode: must be >= 0 (0: the paper's)");
+  if (o.centers < 1) throw UsageError("--centers: must be >= 1");
   if (!o.run.headless) {
     if (auto why = render::WindowContext::display_problem(); !why.empty())
       throw UsageError("ui: " + why + "; the lab needs a display (or use --headless for screenshots)");
@@ -131,7 +139,10 @@ void add_ui_command(CLI::App& app, Action& action) {
   cmd->add_flag("--record", o->run.record, "Record every frame as an MP4 into --out");
   cmd->add_flag("--export", o->run.export_at_end, "On the last frame, export the view, the kymograph and a learned policy into --out");
   cmd->add_option("--out", o->out, "Folder for exports (PNG, MP4, policies)")->capture_default_str();
-  cmd->callback([o, &action] { action = [o] { return run_ui(*o); }; });
+  cmd->callback([o, cmd, &action] {
+    o->frames_given = cmd->count("--frames") > 0;
+    action = [o] { return run_ui(*o); };
+  });
 }
 
 }  // namespace crawlerlab::cli

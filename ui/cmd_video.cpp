@@ -37,8 +37,10 @@ VideoSpec resolve(const VideoOptions& o) {
     s.title = o.title;
     require_valid(validate(o.crawler.params));
   } else {
-    if (given(o, "--policy") || given(o, "--run") || given(o, "--suckers"))
-      throw UsageError("--policy/--run/--suckers: not with a spec file (the spec names its crawlers)");
+    // The spec describes every crawler; an option that would describe one is refused, not ignored.
+    for (const char* opt : {"--policy", "--run", "--suckers", "--wavelength", "--seed", "--fail-sucker"})
+      if (given(o, opt))
+        throw UsageError(std::string(opt) + ": not with a spec file (the spec sets it for each crawler)");
     s = parse_video_spec(o.spec_file);
     // Options given next to a spec override it (e.g. --seconds 2 for a quick preview).
     if (given(o, "--seconds")) s.seconds = o.video.seconds;

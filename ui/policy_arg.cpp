@@ -16,7 +16,7 @@ std::string policy_source(const std::string& arg, const std::string& option) {
   // A run folder: the RunFolder says whether it holds a finished run and where its policy is.
   const RunFolder run = RunFolder::open(arg, option);
   if (!run.complete())
-    throw UsageError(option + ": " + arg + " holds an incomplete run (no summary.json yet; continue it with train --resume)");
+    throw UsageError(option + ": " + arg + " " + run.incomplete_message());
   return run.best_policy_path().string();
 }
 

@@ -8,6 +8,14 @@
 #include "learning/fixed_policies.h"
 #include "learning/trainer.h"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "io/atomic_file.h"
+#include "io/binary.h"
+
 namespace crawlerlab {
 namespace {
 
@@ -98,6 +106,80 @@ TEST(Trainer, AdvancesOneEpisodeAtATimeAndReportsTheEnd) {
   const EpisodeReport after = t.advance();  // done: nothing more happens
   EXPECT_EQ(after.row, nullptr);
   EXPECT_EQ(static_cast<int>(t.curve().size()), episodes);
+}
+
+
+// Long episodes whose length is not a multiple of the CPG's re-synchronisation period, so that a
+// pause falls inside episodes and between chunks that are not episode-aligned.
+TrainParams long_episode_params() {
+  TrainParams p = testing::short_protocol(ArchKind::hive, 5, 0);
+  p.steps_per_episode = 150001;
+  p.exploration_steps = 100003;
+  p.schedule.episodes = 4;
+  p.max_episodes = 4;
+  p.max_attempts = 1;
+  p.plateau.start = 3;
+  p.plateau.window = 2;
+  p.exploration_episodes = 3;
+  return resolve(p);
+}
+
+TEST(Trainer, PausingInsideEpisodesChangesNoBit) {
+  const TrainParams p = long_episode_params();
+  Trainer whole(p), paused(p);
+  run_to_end(whole);
+  int pauses = 0;
+  while (!paused.done()) {
+    const EpisodeReport r = paused.advance([] { return true; });
+    if (r.paused) {
+      ++pauses;
+      EXPECT_EQ(r.row, nullptr);
+      EXPECT_GT(paused.episode_progress(), 0);
+      EXPECT_TRUE(paused.checkpointable()) << "a pause must fall where save() can be taken";
+    }
+  }
+  EXPECT_GT(pauses, 10);
+  ASSERT_EQ(paused.curve().size(), whole.curve().size());
+  for (size_t i = 0; i < whole.curve().size(); ++i) EXPECT_EQ(paused.curve()[i].g, whole.curve()[i].g) << "row " << i;
+  EXPECT_EQ(paused.learning_steps(), whole.learning_steps());
+  ASSERT_EQ(paused.policies().policies().size(), whole.policies().policies().size());
+  for (size_t i = 0; i < whole.policies().policies().size(); ++i)
+    EXPECT_EQ(paused.policies().policies()[i].velocity, whole.policies().policies()[i].velocity);
+  for (size_t k = 0; k < whole.learner().tables().size(); ++k) {
+    const auto a = whole.learner().tables()[k].values(), b = paused.learner().tables()[k].values();
+    EXPECT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end())) << "table " << k;
+  }
+}
+
+TEST(Trainer, SavedInsideAnEpisodeLoadsAndFinishesBitForBit) {
+  const TrainParams p = long_episode_params();
+  Trainer whole(p);
+  run_to_end(whole);
+  // Pause in the middle of the second training episode, save, and continue in a new trainer.
+  Trainer first(p);
+  int polls = 0;
+  EpisodeReport r;
+  do r = first.advance([&] { return ++polls == 4; });
+  while (!r.paused);
+  ASSERT_GT(first.episode_progress(), 0);
+  BinaryWriter w;
+  const auto tables = first.save(w);
+  std::string bytes = w.bytes();
+  for (const auto& q : tables) bytes.append(reinterpret_cast<const char*>(q.data()), q.size() * sizeof(double));
+  const auto path = std::filesystem::temp_directory_path() / ("crawlerlab_trainer_mid_" + std::to_string(::getpid()));
+  write_file_atomic(path, bytes);
+  Trainer second(p);
+  BinaryReader reader(path);
+  second.load(reader);
+  std::filesystem::remove(path);
+  EXPECT_EQ(second.episode_progress(), first.episode_progress());
+  run_to_end(second);
+  ASSERT_EQ(second.curve().size(), whole.curve().size());
+  EXPECT_EQ(second.curve().back().g, whole.curve().back().g);
+  for (size_t k = 0; k < whole.learner().tables().size(); ++k) {
+    const auto a = whole.learner().tables()[k].values(), b = second.learner().tables()[k].values();
+    EXPECT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end())) << "table " << k;
+  }
 }
 
 }  // namespace

@@ -7,7 +7,13 @@
 
 #include "tests/learning/short_protocol.h"
 
+#include <zlib.h>
+
+#include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <functional>
+#include <limits>
 #include <map>
 #include <unistd.h>
 
@@ -145,6 +151,134 @@ TEST(RunFolder, OpenNamesWhatIsMissing) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("holds no run"), std::string::npos) << e.what();
   }
+  fs::remove_all(dir);
+}
+
+
+// A checkpoint taken by stopping at the first boundary, returned as its bytes.
+std::string stopped_checkpoint(const fs::path& dir, const TrainParams& p) {
+  const RunFolder run = RunFolder::create(dir, p);
+  TrainHooks hooks;
+  int boundaries = 0;
+  hooks.should_stop = [&] { return ++boundaries == 3; };
+  Trainer t(p);
+  EXPECT_EQ(run.train(t, hooks), TrainStatus::interrupted);
+  return read_file(dir / "checkpoint.bin");
+}
+
+// Writes `bytes` as the checkpoint with a correct CRC-32 in its last 4 bytes, as a damaged
+// writer (or a hand edit) would: only the field checks can refuse it.
+void write_with_checksum(const fs::path& path, std::string bytes) {
+  const std::uint32_t crc = static_cast<std::uint32_t>(
+      crc32(crc32(0, Z_NULL, 0), reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size() - 4)));
+  std::memcpy(bytes.data() + bytes.size() - 4, &crc, 4);
+  write_file_atomic(path, bytes);
+}
+
+template <class T>
+void poke(std::string& bytes, std::size_t offset, T value) {
+  std::memcpy(bytes.data() + offset, &value, sizeof value);
+}
+
+// Offsets after the magic (8) and the configuration digest (8): phase, attempt, episode,
+// converged episode (ints), steps per episode, learning steps (long long).
+constexpr std::size_t kPhase = 16, kAttempt = 20, kEpisode = 24, kStepsPerEpisode = 32;
+
+struct Corruption {
+  const char* name;
+  std::function<void(std::string&)> apply;
+  bool fix_checksum;  // false: the checksum alone must catch it
+};
+
+TEST(RunFolder, DamagedCheckpointsAreRefusedAndKept) {
+  const TrainParams p = short_params(ArchKind::hive, 5, 0);
+  const fs::path dir = fresh_dir("damaged");
+  const std::string good = stopped_checkpoint(dir, p);
+  ASSERT_GT(good.size(), 64u);
+  const std::vector<Corruption> cases = {
+      {"flipped byte", [](std::string& b) { b[b.size() / 2] ^= 0x10; }, false},
+      {"truncated", [](std::string& b) { b.resize(b.size() - 9); }, false},
+      {"empty", [](std::string& b) { b.clear(); }, false},
+      {"phase", [](std::string& b) { poke<int>(b, kPhase, 7); }, true},
+      {"episode INT_MAX", [](std::string& b) { poke<int>(b, kEpisode, std::numeric_limits<int>::max()); }, true},
+      {"attempt 0", [](std::string& b) { poke<int>(b, kAttempt, 0); }, true},
+      {"steps per episode -1", [](std::string& b) { poke<long long>(b, kStepsPerEpisode, -1); }, true},
+      {"Q value inf", [](std::string& b) { poke<double>(b, b.size() - 12, std::numeric_limits<double>::infinity()); }, true},
+      {"Q value NaN", [](std::string& b) { poke<double>(b, b.size() - 12, std::nan("")); }, true},
+  };
+  for (const auto& c : cases) {
+    std::string bytes = good;
+    c.apply(bytes);
+    if (c.fix_checksum) write_with_checksum(dir / "checkpoint.bin", bytes);
+    else write_file_atomic(dir / "checkpoint.bin", bytes);
+    const std::string written = read_file(dir / "checkpoint.bin");
+    try {
+      RunFolder::open(dir, "--resume").resume();
+      ADD_FAILURE() << c.name << ": resumed";
+    } catch (const FileError& e) {
+      EXPECT_NE(std::string(e.what()).find("checkpoint"), std::string::npos) << c.name << ": " << e.what();
+    }
+    ASSERT_TRUE(fs::exists(dir / "checkpoint.bin")) << c.name << ": a failed resume deleted the checkpoint";
+    EXPECT_EQ(read_file(dir / "checkpoint.bin"), written) << c.name << ": a failed resume changed the checkpoint";
+  }
+  // And the good one, put back, still resumes: the cases above were refused for their damage.
+  write_file_atomic(dir / "checkpoint.bin", good);
+  EXPECT_NO_THROW(RunFolder::open(dir, "--resume").resume());
+  fs::remove_all(dir);
+}
+
+TEST(RunFolder, StopInsideALongEpisodeResumesBitForBit) {
+  TrainParams p = short_params(ArchKind::hive, 5, 0);
+  p.steps_per_episode = 300001;  // ~30 ms an episode; a stop must not wait for its end
+  p.max_episodes = 4;
+  p.schedule.episodes = 4;
+  p.max_attempts = 1;
+  p.plateau.start = 3;
+  p.plateau.window = 2;
+  p.exploration_episodes = 2;
+  p = resolve(p);
+  const fs::path whole = fresh_dir("long_whole"), parts = fresh_dir("long_parts");
+  {
+    const RunFolder run = RunFolder::create(whole, p);
+    Trainer t(p);
+    ASSERT_EQ(run.train(t), TrainStatus::done);
+  }
+  const RunFolder run = RunFolder::create(parts, p);
+  int polls = 0, episodes = 0;
+  TrainHooks hooks;
+  hooks.on_episode = [&](const EpisodeInfo&) { ++episodes; };
+  hooks.should_stop = [&] { return ++polls == 3; };
+  Trainer first(p);
+  ASSERT_EQ(run.train(first, hooks), TrainStatus::interrupted);
+  EXPECT_EQ(episodes, 0) << "the stop waited for the end of the first episode";
+  EXPECT_GT(first.episode_progress(), 0);
+  auto second = RunFolder::open(parts, "--resume").resume();
+  EXPECT_EQ(second->episode_progress(), first.episode_progress());
+  ASSERT_EQ(run.train(*second), TrainStatus::done);
+  const auto w = folder_files(whole), r = folder_files(parts);
+  ASSERT_EQ(w.size(), r.size());
+  for (const auto& [file, bytes] : w) EXPECT_TRUE(r.count(file) && r.at(file) == bytes) << file << " differs after resume";
+  fs::remove_all(whole);
+  fs::remove_all(parts);
+}
+
+TEST(RunFolder, AnUnfinishedFolderSaysSoUntilItIsDone) {
+  const TrainParams p = short_params(ArchKind::hive, 5, 0);
+  const fs::path dir = fresh_dir("unfinished");
+  const RunFolder created = RunFolder::create(dir, p);
+  // Killed before its first checkpoint: the marker says there is nothing to continue.
+  ASSERT_TRUE(fs::exists(dir / "INCOMPLETE"));
+  EXPECT_NE(RunFolder::open(dir, "RUN").incomplete_message().find("train it again"), std::string::npos);
+  TrainHooks hooks;
+  hooks.should_stop = [] { return true; };
+  Trainer t(p);
+  ASSERT_EQ(created.train(t, hooks), TrainStatus::interrupted);
+  EXPECT_TRUE(fs::exists(dir / "INCOMPLETE"));
+  EXPECT_NE(RunFolder::open(dir, "RUN").incomplete_message().find("--resume"), std::string::npos);
+  auto resumed = RunFolder::open(dir, "RUN").resume();
+  ASSERT_EQ(created.train(*resumed), TrainStatus::done);
+  EXPECT_FALSE(fs::exists(dir / "INCOMPLETE")) << "a complete run keeps no marker";
+  EXPECT_TRUE(created.complete());
   fs::remove_all(dir);
 }
 

@@ -57,6 +57,8 @@ fs::path next_path(const fs::path& dir, const std::string& stem, const std::stri
 // Carries out what the panel asked for this frame; failures go to the status line.
 class Exporter {
  public:
+  // `fatal`: a failed export ends the lab with the error (headless: nobody reads the status line).
+  explicit Exporter(bool fatal) : fatal_(fatal) {}
   void run(LabState& state, LabUi& ui, LabViews& views, const Screen& screen) {
     LabRequests req = ui.requests;
     ui.requests = {};
@@ -75,6 +77,7 @@ class Exporter {
         else start(state, ui, dir, screen);
       }
     } catch (const std::exception& e) {
+      if (fatal_) throw InputError(std::string("--out: export failed: ") + e.what());
       state.set_status(std::string("export failed: ") + e.what());
     }
     if (video_) {
@@ -117,6 +120,7 @@ class Exporter {
   }
   static void save_policy(LabState& state, LabUi& ui, const fs::path& dir);
 
+  bool fatal_;
   std::unique_ptr<render::VideoSink> video_;
   fs::path video_path_;
 };
@@ -125,7 +129,7 @@ class Exporter {
 int loop(LabState& state, LabUi& ui, const LabRunOptions& opt, Screen& screen, render::WindowContext* window) {
   render::ImGuiRenderer renderer;
   LabViews views;
-  Exporter exporter;
+  Exporter exporter(window == nullptr);
   const render::Palette pal;
   const auto frame_time = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / opt.fps));
   const auto start = Clock::now();

@@ -105,7 +105,7 @@ std::string LabState::apply(const LabSettings& s) {
   return {};
 }
 
-void LabState::set_steps_per_frame(int n) { steps_per_frame_ = std::clamp(n, 1, 2000); }
+void LabState::set_steps_per_frame(int n) { steps_per_frame_ = std::clamp(n, 1, kMaxStepsPerFrame); }
 
 void LabState::reset() {
   rollout_->reset(derive_seed(settings_.seed, kDisplayStream));

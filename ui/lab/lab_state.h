@@ -79,7 +79,10 @@ class LabState {
   void set_playing(bool on) { playing_ = on; }
   void toggle_playing() { playing_ = !playing_; }
   int steps_per_frame() const { return steps_per_frame_; }
-  // Sets the steps advanced per rendered frame while playing (clamped to 1..2000).
+  // The most steps a frame may advance: beyond it a frame takes longer than a frame's time.
+  static constexpr int kMaxStepsPerFrame = 2000;
+  // Sets the steps advanced per rendered frame while playing (clamped to 1..kMaxStepsPerFrame:
+  // the slider's range; the command line refuses values outside it).
   void set_steps_per_frame(int n);
   // Advances the crawler by one display step.
   void step();

@@ -51,11 +51,13 @@ RunResult train_one(const TrainParams& p, const fs::path& dir) {
   std::unique_ptr<Trainer> t;
   std::optional<RunFolder> run;
   if (same && fs::is_regular_file(dir / "checkpoint.bin", ec)) {
+    // The same configuration wrote it, so a failure is a damaged file: refused and kept (it may
+    // be the only copy of hours of training), never deleted here.
+    run = RunFolder::open(dir, "reproduce");
     try {
-      run = RunFolder::open(dir, "reproduce");
       t = run->resume();
-    } catch (const std::exception&) {
-      t.reset();  // a checkpoint of other parameters, or a damaged one: train afresh below
+    } catch (const FileError& e) {
+      throw FileError(std::string(e.what()) + "; remove " + dir.string() + " to train this run afresh");
     }
   }
   if (!t) {
