@@ -5,6 +5,7 @@ project(CrawlerLab VERSION 0.1.0 LANGUAGES C CXX)
 option(CRAWLERLAB_BUILD_TESTS  "Build the GoogleTest suites"         ON)
 option(CRAWLERLAB_BUILD_RENDER "Build the OpenGL renderer (OSMesa, libav) and the window" ON)
 option(CRAWLERLAB_NATIVE       "Tune for this CPU (-march=native)"   OFF)
+option(CRAWLERLAB_MPI          "crawlerlab sweep over MPI, when an MPI is found" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -30,6 +31,13 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(benchmark REQUIRED)
+if(CRAWLERLAB_MPI)
+  # Optional: without MPI, `crawlerlab sweep` has --jobs and --shard but no mpirun mode.
+  find_package(MPI COMPONENTS C)
+  if(NOT MPI_C_FOUND)
+    message(STATUS "MPI not found: crawlerlab sweep is built without MPI (--jobs and --shard only)")
+  endif()
+endif()
 
 # Modules: io <- engine <- learning <- store <- ui; engine, io <- render <- ui ---
 add_subdirectory(io)

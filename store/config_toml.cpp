@@ -83,6 +83,10 @@ void set_field(S& s, const Field<S>& f, const toml::node& node, const std::strin
   std::visit([&](auto* m) { *m = toml_value<std::remove_pointer_t<decltype(m)>>(node, name); }, f.ref(s));
 }
 
+// set_field is declared in the header: instantiated here for the two field tables (sweep grids use it).
+template void set_field(CrawlerParams&, const Field<CrawlerParams>&, const toml::node&, const std::string&);
+template void set_field(TrainParams&, const Field<TrainParams>&, const toml::node&, const std::string&);
+
 template <class S>
 void set_field_from_text(S& s, const Field<S>& f, const std::string& text, const std::string& option) {
   toml::table t;

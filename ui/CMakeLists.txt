@@ -15,8 +15,14 @@ add_executable(crawlerlab
   cmd_simulate.cpp
   cmd_train.cpp
   cmd_eval.cpp
+  cmd_sweep.cpp
 )
 target_link_libraries(crawlerlab PRIVATE crawlerlab_cli crawlerlab_benchmarks benchmark::benchmark Threads::Threads)
+if(TARGET crawlerlab_sweep_mpi)
+  # `sweep` under mpirun: rank 0 hands out the runs (store/sweep_mpi.h).
+  target_link_libraries(crawlerlab PRIVATE crawlerlab_sweep_mpi)
+  target_compile_definitions(crawlerlab PRIVATE CRAWLERLAB_WITH_MPI=1)
+endif()
 
 if(CRAWLERLAB_BUILD_RENDER)
   # The interactive lab (ui/lab): its model, panel and frame loop, a library so tests drive it.

@@ -29,6 +29,8 @@ void add_simulate_command(CLI::App& app, Action& action);
 // Registers `crawlerlab train` and `crawlerlab eval`.
 void add_train_command(CLI::App& app, Action& action);
 void add_eval_command(CLI::App& app, Action& action);
+// Registers `crawlerlab sweep` (and `sweep merge`).
+void add_sweep_command(CLI::App& app, Action& action);
 // Registers `crawlerlab bench`.
 void add_bench_command(CLI::App& app, Action& action);
 // Registers `crawlerlab video`, `crawlerlab kymograph` and `crawlerlab strip` (render/).

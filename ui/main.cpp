@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   add_simulate_command(app, action);
   add_train_command(app, action);
   add_eval_command(app, action);
+  add_sweep_command(app, action);
   add_bench_command(app, action);
 #ifdef CRAWLERLAB_WITH_RENDER
   add_video_command(app, action);

@@ -1,0 +1,332 @@
+#include "store/sweep_grid.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "io/atomic_file.h"
+#include "store/config_toml.h"
+
+namespace crawlerlab {
+
+namespace {
+
+bool is_crawler_field(std::string_view k) { return find_field(crawler_fields(), k) != nullptr; }
+// The fields a grid may vary: every field of a run's config.toml but its seed, which the sweep derives.
+bool is_grid_field(std::string_view k) {
+  return k == "arch" || is_crawler_field(k) || (k != "seed" && find_field(train_fields(), k) != nullptr);
+}
+
+bool is_scalar(const toml::node& n) { return !n.is_array() && !n.is_table(); }
+
+std::string number_text(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[64];
+  // Shortest text that reads back as the same double: 0.1 stays "0.1" in names and keys.
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+// A value given for field `field` at `where` (e.g. "sweep.runs[2].mass").
+struct Given {
+  std::string field, where;
+  const toml::node* node = nullptr;
+};
+
+void set_grid_field(TrainParams& p, const Given& g) {
+  if (g.field == "arch") {
+    const auto s = g.node->value_exact<std::string>();
+    const auto kind = s ? arch_from_name(*s) : std::nullopt;
+    if (!kind) throw InputError(g.where + ": expected one of distributed, hive, cc, cc-hive, central");
+    p.arch = *kind;
+  } else if (const auto* f = find_field(crawler_fields(), g.field)) {
+    set_field(p.crawler, *f, *g.node, g.where);
+  } else if (const auto* t = find_field(train_fields(), g.field)) {
+    set_field(p, *t, *g.node, g.where);
+  }
+}
+
+double run_cost(const TrainParams& p) {
+  const double learn = static_cast<double>(p.max_episodes) * static_cast<double>(p.steps_per_episode) +
+                       static_cast<double>(p.exploration_episodes) * static_cast<double>(p.exploration_steps);
+  const double eval = static_cast<double>(p.exploration_episodes + 1) *
+                      static_cast<double>(p.eval_steps + p.crawler.equilibration_steps);
+  // A step costs one update per sucker, more when the tables outgrow the caches (central).
+  const double per_step = p.crawler.suckers * (1.0 + std::log2(1.0 + table_memory_bytes(p.spec()) / 32768.0) / 8.0);
+  return (learn + eval) * per_step;
+}
+
+std::string point_text(const Given& g) {
+  std::ostringstream ss;
+  g.node->visit([&ss](const auto& v) { ss << v; });
+  return ss.str();
+}
+
+}  // namespace
+
+std::string sweep_value_text(const TrainParams& p, std::string_view field) {
+  if (field == "arch") return std::string(arch_name(p.arch));
+  FieldRef r;
+  TrainParams& q = const_cast<TrainParams&>(p);
+  if (const auto* f = find_field(crawler_fields(), field)) r = f->ref(q.crawler);
+  else if (const auto* t = find_field(train_fields(), field)) r = t->ref(q);
+  else return "";
+  return std::visit(
+      [](auto* m) -> std::string {
+        using T = std::remove_pointer_t<decltype(m)>;
+        if constexpr (std::is_same_v<T, bool>) return *m ? "true" : "false";
+        else if constexpr (std::is_same_v<T, double>) return number_text(*m);
+        else return std::to_string(*m);
+      },
+      r);
+}
+
+std::uint64_t sweep_seed(std::uint64_t base_seed, std::string_view point_key, int index) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  auto mix = [&h](std::string_view s) {
+    for (unsigned char c : s) h = (h ^ c) * 0x100000001B3ull;
+  };
+  mix("crawlerlab-sweep\nbase_seed=" + std::to_string(base_seed) + "\n");
+  mix(point_key);
+  mix("seed_index=" + std::to_string(index) + "\n");
+  // splitmix64's finaliser: nearby indices give unrelated seeds.
+  h ^= h >> 30;
+  h *= 0xbf58476d1ce4e5b9ull;
+  h ^= h >> 27;
+  h *= 0x94d049bb133111ebull;
+  h ^= h >> 31;
+  return h & ((1ull << 53) - 1);
+}
+
+SweepGrid parse_sweep_grid(std::string_view text, const std::string& name) {
+  toml::table doc;
+  try {
+    doc = toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream ss;
+    ss << name << ":" << e.source().begin.line << ": " << e.description();
+    throw InputError(ss.str());
+  }
+  for (auto&& [key, node] : doc) {
+    const std::string k(key.str());
+    if (k != "sweep" && k != "crawler" && k != "training")
+      throw InputError(name + ": " + k + ": unknown table (expected [sweep], [crawler] and [training])");
+    if (!node.is_table()) throw InputError(name + ": " + k + ": must be a table ([" + k + "])");
+  }
+  const toml::table* sweep = doc["sweep"].as_table();
+  if (!sweep) throw InputError(name + ": sweep: missing (the [sweep] table lists the values to sweep)");
+
+  // What every run shares: [crawler] and [training], scalars only.
+  TrainParams base;
+  std::set<std::string> shared;  // "crawler.x" / "training.x" given in those tables
+  for (const char* table : {"crawler", "training"}) {
+    const toml::table* t = doc[table].as_table();
+    if (!t) continue;
+    for (auto&& [key, node] : *t) {
+      const std::string k(key.str()), where = std::string(table) + "." + k;
+      if (!is_scalar(node)) throw InputError(where + ": a list where a scalar is required (lists go in [sweep], as grid axes)");
+      if (k == "seed") throw InputError(where + ": not in a sweep (each run's seed derives from sweep.base_seed and its point)");
+      shared.insert(where);
+    }
+    if (std::string(table) == "crawler") apply_toml(*t, base.crawler, "crawler");
+    else apply_toml(*t, base, "training");
+  }
+
+  SweepGrid grid;
+  std::vector<Given> scalars;                      // [sweep] scalars: every point
+  std::vector<std::pair<std::string, std::vector<const toml::node*>>> axes;  // [sweep] lists
+  std::vector<std::vector<Given>> explicit_points; // runs = [...]
+  bool have_runs = false;
+  for (auto&& [key, node] : *sweep) {
+    const std::string k(key.str()), where = "sweep." + k;
+    if (k == "seeds") {
+      const long long s = toml_value<long long>(node, where);
+      if (s < 1 || s > static_cast<long long>(kMaxSweepRuns)) throw InputError(where + ": must be an integer in 1.." + std::to_string(kMaxSweepRuns));
+      grid.seeds = static_cast<int>(s);
+    } else if (k == "base_seed") {
+      grid.base_seed = toml_value<std::uint64_t>(node, where);
+    } else if (k == "seed") {
+      throw InputError(where + ": not in a sweep (use seeds = S and base_seed: each run's seed derives from them and its point)");
+    } else if (k == "runs") {
+      const toml::array* a = node.as_array();
+      if (!a) throw InputError(where + ": expected a list of points, e.g. runs = [{arch = \"hive\", suckers = 12}]");
+      if (a->empty()) throw InputError(where + ": an empty list (the grid would have no runs)");
+      have_runs = true;
+      for (size_t i = 0; i < a->size(); ++i) {
+        const std::string at = where + "[" + std::to_string(i) + "]";
+        const toml::table* t = (*a)[i].as_table();
+        if (!t) throw InputError(at + ": expected a table of fields, e.g. {arch = \"hive\", suckers = 12}");
+        std::vector<Given> point;
+        for (auto&& [fk, fnode] : *t) {
+          const std::string f(fk.str());
+          if (!is_grid_field(f)) throw InputError(at + "." + f + (f == "seed" ? ": not in a sweep (seeds derive from base_seed)" : ": unknown field"));
+          if (!is_scalar(fnode)) throw InputError(at + "." + f + ": a list where a scalar is required");
+          point.push_back({f, at + "." + f, &fnode});
+        }
+        explicit_points.push_back(std::move(point));
+      }
+    } else if (!is_grid_field(k)) {
+      throw InputError(where + ": unknown field");
+    } else if (const toml::array* a = node.as_array()) {
+      if (a->empty()) throw InputError(where + ": an empty list (the grid would have no runs)");
+      std::vector<const toml::node*> values;
+      for (const auto& v : *a) {
+        if (!is_scalar(v)) throw InputError(where + ": expected a list of values");
+        values.push_back(&v);
+      }
+      axes.emplace_back(k, std::move(values));
+    } else if (node.is_table()) {
+      throw InputError(where + ": expected a value or a list of values");
+    } else {
+      scalars.push_back({k, where, &node});
+    }
+  }
+  for (const auto& point : explicit_points)
+    for (const auto& g : point)
+      for (const auto& [axis, values] : axes)
+        if (axis == g.field) throw InputError(g.where + ": also a list in [sweep] (give it in one place)");
+
+  // The grid's size, before anything is expanded.
+  std::size_t total = have_runs ? explicit_points.size() : 1;
+  for (const auto& [axis, values] : axes) {
+    if (total > kMaxSweepRuns / values.size()) throw InputError("sweep." + axis + ": the grid has more than " + std::to_string(kMaxSweepRuns) + " runs");
+    total *= values.size();
+  }
+  if (total > kMaxSweepRuns / static_cast<std::size_t>(grid.seeds))
+    throw InputError("sweep.seeds: the grid has more than " + std::to_string(kMaxSweepRuns) + " runs");
+  if (explicit_points.empty()) explicit_points.emplace_back();
+
+  // Where a field's shared value comes from, for messages about a field no point sets.
+  auto shared_where = [&](const std::string& field) {
+    for (const auto& s : scalars)
+      if (s.field == field) return s.where;
+    const std::string table = is_crawler_field(field) ? "crawler." : "training.";
+    return table + field;
+  };
+
+  std::set<std::string> seen, extra_columns;
+  int point_index = 0;
+  for (const auto& entry : explicit_points) {
+    std::vector<size_t> odometer(axes.size(), 0);
+    for (bool more = true; more;) {
+      std::vector<Given> given = scalars;  // later entries override earlier ones
+      std::set<std::string> keyed;         // the fields this point sets itself
+      for (const auto& g : entry) {
+        given.push_back(g);
+        keyed.insert(g.field);
+      }
+      for (size_t a = 0; a < axes.size(); ++a) {
+        given.push_back({axes[a].first, "sweep." + axes[a].first, axes[a].second[odometer[a]]});
+        keyed.insert(axes[a].first);
+      }
+      TrainParams p = base;
+      bool arch_given = shared.count("training.arch") > 0, centers_given = shared.count("training.centers") > 0;
+      std::map<std::string, std::string> where_of;
+      for (const auto& g : given) {
+        set_grid_field(p, g);
+        where_of[g.field] = g.where;
+        arch_given = arch_given || g.field == "arch";
+        centers_given = centers_given || g.field == "centers";
+      }
+      auto where = [&](const std::string& field) { return where_of.count(field) ? where_of[field] : shared_where(field); };
+      std::string values_text;  // for messages: the point's own values
+      for (const auto& g : given)
+        if (keyed.count(g.field)) values_text += (values_text.empty() ? "" : ", ") + g.field + " = " + point_text(g);
+      const std::string at = values_text.empty() ? "" : " (at " + values_text + ")";
+      if (!arch_given) throw InputError("sweep.arch: missing (the architectures to train, e.g. arch = [\"hive\", \"cc\"])");
+      const bool takes_centers = p.arch == ArchKind::cc || p.arch == ArchKind::cc_hive;
+      if (takes_centers && !centers_given)
+        throw InputError("sweep.centers: required for " + std::string(arch_name(p.arch)) + " (K control centres, dividing suckers)" + at);
+      // Centres mean nothing to sucker agents and central has one: those points ignore them,
+      // so arch = ["hive", "cc"] x centers = [2, 3] gives one hive point, not two.
+      if (!takes_centers) keyed.erase("centers");
+      keyed.insert("arch");
+      keyed.insert("suckers");
+      if (takes_centers) keyed.insert("centers");
+
+      const TrainParams resolved = resolve(p);
+      std::string error;
+      if (const FieldError err = validate(resolved); !err.empty()) {
+        const bool table_too_big = err.field == "max_table_gb" && check_fields(resolved, train_fields()).empty();
+        if (!table_too_big) throw InputError(where(err.field) + ": " + err.message + at);
+        error = err.message;  // a run that fails, recorded in the summary; the others go on
+      }
+      std::string key;
+      for (const auto& f : keyed) key += f + "=" + sweep_value_text(p, f) + "\n";
+      if (seen.insert(key).second) {
+        std::string stem = std::string(arch_name(p.arch)) + "-ns" + std::to_string(p.crawler.suckers);
+        if (takes_centers) stem += "-k" + std::to_string(p.centers);
+        for (const auto& f : keyed) {
+          if (f == "arch" || f == "suckers" || f == "centers") continue;
+          stem += "-" + f + sweep_value_text(p, f);
+          extra_columns.insert(f);
+        }
+        for (int s = 0; s < grid.seeds; ++s) {
+          SweepRun r;
+          r.name = stem + "-s" + std::to_string(s);
+          r.point = point_index;
+          r.seed_index = s;
+          r.point_key = key;
+          TrainParams q = p;
+          q.seed = sweep_seed(grid.base_seed, key, s);
+          r.params = resolve(q);
+          r.error = error;
+          r.cost = error.empty() ? run_cost(r.params) : 0.0;
+          grid.runs.push_back(std::move(r));
+        }
+        ++point_index;
+      }
+      // Next combination: the last axis turns fastest.
+      more = false;
+      for (size_t a = axes.size(); a-- > 0;) {
+        if (++odometer[a] < axes[a].second.size()) {
+          more = true;
+          break;
+        }
+        odometer[a] = 0;
+      }
+    }
+  }
+  grid.columns = {"arch", "suckers", "centers"};
+  grid.columns.insert(grid.columns.end(), extra_columns.begin(), extra_columns.end());
+  return grid;
+}
+
+SweepGrid read_sweep_grid(const std::filesystem::path& path, const std::string& option) {
+  std::string text;
+  try {
+    text = read_file(path);
+  } catch (const FileError& e) {
+    throw InputError(option + ": " + e.what());
+  }
+  return parse_sweep_grid(text, path.string());
+}
+
+std::vector<int> longest_first(const SweepGrid& g, const std::vector<int>& runs) {
+  std::vector<int> order = runs;
+  std::stable_sort(order.begin(), order.end(), [&g](int a, int b) {
+    return g.runs[static_cast<size_t>(a)].cost > g.runs[static_cast<size_t>(b)].cost;
+  });
+  return order;
+}
+
+std::vector<int> shard_runs(const SweepGrid& g, int shard, int shards) {
+  std::vector<int> all(g.runs.size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  std::vector<double> load(static_cast<size_t>(shards), 0.0);
+  std::vector<int> mine;
+  for (int r : longest_first(g, all)) {
+    // Longest processing time first: each run to the shard with the least work so far.
+    const size_t to = static_cast<size_t>(std::min_element(load.begin(), load.end()) - load.begin());
+    // Runs that cost nothing (they fail at once) still spread evenly.
+    load[to] += g.runs[static_cast<size_t>(r)].cost + 1e-9;
+    if (static_cast<int>(to) == shard) mine.push_back(r);
+  }
+  return mine;
+}
+
+}  // namespace crawlerlab

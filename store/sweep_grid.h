@@ -1,0 +1,69 @@
+// A sweep grid: a TOML document whose [sweep] table lists the values each varied field takes
+// (their cartesian product, or an explicit `runs = [...]` list of points, or both crossed),
+// `seeds = S` runs per point and a `base_seed`; [crawler] and [training] hold the fields every
+// run shares, with the names of a run's config.toml. Parsing is a pure function of the text:
+// it expands, resolves and validates every run, so a bad grid fails before anything trains.
+//
+//   [sweep]
+//   arch = ["hive", "cc"]       # a list: one grid axis
+//   suckers = [6, 8]
+//   centers = 2                 # a scalar: every point (applies to cc, cc-hive only)
+//   seeds = 2                   # runs per point (default 1)
+//   base_seed = 1               # default 1
+//   [training]
+//   max_episodes = 1500
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "learning/train_params.h"
+
+namespace crawlerlab {
+
+// One run of a sweep: a point of the grid and one of its seeds.
+struct SweepRun {
+  std::string name;   // its folder under DIR/runs, e.g. "cc-ns6-k2-mass0.5-s1"
+  int point = 0;      // index of its point in the grid
+  int seed_index = 0; // 0 .. seeds-1
+  std::string point_key;  // the point's canonical text (field=value lines), what its seeds hash
+  TrainParams params;     // resolved and validated, seed included
+  std::string error;      // not empty: the run can never train (e.g. its tables exceed max_table_gb)
+  double cost = 0;        // expected work, in arbitrary units: orders and balances runs
+};
+
+struct SweepGrid {
+  int seeds = 1;
+  std::uint64_t base_seed = 1;
+  std::vector<std::string> columns;  // the fields a summary shows per run: arch, suckers, centers, then the varied ones
+  std::vector<SweepRun> runs;        // point-major, seed-minor
+};
+
+// The most runs a grid may expand to (a bigger one is certainly a typo).
+inline constexpr std::size_t kMaxSweepRuns = 100000;
+
+// (grid text, a name for messages) => the validated grid; throws InputError naming the field
+// ("sweep.suckers", "training.max_episodes", ...) for unknown fields, lists where a scalar is
+// required, empty grids, seeds < 1, and any run whose parameters fail validate().
+SweepGrid parse_sweep_grid(std::string_view text, const std::string& name);
+// Reads and parses a grid file; throws InputError naming `option` when it cannot be read.
+SweepGrid read_sweep_grid(const std::filesystem::path& path, const std::string& option);
+
+// The seed of seed `index` of the point with canonical text `point_key`: a hash of base_seed,
+// the point and the index (53 bits, exact in any JSON reader), so no other point or seed
+// changes it.
+std::uint64_t sweep_seed(std::uint64_t base_seed, std::string_view point_key, int index);
+// A field's value as a sweep writes it in names, keys and summaries ("0.5", "inf", "cc-hive").
+std::string sweep_value_text(const TrainParams& p, std::string_view field);
+
+// The run indices, most expensive first (ties in grid order): the order runs are handed out.
+std::vector<int> longest_first(const SweepGrid& g, const std::vector<int>& runs);
+// Shard `shard` of `shards`: a fixed assignment balanced by expected cost (longest first, each
+// run to the least loaded shard), the same for every shard that computes it.
+std::vector<int> shard_runs(const SweepGrid& g, int shard, int shards);
+
+}  // namespace crawlerlab

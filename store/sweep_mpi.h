@@ -1,0 +1,40 @@
+// A sweep across the ranks of MPI_COMM_WORLD (built with CRAWLERLAB_MPI, Open MPI or any MPI).
+// Rank 0 hands out runs one at a time, longest first, to every rank that asks, itself
+// included (a thread of its own trains while its main thread serves); each rank trains in its
+// own process and writes its own run folders; rank 0 reports. A rank that dies loses only
+// the run it held: its lock goes with it and the next invocation redoes the run.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "store/sweep.h"
+
+namespace crawlerlab {
+
+// MPI for the life of this object: MPI_Init_thread (funneled: only the main thread calls MPI)
+// and MPI_Finalize.
+class MpiSession {
+ public:
+  MpiSession();
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  // Waits for every rank.
+  void barrier() const;
+  // Rank 0's value of `v` on every rank.
+  int broadcast(int v) const;
+
+ private:
+  int rank_ = 0, size_ = 1;
+};
+
+// Trains the runs `order` over all ranks (call it on every rank with the same arguments; only
+// rank 0 calls `hooks.on_start` and `hooks.on_outcome`). Returns false when stopped by
+// hooks.should_stop on rank 0.
+bool run_sweep_mpi(const MpiSession& mpi, const std::filesystem::path& dir, const SweepGrid& g,
+                   const std::vector<int>& order, const SweepHooks& hooks);
+
+}  // namespace crawlerlab

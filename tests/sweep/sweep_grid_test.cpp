@@ -1,0 +1,166 @@
+// Sweep grids: a grid expands to the cartesian product of its lists (crossed with explicit
+// points), each run's seed depends on its own point and seed index only, bad grids fail naming
+// the field, and shards split the runs without overlap, balanced by expected cost.
+#include "store/sweep_grid.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "io/atomic_file.h"
+
+namespace crawlerlab {
+namespace {
+
+SweepGrid parse(const std::string& text) { return parse_sweep_grid(text, "grid.toml"); }
+
+std::vector<std::string> names(const SweepGrid& g) {
+  std::vector<std::string> n;
+  for (const auto& r : g.runs) n.push_back(r.name);
+  return n;
+}
+
+// The message of the InputError that parsing `text` throws ("" when it does not throw).
+std::string error_of(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SweepGrid, ListsMakeTheCartesianProductPointMajorSeedMinor) {
+  const SweepGrid g = parse("[sweep]\narch = [\"hive\", \"distributed\"]\nsuckers = [4, 5]\nseeds = 2\n");
+  // Lists keep their order; the first field (by name) turns slowest.
+  EXPECT_EQ(names(g), (std::vector<std::string>{"hive-ns4-s0", "hive-ns4-s1", "hive-ns5-s0", "hive-ns5-s1",
+                                                "distributed-ns4-s0", "distributed-ns4-s1", "distributed-ns5-s0",
+                                                "distributed-ns5-s1"}));
+  EXPECT_EQ(g.runs[6].params.crawler.suckers, 5);
+  EXPECT_EQ(g.runs[6].params.arch, ArchKind::distributed);
+  EXPECT_EQ(g.runs[6].params.steps_per_episode, 54000);  // resolved: the architecture's default
+  std::set<std::uint64_t> seeds;
+  for (const auto& r : g.runs) seeds.insert(r.params.seed);
+  EXPECT_EQ(seeds.size(), g.runs.size());
+}
+
+TEST(SweepGrid, SharedTablesApplyToEveryRunAndVariedFieldsNameTheRuns) {
+  const SweepGrid g = parse(
+      "[sweep]\narch = \"cc\"\ncenters = 2\nsuckers = 6\nexploration_alpha = [0.001, 0.01]\nmass = [0, 0.5]\n"
+      "[training]\nmax_episodes = 30\n[crawler]\ndt = 0.05\n");
+  ASSERT_EQ(g.runs.size(), 4u);
+  EXPECT_EQ(g.runs[0].name, "cc-ns6-k2-exploration_alpha0.001-mass0-s0");
+  EXPECT_EQ(g.runs[3].name, "cc-ns6-k2-exploration_alpha0.01-mass0.5-s0");
+  for (const auto& r : g.runs) {
+    EXPECT_EQ(r.params.max_episodes, 30);
+    EXPECT_EQ(r.params.crawler.dt, 0.05);
+    EXPECT_EQ(r.params.centers, 2);
+  }
+  EXPECT_EQ(g.columns, (std::vector<std::string>{"arch", "suckers", "centers", "exploration_alpha", "mass"}));
+}
+
+TEST(SweepGrid, AddingAPointOrASeedChangesNoOtherRunsSeed) {
+  const SweepGrid small = parse("[sweep]\narch = [\"hive\", \"cc\"]\ncenters = 2\nsuckers = [4, 6]\nseeds = 2\n");
+  const SweepGrid grown = parse("[sweep]\narch = [\"cc\", \"hive\", \"central\"]\ncenters = 2\nsuckers = [8, 6, 4]\nseeds = 3\n");
+  std::map<std::string, std::uint64_t> seed_of;
+  for (const auto& r : grown.runs) seed_of[r.name] = r.params.seed;
+  for (const auto& r : small.runs) {
+    ASSERT_TRUE(seed_of.count(r.name)) << r.name;
+    EXPECT_EQ(seed_of[r.name], r.params.seed) << r.name;
+  }
+  EXPECT_EQ(grown.runs.size(), 27u);
+}
+
+TEST(SweepGrid, CentresApplyOnlyWhereThereAreCentres) {
+  const SweepGrid g = parse("[sweep]\narch = [\"hive\", \"cc\", \"central\"]\ncenters = [2, 3]\nsuckers = 6\n");
+  EXPECT_EQ(names(g), (std::vector<std::string>{"hive-ns6-s0", "cc-ns6-k2-s0", "cc-ns6-k3-s0", "central-ns6-s0"}));
+  EXPECT_EQ(g.runs[3].params.centers, 1);
+  EXPECT_EQ(g.runs[0].params.centers, 0);
+}
+
+TEST(SweepGrid, ExplicitPointsAreCrossedWithTheLists) {
+  const SweepGrid g = parse(
+      "[sweep]\nruns = [{arch = \"hive\", suckers = 12}, {arch = \"cc\", centers = 2, suckers = 8}]\nmass = [0, 1]\n");
+  EXPECT_EQ(names(g), (std::vector<std::string>{"hive-ns12-mass0-s0", "hive-ns12-mass1-s0", "cc-ns8-k2-mass0-s0",
+                                                "cc-ns8-k2-mass1-s0"}));
+}
+
+TEST(SweepGrid, BadGridsNameTheField) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"[sweep]\narch = \"hive\"\nsucker = [4]\n", "sweep.sucker: unknown field"},
+      {"[sweep]\narch = \"hive\"\n[training]\nmax_episodes = [10, 20]\n", "training.max_episodes: a list where a scalar"},
+      {"[sweep]\narch = \"hive\"\n[crawler]\nmass = [0, 1]\n", "crawler.mass: a list where a scalar"},
+      {"[sweep]\narch = \"cc\"\ncenters = [2, 4]\nsuckers = 6\n", "sweep.centers"},
+      {"[sweep]\narch = \"hive\"\nsuckers = []\n", "sweep.suckers: an empty list"},
+      {"[sweep]\nruns = []\n", "sweep.runs: an empty list"},
+      {"[sweep]\narch = \"hive\"\nseeds = 0\n", "sweep.seeds: must be"},
+      {"[sweep]\narch = \"hive\"\nseeds = [1, 2]\n", "sweep.seeds: expected an integer"},
+      {"[sweep]\nsuckers = [4, 5]\n", "sweep.arch: missing"},
+      {"[sweep]\narch = \"cc\"\nsuckers = 6\n", "sweep.centers: required for cc"},
+      {"[sweep]\narch = \"hive\"\nseed = 3\n", "sweep.seed: not in a sweep"},
+      {"[sweep]\narch = \"hive\"\n[training]\nseed = 3\n", "training.seed: not in a sweep"},
+      {"[sweep]\narch = [\"hive\", \"octopus\"]\n", "sweep.arch: expected one of"},
+      {"[sweep]\narch = \"hive\"\nsuckers = [4, 1]\n", "sweep.suckers: suckers must be"},
+      {"[sweep]\narch = \"hive\"\n[training]\nmax_table_gb = -1\n", "training.max_table_gb"},
+      {"[sweep]\nruns = [{arch = \"hive\", suckers = [4]}]\n", "sweep.runs[0].suckers: a list where a scalar"},
+      {"[sweep]\narch = \"hive\"\nsuckers = [4, 5]\nruns = [{suckers = 4}]\n", "sweep.runs[0].suckers: also a list"},
+      {"[crawler]\nmass = 1\n", "grid.toml: sweep: missing"},
+      {"[sweep]\narch = \"hive\"\n[extra]\nx = 1\n", "grid.toml: extra: unknown table"},
+      {"[sweep]\narch = \"hive\"\nsuckers = [4, 5\n", "grid.toml:3:"},
+      {"[sweep]\narch = \"hive\"\nsuckers = [3,4,5,6,7,8,9,10,11,12,13]\nomega = [1,2,3,4,5,6,7,8,9,10]\n"
+       "mass = [1,2,3,4,5,6,7,8,9,10]\nkappa = [1,2,3,4,5,6,7,8,9,10]\nzeta0 = [1,2,3,4,5,6,7,8,9,10]\n",
+       "sweep.zeta0: the grid has more than"},
+  };
+  for (const auto& [text, expected] : cases) {
+    const std::string e = error_of(text);
+    EXPECT_EQ(e.rfind(expected, 0), 0u) << "grid:\n" << text << "\nerror: " << e << "\nexpected it to start with: " << expected;
+  }
+}
+
+TEST(SweepGrid, ARunWhoseTablesExceedTheLimitIsAFailedRunNotABadGrid) {
+  const SweepGrid g = parse("[sweep]\narch = [\"hive\", \"central\"]\nsuckers = 12\n[training]\nmax_table_gb = 0.01\n");
+  ASSERT_EQ(g.runs.size(), 2u);
+  EXPECT_TRUE(g.runs[0].error.empty());
+  EXPECT_NE(g.runs[1].error.find("max_table_gb"), std::string::npos) << g.runs[1].error;
+}
+
+TEST(SweepGrid, LongestFirstPutsCentralFirstAndShardsSplitEveryRunOnce) {
+  const SweepGrid g = parse("[sweep]\narch = [\"hive\", \"cc\", \"central\", \"distributed\"]\ncenters = 2\n"
+                            "suckers = [6, 8, 10]\nseeds = 3\n");
+  std::vector<int> all(g.runs.size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  const auto order = longest_first(g, all);
+  EXPECT_EQ(g.runs[static_cast<size_t>(order.front())].params.arch, ArchKind::central);
+  EXPECT_EQ(g.runs[static_cast<size_t>(order.back())].params.arch, ArchKind::hive);
+  for (int shards : {1, 2, 3, 7}) {
+    std::multiset<int> seen;
+    std::vector<double> load;
+    double biggest = 0;
+    for (const auto& r : g.runs) biggest = std::max(biggest, r.cost);
+    for (int s = 0; s < shards; ++s) {
+      double l = 0;
+      for (int r : shard_runs(g, s, shards)) {
+        seen.insert(r);
+        l += g.runs[static_cast<size_t>(r)].cost;
+      }
+      load.push_back(l);
+    }
+    EXPECT_EQ(seen, std::multiset<int>(all.begin(), all.end())) << shards << " shards";
+    // Greedy longest-first: no shard carries more than the lightest plus one run.
+    EXPECT_LE(*std::max_element(load.begin(), load.end()), *std::min_element(load.begin(), load.end()) + biggest);
+  }
+}
+
+TEST(SweepGrid, SameTextSameGrid) {
+  const std::string text = "[sweep]\narch = [\"hive\", \"cc\"]\ncenters = 2\nsuckers = [4, 6]\nseeds = 2\nbase_seed = 9\n";
+  const SweepGrid a = parse(text), b = parse(text);
+  ASSERT_EQ(a.runs.size(), b.runs.size());
+  for (size_t i = 0; i < a.runs.size(); ++i) EXPECT_EQ(a.runs[i].params.seed, b.runs[i].params.seed);
+  const SweepGrid c = parse("[sweep]\narch = [\"hive\", \"cc\"]\ncenters = 2\nsuckers = [4, 6]\nseeds = 2\nbase_seed = 10\n");
+  EXPECT_NE(a.runs[0].params.seed, c.runs[0].params.seed);  // base_seed changes every seed
+}
+
+}  // namespace
+}  // namespace crawlerlab
