@@ -1,0 +1,325 @@
+// `crawlerlab sweep` through the binary: the same tiny grid run four ways (--jobs 1, --jobs 2,
+// mpirun -np 2, two shards then merge) gives byte-identical summaries and policies; a sweep
+// killed mid-run and run again ends with the same results and no temporaries; two sweeps at
+// once never train a run twice; a failing run is recorded and the others go on; bad grids
+// exit 2 naming the field and write nothing.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "io/atomic_file.h"
+#include "tests/cli/run_cli.h"
+
+namespace crawlerlab::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The protocol of tiny_training() (tests/cli/run_cli.h) as a grid's [training] table.
+const char* const kTinyTraining =
+    "[training]\nsteps_per_episode = 200\nschedule_episodes = 20\nplateau_start = 20\nmax_episodes = 30\n"
+    "max_attempts = 1\nexploration_episodes = 5\nexploration_steps = 200\neval_steps = 2000\nbest_count = 3\n";
+
+// 2 architectures x 2 Ns x 2 seeds.
+const char* const kTinyGrid = "[sweep]\narch = [\"hive\", \"distributed\"]\nsuckers = [4, 5]\nseeds = 2\n";
+
+// Runs of about half a second that checkpoint at every episode: a kill lands mid-run.
+const char* const kSlowGrid =
+    "[sweep]\narch = [\"hive\", \"distributed\"]\nsuckers = [5, 6, 7]\n"
+    "[training]\nsteps_per_episode = 2560\nschedule_episodes = 40\nplateau_start = 40\nmax_episodes = 60\n"
+    "max_attempts = 1\nexploration_episodes = 10\nexploration_steps = 2560\neval_steps = 2000\nbest_count = 3\n"
+    "checkpoint_seconds = 0\n";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path write_grid(const fs::path& dir, const std::string& text, const std::string& name = "grid.toml") {
+  fs::create_directories(dir);
+  std::ofstream(dir / name) << text;
+  return dir / name;
+}
+
+// A shell command's exit code and what it printed (stdout and stderr together).
+CliResult run_shell(const std::string& cmd) {
+  const fs::path log = fs::temp_directory_path() / ("crawlerlab_sweep_shell_" + std::to_string(::getpid()));
+  const int status = std::system((cmd + " >" + log.string() + " 2>&1").c_str());
+  CliResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = slurp(log);
+  fs::remove(log);
+  return r;
+}
+
+// summary.csv without its last two columns (wall_seconds, peak_memory_mb): what must not differ.
+std::string results_of(const fs::path& sweep) {
+  std::istringstream in(slurp(sweep / "summary.csv"));
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    const size_t last = line.rfind(','), before = line.rfind(',', last - 1);
+    out += line.substr(0, before) + "\n";
+  }
+  return out;
+}
+
+// Every run's policies.csv, by run name.
+std::map<std::string, std::string> policies_of(const fs::path& sweep) {
+  std::map<std::string, std::string> p;
+  for (const auto& e : fs::directory_iterator(sweep / "runs")) p[e.path().filename().string()] = slurp(e.path() / "policies.csv");
+  return p;
+}
+
+// Fails the test unless `b` holds exactly the results of `a`.
+void expect_same_results(const fs::path& a, const fs::path& b) {
+  EXPECT_EQ(results_of(a), results_of(b)) << a << " vs " << b;
+  const auto pa = policies_of(a), pb = policies_of(b);
+  EXPECT_EQ(pa.size(), pb.size());
+  for (const auto& [name, text] : pa) {
+    ASSERT_TRUE(pb.count(name)) << name << " missing in " << b;
+    EXPECT_FALSE(text.empty()) << name;
+    EXPECT_EQ(text, pb.at(name)) << name << ": policies.csv differs between " << a << " and " << b;
+  }
+}
+
+int count_rows(const fs::path& sweep, const std::string& status) {
+  std::istringstream in(slurp(sweep / "summary.csv"));
+  int n = 0;
+  for (std::string line; std::getline(in, line);)
+    if (line.find("," + status + ",") != std::string::npos) ++n;
+  return n;
+}
+
+// "N trained" from the last progress line of a sweep's stderr; -1 when absent.
+int trained_in(const std::string& err) {
+  int n = -1;
+  const std::regex re("\\((\\d+) trained, (\\d+) already complete\\)");
+  for (std::sregex_iterator it(err.begin(), err.end(), re), end; it != end; ++it) n = std::stoi((*it)[1]);
+  return n;
+}
+
+// Starts `crawlerlab ARGS...` in the background, its output into `log`.
+pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::freopen(log.c_str(), "w", stderr);
+    std::freopen("/dev/null", "w", stdout);
+    std::vector<char*> argv = {const_cast<char*>(CRAWLERLAB_EXE)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(CRAWLERLAB_EXE, argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+int count_files(const fs::path& dir, const std::string& name) {
+  int n = 0;
+  std::error_code ec;
+  for (const auto& e : fs::recursive_directory_iterator(dir, ec))
+    if (e.path().filename() == name) ++n;
+  return n;
+}
+
+std::vector<std::string> temporaries(const fs::path& dir) {
+  std::vector<std::string> t;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp") != std::string::npos) t.push_back(e.path().string());
+  return t;
+}
+
+bool have_mpirun() { return CRAWLERLAB_SWEEP_MPI && std::system("command -v mpirun >/dev/null 2>&1") == 0; }
+
+std::string mpirun() {
+  // Open MPI refuses root without the flag; CI containers run as root.
+  return std::string("mpirun -np 2 --oversubscribe") + (::geteuid() == 0 ? " --allow-run-as-root" : "");
+}
+
+class SweepCli : public ::testing::Test {
+ protected:
+  void SetUp() override { root_ = fresh_temp_dir(::testing::UnitTest::GetInstance()->current_test_info()->name()); }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(root_);
+  }
+  fs::path root_;
+};
+
+TEST_F(SweepCli, FourWaysGiveTheSameBytes) {
+  const fs::path grid = write_grid(root_, std::string(kTinyGrid) + kTinyTraining);
+  const std::string g = grid.string();
+
+  CliResult r = run_cli("sweep " + g + " --out " + (root_ / "jobs1").string() + " --jobs 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count_rows(root_ / "jobs1", "done"), 8) << slurp(root_ / "jobs1" / "summary.csv");
+  EXPECT_EQ(trained_in(r.err), 8) << r.err;
+
+  r = run_cli("sweep " + g + " --out " + (root_ / "jobs2").string() + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_results(root_ / "jobs1", root_ / "jobs2");
+
+  // Two shards, as two elements of a job array would run them, then merge.
+  const std::string shards = (root_ / "shards").string();
+  r = run_cli("sweep " + g + " --out " + shards + " --shard 0/2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const int first = trained_in(r.err);
+  EXPECT_FALSE(fs::exists(root_ / "shards" / "summary.csv")) << "not the last shard: no summary yet";
+  r = run_cli("sweep merge " + shards);
+  EXPECT_EQ(r.exit_code, 1) << "merge before every shard is done reports the missing runs";
+  EXPECT_EQ(count_rows(root_ / "shards", "missing"), 8 - first);
+  r = run_cli("sweep " + g + " --out " + shards + " --shard 1/2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(first + trained_in(r.err), 8);
+  EXPECT_GE(first, 3) << "shards balanced by cost";
+  EXPECT_LE(first, 5);
+  r = run_cli("sweep merge " + shards);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_results(root_ / "jobs1", root_ / "shards");
+
+  if (!have_mpirun()) GTEST_SKIP() << "built without MPI or no mpirun: the MPI way is not checked";
+  const fs::path mpi = root_ / "mpi";
+  r = run_shell(mpirun() + " " + CRAWLERLAB_EXE + " sweep " + g + " --out " + mpi.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_results(root_ / "jobs1", mpi);
+  // Both ranks trained: their pids are in the status files.
+  std::set<std::string> pids;
+  const std::regex re("\"pid\": (\\d+)");
+  for (const auto& e : fs::directory_iterator(mpi / "status")) {
+    std::smatch m;
+    const std::string s = slurp(e.path());
+    if (std::regex_search(s, m, re)) pids.insert(m[1]);
+  }
+  EXPECT_EQ(pids.size(), 2u) << "each of the 2 ranks trains runs";
+}
+
+TEST_F(SweepCli, KilledMidRunThenRerunGivesTheSameResultsAndNoTemporaries) {
+  const fs::path grid = write_grid(root_, kSlowGrid);
+  const fs::path ref = root_ / "ref", killed = root_ / "killed";
+  CliResult r = run_cli("sweep " + grid.string() + " --out " + ref.string() + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+
+  const pid_t pid = spawn({"sweep", grid.string(), "--out", killed.string(), "--jobs", "2"}, root_ / "killed.log");
+  int complete = 0;
+  bool checkpoint = false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  // Kill once some runs are complete and another has a checkpoint: several points in flight.
+  while (std::chrono::steady_clock::now() < deadline) {
+    complete = count_files(killed / "runs", "summary.json");
+    checkpoint = count_files(killed / "runs", "checkpoint.bin") > 0;
+    if (complete >= 2 && checkpoint) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(pid, SIGKILL);
+  wait_exit(pid);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // its children die with it (PR_SET_PDEATHSIG)
+  ASSERT_GE(complete, 2) << slurp(root_ / "killed.log");
+  ASSERT_LT(count_files(killed / "runs", "summary.json"), 6) << "the kill came too late to test anything";
+  EXPECT_FALSE(fs::exists(killed / "summary.csv"));
+
+  r = run_cli("sweep " + grid.string() + " --out " + killed.string() + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_LT(trained_in(r.err), 6) << "complete runs are skipped: " << r.err;
+  expect_same_results(ref, killed);
+  EXPECT_EQ(count_files(killed / "runs", "checkpoint.bin"), 0);
+  EXPECT_EQ(temporaries(killed), std::vector<std::string>{});
+
+  // A finished sweep only rewrites its summary.
+  const auto before = fs::last_write_time(killed / "runs" / "hive-ns5-s0" / "policies.csv");
+  r = run_cli("sweep " + grid.string() + " --out " + killed.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(trained_in(r.err), 0) << r.err;
+  EXPECT_EQ(fs::last_write_time(killed / "runs" / "hive-ns5-s0" / "policies.csv"), before);
+  expect_same_results(ref, killed);
+}
+
+TEST_F(SweepCli, TwoSweepsAtOnceNeverTrainARunTwice) {
+  const fs::path grid = write_grid(root_, kSlowGrid), dir = root_ / "shared";
+  const pid_t a = spawn({"sweep", grid.string(), "--out", dir.string()}, root_ / "a.log");
+  const pid_t b = spawn({"sweep", grid.string(), "--out", dir.string()}, root_ / "b.log");
+  EXPECT_EQ(wait_exit(a), 0) << slurp(root_ / "a.log");
+  EXPECT_EQ(wait_exit(b), 0) << slurp(root_ / "b.log");
+  const int ta = trained_in(slurp(root_ / "a.log")), tb = trained_in(slurp(root_ / "b.log"));
+  EXPECT_EQ(ta + tb, 6) << "a trained " << ta << ", b trained " << tb;
+  EXPECT_GT(ta, 0) << "the two sweeps overlapped (else the locks were not tested)";
+  EXPECT_GT(tb, 0) << "the two sweeps overlapped (else the locks were not tested)";
+  EXPECT_EQ(count_rows(dir, "done"), 6);
+}
+
+TEST_F(SweepCli, AFailingRunIsRecordedAndTheOthersGoOn) {
+  const fs::path grid = write_grid(root_, std::string("[sweep]\narch = [\"central\", \"hive\"]\nsuckers = 12\n") +
+                                              kTinyTraining + "max_table_gb = 0.01\n");
+  const fs::path dir = root_ / "out";
+  const CliResult r = run_cli("sweep " + grid.string() + " --out " + dir.string() + " --json");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("central-ns12-s0 failed"), std::string::npos) << r.err;
+  const std::string csv = slurp(dir / "summary.csv");
+  EXPECT_NE(csv.find("central-ns12-s0,failed,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("max_table_gb"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("hive-ns12-s0,done,"), std::string::npos) << csv;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["runs_failed"], 1);
+  EXPECT_EQ(j["runs_done"], 1);
+}
+
+TEST_F(SweepCli, BadGridsExit2NamingTheFieldAndWriteNothing) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"[sweep]\narch = \"hive\"\nsuckerz = [4, 5]\n", "sweep.suckerz"},
+      {"[sweep]\narch = \"hive\"\n[training]\nmax_episodes = [10, 20]\n", "training.max_episodes"},
+      {"[sweep]\narch = \"cc\"\ncenters = 4\nsuckers = [6, 8]\n", "sweep.centers"},
+      {"[sweep]\narch = []\n", "sweep.arch"},
+      {"[sweep]\narch = \"hive\"\nseeds = 0\n", "sweep.seeds"},
+  };
+  for (const auto& [text, field] : cases) {
+    const fs::path grid = write_grid(root_, text), out = root_ / "never";
+    const CliResult r = run_cli("sweep " + grid.string() + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << text << r.err;
+    EXPECT_NE(r.err.find(field), std::string::npos) << "expected " << field << " in: " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << text;
+  }
+  const fs::path grid = write_grid(root_, kTinyGrid);
+  for (const auto& [args, option] : std::vector<std::pair<std::string, std::string>>{
+           {" --shard 2/2", "--shard"}, {" --shard x", "--shard"}, {" --jobs 0", "--jobs"}}) {
+    const CliResult r = run_cli("sweep " + grid.string() + " --out " + (root_ / "never").string() + args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_NE(r.err.find(option), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(root_ / "never"));
+  }
+  EXPECT_EQ(run_cli("sweep merge " + (root_ / "nothing").string()).exit_code, 2);
+}
+
+TEST_F(SweepCli, SlurmJobArrayOnALocalSlurmGivesTheSameBytes) {
+  // A real single-node Slurm (munged, slurmctld, slurmd started by the script, as root) runs
+  // scripts/slurm/sweep.sbatch as a job array of two shards.
+  const fs::path grid = write_grid(root_, std::string(kTinyGrid) + kTinyTraining);
+  const CliResult ref = run_cli("sweep " + grid.string() + " --out " + (root_ / "jobs1").string());
+  ASSERT_EQ(ref.exit_code, 0) << ref.err;
+  const fs::path slurm = root_ / "slurm";
+  const CliResult r = run_shell(std::string("timeout 300 bash ") + CRAWLERLAB_SOURCE_DIR + "/scripts/slurm/local-slurm.sh " +
+                                CRAWLERLAB_EXE + " " + grid.string() + " " + slurm.string() + " 2");
+  if (r.exit_code == 77) GTEST_SKIP() << r.err.substr(r.err.rfind("SKIP:"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The last array element to finish wrote the summary.
+  ASSERT_TRUE(fs::exists(slurm / "summary.csv")) << r.err;
+  expect_same_results(root_ / "jobs1", slurm);
+}
+
+}  // namespace
+}  // namespace crawlerlab::testing
