@@ -436,7 +436,9 @@ void SweepTally::finished(int run, const RunOutcome& o) {
 
 std::string SweepTally::line() const {
   char eta[64] = "ETA after the first run";
-  if (cost_trained_ > 0) {
+  if (trained_ + complete_ + failed_ == total_) {
+    std::snprintf(eta, sizeof eta, "all done");
+  } else if (cost_trained_ > 0) {
     // Seconds per unit of expected cost so far, times the cost still ahead.
     const double s = (now_seconds() - start_) / cost_trained_ * std::max(0.0, cost_left_);
     if (s >= 3600) std::snprintf(eta, sizeof eta, "ETA %dh%02dm", static_cast<int>(s / 3600), static_cast<int>(s / 60) % 60);

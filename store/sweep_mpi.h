@@ -26,6 +26,9 @@ class MpiSession {
   void barrier() const;
   // Rank 0's value of `v` on every rank.
   int broadcast(int v) const;
+  // Ends every rank with exit code `code`: what a rank that fails alone must do, since
+  // MPI_Finalize would wait for ranks that wait for it.
+  [[noreturn]] void abort(int code) const;
 
  private:
   int rank_ = 0, size_ = 1;

@@ -39,6 +39,12 @@ std::pair<int, int> parse_shard(const std::string& s) {
   return {i, n};
 }
 
+#ifdef CRAWLERLAB_WITH_MPI
+using Mpi = MpiSession;
+#else
+struct Mpi {};  // no MPI in this build: every sweep is one process (and its children)
+#endif
+
 int finish(const fs::path& dir, const SweepCounts& c, bool json, const SweepGrid& g) {
   if (json) print_json(sweep_summary_json(dir, g));
   else
@@ -57,41 +63,11 @@ int run_merge(const SweepOptions& o) {
   return finish(dir, c, o.json, g);
 }
 
-int run_sweep(const SweepOptions& o) {
-  if (o.grid.empty()) throw UsageError("GRID: required (a grid file), or `sweep merge DIR`");
-  if (o.out.empty()) throw UsageError("--out: required (the sweep's folder)");
-  if (o.jobs < 1) throw UsageError("--jobs: must be >= 1");
-  const bool sharded = !o.shard.empty();
-  const std::pair<int, int> shard = sharded ? parse_shard(o.shard) : std::pair<int, int>{0, 1};
-  std::string text;
-  try {
-    text = read_file(o.grid);
-  } catch (const FileError& e) {
-    throw UsageError(std::string("GRID: ") + e.what());
-  }
-  // The whole grid is expanded and validated before anything is written.
-  const SweepGrid g = parse_sweep_grid(text, o.grid);
-  std::vector<int> mine;
-  if (sharded) {
-    mine = shard_runs(g, shard.first, shard.second);
-  } else {
-    for (size_t i = 0; i < g.runs.size(); ++i) mine.push_back(static_cast<int>(i));
-  }
+// The sweep proper, on this process (and, with `mpi`, on every rank).
+int sweep_ranks(const SweepOptions& o, const SweepGrid& g, const std::string& text, const std::vector<int>& mine,
+                bool sharded, std::pair<int, int> shard, [[maybe_unused]] Mpi* mpi, bool root) {
   const std::vector<int> order = longest_first(g, mine);
   const fs::path dir(o.out);
-
-#ifdef CRAWLERLAB_WITH_MPI
-  std::unique_ptr<MpiSession> mpi;
-  if (launched_by_mpi_with_peers()) {
-    if (o.jobs_given) throw UsageError("--jobs: not under MPI (each rank trains one run at a time: start more ranks)");
-    mpi = std::make_unique<MpiSession>();
-  }
-  const bool root = !mpi || mpi->rank() == 0;
-#else
-  if (launched_by_mpi_with_peers())
-    std::fprintf(stderr, "crawlerlab: sweep: built without MPI; this process works alone beside the others (the run locks keep them apart)\n");
-  const bool root = true;
-#endif
   if (root) prepare_sweep_dir(dir, text);
 #ifdef CRAWLERLAB_WITH_MPI
   if (mpi) mpi->barrier();  // the folders exist before any rank trains
@@ -158,6 +134,48 @@ int run_sweep(const SweepOptions& o) {
   if (mpi) code = mpi->broadcast(code);
 #endif
   return code;
+}
+
+int run_sweep(const SweepOptions& o) {
+  if (o.grid.empty()) throw UsageError("GRID: required (a grid file), or `sweep merge DIR`");
+  if (o.out.empty()) throw UsageError("--out: required (the sweep's folder)");
+  if (o.jobs < 1) throw UsageError("--jobs: must be >= 1");
+  const bool sharded = !o.shard.empty();
+  const std::pair<int, int> shard = sharded ? parse_shard(o.shard) : std::pair<int, int>{0, 1};
+  std::string text;
+  try {
+    text = read_file(o.grid);
+  } catch (const FileError& e) {
+    throw UsageError(std::string("GRID: ") + e.what());
+  }
+  // The whole grid is expanded and validated before anything is written.
+  const SweepGrid g = parse_sweep_grid(text, o.grid);
+  std::vector<int> mine;
+  if (sharded) {
+    mine = shard_runs(g, shard.first, shard.second);
+  } else {
+    for (size_t i = 0; i < g.runs.size(); ++i) mine.push_back(static_cast<int>(i));
+  }
+#ifdef CRAWLERLAB_WITH_MPI
+  std::unique_ptr<MpiSession> mpi;
+  if (launched_by_mpi_with_peers()) {
+    if (o.jobs_given) throw UsageError("--jobs: not under MPI (each rank trains one run at a time: start more ranks)");
+    mpi = std::make_unique<MpiSession>();
+  }
+  const bool root = !mpi || mpi->rank() == 0;
+  try {
+    return sweep_ranks(o, g, text, mine, sharded, shard, mpi.get(), root);
+  } catch (const std::exception& e) {
+    if (!mpi) throw;
+    // One rank failing alone (e.g. rank 0 cannot write --out) ends all of them.
+    std::fprintf(stderr, "crawlerlab: %s\n", e.what());
+    mpi->abort(dynamic_cast<const InputError*>(&e) ? kExitUsage : kExitFailure);
+  }
+#else
+  if (launched_by_mpi_with_peers())
+    std::fprintf(stderr, "crawlerlab: sweep: built without MPI; this process works alone beside the others (the run locks keep them apart)\n");
+  return sweep_ranks(o, g, text, mine, sharded, shard, nullptr, true);
+#endif
 }
 
 }  // namespace
