@@ -163,7 +163,7 @@ class SweepCli : public ::testing::Test {
   fs::path root_;
 };
 
-TEST_F(SweepCli, FourWaysGiveTheSameBytes) {
+TEST_F(SweepCli, JobsAndShardsGiveTheSameBytes) {
   const fs::path grid = write_grid(root_, std::string(kTinyGrid) + kTinyTraining);
   const std::string g = grid.string();
 
@@ -194,7 +194,14 @@ TEST_F(SweepCli, FourWaysGiveTheSameBytes) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_same_results(root_ / "jobs1", root_ / "shards");
 
-  if (!have_mpirun()) GTEST_SKIP() << "built without MPI or no mpirun: the MPI way is not checked";
+}
+
+TEST_F(SweepCli, MpiRanksGiveTheSameBytesAsJobs1) {
+  if (!have_mpirun()) GTEST_SKIP() << "built without MPI (CRAWLERLAB_MPI) or no mpirun on PATH";
+  const fs::path grid = write_grid(root_, std::string(kTinyGrid) + kTinyTraining);
+  const std::string g = grid.string();
+  CliResult r = run_cli("sweep " + g + " --out " + (root_ / "jobs1").string() + " --jobs 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   const fs::path mpi = root_ / "mpi";
   r = run_shell(mpirun() + " " + CRAWLERLAB_EXE + " sweep " + g + " --out " + mpi.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -233,6 +240,11 @@ TEST_F(SweepCli, KilledMidRunThenRerunGivesTheSameResultsAndNoTemporaries) {
   ASSERT_GE(complete, 2) << slurp(root_ / "killed.log");
   ASSERT_LT(count_files(killed / "runs", "summary.json"), 6) << "the kill came too late to test anything";
   EXPECT_FALSE(fs::exists(killed / "summary.csv"));
+  // What a kill in the middle of a write leaves (AtomicFile's temporary name), planted so that
+  // the check below does not depend on where this kill happened to land.
+  for (const auto& e : fs::directory_iterator(killed / "runs"))
+    if (!fs::exists(e.path() / "summary.json")) std::ofstream(e.path() / ".checkpoint.bin.tmp999999-0") << "partial";
+  std::ofstream(killed / "status" / ".hive-ns7-s0.json.tmp999999-0") << "partial";
 
   r = run_cli("sweep " + grid.string() + " --out " + killed.string() + " --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
