@@ -24,6 +24,8 @@ cleanup() {
   [ -n "${KEEP_SLURM_TMP:-}" ] || rm -rf "$T"
 }
 trap cleanup EXIT
+# A test's timeout must not leave daemons behind either.
+trap 'exit 124' INT TERM
 mkdir -p "$T/munge" "$T/state" "$T/spool" "$T/log"
 chmod 700 "$T/munge"
 dd if=/dev/urandom of="$T/munge/munge.key" bs=1024 count=1 status=none
