@@ -15,7 +15,7 @@ skip() { echo "SKIP: $*"; exit 77; }
 [ "$(id -u)" = 0 ] || skip "needs root to start munged, slurmctld and slurmd"
 for b in munged slurmctld slurmd sbatch sinfo; do command -v "$b" >/dev/null || skip "$b not installed (apt-get install slurm-wlm munge)"; done
 
-T=$(mktemp -d /tmp/crawlerlab-slurm.XXXXXX)
+T=$(mktemp -d "${TMPDIR:-/tmp}/crawlerlab-slurm.XXXXXX")
 PIDS=()
 cleanup() {
   for p in "${PIDS[@]}"; do kill "$p" 2>/dev/null; done
