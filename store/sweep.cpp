@@ -173,14 +173,12 @@ RunOutcome execute_sweep_run(const fs::path& dir, const SweepRun& r, bool wait_f
           write_status(dir, r, {{"status", "done"}, {"peak_memory_bytes", nullptr}});
         return {RunResult::complete, ""};
       }
-      try {
-        trainer = folder->resume();
-      } catch (const FileError&) {
-        trainer.reset();  // a damaged checkpoint: the run starts again
-      }
+      // A damaged checkpoint (checkpoints are renamed into place whole, so not a kill) fails
+      // the run and is kept for its owner to look at; it is never deleted here.
+      trainer = folder->resume();
     }
     if (!trainer) {
-      // No usable checkpoint (killed before the first one, or damaged): start from scratch.
+      // No checkpoint (killed before the first one): start from scratch.
       std::error_code ec;
       fs::remove_all(d, ec);
       folder = RunFolder::create(d, r.params, "sweep");
