@@ -10,6 +10,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 
 namespace crawlerlab {
@@ -21,8 +22,44 @@ struct FieldError {
   bool empty() const { return field.empty(); }
 };
 
+// An enumerated field: an enum member whose values are 0 .. names.size() - 1, read and written
+// by name. get and set go through the enum's own type, never through an int alias of it.
+struct ChoiceRef {
+  void* member = nullptr;
+  int (*get)(const void*) = nullptr;
+  void (*set)(void*, int) = nullptr;
+  std::span<const std::string_view> names;  // in value order
+
+  // The member's value as an index into names.
+  int index() const { return get(member); }
+  // The member's value by name.
+  std::string_view name() const { return names[static_cast<size_t>(index())]; }
+  // Sets the value called `n`; false (and nothing set) when no value has that name.
+  bool set_name(std::string_view n) const {
+    for (size_t i = 0; i < names.size(); ++i)
+      if (names[i] == n) {
+        set(member, static_cast<int>(i));
+        return true;
+      }
+    return false;
+  }
+  // The names joined by `sep`, e.g. "shared, independent".
+  std::string joined(std::string_view sep) const {
+    std::string s;
+    for (size_t i = 0; i < names.size(); ++i) s += (i ? std::string(sep) : "") + std::string(names[i]);
+    return s;
+  }
+};
+
+// A ChoiceRef to the enum member `m`, whose values are named by `names` in order.
+template <class E>
+ChoiceRef choice_ref(E* m, std::span<const std::string_view> names) {
+  return {m, [](const void* p) { return static_cast<int>(*static_cast<const E*>(p)); },
+          [](void* p, int v) { *static_cast<E*>(p) = static_cast<E>(v); }, names};
+}
+
 // Where a field's value lives in a struct, by type.
-using FieldRef = std::variant<int*, long long*, double*, bool*, std::uint64_t*>;
+using FieldRef = std::variant<int*, long long*, double*, bool*, std::uint64_t*, ChoiceRef>;
 
 template <class S>
 struct Field {
@@ -48,8 +85,14 @@ std::string field_option(const Field<S>& f) {
 }
 
 // The value of a field as a double (integers up to 2^53 exactly; enough for every check).
+// A choice gives its index.
 inline double field_number(const FieldRef& r) {
-  return std::visit([](auto* p) { return static_cast<double>(*p); }, r);
+  return std::visit(
+      [](auto p) {
+        if constexpr (std::is_same_v<decltype(p), ChoiceRef>) return static_cast<double>(p.index());
+        else return static_cast<double>(*p);
+      },
+      r);
 }
 
 // Checks every field of `s` against its bounds; the first failure, or an empty error.
@@ -57,7 +100,8 @@ template <class S>
 FieldError check_fields(const S& s, std::span<const Field<S>> fields) {
   for (const auto& f : fields) {
     const FieldRef r = f.ref(const_cast<S&>(s));
-    if (std::holds_alternative<bool*>(r)) continue;
+    // Flags and choices hold only valid values: parsing refuses any other.
+    if (std::holds_alternative<bool*>(r) || std::holds_alternative<ChoiceRef>(r)) continue;
     const double v = field_number(r);
     const bool ok = !std::isnan(v) && (f.min_open ? v > f.min : v >= f.min) && (f.max_open ? v < f.max : v <= f.max);
     if (!ok) return {std::string(f.name), std::string(f.name) + " " + std::string(f.must)};

@@ -80,7 +80,17 @@ std::string toml_text(const toml::table& t) {
 
 template <class S>
 void set_field(S& s, const Field<S>& f, const toml::node& node, const std::string& name) {
-  std::visit([&](auto* m) { *m = toml_value<std::remove_pointer_t<decltype(m)>>(node, name); }, f.ref(s));
+  std::visit(
+      [&](auto m) {
+        if constexpr (std::is_same_v<decltype(m), ChoiceRef>) {
+          // A choice is a string among its names; anything else names the choices.
+          const auto v = node.value_exact<std::string>();
+          if (!v || !m.set_name(*v)) throw InputError(name + ": expected one of " + m.joined(", "));
+        } else {
+          *m = toml_value<std::remove_pointer_t<decltype(m)>>(node, name);
+        }
+      },
+      f.ref(s));
 }
 
 template <class S>
@@ -107,9 +117,11 @@ template <class S>
 void insert_fields(toml::table& t, const S& s, std::span<const Field<S>> fields) {
   for (const auto& f : fields) {
     std::visit(
-        [&](auto* m) {
+        [&](auto m) {
           using T = std::remove_pointer_t<decltype(m)>;
-          if constexpr (std::is_same_v<T, std::uint64_t>) {
+          if constexpr (std::is_same_v<T, ChoiceRef>) {
+            t.insert(f.name, std::string(m.name()));
+          } else if constexpr (std::is_same_v<T, std::uint64_t>) {
             if (*m <= static_cast<std::uint64_t>(INT64_MAX)) t.insert(f.name, static_cast<int64_t>(*m));
             else t.insert(f.name, std::to_string(*m));
           } else if constexpr (std::is_same_v<T, long long>) {

@@ -17,6 +17,7 @@ namespace crawlerlab::cli {
 
 // The type a field's option shows in --help.
 inline std::string field_type_name(const FieldRef& r) {
+  if (const auto* c = std::get_if<ChoiceRef>(&r)) return c->joined("|");
   if (std::holds_alternative<double*>(r)) return "NUMBER";
   if (std::holds_alternative<std::uint64_t*>(r)) return "UINT";
   return "INT";
