@@ -62,6 +62,12 @@ double table_memory_bytes(const ArchSpec& s) {
   return total;
 }
 
+int shared_init_source(const ArchSpec& s, int t) {
+  if (s.kind == ArchKind::distributed) return t >= 1 && t <= s.suckers - 2 ? 1 : t;
+  if (s.kind == ArchKind::cc) return 0;
+  return t;
+}
+
 std::uint32_t sucker_row(ArchKind k, int suckers, int i, int state) {
   if (k == ArchKind::hive) return static_cast<std::uint32_t>(state);
   if (i == 0) return static_cast<std::uint32_t>(state - kTailPush);

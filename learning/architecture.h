@@ -47,6 +47,11 @@ FieldError validate(const ArchSpec& spec);
 std::vector<TableShape> table_shapes(const ArchSpec& spec);
 // Total memory of those tables, in bytes (learning/q_table.h).
 double table_memory_bytes(const ArchSpec& spec);
+// The table whose initial values table t copies when one draw is shared per kind of agent
+// (MODEL.md 5, the authors' code): distributed, every inner sucker copies the first inner one
+// (table 1) while the tail and the head draw their own; cc, every centre copies centre 0;
+// t itself for a table that draws (and for hive, cc-hive and central, which have one table).
+int shared_init_source(const ArchSpec& spec, int t);
 
 class Architecture {
  public:

@@ -19,8 +19,18 @@ QLearner::QLearner(const Architecture& arch, double gamma) : arch_(arch), gamma_
   adhesion_.assign(static_cast<size_t>(arch.spec().suckers), 0);
 }
 
-void QLearner::randomize(Rng& rng) {
-  for (auto& t : tables_) t.randomize(rng);
+std::span<const std::string_view> q_init_names() {
+  static constexpr std::string_view names[] = {"shared", "independent"};
+  return names;
+}
+
+void QLearner::randomize(Rng& rng, QInit init) {
+  for (size_t t = 0; t < tables_.size(); ++t) {
+    const int source = init == QInit::shared ? shared_init_source(arch_.spec(), static_cast<int>(t)) : static_cast<int>(t);
+    // Sources come first in table order, so a copy reads values already drawn.
+    if (source == static_cast<int>(t)) tables_[t].randomize(rng);
+    else tables_[t].assign(tables_[static_cast<size_t>(source)].values());
+  }
 }
 
 void QLearner::set_rates(double alpha, double epsilon) {

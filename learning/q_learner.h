@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "engine/crawler.h"
@@ -16,13 +17,21 @@
 
 namespace crawlerlab {
 
+// How the initial Q values are drawn (MODEL.md 5): shared, one uniform [0, 1) draw per kind of
+// agent, copied to every agent of that kind (the authors' code); independent, every table its
+// own draw.
+enum class QInit { shared, independent };
+// Names of the QInit values, in value order (the [training] field `init`).
+std::span<const std::string_view> q_init_names();
+
 class QLearner {
  public:
   // Allocates the architecture's tables (all zero: call randomize()); `arch` must outlive it.
   QLearner(const Architecture& arch, double gamma = 0.999);
 
-  // Fills every table with uniform [0, 1) values from rng, table after table.
-  void randomize(Rng& rng);
+  // Fills the tables with uniform [0, 1) values from rng in table order: with `shared`, a table
+  // that copies another (shared_init_source) takes its values and draws nothing.
+  void randomize(Rng& rng, QInit init = QInit::shared);
 
   // Sets the learning rate of every table and the exploration rate of every agent.
   void set_rates(double alpha, double epsilon);

@@ -12,10 +12,13 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMaxSteps = 1e15, kMaxEpisodes = 1e7;
 using F = Field<TrainParams>;
 #define REF(member) [](TrainParams& p) -> FieldRef { return &p.member; }
-const std::array<F, 24> kTrainFields = {{
+const std::array<F, 25> kTrainFields = {{
     {"centers", REF(centers), "Control centres K (cc, cc-hive; must divide Ns)", 0, 4096, "must be in 1..suckers"},
     {"seed", REF(seed), "The run's one random seed (default 1)", 0, 18446744073709551615.0, "must be an integer >= 0"},
     {"gamma", REF(gamma), "Discount factor", 0, 1, "must be in [0, 1)", "", false, true},
+    {"init", [](TrainParams& p) -> FieldRef { return choice_ref(&p.init, q_init_names()); },
+     "Initial Q: shared (one draw per kind of agent, copied: the authors' code) or independent", 0, 0,
+     "must be shared or independent"},
     {"epsilon_start", REF(schedule.epsilon_start), "Exploration rate at episode 1", 0, 1, "must be in [0, 1]"},
     {"epsilon_end", REF(schedule.epsilon_end), "Exploration rate from schedule_episodes on", 0, 1, "must be in [0, 1]"},
     {"alpha_start", REF(schedule.alpha_start), "Learning rate at episode 1", 0, 1, "must be in [0, 1]"},

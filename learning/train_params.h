@@ -12,6 +12,7 @@
 #include "engine/params.h"
 #include "learning/architecture.h"
 #include "learning/plateau.h"
+#include "learning/q_learner.h"
 #include "learning/schedule.h"
 
 namespace crawlerlab {
@@ -33,6 +34,7 @@ struct TrainParams {
   std::uint64_t seed = 1;
 
   double gamma = 0.999;
+  QInit init = QInit::shared;     // initial Q values: one draw per kind of agent (the authors')
   ScheduleParams schedule;
   int max_episodes = 1500;        // per attempt
   int max_attempts = 5;

@@ -27,7 +27,7 @@ Trainer::~Trainer() = default;
 
 void Trainer::start_attempt() {
   learner_->unfreeze_all();
-  learner_->randomize(rng_);
+  learner_->randomize(rng_, p_.init);
   episode_ = 0;
   g_.assign(arch_->tables().size(), {});
 }

@@ -51,7 +51,7 @@ TEST(TrainCli, WritesTheRunFolder) {
   // The configuration is the resolved one, with the options given.
   const std::string cfg = read_file(dir / "run" / "config.toml");
   for (const char* s : {"command = 'train'", "[crawler]", "[training]", "suckers = 5", "arch = 'hive'",
-                        "steps_per_episode = 200", "max_episodes = 30", "exploration_episodes = 5", "best_count = 3"})
+                        "steps_per_episode = 200", "init = 'shared'", "max_episodes = 30", "exploration_episodes = 5", "best_count = 3"})
     EXPECT_NE(cfg.find(s), std::string::npos) << s << "\n" << cfg;
 
   const json summary = json::parse(read_file(dir / "run" / "summary.json"));
@@ -151,6 +151,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"EpsilonAboveOne", "--arch hive --suckers 5 --epsilon-start 1.5", "--epsilon-start"},
                       BadInput{"NonNumericStepsPerEpisode", "--arch hive --suckers 5 --steps-per-episode x",
                                "--steps-per-episode"},
+                      BadInput{"UnknownInit", "--arch distributed --suckers 5 --init copied", "--init"},
                       BadInput{"NoBestPolicies", "--arch hive --suckers 5 --best-count 0", "--best-count"},
                       BadInput{"NoEpisodes", "--arch hive --suckers 5 --max-episodes 0", "--max-episodes"},
                       BadInput{"NegativeMass", "--arch hive --suckers 5 --mass -1", "--mass"},

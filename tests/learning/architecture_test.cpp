@@ -6,6 +6,7 @@
 
 #include "engine/local_state.h"
 #include "learning/architecture.h"
+#include "learning/q_learner.h"
 #include "learning/train_params.h"
 
 namespace crawlerlab {
@@ -53,6 +54,70 @@ TEST(Architecture, CentersMustDivideSuckers) {
   EXPECT_EQ(validate(ArchSpec{ArchKind::cc, 12, 5}).field, "centers");
   EXPECT_TRUE(validate(ArchSpec{ArchKind::cc, 12, 4}).empty());
   EXPECT_THROW(make_architecture({ArchKind::cc, 12, 5}), std::invalid_argument);
+}
+
+// The tables' values as vectors, to compare whole tables.
+std::vector<std::vector<double>> table_values(const QLearner& l) {
+  std::vector<std::vector<double>> v;
+  for (const auto& t : l.tables()) v.emplace_back(t.values().begin(), t.values().end());
+  return v;
+}
+
+TEST(QInit, SharedDistributedCopiesOneInnerDrawAndDrawsTheEndsApart) {
+  auto a = make_architecture({ArchKind::distributed, 6, 0});
+  QLearner shared(*a), independent(*a);
+  Rng rs(11), ri(11);
+  shared.randomize(rs, QInit::shared);
+  independent.randomize(ri, QInit::independent);
+  const auto s = table_values(shared), i = table_values(independent);
+  // Inner suckers 1..4 start from one table; the tail's, the head's and the inner draw differ.
+  for (int k = 2; k <= 4; ++k) EXPECT_EQ(s[static_cast<size_t>(k)], s[1]) << "inner sucker " << k;
+  EXPECT_NE(s[0], s[5]);
+  EXPECT_NE(s[0], std::vector<double>(s[1].begin(), s[1].begin() + 4));
+  // Draw order as in the authors' code: the base, one inner table, the tip. Independent draws
+  // the same first two tables, then a new table per inner sucker.
+  EXPECT_EQ(s[0], i[0]);
+  EXPECT_EQ(s[1], i[1]);
+  for (int k = 2; k <= 4; ++k) EXPECT_NE(i[static_cast<size_t>(k)], i[1]) << "inner sucker " << k;
+  Rng after_inner(11);
+  for (int k = 0; k < 2 * 2 + 4 * 2; ++k) after_inner.uniform();
+  QTable tip(2, 2);
+  tip.randomize(after_inner);
+  EXPECT_EQ(s[5], std::vector<double>(tip.values().begin(), tip.values().end())) << "the tip is the third draw";
+  for (const auto& t : s)
+    for (double v : t) {
+      EXPECT_GE(v, 0.0);
+      EXPECT_LT(v, 1.0);
+    }
+}
+
+TEST(QInit, SharedCentresStartFromOneDrawAndOneTableArchitecturesAreUnchanged) {
+  auto cc = make_architecture({ArchKind::cc, 12, 3});
+  QLearner shared(*cc), independent(*cc);
+  Rng rs(5), ri(5);
+  shared.randomize(rs, QInit::shared);
+  independent.randomize(ri, QInit::independent);
+  const auto s = table_values(shared), i = table_values(independent);
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s[1], s[0]);
+  EXPECT_EQ(s[2], s[0]);
+  EXPECT_EQ(s[0], i[0]);
+  EXPECT_NE(i[1], i[0]);
+  // hive, cc-hive and central have one table: shared and independent are the same draw.
+  for (ArchSpec spec : {ArchSpec{ArchKind::hive, 8, 0}, ArchSpec{ArchKind::cc_hive, 8, 2}, ArchSpec{ArchKind::central, 6, 1}}) {
+    auto a = make_architecture(spec);
+    QLearner x(*a), y(*a);
+    Rng rx(9), ry(9);
+    x.randomize(rx, QInit::shared);
+    y.randomize(ry, QInit::independent);
+    EXPECT_EQ(table_values(x), table_values(y)) << arch_name(spec.kind);
+  }
+}
+
+TEST(TrainParams, InitDefaultsToShared) {
+  TrainParams p;
+  EXPECT_EQ(p.init, QInit::shared);
+  EXPECT_EQ(resolve(p).init, QInit::shared);
 }
 
 TEST(TrainParams, CentralAt15FitsAndAt16IsRefused) {

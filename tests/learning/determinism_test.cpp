@@ -31,13 +31,13 @@ TEST(Determinism, SemiRandomTrajectoryHashEqualsStoredConstant) {
 }
 
 // Trains from random tables at mid-schedule rates and hashes the trajectory and the final tables.
-std::uint64_t training_hash(ArchSpec spec) {
+std::uint64_t training_hash(ArchSpec spec, QInit init) {
   CrawlerParams p;
   p.suckers = spec.suckers;
   auto arch = make_architecture(spec);
   QLearner learner(*arch);
   Rng rng(99);
-  learner.randomize(rng);
+  learner.randomize(rng, init);
   learner.set_rates(0.05, 0.1);
   Crawler c(p);
   TrajectoryHash h;
@@ -54,16 +54,32 @@ std::uint64_t training_hash(ArchSpec spec) {
 TEST(Determinism, TrainingHashesEqualStoredConstants) {
   // One per training loop: sucker agents (hive, distributed), other two-action tables (cc with
   // one sucker per centre), wide tables (cc, central). Optimising the loops must keep these.
-  const std::vector<std::pair<ArchSpec, std::uint64_t>> cases = {
-      {{ArchKind::hive, 12, 1}, 0x05940648fec1b541ull},
-      {{ArchKind::distributed, 12, 1}, 0x806b0989d0227ce9ull},
-      {{ArchKind::cc, 6, 6}, 0x2f564f4d340839d9ull},
-      {{ArchKind::cc, 12, 2}, 0xe100a0799b7d1d81ull},
-      {{ArchKind::central, 8, 1}, 0x250d985e7037693cull},
+  // Re-pinned once for the shared initial values (issue 14, MODEL.md 5), the default: the
+  // architectures with several tables of a kind (distributed, cc) start from copies of one draw.
+  // The independent start keeps the constants pinned before, the same loops from the old draws;
+  // hive and central have one table, so both starts give their old constants.
+  struct Case {
+    ArchSpec spec;
+    QInit init;
+    std::uint64_t expected;
   };
-  for (const auto& [spec, expected] : cases)
-    EXPECT_EQ(training_hash(spec), expected) << arch_name(spec.kind) << " Ns=" << spec.suckers << " K=" << spec.centers
-                                             << ": 0x" << std::hex << training_hash(spec);
+  const std::vector<Case> cases = {
+      {{ArchKind::hive, 12, 1}, QInit::shared, 0x05940648fec1b541ull},
+      {{ArchKind::distributed, 12, 1}, QInit::shared, 0x36423ad124c54ccfull},
+      {{ArchKind::cc, 6, 6}, QInit::shared, 0x23183537950317c8ull},
+      {{ArchKind::cc, 12, 2}, QInit::shared, 0x4beee169ee2d2774ull},
+      {{ArchKind::central, 8, 1}, QInit::shared, 0x250d985e7037693cull},
+      {{ArchKind::hive, 12, 1}, QInit::independent, 0x05940648fec1b541ull},
+      {{ArchKind::distributed, 12, 1}, QInit::independent, 0x806b0989d0227ce9ull},
+      {{ArchKind::cc, 6, 6}, QInit::independent, 0x2f564f4d340839d9ull},
+      {{ArchKind::cc, 12, 2}, QInit::independent, 0xe100a0799b7d1d81ull},
+      {{ArchKind::central, 8, 1}, QInit::independent, 0x250d985e7037693cull},
+  };
+  for (const auto& c : cases) {
+    const std::uint64_t h = training_hash(c.spec, c.init);
+    EXPECT_EQ(h, c.expected) << arch_name(c.spec.kind) << " Ns=" << c.spec.suckers << " K=" << c.spec.centers << " init="
+                             << q_init_names()[static_cast<size_t>(c.init)] << ": 0x" << std::hex << h;
+  }
 }
 
 TEST(Determinism, DifferentSeedsGiveDifferentTrajectories) {

@@ -31,7 +31,9 @@ TEST(ConfigToml, EveryTrainFieldRoundTrips) {
   p.plateau.threshold = 0.02;
   p.exploration_alpha = 0.125;
   p.max_table_gb = 3;
+  p.init = QInit::independent;
   const std::string text = toml_text(train_config_document(resolve(p)));
+  EXPECT_NE(text.find("init = 'independent'"), std::string::npos) << text;
   TrainParams q;
   apply_train_document(toml::parse(text), q, "test", true);
   EXPECT_EQ(toml_text(train_config_document(q)), text);
@@ -39,6 +41,7 @@ TEST(ConfigToml, EveryTrainFieldRoundTrips) {
   EXPECT_EQ(q.plateau.window, 33);
   EXPECT_EQ(q.schedule.episodes, 77);
   EXPECT_EQ(q.crawler.adhesion_eps, 2.5);
+  EXPECT_EQ(q.init, QInit::independent);
   EXPECT_EQ(q.spec(), resolve(p).spec());
 }
 
@@ -53,6 +56,12 @@ TEST(ConfigToml, ErrorsNameTheField) {
             std::string::npos);
   EXPECT_NE(error_of([&] { apply_toml(toml::parse("seed = -1"), p); }).find(">= 0"), std::string::npos);
   EXPECT_NE(error_of([&] { apply_toml(toml::parse("arch = \"hive2\""), p); }).find("training.arch"), std::string::npos);
+  // A choice names itself and its values, for a wrong name and for a wrong type.
+  for (const char* bad : {"init = \"copied\"", "init = 1"}) {
+    const std::string e = error_of([&] { apply_toml(toml::parse(bad), p); });
+    EXPECT_NE(e.find("training.init: expected one of shared, independent"), std::string::npos) << bad << ": " << e;
+  }
+  EXPECT_EQ(p.init, QInit::shared) << "a refused value changes nothing";
   EXPECT_NE(error_of([&] { apply_train_document(toml::parse("[training]\nseed = 3"), p, "cfg", true); })
                 .find("training.arch"),
             std::string::npos);
@@ -64,6 +73,14 @@ TEST(ConfigToml, OptionTextsReadAsTomlValues) {
   EXPECT_TRUE(std::isinf(c.adhesion_eps));
   set_field_from_text(c, *find_field(crawler_fields(), "mass"), "2", "--mass");
   EXPECT_EQ(c.mass, 2.0);
+  TrainParams t;
+  set_field_from_text(t, *find_field(train_fields(), "init"), "independent", "--init");
+  EXPECT_EQ(t.init, QInit::independent);
+  set_field_from_text(t, *find_field(train_fields(), "init"), "'shared'", "--init");
+  EXPECT_EQ(t.init, QInit::shared);
+  EXPECT_NE(error_of([&] { set_field_from_text(t, *find_field(train_fields(), "init"), "both", "--init"); })
+                .find("--init: expected one of shared, independent, got 'both'"),
+            std::string::npos);
   EXPECT_NE(error_of([&] { set_field_from_text(c, *find_field(crawler_fields(), "suckers"), "abc", "--suckers"); })
                 .find("--suckers"),
             std::string::npos);
