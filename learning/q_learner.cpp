@@ -12,6 +12,7 @@ QLearner::QLearner(const Architecture& arch, double gamma) : arch_(arch), gamma_
   for (const auto& t : arch.tables()) tables_.emplace_back(t.states, t.actions);
   alpha_.assign(tables_.size(), 0.0);
   frozen_.assign(tables_.size(), 0);
+  frozen_epsilon_.assign(tables_.size(), 0.0);
   epsilon_.assign(static_cast<size_t>(arch.agents()), 0.0);
   state_.assign(static_cast<size_t>(arch.agents()), 0);
   next_ = action_ = state_;
@@ -37,12 +38,16 @@ void QLearner::set_rates(double alpha, double epsilon) {
   alpha_all_ = alpha;
   epsilon_all_ = epsilon;
   for (size_t t = 0; t < tables_.size(); ++t) alpha_[t] = frozen_[t] ? 0.0 : alpha;
-  for (int g = 0; g < arch_.agents(); ++g) epsilon_[static_cast<size_t>(g)] = frozen_[static_cast<size_t>(arch_.table_of(g))] ? 0.0 : epsilon;
+  for (int g = 0; g < arch_.agents(); ++g) {
+    const size_t t = static_cast<size_t>(arch_.table_of(g));
+    epsilon_[static_cast<size_t>(g)] = frozen_[t] ? frozen_epsilon_[t] : epsilon;
+  }
   set_thresholds();
 }
 
-void QLearner::freeze(int t) {
+void QLearner::freeze(int t, double epsilon) {
   frozen_[static_cast<size_t>(t)] = 1;
+  frozen_epsilon_[static_cast<size_t>(t)] = epsilon;
   set_rates(alpha_all_, epsilon_all_);
 }
 

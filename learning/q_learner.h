@@ -35,11 +35,14 @@ class QLearner {
 
   // Sets the learning rate of every table and the exploration rate of every agent.
   void set_rates(double alpha, double epsilon);
-  // Freezes table t: its agents act greedily (epsilon 0) and it is no longer updated.
-  void freeze(int t);
+  // Freezes table t: it is no longer updated and its agents explore with `epsilon` whatever
+  // set_rates says (0: greedy).
+  void freeze(int t, double epsilon = 0);
   // Unfreezes every table (a new training attempt).
   void unfreeze_all();
   bool frozen(int t) const { return frozen_[static_cast<size_t>(t)] != 0; }
+  // The exploration rate of a frozen table's agents.
+  double frozen_epsilon(int t) const { return frozen_epsilon_[static_cast<size_t>(t)]; }
 
   // Runs `steps` training steps of crawler c, drawing exploration from rng.
   void train(Crawler& c, Rng& rng, long long steps);
@@ -63,6 +66,7 @@ class QLearner {
   std::vector<double> epsilon_;        // per agent (0 for agents of frozen tables)
   std::vector<std::uint64_t> threshold_;  // per agent: explore when the draw's top 48 bits are below
   std::vector<std::uint8_t> frozen_;   // per table
+  std::vector<double> frozen_epsilon_; // per table, used while frozen
   double alpha_all_ = 0, epsilon_all_ = 0;
   std::vector<std::uint32_t> state_, next_, action_;
   std::vector<std::uint8_t> adhesion_;

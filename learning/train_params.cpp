@@ -36,7 +36,8 @@ const std::array<F, 25> kTrainFields = {{
     {"plateau_window", REF(plateau.window), "Episodes per mean of the plateau test", 1, kMaxEpisodes, "must be >= 1"},
     {"plateau_threshold", REF(plateau.threshold), "Plateau when the rounded distance is <= this (0: default)", 0,
      kInf, "must be > 0", "", true, true},
-    {"plateau_decimals", REF(plateau.decimals), "Decimals the plateau distance is rounded to", 0, 15,
+    {"plateau_decimals", REF(plateau.decimals),
+     "Decimals the plateau distance is rounded to (< 0: the threshold's, 2 for 0.01, 3 for 0.005)", 0, 15,
      "must be in 0..15"},
     {"exploration_episodes", REF(exploration_episodes), "Episodes of the policy-exploration phase", 0, kMaxEpisodes,
      "must be >= 0"},
@@ -57,6 +58,17 @@ const std::array<F, 25> kTrainFields = {{
 
 std::span<const Field<TrainParams>> train_fields() { return kTrainFields; }
 
+int threshold_decimals(double threshold) {
+  // The fewest decimals that write the threshold, compared in units of the last one so that
+  // 0.005's binary rounding does not matter.
+  for (int d = 0; d < 15; ++d) {
+    const double scaled = threshold * std::pow(10.0, d);
+    const double whole = std::round(scaled);
+    if (whole >= 1 && std::abs(scaled - whole) < 1e-6 * whole) return d;
+  }
+  return 15;
+}
+
 TrainParams resolve(TrainParams p) {
   const ArchKind k = p.arch;
   if (k == ArchKind::central) p.centers = 1;
@@ -74,6 +86,7 @@ TrainParams resolve(TrainParams p) {
   if (p.retry_extra_steps == 0) p.retry_extra_steps = centres ? 20000 : 6000;
   if (p.exploration_steps == 0) p.exploration_steps = centres ? 20000 : 6000;
   if (p.plateau.threshold == 0) p.plateau.threshold = k == ArchKind::central ? 0.005 : 0.01;
+  if (p.plateau.decimals < 0) p.plateau.decimals = threshold_decimals(p.plateau.threshold);
   struct Rates { double alpha, epsilon; };
   const Rates r = k == ArchKind::hive ? Rates{0.001, 0.01}
                 : k == ArchKind::distributed ? Rates{0.005, 0.006}

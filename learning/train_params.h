@@ -41,7 +41,8 @@ struct TrainParams {
   long long steps_per_episode = 0;  // 0: hive 6000, distributed 54000, cc-hive K=2 60000,
                                     // cc K=2 100000, central 1000000, other cc 20000
   long long retry_extra_steps = 0;  // 0: 6000 for sucker agents, 20000 for control centres
-  PlateauParams plateau{1000, 100, 0, 2};  // threshold 0: 0.01, central 0.005
+  PlateauParams plateau{1000, 100, 0, -1};  // threshold 0: 0.01, central 0.005; decimals < 0:
+                                            // the threshold's (2 for 0.01, 3 for 0.005)
 
   int exploration_episodes = 500;
   long long exploration_steps = 0;  // 0: 6000 for sucker agents, 20000 for control centres
@@ -61,6 +62,10 @@ struct TrainParams {
 // The numeric fields of TrainParams ([training] in config.toml, one option each); `arch` is a
 // name and is read and written beside them.
 std::span<const Field<TrainParams>> train_fields();
+
+// The decimals a plateau threshold is written with (0.01: 2, 0.005: 3), at most 15: the
+// paper's code rounds the plateau distance to its tolerance's decimals.
+int threshold_decimals(double threshold);
 
 // Fills every architecture-dependent default (the sentinel values above).
 TrainParams resolve(TrainParams p);

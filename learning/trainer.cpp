@@ -87,10 +87,15 @@ EpisodeReport Trainer::advance() {
 
     bool converged = true;
     if (p_.arch == ArchKind::distributed) {
-      // Each agent alone: a converged agent stops learning; done when all have.
-      for (int k = 0; k < tables; ++k)
-        if (!learner_->frozen(k) && at_plateau(g_[static_cast<size_t>(k)], p_.plateau)) learner_->freeze(k);
-      for (int k = 0; k < tables; ++k) converged = converged && learner_->frozen(k);
+      // Each agent alone (MODEL.md 6): a converged agent stops learning and plays the next
+      // episode greedily, then the floor epsilon (an agent frozen before has had its greedy
+      // episode); done when every agent's test passes in this episode, frozen ones included.
+      for (int k = 0; k < tables; ++k) {
+        const bool pass = at_plateau(g_[static_cast<size_t>(k)], p_.plateau);
+        if (learner_->frozen(k)) learner_->freeze(k, p_.schedule.epsilon_end);
+        else if (pass) learner_->freeze(k, 0.0);
+        converged = converged && pass;
+      }
     } else {
       // One plateau for the whole architecture: every table at once.
       for (int k = 0; k < tables; ++k) converged = converged && at_plateau(g_[static_cast<size_t>(k)], p_.plateau);
@@ -147,8 +152,10 @@ std::vector<std::span<const double>> Trainer::save(BinaryWriter& w) const {
   w.put_vector(std::vector<std::uint8_t>(crawler_.spring_bits().begin(), crawler_.spring_bits().end()));
   w.put<double>(crawler_.time());
   w.put<long long>(crawler_.step_count());
+  // Per table: 0 learning, 1 frozen at the floor epsilon, 2 frozen and greedy (its first episode).
   std::vector<std::uint8_t> frozen;
-  for (size_t k = 0; k < learner_->tables().size(); ++k) frozen.push_back(learner_->frozen(static_cast<int>(k)));
+  for (int k = 0; k < static_cast<int>(learner_->tables().size()); ++k)
+    frozen.push_back(!learner_->frozen(k) ? 0 : learner_->frozen_epsilon(k) == 0 ? 2 : 1);
   w.put_vector(frozen);
   w.put<std::uint64_t>(g_.size());
   for (const auto& g : g_) w.put_vector(g);
@@ -205,8 +212,10 @@ void Trainer::load(BinaryReader& r) {
   const auto frozen = r.get_vector<std::uint8_t>();
   if (frozen.size() != learner_->tables().size()) r.fail("wrong number of tables");
   learner_->unfreeze_all();
-  for (size_t k = 0; k < frozen.size(); ++k)
-    if (frozen[k]) learner_->freeze(static_cast<int>(k));
+  for (size_t k = 0; k < frozen.size(); ++k) {
+    if (frozen[k] > 2) r.fail("corrupt checkpoint (freeze state " + std::to_string(frozen[k]) + ")");
+    if (frozen[k]) learner_->freeze(static_cast<int>(k), frozen[k] == 2 ? 0.0 : p_.schedule.epsilon_end);
+  }
   g_.resize(r.get<std::uint64_t>());
   if (g_.size() != learner_->tables().size()) r.fail("wrong number of G curves");
   for (auto& g : g_) g = r.get_vector<double>();

@@ -2,8 +2,10 @@
 // spring and the first sucker as the most significant bits; specs are validated.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
+#include "engine/crawler.h"
 #include "engine/local_state.h"
 #include "learning/architecture.h"
 #include "learning/q_learner.h"
@@ -114,10 +116,52 @@ TEST(QInit, SharedCentresStartFromOneDrawAndOneTableArchitecturesAreUnchanged) {
   }
 }
 
-TEST(TrainParams, InitDefaultsToShared) {
+TEST(QLearner, AFrozenTableActsWithItsOwnEpsilonAndDoesNotLearn) {
+  auto a = make_architecture({ArchKind::distributed, 5, 0});
+  QLearner l(*a);
+  Rng rng(3);
+  l.randomize(rng, QInit::independent);
+  const auto before = table_values(l);
+  l.set_rates(0.1, 1.0);  // a learning agent would act at random and learn
+  for (int k = 0; k < 5; ++k) l.freeze(k, 0.0);
+  CrawlerParams p;
+  p.suckers = 5;
+  Crawler frozen(p), greedy(p);
+  l.train(frozen, rng, 500);
+  EXPECT_EQ(table_values(l), before);
+  std::vector<std::uint32_t> s(5);
+  std::vector<std::uint8_t> adhesion(5);
+  for (int step = 0; step < 500; ++step) {
+    a->observe(greedy.spring_bits(), s);
+    for (size_t k = 0; k < 5; ++k) adhesion[k] = static_cast<std::uint8_t>(l.tables()[k].greedy(s[k]));
+    greedy.step(adhesion);
+  }
+  EXPECT_TRUE(std::equal(frozen.positions().begin(), frozen.positions().end(), greedy.positions().begin()))
+      << "epsilon 0: every action greedy";
+  // The same frozen tables with their own epsilon 1 explore, and still learn nothing.
+  for (int k = 0; k < 5; ++k) l.freeze(k, 1.0);
+  Crawler exploring(p);
+  l.train(exploring, rng, 500);
+  EXPECT_FALSE(std::equal(exploring.positions().begin(), exploring.positions().end(), greedy.positions().begin()));
+  EXPECT_EQ(table_values(l), before);
+}
+
+TEST(TrainParams, InitDefaultsToSharedAndCentralRoundsToThreeDecimals) {
   TrainParams p;
   EXPECT_EQ(p.init, QInit::shared);
-  EXPECT_EQ(resolve(p).init, QInit::shared);
+  p.arch = ArchKind::distributed;
+  EXPECT_EQ(resolve(p).plateau.decimals, 2);
+  p.arch = ArchKind::central;
+  EXPECT_EQ(resolve(p).plateau.threshold, 0.005);
+  EXPECT_EQ(resolve(p).plateau.decimals, 3);
+  p.plateau.decimals = 4;  // a given value is kept
+  EXPECT_EQ(resolve(p).plateau.decimals, 4);
+  EXPECT_EQ(threshold_decimals(0.01), 2);
+  EXPECT_EQ(threshold_decimals(0.005), 3);
+  EXPECT_EQ(threshold_decimals(0.02), 2);
+  EXPECT_EQ(threshold_decimals(0.25), 2);
+  EXPECT_EQ(threshold_decimals(1e-9), 9);
+  EXPECT_EQ(threshold_decimals(2), 0);
 }
 
 TEST(TrainParams, CentralAt15FitsAndAt16IsRefused) {

@@ -6,6 +6,7 @@
 
 #include "learning/evaluation.h"
 #include "learning/fixed_policies.h"
+#include "learning/plateau.h"
 #include "learning/trainer.h"
 
 namespace crawlerlab {
@@ -78,6 +79,71 @@ TEST(Trainer, DistributedFreezesConvergedAgents) {
     EXPECT_EQ(max_frozen, 5);  // all frozen on the converged episode
   }
   EXPECT_GT(max_frozen, 0);
+}
+
+TEST(Trainer, DistributedFrozenAgentPlaysOneEpisodeGreedilyThenAtTheFloorEpsilon) {
+  const TrainParams p = short_params(ArchKind::distributed, 5, 0);
+  Trainer t(p);
+  std::vector<int> frozen_for(5, 0);  // episodes each table has been frozen, this attempt
+  int checked = 0, attempt = 1;
+  while (!t.done() && t.phase() == TrainPhase::training) {
+    t.advance();
+    if (t.phase() != TrainPhase::training) break;  // exploration unfreezes every agent
+    if (t.attempts() != attempt) {
+      attempt = t.attempts();
+      std::fill(frozen_for.begin(), frozen_for.end(), 0);
+    }
+    for (int k = 0; k < 5; ++k) {
+      if (!t.learner().frozen(k)) {
+        EXPECT_EQ(frozen_for[static_cast<size_t>(k)], 0) << "an agent stays frozen for the rest of its attempt";
+        continue;
+      }
+      // Greedy for the episode after its test passed, then the floor of the schedule.
+      const double expected = frozen_for[static_cast<size_t>(k)]++ == 0 ? 0.0 : p.schedule.epsilon_end;
+      EXPECT_EQ(t.learner().frozen_epsilon(k), expected) << "table " << k << " episode " << t.curve().back().episode;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 5) << "some agent froze and played on frozen";
+}
+
+TEST(Trainer, DistributedEndsOnlyWhenEveryAgentPassesInTheSameEpisode) {
+  // An early, finely rounded plateau test during the schedule: an agent frozen early can fail
+  // its test again, so the episode at which the last agent freezes need not be the end (seed 1
+  // goes on: the previous rule, "all frozen once", ended it 11 episodes earlier).
+  int converged = 0, went_on = 0;
+  for (std::uint64_t seed : {1, 2, 3}) {
+    TrainParams p = short_params(ArchKind::distributed, 5, 0);
+    p.seed = seed;
+    p.plateau.start = 20;
+    p.plateau.window = 10;
+    p.plateau.decimals = 3;
+    Trainer t(p);
+    int all_frozen = -1;  // first episode of the last attempt that ended with every agent frozen
+    while (t.phase() == TrainPhase::training) {
+      const EpisodeReport r = t.advance();
+      if (r.row->attempt != t.attempts()) all_frozen = -1;
+      else if (r.frozen_tables == 5 && all_frozen < 0) all_frozen = r.row->episode;
+    }
+    if (t.converged_episode() < 0) continue;
+    ++converged;
+    // Each table's G over the converged attempt, episode by episode.
+    std::vector<std::vector<double>> g(5);
+    for (const CurveRow& r : t.curve())
+      if (r.phase == TrainPhase::training && r.attempt == t.attempts())
+        for (size_t k = 0; k < 5; ++k) g[k].push_back(r.g[k]);
+    const int end = t.converged_episode();
+    ASSERT_EQ(static_cast<int>(g[0].size()), end);
+    for (int e = p.plateau.start; e <= end; ++e) {
+      int passing = 0;
+      for (const auto& gk : g) passing += at_plateau(std::span(gk).first(static_cast<size_t>(e)), p.plateau);
+      if (e < end) EXPECT_LT(passing, 5) << "seed " << seed << ": every agent passed at episode " << e << " already";
+      else EXPECT_EQ(passing, 5) << "seed " << seed << ": ended at episode " << e;
+    }
+    went_on += all_frozen > 0 && all_frozen < end;
+  }
+  EXPECT_GT(converged, 0) << "no seed reached the plateau";
+  EXPECT_GT(went_on, 0) << "no seed where the rule mattered (every agent frozen, one not passing)";
 }
 
 TEST(Trainer, AdvancesOneEpisodeAtATimeAndReportsTheEnd) {

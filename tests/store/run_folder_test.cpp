@@ -90,6 +90,48 @@ INSTANTIATE_TEST_SUITE_P(Architectures, Resume,
                                                                    : info.param.kind == ArchKind::cc ? "cc"
                                                                                                      : "distributed"); });
 
+TEST(RunFolder, DistributedResumesInTheGreedyEpisodeOfAFrozenAgentAndAfterIt) {
+  // A frozen agent plays its next episode greedily, then at the floor epsilon: a checkpoint
+  // between the two, and one after, must carry which one comes.
+  // A floor of 0.05 (not 0.001) so that the greedy and the floor episode surely differ.
+  TrainParams p = short_params(ArchKind::distributed, 5, 0);
+  p.schedule.epsilon_end = 0.05;
+  const fs::path whole = fresh_dir("whole_frozen"), parts = fresh_dir("parts_frozen");
+  {
+    const RunFolder run = RunFolder::create(whole, p);
+    Trainer t(p);
+    ASSERT_EQ(run.train(t), TrainStatus::done);
+  }
+  int first_frozen = -1, episodes = 0, stops = 0;
+  TrainHooks hooks;
+  hooks.on_episode = [&](const EpisodeInfo& info) {
+    ++episodes;
+    if (first_frozen < 0 && info.report->row->phase == TrainPhase::training && info.report->frozen_tables > 0)
+      first_frozen = episodes;
+  };
+  hooks.should_stop = [&] {
+    const bool stop = first_frozen > 0 && (episodes == first_frozen || episodes == first_frozen + 1);
+    stops += stop;
+    return stop;
+  };
+  const RunFolder run = RunFolder::create(parts, p);
+  Trainer first(p);
+  ASSERT_EQ(run.train(first, hooks), TrainStatus::interrupted);
+  auto second = RunFolder::open(parts, "--resume").resume();
+  ASSERT_EQ(run.train(*second, hooks), TrainStatus::interrupted);
+  auto third = RunFolder::open(parts, "--resume").resume();
+  ASSERT_EQ(run.train(*third, hooks), TrainStatus::done);
+  EXPECT_EQ(stops, 2);
+  const auto w = folder_files(whole), r = folder_files(parts);
+  ASSERT_EQ(w.size(), r.size());
+  for (const auto& [file, bytes] : w) {
+    ASSERT_TRUE(r.count(file)) << file;
+    EXPECT_TRUE(r.at(file) == bytes) << file << " differs after resume";
+  }
+  fs::remove_all(whole);
+  fs::remove_all(parts);
+}
+
 TEST(RunFolder, CheckpointResumesOnlyItsOwnConfiguration) {
   TrainParams p = short_params(ArchKind::hive, 5, 0);
   const fs::path dir = fresh_dir("other");
