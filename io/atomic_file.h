@@ -1,6 +1,8 @@
 // The one atomic file writer: every file CrawlerLab writes goes to a uniquely named temporary
 // beside its target and is renamed into place when complete, so a killed process leaves
 // complete files or none, and two processes writing the same target never share a temporary.
+// Live temporaries are registered so that a signal handler can remove them, and a temporary
+// that a SIGKILLed process left is removed by the next writer of the same target.
 #pragma once
 
 #include <cstdio>
@@ -26,11 +28,14 @@ class InputError : public std::runtime_error {
 };
 
 // A file being written atomically: bytes go to temp_path() until commit() renames it onto the
-// target. Destroyed uncommitted (an exception, an abandoned render), it removes the temporary.
+// target. Destroyed uncommitted (an exception, an abandoned render), it removes the temporary
+// and the folders it created. Missing folders of the target are created here, when something
+// is about to be written into them, so input refused earlier leaves no empty folder.
 class AtomicFile {
  public:
-  // Prepares a temporary for `target` (".NAME.tmp<pid>-<n>" in the same folder). With
-  // `open_stream`, opens it for write(); a writer with its own I/O (libav) passes false.
+  // Prepares a temporary for `target` (".NAME.tmp<pid>-<n>" in the same folder, created with
+  // its parents when missing), after removing temporaries of `target` whose process is gone.
+  // With `open_stream`, opens it for write(); a writer with its own I/O (libav) passes false.
   explicit AtomicFile(std::filesystem::path target, bool open_stream = true);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
@@ -48,10 +53,27 @@ class AtomicFile {
 
  private:
   [[noreturn]] void fail(const std::string& why);
+  // Removes the temporary and the folders this object created (when empty), then release().
+  void discard();
+  // Takes the temporary out of the registry of live ones; the object is done.
+  void release();
   std::filesystem::path target_, temp_;
   std::FILE* f_ = nullptr;
-  bool committed_ = false;
+  bool done_ = false;         // committed, or discarded after a failure
+  int slot_ = -1;             // index in the registry of live temporaries; -1: not registered
+  std::size_t keep_len_ = 0;  // folders of temp_ longer than this prefix were created here
+  bool created_dirs_ = false;
 };
+
+// Installs handlers for SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGABRT, SIGSEGV and SIGBUS that
+// remove every live temporary (and the folders made for it), then die of the same signal. A
+// signal whose disposition is not the default (ignored under nohup, a sanitizer's) is left
+// alone; a handler installed later (train's SIGINT checkpoint) wins while it is installed.
+void remove_temporaries_on_signals();
+
+// Removes the temporaries of `target` (".NAME.tmp<pid>-<n>" beside it) whose process no
+// longer runs: what a SIGKILL leaves. Returns how many it removed.
+int remove_stale_temporaries(const std::filesystem::path& target);
 
 // Writes `bytes` to `path` atomically.
 void write_file_atomic(const std::filesystem::path& path, std::string_view bytes);

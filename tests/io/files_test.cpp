@@ -1,9 +1,13 @@
-// NPY files round-trip and atomic writes leave no temporary behind.
+// NPY files round-trip and atomic writes leave no temporary behind: not on success, not on an
+// abandoned write, not on a signal, and not after a SIGKILL once the target is written again.
 #include "io/npy.h"
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <unistd.h>
 
@@ -53,9 +57,97 @@ TEST(AtomicWrite, LeavesOnlyTheFinalFile) {
   int files = 0;
   for (auto& e : fs::directory_iterator(d)) files += e.is_regular_file();
   EXPECT_EQ(files, 1);
-  EXPECT_THROW(write_file_atomic(d / "no_such_dir" / "x.txt", "x"), FileError);
+  std::ofstream(d / "afile") << "x";
+  EXPECT_THROW(write_file_atomic(d / "afile" / "x.txt", "x"), FileError);
   fs::remove_all(d);
 }
+
+int entries(const fs::path& dir) {
+  int n = 0;
+  for ([[maybe_unused]] auto& e : fs::directory_iterator(dir)) ++n;
+  return n;
+}
+
+TEST(AtomicWrite, MakesMissingFoldersOnlyForAFileWrittenIntoThem) {
+  const fs::path d = temp_dir();
+  write_file_atomic(d / "a" / "b" / "x.txt", "x");
+  EXPECT_EQ(read_file(d / "a" / "b" / "x.txt"), "x");
+  {
+    AtomicFile f(d / "c" / "d" / "y.txt");
+    f.write("abandoned");
+    EXPECT_TRUE(fs::exists(f.temp_path()));
+  }
+  EXPECT_FALSE(fs::exists(d / "c")) << "an abandoned write left the folders made for it";
+  {
+    AtomicFile f(d / "a" / "e" / "z.txt");  // a/ was there: only e/ goes
+  }
+  EXPECT_TRUE(fs::is_directory(d / "a" / "b"));
+  EXPECT_FALSE(fs::exists(d / "a" / "e"));
+  EXPECT_EQ(entries(d), 1);  // a/
+  fs::remove_all(d);
+}
+
+// A process id that no process has: a child that has exited and been reaped.
+pid_t dead_pid() {
+  const pid_t pid = ::fork();
+  if (pid == 0) ::_exit(0);
+  ::waitpid(pid, nullptr, 0);
+  return pid;
+}
+
+TEST(AtomicWrite, TheNextWriteRemovesTemporariesOfDeadProcesses) {
+  const fs::path d = temp_dir();
+  const std::string dead = std::to_string(dead_pid()), live = std::to_string(::getppid()),
+                    self = std::to_string(::getpid());
+  for (const std::string& name : {".x.txt.tmp" + dead + "-3", ".x.txt.tmp" + live + "-0", ".x.txt.tmp" + self + "-999",
+                                  ".other.txt.tmp" + dead + "-0", ".x.txt.tmp" + dead + "-3b", "x.txt.tmp" + dead + "-1"})
+    std::ofstream(d / name) << "left by a killed writer";
+  write_file_atomic(d / "x.txt", "x");
+  // Gone: the dead process's, and one with this process's id that this process does not own
+  // (an earlier process had the id). Kept: a live process's, another target's, other names.
+  EXPECT_FALSE(fs::exists(d / (".x.txt.tmp" + dead + "-3")));
+  EXPECT_FALSE(fs::exists(d / (".x.txt.tmp" + self + "-999")));
+  EXPECT_TRUE(fs::exists(d / (".x.txt.tmp" + live + "-0")));
+  EXPECT_TRUE(fs::exists(d / (".other.txt.tmp" + dead + "-0")));
+  EXPECT_TRUE(fs::exists(d / (".x.txt.tmp" + dead + "-3b")));
+  EXPECT_TRUE(fs::exists(d / ("x.txt.tmp" + dead + "-1")));
+  // A live temporary of this process is never taken for a stale one.
+  AtomicFile open(d / "y.txt");
+  EXPECT_EQ(remove_stale_temporaries(d / "y.txt"), 0);
+  EXPECT_TRUE(fs::exists(open.temp_path()));
+  fs::remove_all(d);
+}
+
+// A child writes into a folder that did not exist and is stopped by `sig` mid-write: the
+// temporary and the folder made for it are gone, and the child died of the signal.
+void expect_signal_removes_temporary(int sig) {
+  const fs::path d = temp_dir();
+  int ready[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    remove_temporaries_on_signals();
+    AtomicFile f(d / "sub" / "film.mp4");
+    f.write("half a film");
+    if (::write(ready[1], "r", 1) != 1) ::_exit(3);
+    for (;;) ::pause();
+  }
+  char c = 0;
+  ASSERT_EQ(::read(ready[0], &c, 1), 1);
+  EXPECT_EQ(entries(d / "sub"), 1);  // the temporary
+  ::kill(pid, sig);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "the child did not die of signal " << sig;
+  EXPECT_FALSE(fs::exists(d / "sub")) << "signal " << sig << " left the temporary or its folder";
+  ::close(ready[0]);
+  ::close(ready[1]);
+  fs::remove_all(d);
+}
+
+TEST(AtomicWrite, SigintRemovesTheTemporary) { expect_signal_removes_temporary(SIGINT); }
+TEST(AtomicWrite, SigtermRemovesTheTemporary) { expect_signal_removes_temporary(SIGTERM); }
+TEST(AtomicWrite, SighupRemovesTheTemporary) { expect_signal_removes_temporary(SIGHUP); }
 
 TEST(Npy, RejectsGarbage) {
   const fs::path d = temp_dir();
