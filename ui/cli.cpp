@@ -13,11 +13,31 @@ namespace fs = std::filesystem;
 
 void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << std::endl; }
 
-void make_output_dir(const fs::path& dir, const std::string& option) {
+void check_output_dir(const fs::path& dir_given, const std::string& option) {
+  const fs::path dir = dir_given.empty() ? fs::path(".") : dir_given;
   std::error_code ec;
+  // Lexical parents: "a/b/.." must not test a folder that is not on the way to `dir`.
+  fs::path existing = dir;
+  while (!existing.empty() && !fs::exists(existing, ec)) existing = existing.parent_path();
+  if (existing.empty()) existing = ".";
+  if (!fs::is_directory(existing, ec)) {
+    if (existing == dir) throw UsageError(option + ": " + dir.string() + " is not a folder");
+    throw UsageError(option + ": cannot create folder " + dir.string() + ": " + existing.string() + " is not a folder");
+  }
+  if (::access(existing.c_str(), W_OK | X_OK) != 0) {
+    if (existing == dir) throw UsageError(option + ": folder " + dir.string() + " is not writable");
+    throw UsageError(option + ": cannot create folder " + dir.string() + ": " + existing.string() + " is not writable");
+  }
+  if (existing == dir) return;
+  // access() passes for root where mkdir fails (/proc): make the folders to be sure, then
+  // remove them again, deepest first, down to the one that was there.
   fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw UsageError(option + ": cannot create folder " + dir.string() + (ec ? ": " + ec.message() : ""));
-  if (::access(dir.c_str(), W_OK) != 0) throw UsageError(option + ": folder " + dir.string() + " is not writable");
+  const std::string why = ec ? ec.message() : "";
+  for (fs::path p = dir; !p.empty() && p != existing; p = p.parent_path()) {
+    std::error_code rm;
+    fs::remove(p, rm);
+  }
+  if (!why.empty()) throw UsageError(option + ": cannot create folder " + dir.string() + ": " + why);
 }
 
 void write_json(const fs::path& path, const nlohmann::json& j) { write_file_atomic(path, j.dump(2) + "\n"); }

@@ -43,8 +43,11 @@ void add_reproduce_command(CLI::App& app, Action& action);
 // Prints one JSON object on stdout (the only thing --json prints there).
 void print_json(const nlohmann::json& j);
 
-// Creates `dir` (and parents) for results; throws UsageError naming `option` when it cannot.
-void make_output_dir(const std::filesystem::path& dir, const std::string& option = "--out");
+// Checks that results can go to folder `dir`: it is a writable folder, or the nearest folder
+// above it that exists is one (so it can be made). Creates nothing: the first file written
+// into it makes it (AtomicFile), so input refused later leaves no empty folder. Throws
+// UsageError naming `option`.
+void check_output_dir(const std::filesystem::path& dir, const std::string& option = "--out");
 
 // Writes a JSON document atomically, pretty-printed.
 void write_json(const std::filesystem::path& path, const nlohmann::json& j);

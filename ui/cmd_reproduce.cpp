@@ -49,7 +49,7 @@ int run_reproduce(const ReproduceArgs& a) {
   o.quick = a.quick;
   o.seed = a.seed;
   o.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  make_output_dir(o.out);
+  check_output_dir(o.out);
   RenderSession gl;
   std::string report = "# Reproduction of \"Learning to crawl\"" + std::string(o.quick ? " (quick run)" : "") + "\n\n";
   CsvWriter timings({"figure", "seconds"});

@@ -39,7 +39,7 @@ int run_simulate(const SimulateOptions& o) {
   if (auto err = validate(failures, p.suckers); !err.empty())
     throw UsageError((o.fail >= 0 ? "--fail: " : "--fail-sucker: ") + err);
   auto policy = make_policy_arg(o.policy, p, "--policy");
-  if (!o.out.empty()) make_output_dir(o.out);
+  if (!o.out.empty()) check_output_dir(o.out);
 
   Recorder recorder(p.suckers, spring_count(p));
   EvalOptions eo;

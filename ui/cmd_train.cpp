@@ -1,6 +1,7 @@
 // `crawlerlab train`: learn a policy with one architecture and the protocol of MODEL.md
 // section 6, writing a resumable run folder. Parsing and composition only; the protocol is
 // learning/trainer.h.
+#include <algorithm>
 #include <csignal>
 #include <chrono>
 #include <cmath>
@@ -9,7 +10,9 @@
 #include <memory>
 #include <optional>
 #include <unistd.h>
+#include <vector>
 
+#include "engine/crawler.h"
 #include "io/atomic_file.h"
 #include "learning/trainer.h"
 #include "store/config_toml.h"
@@ -74,8 +77,40 @@ std::string format_duration(double s) {
   return buf;
 }
 
+// What a new run adds to its folder, so that a run that fails (a numerical instability, a
+// full disk before the first checkpoint) can take it away again: a folder this command made
+// goes entirely, an existing one keeps the entries it had.
+class FreshRunFiles {
+ public:
+  explicit FreshRunFiles(const fs::path& dir) : dir_(dir) {
+    std::error_code ec;
+    top_ = dir;
+    while (!top_.empty() && !fs::exists(top_, ec)) top_ = top_.parent_path();
+    if (top_ != dir) return;  // made by this run
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) before_.push_back(it->path().filename());
+  }
+  // Removes what this run wrote; the folders it made too.
+  void discard() const {
+    std::error_code ec;
+    if (top_ != dir_) {
+      fs::remove_all(dir_, ec);
+      for (fs::path p = dir_.parent_path(); !p.empty() && p != top_; p = p.parent_path()) fs::remove(p, ec);
+      return;
+    }
+    std::vector<fs::path> added;
+    for (fs::directory_iterator it(dir_, ec), end; !ec && it != end; it.increment(ec))
+      if (std::find(before_.begin(), before_.end(), it->path().filename()) == before_.end()) added.push_back(it->path());
+    for (const auto& p : added) fs::remove_all(p, ec);
+  }
+
+ private:
+  fs::path dir_, top_;
+  std::vector<fs::path> before_;
+};
+
 int run_train(const TrainOptions& o) {
   std::optional<RunFolder> folder;
+  std::optional<FreshRunFiles> fresh;  // a new run, not a resumed one
   std::unique_ptr<Trainer> trainer;
   if (!o.resume.empty()) {
     // Everything comes from the run folder; only --json may accompany --resume.
@@ -94,7 +129,14 @@ int run_train(const TrainOptions& o) {
   } else {
     const TrainParams p = params_from_options(o);
     // Everything is validated before the folder is made: bad input leaves nothing behind.
-    folder = RunFolder::create(o.out.empty() ? fs::path("runs") / run_name(p) : fs::path(o.out), p);
+    const fs::path dir = o.out.empty() ? fs::path("runs") / run_name(p) : fs::path(o.out);
+    fresh.emplace(dir);
+    try {
+      folder = RunFolder::create(dir, p);
+    } catch (...) {
+      fresh->discard();  // a folder made but config.toml not written (a full disk)
+      throw;
+    }
     trainer = std::make_unique<Trainer>(p);
   }
   const TrainParams& p = folder->params();
@@ -122,8 +164,14 @@ int run_train(const TrainOptions& o) {
   TrainStatus status;
   try {
     status = folder->train(*trainer, hooks);
+  } catch (const NumericalInstability&) {
+    // The same configuration fails the same way on every resume: nothing worth keeping.
+    std::signal(SIGINT, previous);
+    if (fresh) fresh->discard();
+    throw;
   } catch (...) {
     std::signal(SIGINT, previous);
+    if (fresh && !folder->has_checkpoint()) fresh->discard();  // nothing to resume
     throw;
   }
   std::signal(SIGINT, previous);

@@ -28,6 +28,8 @@ void add_unavailable_command(CLI::App& app, crawlerlab::cli::Action& action, con
 
 int main(int argc, char** argv) {
   using namespace crawlerlab::cli;
+  // Ctrl-C, kill or a crash while a file is being written removes its temporary.
+  crawlerlab::remove_temporaries_on_signals();
   CLI::App app{"CrawlerLab: a lab for crawlers that learn to move (suckers, springs, a CPG wave, Q-learning)."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "crawlerlab 0.1.0");

@@ -52,7 +52,7 @@ void prepare_output_file(const std::filesystem::path& out, const std::string& op
   if (out.empty()) throw UsageError(option + ": an output file is required");
   if (out.extension() != extension) throw UsageError(option + ": expected a " + extension + " file (got " + out.string() + ")");
   if (std::filesystem::is_directory(out)) throw UsageError(option + ": " + out.string() + " is a folder");
-  make_output_dir(out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path(), option);
+  check_output_dir(out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path(), option);
 }
 
 }  // namespace crawlerlab::cli

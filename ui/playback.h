@@ -59,8 +59,9 @@ namespace crawlerlab::cli {
 // Adds --policy, --run, --suckers, --wavelength, --seed and --fail-sucker to `sub`, filling `spec`.
 void add_playback_options(CLI::App* sub, PlaybackSpec& spec);
 
-// Creates the folder of output file `out` and checks that it is writable; throws UsageError
-// naming `option` (so a bad path fails before any rendering).
+// Checks that output file `out` can be written (its folder exists writable or can be made;
+// made only when the file is written); throws UsageError naming `option` (so a bad path fails
+// before any rendering).
 void prepare_output_file(const std::filesystem::path& out, const std::string& option, const std::string& extension);
 
 }  // namespace crawlerlab::cli

@@ -207,7 +207,7 @@ std::string periodicity_importance(const fs::path& dir, RenderSession& gl, const
 
 void reproduce_appendix(const ReproduceOptions& o, RenderSession& gl) {
   const fs::path dir = o.out / "appendix";
-  make_output_dir(dir);
+  check_output_dir(dir);
   Progress progress;
   std::string report = "## Appendix\n\n";
   progress.done("appendix: periodic crawler vs theory");

@@ -49,7 +49,7 @@ LinePlot curve_plot(const RunResult& run, const Fig2Curve& curve) {
 
 void reproduce_fig2(const ReproduceOptions& o, RenderSession& gl) {
   const fs::path dir = o.out / "fig2";
-  make_output_dir(dir);
+  check_output_dir(dir);
   const auto runs = ensure_runs(ns12_specs(o.quick), o);
   Progress progress;
   progress.done("fig2: learning curves");

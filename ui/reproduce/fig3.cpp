@@ -56,7 +56,7 @@ std::vector<ArchSpec> ns12_specs(bool) {
 
 void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   const fs::path dir = o.out / "fig3";
-  make_output_dir(dir);
+  check_output_dir(dir);
   const auto ns = fig3_suckers(o.quick);
   const auto specs = fig3_specs(o.quick);
   const auto runs = ensure_runs(specs, o);

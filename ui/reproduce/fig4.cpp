@@ -56,7 +56,7 @@ void write_visit_maps(const fs::path& dir, RenderSession& gl, const ArchSpec& a,
 
 void reproduce_fig4(const ReproduceOptions& o, RenderSession& gl) {
   const fs::path dir = o.out / "fig4";
-  make_output_dir(dir);
+  check_output_dir(dir);
   const auto specs = ns12_specs(o.quick);
   const auto runs = ensure_runs(specs, o);
   Progress progress;

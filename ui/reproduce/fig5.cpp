@@ -21,7 +21,7 @@ using render::SeriesStyle;
 
 void reproduce_fig5(const ReproduceOptions& o, RenderSession& gl) {
   const fs::path dir = o.out / "fig5";
-  make_output_dir(dir);
+  check_output_dir(dir);
   const auto runs = ensure_runs(ns12_specs(o.quick), o);
   Progress progress;
   progress.done("fig5: redundancy of the learned policies");

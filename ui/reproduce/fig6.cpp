@@ -45,7 +45,7 @@ void draw_kymograph_png(const fs::path& file, RenderSession& gl, const Recorder&
 
 void reproduce_fig6(const ReproduceOptions& o, RenderSession& gl) {
   const fs::path dir = o.out / "fig6";
-  make_output_dir(dir);
+  check_output_dir(dir);
   const auto runs = ensure_runs(ns12_specs(o.quick), o);
   Progress progress;
   progress.done("fig6: kymographs, spring words, band velocity");

@@ -111,7 +111,7 @@ std::vector<RunResult> ensure_runs(const std::vector<ArchSpec>& specs, const Rep
     if (!err.empty()) throw UsageError("reproduce: " + arch_label(s) + " Ns=" + std::to_string(s.suckers) + ": " + err.message);
   }
   const fs::path root = o.out / "runs";
-  make_output_dir(root);
+  check_output_dir(root);
   Progress progress;
   std::mutex m;
   int finished = 0;
