@@ -10,3 +10,20 @@ crawlerlab_test(cli_tests
   LABELS cli)
 target_compile_definitions(cli_tests PRIVATE CRAWLERLAB_EXE="$<TARGET_FILE:crawlerlab>")
 add_dependencies(cli_tests crawlerlab)
+
+# The bad-input catalogue (data/bad_inputs.tsv) and what failed or signalled commands leave:
+# rows and tests of the commands that draw are skipped in a build without the renderer.
+crawlerlab_test(bad_input_tests
+  SOURCES bad_input_catalogue_test.cpp nothing_left_test.cpp run_cli.cpp
+  LIBS crawlerlab_io
+  LABELS cli)
+target_compile_definitions(bad_input_tests PRIVATE
+  CRAWLERLAB_EXE="$<TARGET_FILE:crawlerlab>"
+  CRAWLERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CRAWLERLAB_BAD_INPUTS_TSV="${CMAKE_CURRENT_SOURCE_DIR}/data/bad_inputs.tsv"
+  CRAWLERLAB_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad_inputs")
+add_dependencies(bad_input_tests crawlerlab)
+
+if(CRAWLERLAB_BUILD_RENDER)
+  target_compile_definitions(bad_input_tests PRIVATE CRAWLERLAB_TEST_WITH_RENDER=1)
+endif()

@@ -1,5 +1,6 @@
 #include "run_cli.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -22,6 +23,34 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 }  // namespace
+
+pid_t spawn_cli(const fs::path& cwd, const std::string& args, const fs::path& log) {
+  std::vector<std::string> argv_s = {CRAWLERLAB_EXE};
+  std::istringstream words(args);
+  for (std::string w; words >> w;) argv_s.push_back(w);
+  std::vector<char*> argv;
+  for (auto& s : argv_s) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    // Only async-signal-safe calls between fork and exec: the test may have threads.
+    if (::chdir(cwd.c_str()) != 0) ::_exit(127);
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      ::dup2(fd, 1);
+      ::dup2(fd, 2);
+    }
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int wait_cli(pid_t pid) {
+  int status = 0;
+  if (::waitpid(pid, &status, 0) != pid) return -1000;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
 
 fs::path fresh_temp_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("crawlerlab_" + name + "_" + std::to_string(::getpid()));

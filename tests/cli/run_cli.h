@@ -1,6 +1,8 @@
 // Runs the crawlerlab executable for end-to-end tests and captures what it prints.
 #pragma once
 
+#include <sys/types.h>
+
 #include <filesystem>
 #include <string>
 
@@ -13,6 +15,13 @@ struct CliResult {
 
 // Runs `crawlerlab ARGS` (args as one shell-quoted string) and returns its exit code and output.
 CliResult run_cli(const std::string& args);
+
+// Starts `crawlerlab ARGS` (split on spaces, no shell) in folder `cwd` with stdout and stderr
+// to `log`, and returns at once: its pid is the process to signal, not a shell's.
+pid_t spawn_cli(const std::filesystem::path& cwd, const std::string& args, const std::filesystem::path& log);
+
+// Waits for a process of spawn_cli(); returns its exit code, or minus the signal that ended it.
+int wait_cli(pid_t pid);
 
 // A fresh empty folder under the system temp folder, removed by the caller.
 std::filesystem::path fresh_temp_dir(const std::string& name);
