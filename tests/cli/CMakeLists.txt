@@ -24,6 +24,22 @@ target_compile_definitions(bad_input_tests PRIVATE
   CRAWLERLAB_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad_inputs")
 add_dependencies(bad_input_tests crawlerlab)
 
+# SIGKILL at several points of train, video and reproduce --quick: complete files or none, and
+# the next run ends with the bytes of an uninterrupted one. Video and reproduce need the
+# renderer (and read PNG and MP4 back with it).
+set(KILL_TEST_LIBS crawlerlab_io nlohmann_json::nlohmann_json)
+if(CRAWLERLAB_BUILD_RENDER)
+  list(APPEND KILL_TEST_LIBS crawlerlab_render PkgConfig::LIBAV)
+endif()
+crawlerlab_test(kill_tests
+  SERIAL
+  SOURCES kill_test.cpp run_cli.cpp
+  LIBS ${KILL_TEST_LIBS}
+  LABELS cli)
+target_compile_definitions(kill_tests PRIVATE CRAWLERLAB_EXE="$<TARGET_FILE:crawlerlab>")
+target_include_directories(kill_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
+add_dependencies(kill_tests crawlerlab)
 if(CRAWLERLAB_BUILD_RENDER)
   target_compile_definitions(bad_input_tests PRIVATE CRAWLERLAB_TEST_WITH_RENDER=1)
+  target_compile_definitions(kill_tests PRIVATE CRAWLERLAB_TEST_WITH_RENDER=1)
 endif()
