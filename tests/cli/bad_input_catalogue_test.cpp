@@ -122,9 +122,11 @@ TEST_P(BadInputCatalogue, ExitsWithItsCodeNamesTheCulpritAndWritesNothing) {
   replace_all(args, "{DATA}", CRAWLERLAB_BAD_INPUTS_DIR);
   replace_all(args, "{SRC}", CRAWLERLAB_SOURCE_DIR);
   replace_all(args, "{TINY}", tiny_training());
-  // A bound on each row: a bad input that runs forever (an unbounded --steps) fails the row
-  // with exit code 124 instead of hanging the suite.
-  const std::string cmd = "cd '" + scratch.string() + "' && LP_NUM_THREADS=1 timeout -k 5 20 " + CRAWLERLAB_EXE + " " +
+  // Bounds on each row: a bad input that runs forever or allocates without end (an unbounded
+  // --steps) fails its row (exit code 124, or 1 on bad_alloc) instead of hanging the suite or
+  // exhausting the machine's memory. 4 GiB of address space is ample for every command.
+  const std::string cmd = "cd '" + scratch.string() + "' && ulimit -v 4194304 && LP_NUM_THREADS=1 timeout -k 5 20 " +
+                          CRAWLERLAB_EXE + " " +
                           args + " >'" + (logs / "out").string() + "' 2>'" + (logs / "err").string() + "' </dev/null";
   const int status = std::system(cmd.c_str());
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
