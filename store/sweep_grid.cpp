@@ -76,11 +76,15 @@ std::string sweep_value_text(const TrainParams& p, std::string_view field) {
   else if (const auto* t = find_field(train_fields(), field)) r = t->ref(q);
   else return "";
   return std::visit(
-      [](auto* m) -> std::string {
-        using T = std::remove_pointer_t<decltype(m)>;
-        if constexpr (std::is_same_v<T, bool>) return *m ? "true" : "false";
-        else if constexpr (std::is_same_v<T, double>) return number_text(*m);
-        else return std::to_string(*m);
+      [](auto m) -> std::string {
+        if constexpr (std::is_same_v<decltype(m), ChoiceRef>) {
+          return std::string(m.name());
+        } else {
+          using T = std::remove_pointer_t<decltype(m)>;
+          if constexpr (std::is_same_v<T, bool>) return *m ? "true" : "false";
+          else if constexpr (std::is_same_v<T, double>) return number_text(*m);
+          else return std::to_string(*m);
+        }
       },
       r);
 }

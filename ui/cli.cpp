@@ -1,5 +1,9 @@
 #include "ui/cli.h"
 
+#include <fcntl.h>
+#include <cerrno>
+#include <cstring>
+
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -13,11 +17,43 @@ namespace fs = std::filesystem;
 
 void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << std::endl; }
 
-void make_output_dir(const fs::path& dir, const std::string& option) {
+void check_output_dir(const fs::path& dir_given, const std::string& option) {
+  const fs::path dir = dir_given.empty() ? fs::path(".") : dir_given;
   std::error_code ec;
+  // Lexical parents: "a/b/.." must not test a folder that is not on the way to `dir`.
+  fs::path existing = dir;
+  while (!existing.empty() && !fs::exists(existing, ec)) existing = existing.parent_path();
+  if (existing.empty()) existing = ".";
+  if (!fs::is_directory(existing, ec)) {
+    if (existing == dir) throw UsageError(option + ": " + dir.string() + " is not a folder");
+    throw UsageError(option + ": cannot create folder " + dir.string() + ": " + existing.string() + " is not a folder");
+  }
+  if (::access(existing.c_str(), W_OK | X_OK) != 0) {
+    if (existing == dir) throw UsageError(option + ": folder " + dir.string() + " is not writable");
+    throw UsageError(option + ": cannot create folder " + dir.string() + ": " + existing.string() + " is not writable");
+  }
+  if (existing == dir) {
+    // access() passes for root where no file can be made (/proc, a read-only mount): make one.
+    const fs::path probe = dir / (".crawlerlab-probe-" + std::to_string(::getpid()));
+    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+    if (fd < 0) {
+      const int err = errno;
+      if (err != EEXIST) throw UsageError(option + ": cannot write into folder " + dir.string() + ": " + std::strerror(err));
+      return;
+    }
+    ::close(fd);
+    ::unlink(probe.c_str());
+    return;
+  }
+  // access() passes for root where mkdir fails (/proc): make the folders to be sure, then
+  // remove them again, deepest first, down to the one that was there.
   fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw UsageError(option + ": cannot create folder " + dir.string() + (ec ? ": " + ec.message() : ""));
-  if (::access(dir.c_str(), W_OK) != 0) throw UsageError(option + ": folder " + dir.string() + " is not writable");
+  const std::string why = ec ? ec.message() : "";
+  for (fs::path p = dir; !p.empty() && p != existing; p = p.parent_path()) {
+    std::error_code rm;
+    fs::remove(p, rm);
+  }
+  if (!why.empty()) throw UsageError(option + ": cannot create folder " + dir.string() + ": " + why);
 }
 
 void write_json(const fs::path& path, const nlohmann::json& j) { write_file_atomic(path, j.dump(2) + "\n"); }
