@@ -85,7 +85,7 @@ void add_reproduce_command(CLI::App& app, Action& action) {
   sub->add_option("--out,-o", a->out, "Output folder (one subfolder per figure)")->required();
   sub->add_flag("--quick", a->quick, "Reduced version (fewer points and seeds) that finishes in minutes");
   sub->add_option("--jobs,-j", a->jobs, "Worker threads for independent runs (default: the core count)");
-  sub->add_option("--seed", a->seed, "Base seed; each run derives its own")->capture_default_str();
+  sub->add_option("--seed", a->seed, "Base seed; each run derives its own")->check(CLI::NonNegativeNumber)->capture_default_str();
   sub->callback([a, &action] { action = [a] { return run_reproduce(*a); }; });
 }
 

@@ -115,7 +115,7 @@ void add_simulate_command(CLI::App& app, Action& action) {
                   "Fixed policy (reference-hive, reference-hive-hat, pulse, semi-random, random, idle) or a policy file")
       ->capture_default_str();
   sub->add_option("--steps", o->steps, "Measured steps after equilibration")->capture_default_str();
-  sub->add_option("--seed", o->seed, "Random seed (random policies, failures)")->capture_default_str();
+  sub->add_option("--seed", o->seed, "Random seed (random policies, failures)")->check(CLI::NonNegativeNumber)->capture_default_str();
   // Every [crawler] field is an option (--suckers, --wavelength, --periodic, --mass, ...).
   add_field_options(sub, crawler_fields(), o->crawler);
   auto* fail = sub->add_option("--fail", o->fail, "Number of random failing suckers, redrawn every step");

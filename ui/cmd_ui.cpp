@@ -131,7 +131,7 @@ void add_ui_command(CLI::App& app, Action& action) {
   cmd->add_option("--centers", o->centers, "Control centres K for cc and cc-hive")->capture_default_str();
   cmd->add_option("--steps-per-episode", o->steps_per_episode, "Training steps per episode (0: the paper's)");
   cmd->add_option("--episode-rate", o->episode_rate, "At most this many training episodes per second (0: no limit)");
-  cmd->add_option("--seed", o->seed, "Seed of training and of random actions")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Seed of training and of random actions")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_flag("--play", o->play, "Start playing at once");
   cmd->add_option("--steps-per-frame", o->steps_per_frame, "Steps per frame while playing")->capture_default_str();
   cmd->add_option("--fail", o->fail, "Random failing suckers, redrawn every step");

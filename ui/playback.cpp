@@ -44,7 +44,7 @@ void add_playback_options(CLI::App* sub, PlaybackSpec& s) {
       ->capture_default_str();
   sub->add_option("--run", s.run, "Training run folder: play its best policy");
   add_field_options_into(sub, crawler_fields(), s.params, {"suckers", "wavelength"});
-  sub->add_option("--seed", s.seed, "Random seed (random policies, failures)")->capture_default_str();
+  sub->add_option("--seed", s.seed, "Random seed (random policies, failures)")->check(CLI::NonNegativeNumber)->capture_default_str();
   sub->add_option("--fail-sucker", s.failures.persistent, "Index of a persistently failing sucker (repeatable)");
 }
 

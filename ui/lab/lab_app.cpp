@@ -64,7 +64,7 @@ class Exporter {
     ui.requests = {};
     try {
       const fs::path dir = ui.out_dir;
-      if (req.view_png || req.kymograph_png || req.toggle_recording || req.save_policy) fs::create_directories(dir);
+      // No folder made here: the atomic writer makes it with the first file it writes.
       if (req.view_png) done(ui, state, "view", write(next_path(dir, "lab-view", "png"), views.crawler_image()));
       if (req.kymograph_png) {
         render::Image k = views.kymograph_figure(state);
