@@ -26,9 +26,10 @@ std::string npy_header(const char* descr, std::span<const std::size_t> shape) {
   return out + dict;
 }
 
-NpyArray read_npy(const fs::path& path) {
-  const std::string bytes = read_file(path);
-  auto bad = [&](const std::string& why) { return FileError(path.string() + ": not a readable NPY file (" + why + ")"); };
+NpyArray read_npy(const fs::path& path) { return parse_npy(read_file(path), path.string()); }
+
+NpyArray parse_npy(std::string_view bytes, const std::string& source) {
+  auto bad = [&](const std::string& why) { return FileError(source + ": not a readable NPY file (" + why + ")"); };
   if (bytes.size() < 10 || bytes.compare(0, 6, "\x93NUMPY") != 0) throw bad("no NPY magic");
   const int major = static_cast<unsigned char>(bytes[6]);
   size_t hlen, start;
@@ -42,7 +43,7 @@ NpyArray read_npy(const fs::path& path) {
     start = 12;
   }
   if (hlen > bytes.size() - start) throw bad("truncated header");
-  const std::string header = bytes.substr(start, hlen);
+  const std::string header(bytes.substr(start, hlen));
   auto value_of = [&](const std::string& key) {
     const auto p = header.find("'" + key + "'");
     if (p == std::string::npos) throw bad("missing " + key);

@@ -7,6 +7,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -47,5 +48,7 @@ void write_npy(const std::filesystem::path& path, std::span<const T> data, std::
 // Reads an NPY file of any of the dtypes above (little-endian, C order); throws FileError
 // naming the file and what is wrong with it.
 NpyArray read_npy(const std::filesystem::path& path);
+// Reads the bytes of an NPY file read from `source` (named in messages); throws FileError as above.
+NpyArray parse_npy(std::string_view bytes, const std::string& source);
 
 }  // namespace crawlerlab

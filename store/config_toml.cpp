@@ -63,11 +63,15 @@ toml::table parse_toml_file(const std::filesystem::path& path, const std::string
   } catch (const FileError& e) {
     throw InputError(option + ": " + e.what());
   }
+  return parse_toml_text(text, path.string(), option);
+}
+
+toml::table parse_toml_text(std::string_view text, const std::string& source, const std::string& option) {
   try {
-    return toml::parse(text, path.string());
+    return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     std::ostringstream ss;
-    ss << option << ": " << path.string() << ":" << e.source().begin.line << ": " << e.description();
+    ss << option << ": " << source << ":" << e.source().begin.line << ": " << e.description();
     throw InputError(ss.str());
   }
 }

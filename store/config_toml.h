@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <string_view>
 #include <toml++/toml.h>
 
 #include "engine/fields.h"
@@ -22,6 +23,8 @@ T toml_value(const toml::node& n, const std::string& name);
 
 // Parses a TOML file; throws InputError "<option>: <file>:<line>: <why>" on syntax errors.
 toml::table parse_toml_file(const std::filesystem::path& path, const std::string& option);
+// Parses TOML text read from `source` (a file name, for messages); throws InputError as above.
+toml::table parse_toml_text(std::string_view text, const std::string& source, const std::string& option);
 // Serialises a table as TOML text.
 std::string toml_text(const toml::table& t);
 

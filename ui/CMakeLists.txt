@@ -1,9 +1,12 @@
 # ui: the crawlerlab executable (CLI commands and the ImGui lab). It composes library pieces;
 # no physics and no learning maths here.
 
+# The command-line pieces that need no GL (options, policy arguments, the video spec parser):
+# a library so that the commands, the tests and fuzz/ share them.
 add_library(crawlerlab_cli STATIC
   cli.cpp
   policy_arg.cpp
+  video_spec.cpp
 )
 target_link_libraries(crawlerlab_cli PUBLIC crawlerlab_store CLI11::CLI11 nlohmann_json::nlohmann_json
                       tomlplusplus::tomlplusplus)
@@ -55,7 +58,6 @@ if(CRAWLERLAB_BUILD_RENDER)
     reproduce/report.cpp
     reproduce/runs.cpp
     playback.cpp
-    video_spec.cpp
   )
   target_link_libraries(crawlerlab PRIVATE crawlerlab_lab crawlerlab_render)
   target_compile_definitions(crawlerlab PRIVATE CRAWLERLAB_WITH_RENDER=1)

@@ -27,6 +27,21 @@ struct VideoOptions {
   CLI::App* sub = nullptr;
 };
 
+// Checks the timing and size fields; throws UsageError naming `prefix + field` (e.g. "--fps").
+void validate_video_spec(const VideoSpec& s, const std::string& prefix) {
+  render::VideoParams vp;
+  vp.width = s.width;
+  vp.height = s.height;
+  vp.fps = s.fps;
+  vp.crf = s.crf;
+  if (auto err = render::validate(vp); !err.empty()) throw UsageError(prefix + err);
+  if (!(s.seconds > 0) || s.seconds > 3600) throw UsageError(prefix + "seconds: must be in (0, 3600]");
+  if (s.steps_per_frame < 1) throw UsageError(prefix + "steps-per-frame: must be a positive integer");
+  if (s.columns < 1) throw UsageError(prefix + "columns: must be a positive integer");
+  if (!(s.strip_time > 0)) throw UsageError(prefix + "strip_time: must be positive");
+  if (s.crawlers.empty()) throw UsageError(prefix + "crawler: at least one [[crawler]] is needed");
+}
+
 bool given(const VideoOptions& o, const char* name) { return o.sub->count(name) > 0; }
 
 VideoSpec resolve(const VideoOptions& o) {

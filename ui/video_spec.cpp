@@ -2,7 +2,6 @@
 
 #include <cstdio>
 
-#include "render/video_sink.h"
 #include "ui/cli.h"
 #include "store/config_toml.h"
 
@@ -45,23 +44,12 @@ void parse_size(const std::string& text, const std::string& option, int& width, 
   height = h;
 }
 
-void validate_video_spec(const VideoSpec& s, const std::string& prefix) {
-  render::VideoParams vp;
-  vp.width = s.width;
-  vp.height = s.height;
-  vp.fps = s.fps;
-  vp.crf = s.crf;
-  if (auto err = render::validate(vp); !err.empty()) throw UsageError(prefix + err);
-  if (!(s.seconds > 0) || s.seconds > 3600) throw UsageError(prefix + "seconds: must be in (0, 3600]");
-  if (s.steps_per_frame < 1) throw UsageError(prefix + "steps-per-frame: must be a positive integer");
-  if (s.columns < 1) throw UsageError(prefix + "columns: must be a positive integer");
-  if (!(s.strip_time > 0)) throw UsageError(prefix + "strip_time: must be positive");
-  if (s.crawlers.empty()) throw UsageError(prefix + "crawler: at least one [[crawler]] is needed");
+VideoSpec parse_video_spec(const std::filesystem::path& path) {
+  return video_spec_from_toml(parse_toml_file(path, path.string()), path.string());
 }
 
-VideoSpec parse_video_spec(const std::filesystem::path& path) {
-  const toml::table t = parse_toml_file(path, path.string());
-  const std::string file = path.string() + ": ";
+VideoSpec video_spec_from_toml(const toml::table& t, const std::string& source) {
+  const std::string file = source + ": ";
   VideoSpec s;
   for (auto&& [key, node] : t) {
     const std::string k(key.str()), name = file + k;

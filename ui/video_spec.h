@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <string>
+#include <toml++/toml.h>
 #include <vector>
 
 #include "ui/playback.h"
@@ -33,11 +34,10 @@ struct VideoSpec {
 
 // Reads a spec; throws UsageError naming the file and field for unknown fields or bad values.
 VideoSpec parse_video_spec(const std::filesystem::path& path);
+// The spec in a parsed TOML document read from `source` (named in messages); throws as above.
+VideoSpec video_spec_from_toml(const toml::table& t, const std::string& source);
 
 // Parses "WxH"; throws UsageError naming `option` when it is not two positive integers.
 void parse_size(const std::string& text, const std::string& option, int& width, int& height);
-
-// Checks the timing and size fields; throws UsageError naming `prefix + field` (e.g. "--fps").
-void validate_video_spec(const VideoSpec& s, const std::string& prefix);
 
 }  // namespace crawlerlab::cli
