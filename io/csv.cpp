@@ -1,7 +1,6 @@
 #include "io/csv.h"
 
 #include <cstdio>
-#include <sstream>
 
 namespace crawlerlab {
 
@@ -60,11 +59,16 @@ CsvWriter& CsvWriter::end_row() {
 }
 
 std::vector<std::string> split_csv_line(const std::string& line, char sep) {
+  // Every separator ends a field, a trailing one too ("a,b," is three fields, the last empty),
+  // so a row with a missing last value is seen as such.
   std::vector<std::string> out;
-  std::string cell;
-  std::istringstream ss(line);
-  while (std::getline(ss, cell, sep)) out.push_back(cell);
-  return out;
+  if (line.empty()) return out;
+  for (std::size_t start = 0;;) {
+    const std::size_t end = line.find(sep, start);
+    out.push_back(line.substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (end == std::string::npos) return out;
+    start = end + 1;
+  }
 }
 
 }  // namespace crawlerlab

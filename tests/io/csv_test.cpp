@@ -28,5 +28,14 @@ TEST(CsvWriter, BuildsRowsFieldByField) {
   EXPECT_EQ(split_csv_line("pulse,0.5,0.25,1").size(), 4u);
 }
 
+// Found writing the csv_line fuzz target: std::getline dropped a trailing empty field, so a row
+// missing its last value ("1,2,") read as a shorter row instead of one with an empty field.
+TEST(SplitCsvLine, KeepsEveryFieldEmptyOnesToo) {
+  EXPECT_EQ(split_csv_line("a,,b,"), (std::vector<std::string>{"a", "", "b", ""}));
+  EXPECT_EQ(split_csv_line(","), (std::vector<std::string>{"", ""}));
+  EXPECT_EQ(split_csv_line("x y", ' '), (std::vector<std::string>{"x", "y"}));
+  EXPECT_TRUE(split_csv_line("").empty());
+}
+
 }  // namespace
 }  // namespace crawlerlab
