@@ -45,6 +45,17 @@ TEST(Npy, ByteVectorRoundTripsWithOneDimension) {
   fs::remove_all(d);
 }
 
+// An empty matrix hands a null data pointer to the writer: under UBSan (the sanitizer build) a
+// null pointer reaching fwrite or memcpy fails this test.
+TEST(Npy, EmptyMatrixRoundTrips) {
+  const fs::path d = temp_dir();
+  write_npy<double>(d / "e.npy", std::span<const double>(), {0, 3});
+  const NpyArray a = read_npy(d / "e.npy");
+  EXPECT_EQ(a.shape, (std::vector<size_t>{0, 3}));
+  EXPECT_TRUE(a.data.empty());
+  fs::remove_all(d);
+}
+
 TEST(AtomicWrite, LeavesOnlyTheFinalFile) {
   const fs::path d = temp_dir();
   write_file_atomic(d / "a.txt", "hello");
