@@ -5,6 +5,7 @@ project(CrawlerLab VERSION 0.1.0 LANGUAGES C CXX)
 option(CRAWLERLAB_BUILD_TESTS  "Build the GoogleTest suites"         ON)
 option(CRAWLERLAB_BUILD_RENDER "Build the OpenGL renderer (OSMesa, libav) and the window" ON)
 option(CRAWLERLAB_NATIVE       "Tune for this CPU (-march=native)"   OFF)
+option(CRAWLERLAB_SANITIZE     "Build every target with ASan + UBSan (its own build folder)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -20,6 +21,15 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
 if(CRAWLERLAB_NATIVE)
   add_compile_options(-march=native)
+endif()
+
+# Sanitizers -------------------------------------------------------------------
+# ASan + UBSan on every target; any UB is fatal so that a test fails on it. -O1 after the build
+# type's flags: the suite stays fast enough to run whole, and the stacks stay readable.
+set(CRAWLERLAB_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+if(CRAWLERLAB_SANITIZE)
+  add_compile_options(-O1 -g1 ${CRAWLERLAB_SANITIZER_FLAGS})
+  add_link_options(${CRAWLERLAB_SANITIZER_FLAGS})
 endif()
 
 # Dependencies (Debian packages, see scripts/install-deps.sh) -----------------
