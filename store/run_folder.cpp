@@ -1,6 +1,8 @@
 #include "store/run_folder.h"
 
 #include <chrono>
+#include <cstdint>
+#include <cmath>
 #include <cstring>
 #include <sstream>
 
@@ -295,7 +297,14 @@ PolicySet RunFolder::read_policies() const {
       throw InputError(csv_path.string() + ":" + std::to_string(row + 2) + ": malformed row");
     if (row >= npy.shape[0]) throw InputError((dir_ / "policies.npy").string() + ": fewer rows than policies.csv");
     std::vector<std::int32_t> flat(cols);
-    for (size_t c = 0; c < cols; ++c) flat[c] = static_cast<std::int32_t>(npy.data[row * cols + c]);
+    for (size_t c = 0; c < cols; ++c) {
+      // An action index, checked before the cast (undefined for 1e300 or NaN; 0.5 would pass as 0).
+      const double v = npy.data[row * cols + c];
+      if (!(v >= 0 && v <= INT32_MAX) || v != std::floor(v))
+        throw InputError((dir_ / "policies.npy").string() + " row " + std::to_string(row) + ": " + format_exact(v) +
+                         " is not an action");
+      flat[c] = static_cast<std::int32_t>(v);
+    }
     try {
       s.policy = unflatten(params_.spec(), flat);
     } catch (const std::invalid_argument& e) {

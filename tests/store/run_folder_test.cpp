@@ -130,6 +130,41 @@ TEST(RunFolder, ReadsBackWhatItWrote) {
   fs::remove_all(dir);
 }
 
+// Writes policies.csv and policies.npy from one input of the policies fuzz target: the CSV, a
+// NUL byte, then the NPY bytes.
+void write_policy_files(const fs::path& dir, const std::string& input) {
+  const size_t nul = input.find('\0');
+  write_file_atomic(dir / "policies.csv", input.substr(0, nul));
+  write_file_atomic(dir / "policies.npy", input.substr(nul + 1));
+}
+
+// Found by fuzz_policies: a policies.npy of doubles cast 1e300 to int (undefined behaviour,
+// which clang's UBSan reports; GCC's leaves float casts out) and read 0.5 as action 0, which
+// fails here in any build. Both are refused, naming the file.
+TEST(RunFolder, ReadPoliciesRefusesValuesThatAreNotActions) {
+  TrainParams p;
+  p.crawler.suckers = 4;
+  const fs::path dir = fresh_dir("bad_policies");
+  const RunFolder run = RunFolder::create(dir, resolve(p));
+  const std::string input = read_file("tests/store/data/policies_huge_double.bin");
+  write_policy_files(dir, input);
+  try {
+    (void)run.read_policies();
+    FAIL() << "1e300 read as an action";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("policies.npy row 0"), std::string::npos) << e.what();
+  }
+  // The same file with 0.5 in place of 1e300 (the first value of the matrix).
+  const double big = 1e300, v = 0.5;
+  std::string half = input;
+  const size_t at = half.find(std::string(reinterpret_cast<const char*>(&big), sizeof big));
+  ASSERT_NE(at, std::string::npos);
+  half.replace(at, sizeof v, reinterpret_cast<const char*>(&v), sizeof v);
+  write_policy_files(dir, half);
+  EXPECT_THROW((void)run.read_policies(), InputError) << "0.5 read as action 0";
+  fs::remove_all(dir);
+}
+
 TEST(RunFolder, OpenNamesWhatIsMissing) {
   const fs::path dir = fresh_dir("missing");
   try {
