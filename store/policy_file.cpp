@@ -1,5 +1,7 @@
 #include "store/policy_file.h"
 
+#include <climits>
+#include <cstdint>
 #include <set>
 
 #include "io/atomic_file.h"
@@ -99,13 +101,18 @@ PolicyFile parse_policy_json(const json& j, const std::string& where) {
   PolicyFile f;
   GreedyPolicy& p = f.policy;
   p.spec.kind = *kind;
-  const json& ns = field("suckers");
-  if (!ns.is_number_integer()) throw InputError(where + ".suckers: expected an integer");
-  p.spec.suckers = ns.get<int>();
+  // No silent truncation: get<int>() would read 4294967308 suckers as 12.
+  auto int_field = [&](const char* name) {
+    const json& v = field(name);
+    if (!v.is_number_integer()) throw InputError(where + "." + name + ": expected an integer");
+    const bool fits = v.is_number_unsigned() ? v.get<std::uint64_t>() <= INT_MAX
+                                             : v.get<std::int64_t>() >= INT_MIN && v.get<std::int64_t>() <= INT_MAX;
+    if (!fits) throw InputError(where + "." + name + ": " + v.dump() + " is out of range");
+    return v.get<int>();
+  };
+  p.spec.suckers = int_field("suckers");
   if (has_centers(*kind)) {
-    const json& k = field("centers");
-    if (!k.is_number_integer()) throw InputError(where + ".centers: expected an integer");
-    p.spec.centers = k.get<int>();
+    p.spec.centers = int_field("centers");
   } else {
     p.spec.centers = 0;
   }

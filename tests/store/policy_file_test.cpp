@@ -135,6 +135,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadDocument{"WrongVersion", kHive5, [](json& j) { j["version"] = 2; }, "version"},
         BadDocument{"UnknownArch", kHive5, [](json& j) { j["arch"] = "swarm"; }, "arch"},
         BadDocument{"SuckersNotAnInteger", kHive5, [](json& j) { j["suckers"] = "five"; }, "suckers"},
+        // 2^32 + 5 and 2^32 + 2: read as int they were 5 suckers and 2 centres, and accepted.
+        BadDocument{"SuckersOutOfRange", kHive5, [](json& j) { j["suckers"] = 4294967301LL; }, "suckers"},
+        BadDocument{"CentresOutOfRange", kCc6, [](json& j) { j["centers"] = 4294967298LL; }, "centers"},
         BadDocument{"MissingTables", kHive5, [](json& j) { j.erase("tables"); }, "tables"},
         BadDocument{"TooFewTables", kCc6, [](json& j) { j["tables"].erase(1); }, "tables"},
         BadDocument{"SuckersForOtherTables", kDistributed5,
