@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the dependencies, builds CrawlerLab and runs the whole test suite (CTest, under a
 # virtual X display for the window tests). This is the README's test command and CI's.
+# Stages: the build without the renderer, the fuzz targets (scripts/fuzz.sh), the whole suite
+# under ASan + UBSan, then the Release build, last, so the log ends with CTest's summary.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh >/tmp/crawlerlab-install.log 2>&1 || { cat /tmp/crawlerlab-install.log; exit 1; }
@@ -9,6 +11,17 @@ bash scripts/install-deps.sh >/tmp/crawlerlab-install.log 2>&1 || { cat /tmp/cra
 cmake -S . -B build-norender -DCMAKE_BUILD_TYPE=Release -DCRAWLERLAB_BUILD_RENDER=OFF
 cmake --build build-norender -j"$(nproc)"
 (cd build-norender && env -u DISPLAY ctest --output-on-failure --no-label-summary -j"$(nproc)")
+# Every parser fuzzed for a bounded time; any crash fails the run.
+FUZZ_SECONDS="${FUZZ_SECONDS:-30}" bash scripts/fuzz.sh
+# The whole suite built with ASan + UBSan: any memory error, UB or leak (third-party leaks
+# aside: tests/sanitizers/lsan.supp) fails its test, and the binary the CLI tests run too.
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCRAWLERLAB_SANITIZE=ON
+cmake --build build-asan -j"$(nproc)"
+(cd build-asan &&
+  ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:strict_string_checks=1 \
+  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+  LSAN_OPTIONS="suppressions=$PWD/../tests/sanitizers/lsan.supp:print_suppressions=0" \
+  xvfb-run -a ctest --output-on-failure --no-label-summary -j"$(nproc)")
 # Then the full build.
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
