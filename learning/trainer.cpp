@@ -188,7 +188,8 @@ void Trainer::load(BinaryReader& r) {
   learning_seconds_ = r.get<double>();
   if (attempt_ < 1 || attempt_ > p_.max_attempts || episode_ < 0 ||
       episode_ > (phase_ == TrainPhase::training ? p_.max_episodes : p_.exploration_episodes) ||
-      steps_per_episode_ < 1 || learning_steps_ < 0)
+      steps_per_episode_ < 1 || learning_steps_ < 0 ||
+      steps_per_episode_ != p_.steps_per_episode + (attempt_ - 1) * p_.retry_extra_steps)  // else a retry overflows
     r.fail("corrupt checkpoint (counters out of range)");
   std::uint64_t s[4];
   for (auto& v : s) v = r.get<std::uint64_t>();

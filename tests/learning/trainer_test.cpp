@@ -4,6 +4,13 @@
 
 #include "tests/learning/short_protocol.h"
 
+#include <climits>
+#include <filesystem>
+#include <string>
+#include <unistd.h>
+
+#include "io/atomic_file.h"
+#include "io/binary.h"
 #include "learning/evaluation.h"
 #include "learning/fixed_policies.h"
 #include "learning/trainer.h"
@@ -98,6 +105,33 @@ TEST(Trainer, AdvancesOneEpisodeAtATimeAndReportsTheEnd) {
   const EpisodeReport after = t.advance();  // done: nothing more happens
   EXPECT_EQ(after.row, nullptr);
   EXPECT_EQ(static_cast<int>(t.curve().size()), episodes);
+}
+
+// A checkpoint's steps per episode is what its attempt gives: a corrupt LLONG_MAX is refused,
+// where it used to load and overflow (undefined) on the next retry's added steps.
+TEST(Trainer, LoadRefusesStepsPerEpisodeItsAttemptCannotHave) {
+  const TrainParams p = short_params(ArchKind::hive, 5, 0);
+  Trainer t(p);
+  t.advance();
+  BinaryWriter w;
+  const auto tables = t.save(w);
+  std::string bytes = w.bytes();
+  for (const auto& q : tables) bytes.append(reinterpret_cast<const char*>(q.data()), q.size() * sizeof(double));
+  const auto path = std::filesystem::temp_directory_path() / ("crawlerlab_trainer_test_" + std::to_string(::getpid()));
+  write_file_atomic(path, bytes);
+  {
+    Trainer back(p);
+    BinaryReader r(path);
+    EXPECT_NO_THROW(back.load(r)) << "the checkpoint as saved loads";
+  }
+  // save() writes phase, attempt, episode and converged episode (ints), then steps per episode.
+  const long long huge = LLONG_MAX;
+  bytes.replace(4 * sizeof(int), sizeof huge, reinterpret_cast<const char*>(&huge), sizeof huge);
+  write_file_atomic(path, bytes);
+  Trainer back(p);
+  BinaryReader r(path);
+  EXPECT_THROW(back.load(r), FileError);
+  std::filesystem::remove(path);
 }
 
 }  // namespace
