@@ -2,7 +2,8 @@
  * program only creates, makes current and destroys one OSMesa context, as render/gl_context.cpp
  * does, and LSan reports the same leak. Not built by CMake; run it by hand:
  *   gcc -fsanitize=address -g tests/sanitizers/osmesa_leak_probe.c $(pkg-config --cflags --libs osmesa) -o /tmp/probe
- *   /tmp/probe    (exits 1 with "Direct leak ... in OSMesaMakeCurrent"; lsan.supp silences it) */
+ *   /tmp/probe    exits 1: "480 byte(s) leaked in 5 allocation(s)", from libOSMesa and
+ *                 OSMesaMakeCurrent; LSAN_OPTIONS=suppressions=tests/sanitizers/lsan.supp: exits 0 */
 #include <GL/osmesa.h>
 #include <stddef.h>
 
