@@ -6,6 +6,8 @@ option(CRAWLERLAB_BUILD_TESTS  "Build the GoogleTest suites"         ON)
 option(CRAWLERLAB_BUILD_RENDER "Build the OpenGL renderer (OSMesa, libav) and the window" ON)
 option(CRAWLERLAB_NATIVE       "Tune for this CPU (-march=native)"   OFF)
 option(CRAWLERLAB_MPI          "crawlerlab sweep over MPI, when an MPI is found" ON)
+option(CRAWLERLAB_SANITIZE     "Build every target with ASan + UBSan (its own build folder)" OFF)
+option(CRAWLERLAB_FUZZ         "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -21,6 +23,24 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
 if(CRAWLERLAB_NATIVE)
   add_compile_options(-march=native)
+endif()
+
+# Sanitizers -------------------------------------------------------------------
+# ASan + UBSan on every target; any UB is fatal so that a test fails on it. -O1 after the build
+# type's flags: the suite stays fast enough to run whole, and the stacks stay readable.
+set(CRAWLERLAB_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+if(CRAWLERLAB_SANITIZE)
+  add_compile_options(-O1 -g1 ${CRAWLERLAB_SANITIZER_FLAGS})
+  add_link_options(${CRAWLERLAB_SANITIZER_FLAGS})
+endif()
+# Fuzzing: every library gets libFuzzer's coverage instrumentation and the sanitizers; only the
+# fuzz/ executables link libFuzzer's main (-fsanitize=fuzzer, in fuzz/CMakeLists.txt).
+if(CRAWLERLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CRAWLERLAB_FUZZ needs clang (configure with CC=clang CXX=clang++)")
+  endif()
+  add_compile_options(-O1 -g1 -fsanitize=fuzzer-no-link ${CRAWLERLAB_SANITIZER_FLAGS})
+  add_link_options(${CRAWLERLAB_SANITIZER_FLAGS})
 endif()
 
 # Dependencies (Debian packages, see scripts/install-deps.sh) -----------------
@@ -55,4 +75,7 @@ add_subdirectory(ui)
 if(CRAWLERLAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(CRAWLERLAB_FUZZ)
+  add_subdirectory(fuzz)
 endif()
