@@ -32,6 +32,8 @@ set(CRAWLERLAB_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recove
 if(CRAWLERLAB_SANITIZE)
   add_compile_options(-O1 -g1 ${CRAWLERLAB_SANITIZER_FLAGS})
   add_link_options(${CRAWLERLAB_SANITIZER_FLAGS})
+  # Tests that bound a child's address space must not: ASan reserves terabytes for its shadow.
+  add_compile_definitions(CRAWLERLAB_SANITIZED=1)
 endif()
 # Fuzzing: every library gets libFuzzer's coverage instrumentation and the sanitizers; only the
 # fuzz/ executables link libFuzzer's main (-fsanitize=fuzzer, in fuzz/CMakeLists.txt).

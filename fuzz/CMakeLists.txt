@@ -18,3 +18,5 @@ crawlerlab_fuzzer(npy            SOURCES npy_fuzz.cpp            LIBS crawlerlab
 crawlerlab_fuzzer(csv_line       SOURCES csv_line_fuzz.cpp       LIBS crawlerlab_io)
 crawlerlab_fuzzer(learning_curve SOURCES learning_curve_fuzz.cpp run_folder_fixture.cpp LIBS crawlerlab_store)
 crawlerlab_fuzzer(policies       SOURCES policies_fuzz.cpp       run_folder_fixture.cpp LIBS crawlerlab_store)
+crawlerlab_fuzzer(checkpoint     SOURCES checkpoint_fuzz.cpp     run_folder_fixture.cpp LIBS crawlerlab_store)
+crawlerlab_fuzzer(sweep_grid     SOURCES sweep_grid_fuzz.cpp     LIBS crawlerlab_store)

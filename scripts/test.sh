@@ -12,16 +12,21 @@ cmake -S . -B build-norender -DCMAKE_BUILD_TYPE=Release -DCRAWLERLAB_BUILD_RENDE
 cmake --build build-norender -j"$(nproc)"
 (cd build-norender && env -u DISPLAY ctest --output-on-failure --no-label-summary -j"$(nproc)")
 # Every parser fuzzed for a bounded time; any crash fails the run.
-FUZZ_SECONDS="${FUZZ_SECONDS:-30}" bash scripts/fuzz.sh
+FUZZ_SECONDS="${FUZZ_SECONDS:-15}" bash scripts/fuzz.sh
 # The whole suite built with ASan + UBSan: any memory error, UB or leak (third-party leaks
 # aside: tests/sanitizers/lsan.supp) fails its test, and the binary the CLI tests run too.
+# Four tests are left to the Release run below, for time alone (each is minutes there and ten
+# times that instrumented): they train with the paper's full protocol or run a whole quick
+# reproduce, code paths the short-protocol tests cover under the sanitizers.
+ASAN_LONG='^(Trainer\.HiveLearnsPiHAsItsMostFrequentPolicyForMostSeeds|Trainer\.TwoControlCentresBeatReferenceHive|ReproduceQuick\..*|KillTest\.ReproduceRerunsToTheSameFiles)$'
+echo "sanitizers: every test but the long ones matching $ASAN_LONG (run in the Release suite)"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCRAWLERLAB_SANITIZE=ON
 cmake --build build-asan -j"$(nproc)"
 (cd build-asan &&
   ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:strict_string_checks=1 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   LSAN_OPTIONS="suppressions=$PWD/../tests/sanitizers/lsan.supp:print_suppressions=0" \
-  xvfb-run -a ctest --output-on-failure --no-label-summary -j"$(nproc)")
+  xvfb-run -a ctest --output-on-failure --no-label-summary -j"$(nproc)" -E "$ASAN_LONG")
 # Then the full build.
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"

@@ -125,7 +125,14 @@ TEST_P(BadInputCatalogue, ExitsWithItsCodeNamesTheCulpritAndWritesNothing) {
   // Bounds on each row: a bad input that runs forever or allocates without end (an unbounded
   // --steps) fails its row (exit code 124, or 1 on bad_alloc) instead of hanging the suite or
   // exhausting the machine's memory. 4 GiB of address space is ample for every command.
-  const std::string cmd = "cd '" + scratch.string() + "' && ulimit -v 4194304 && LP_NUM_THREADS=1 timeout -k 5 20 " +
+#ifdef CRAWLERLAB_SANITIZED
+  // Under ASan (which reserves terabytes of address space for its shadow) no address-space
+  // bound, and a longer clock: the instrumented binary is several times slower.
+  const std::string limits = "LP_NUM_THREADS=1 timeout -k 5 90 ";
+#else
+  const std::string limits = "ulimit -v 4194304 && LP_NUM_THREADS=1 timeout -k 5 20 ";
+#endif
+  const std::string cmd = "cd '" + scratch.string() + "' && " + limits +
                           CRAWLERLAB_EXE + " " +
                           args + " >'" + (logs / "out").string() + "' 2>'" + (logs / "err").string() + "' </dev/null";
   const int status = std::system(cmd.c_str());
