@@ -110,7 +110,7 @@ TEST(NothingLeft, SigintDuringVideoRemovesItsTemporary) { expect_signal_cleans_u
 // SIGINT during train still means: checkpoint, exit 130, and --resume finishes the run.
 TEST(NothingLeft, SigintDuringTrainStillCheckpoints) {
   const fs::path d = fresh_temp_dir("left_train_sigint");
-  const std::string extra = "--steps-per-episode 1000 --max-episodes 3000 --schedule-episodes 2900 --plateau-start 2900";
+  const std::string extra = "--steps-per-episode 20000 --max-episodes 3000 --schedule-episodes 2900 --plateau-start 2900";
   const pid_t pid = spawn_cli(d, "train --arch hive --suckers 5" + tiny_training(extra) + " " + extra + " --out run",
                               d.parent_path() / (d.filename().string() + ".log"));
   std::this_thread::sleep_for(std::chrono::milliseconds(500));

@@ -16,13 +16,7 @@
 #include "learning/plateau.h"
 #include "learning/trainer.h"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <filesystem>
-
-#include "io/atomic_file.h"
-#include "io/binary.h"
 
 namespace crawlerlab {
 namespace {
@@ -253,6 +247,8 @@ TEST(Trainer, SavedInsideAnEpisodeLoadsAndFinishesBitForBit) {
     const auto a = whole.learner().tables()[k].values(), b = second.learner().tables()[k].values();
     EXPECT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end())) << "table " << k;
   }
+}
+
 // A checkpoint's steps per episode is what its attempt gives: a corrupt LLONG_MAX is refused,
 // where it used to load and overflow (undefined) on the next retry's added steps.
 TEST(Trainer, LoadRefusesStepsPerEpisodeItsAttemptCannotHave) {
