@@ -1,6 +1,6 @@
 // `crawlerlab sweep` through the binary: the same tiny grid run four ways (--jobs 1, --jobs 2,
 // mpirun -np 2, two shards then merge) gives byte-identical summaries and policies; a sweep
-// killed mid-run and run again ends with the same results and no temporaries; two sweeps at
+// killed at five points in turn and run again ends with the same results and no temporaries; two sweeps at
 // once never train a run twice; a failing run is recorded and the others go on; bad grids
 // exit 2 naming the field and write nothing.
 #include <gtest/gtest.h>
@@ -36,7 +36,7 @@ const char* const kTinyGrid = "[sweep]\narch = [\"hive\", \"distributed\"]\nsuck
 
 // Runs of about half a second that checkpoint at every episode: a kill lands mid-run.
 const char* const kSlowGrid =
-    "[sweep]\narch = [\"hive\", \"distributed\"]\nsuckers = [5, 6, 7]\n"
+    "[sweep]\narch = [\"hive\", \"distributed\"]\nsuckers = [5, 6, 7, 8]\n"
     "[training]\nsteps_per_episode = 2560\nschedule_episodes = 40\nplateau_start = 40\nmax_episodes = 60\n"
     "max_attempts = 1\nexploration_episodes = 10\nexploration_steps = 2560\neval_steps = 2000\nbest_count = 3\n"
     "checkpoint_seconds = 0\n";
@@ -223,23 +223,28 @@ TEST_F(SweepCli, KilledMidRunThenRerunGivesTheSameResultsAndNoTemporaries) {
   CliResult r = run_cli("sweep " + grid.string() + " --out " + ref.string() + " --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
-  const pid_t pid = spawn({"sweep", grid.string(), "--out", killed.string(), "--jobs", "2"}, root_ / "killed.log");
+  // Five kills in turn, each of the invocation that resumed the last: the first mid-run before
+  // any run is complete, each later one once more runs are complete than at the kill before.
+  const int runs = 8;
   int complete = 0;
-  bool checkpoint = false;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  // Kill once some runs are complete and another has a checkpoint: several points in flight.
-  while (std::chrono::steady_clock::now() < deadline) {
+  for (int kill = 0; kill < 5; ++kill) {
+    const int before = complete;
+    const pid_t pid = spawn({"sweep", grid.string(), "--out", killed.string(), "--jobs", "2"}, root_ / "killed.log");
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    bool reached = false;
+    while (!reached && std::chrono::steady_clock::now() < deadline) {
+      complete = count_files(killed / "runs", "summary.json");
+      reached = kill == 0 ? count_files(killed / "runs", "checkpoint.bin") > 0 : complete > before;
+      if (!reached) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    ::kill(pid, SIGKILL);
+    wait_exit(pid);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // its children die with it (PR_SET_PDEATHSIG)
+    ASSERT_TRUE(reached) << "kill " << kill << ": " << slurp(root_ / "killed.log");
     complete = count_files(killed / "runs", "summary.json");
-    checkpoint = count_files(killed / "runs", "checkpoint.bin") > 0;
-    if (complete >= 2 && checkpoint) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_LT(complete, runs) << "kill " << kill << " came too late to test anything";
+    EXPECT_FALSE(fs::exists(killed / "summary.csv"));
   }
-  ::kill(pid, SIGKILL);
-  wait_exit(pid);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // its children die with it (PR_SET_PDEATHSIG)
-  ASSERT_GE(complete, 2) << slurp(root_ / "killed.log");
-  ASSERT_LT(count_files(killed / "runs", "summary.json"), 6) << "the kill came too late to test anything";
-  EXPECT_FALSE(fs::exists(killed / "summary.csv"));
   // What a kill in the middle of a write leaves (AtomicFile's temporary name), planted so that
   // the check below does not depend on where this kill happened to land.
   for (const auto& e : fs::directory_iterator(killed / "runs"))
@@ -248,7 +253,7 @@ TEST_F(SweepCli, KilledMidRunThenRerunGivesTheSameResultsAndNoTemporaries) {
 
   r = run_cli("sweep " + grid.string() + " --out " + killed.string() + " --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_LT(trained_in(r.err), 6) << "complete runs are skipped: " << r.err;
+  EXPECT_LT(trained_in(r.err), runs) << "complete runs are skipped: " << r.err;
   expect_same_results(ref, killed);
   EXPECT_EQ(count_files(killed / "runs", "checkpoint.bin"), 0);
   EXPECT_EQ(temporaries(killed), std::vector<std::string>{});
@@ -269,10 +274,10 @@ TEST_F(SweepCli, TwoSweepsAtOnceNeverTrainARunTwice) {
   EXPECT_EQ(wait_exit(a), 0) << slurp(root_ / "a.log");
   EXPECT_EQ(wait_exit(b), 0) << slurp(root_ / "b.log");
   const int ta = trained_in(slurp(root_ / "a.log")), tb = trained_in(slurp(root_ / "b.log"));
-  EXPECT_EQ(ta + tb, 6) << "a trained " << ta << ", b trained " << tb;
+  EXPECT_EQ(ta + tb, 8) << "a trained " << ta << ", b trained " << tb;
   EXPECT_GT(ta, 0) << "the two sweeps overlapped (else the locks were not tested)";
   EXPECT_GT(tb, 0) << "the two sweeps overlapped (else the locks were not tested)";
-  EXPECT_EQ(count_rows(dir, "done"), 6);
+  EXPECT_EQ(count_rows(dir, "done"), 8);
 }
 
 TEST_F(SweepCli, AFailingRunIsRecordedAndTheOthersGoOn) {
