@@ -26,10 +26,14 @@ for exe in build-fuzz/fuzz/fuzz_*; do
   corpus="$work/$name"
   mkdir -p "$corpus"
   if [ -d "fuzz/corpus/$name" ]; then cp -r "fuzz/corpus/$name/." "$corpus/"; fi
+  # A checkpoint seed is a real one (a 4-sucker hive run stopped after half a second, 54 KB):
+  # shorter inputs would never get past its checksum. Every other parser reads small files.
+  max_len=4096
+  if [ "$name" = checkpoint ]; then max_len=65536; fi
   echo "fuzz: $name for ${seconds}s ($(ls "$corpus" | wc -l) seeds)"
   # Reproducers land in build-fuzz/findings/NAME-crash-..., outside the temporary folder.
   # TMPDIR: the run-folder targets make their folder there, removed with the copy.
-  if ! TMPDIR="$work" "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 \
+  if ! TMPDIR="$work" "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" -print_final_stats=1 \
       -artifact_prefix="$findings/$name-" "$corpus" >"$work/$name.log" 2>&1; then
     tail -n 60 "$work/$name.log"
     for f in "$findings/$name"-*; do
