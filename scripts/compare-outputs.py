@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Compares two `crawlerlab reproduce` (or train) output trees as the refactors require:
 every CSV, NPY, JSON and PNG byte for byte, except what measures wall time: timings.csv files,
-and JSON keys about seconds, speed of the machine, memory or the output path. Markdown
+and JSON keys about seconds, speed of the machine, memory, the output path or the host and
+process that trained a run (a sweep's status/ files). Markdown
 reports carry wall times and are skipped. Prints each difference; exits 1 if there is any.
 With --schema, JSON files are compared on the keys both sides have (a -1 and a null episode
 count as equal) and the keys only one side has are listed: for a change of summary schema.
@@ -12,7 +13,7 @@ import json
 import os
 import sys
 
-VOLATILE_KEYS = ("seconds", "steps_per_second", "wall", "peak_", "rss", "out")
+VOLATILE_KEYS = ("seconds", "steps_per_second", "wall", "peak_", "rss", "out", "host", "pid")
 
 
 def scrub(v):

@@ -134,13 +134,17 @@ bool launched_by_mpi_with_peers() {
   return false;
 }
 
-void prepare_sweep_dir(const fs::path& dir, std::string_view grid_text, const std::string& option) {
+void make_sweep_folders(const fs::path& dir, const std::string& option) {
   std::error_code ec;
   for (const char* sub : {"runs", "locks", "status"}) {
     fs::create_directories(dir / sub, ec);
     if (ec || !fs::is_directory(dir / sub))
       throw InputError(option + ": cannot create folder " + (dir / sub).string() + (ec ? ": " + ec.message() : ""));
   }
+}
+
+void prepare_sweep_dir(const fs::path& dir, std::string_view grid_text, const std::string& option) {
+  make_sweep_folders(dir, option);
   FileLock lock(lock_path(dir, "summary"), true);
   remove_temporaries(dir, "grid.toml");
   write_file_atomic(dir / "grid.toml", grid_text);
@@ -169,7 +173,9 @@ RunOutcome execute_sweep_run(const fs::path& dir, const SweepRun& r, bool wait_f
       }
       folder = RunFolder::open(d, "sweep");
       if (folder->complete()) {
-        if (read_status(dir, r).value("status", "") != "done")
+        // No status, or an unreadable one: killed between the run's summary and its status.
+        const nlohmann::json status = read_status(dir, r);
+        if (!status.is_object() || status.value("status", "") != "done")
           write_status(dir, r, {{"status", "done"}, {"peak_memory_bytes", nullptr}});
         return {RunResult::complete, ""};
       }

@@ -24,6 +24,8 @@
 
 namespace crawlerlab {
 
+// Creates DIR and its folders runs/, locks/ and status/; throws InputError naming `option`.
+void make_sweep_folders(const std::filesystem::path& dir, const std::string& option);
 // Creates DIR, its folders and DIR/grid.toml (`grid_text`); throws InputError naming `option`.
 void prepare_sweep_dir(const std::filesystem::path& dir, std::string_view grid_text, const std::string& option = "--out");
 

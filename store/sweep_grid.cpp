@@ -50,6 +50,14 @@ void set_grid_field(TrainParams& p, const Given& g) {
   }
 }
 
+std::string point_text(const Given& g) {
+  std::ostringstream ss;
+  g.node->visit([&ss](const auto& v) { ss << v; });
+  return ss.str();
+}
+
+}  // namespace
+
 double run_cost(const TrainParams& p) {
   const double learn = static_cast<double>(p.max_episodes) * static_cast<double>(p.steps_per_episode) +
                        static_cast<double>(p.exploration_episodes) * static_cast<double>(p.exploration_steps);
@@ -59,14 +67,6 @@ double run_cost(const TrainParams& p) {
   const double per_step = p.crawler.suckers * (1.0 + std::log2(1.0 + table_memory_bytes(p.spec()) / 32768.0) / 8.0);
   return (learn + eval) * per_step;
 }
-
-std::string point_text(const Given& g) {
-  std::ostringstream ss;
-  g.node->visit([&ss](const auto& v) { ss << v; });
-  return ss.str();
-}
-
-}  // namespace
 
 std::string sweep_value_text(const TrainParams& p, std::string_view field) {
   if (field == "arch") return std::string(arch_name(p.arch));

@@ -60,6 +60,10 @@ std::uint64_t sweep_seed(std::uint64_t base_seed, std::string_view point_key, in
 // A field's value as a sweep writes it in names, keys and summaries ("0.5", "inf", "cc-hive").
 std::string sweep_value_text(const TrainParams& p, std::string_view field);
 
+// A run's expected work, in arbitrary units (steps times suckers, more for tables that outgrow
+// the caches): what orders and balances runs.
+double run_cost(const TrainParams& p);
+
 // The run indices, most expensive first (ties in grid order): the order runs are handed out.
 std::vector<int> longest_first(const SweepGrid& g, const std::vector<int>& runs);
 // Shard `shard` of `shards`: a fixed assignment balanced by expected cost (longest first, each

@@ -19,6 +19,7 @@ add_executable(crawlerlab
   cmd_train.cpp
   cmd_eval.cpp
   cmd_sweep.cpp
+  sweep_runner.cpp
 )
 target_link_libraries(crawlerlab PRIVATE crawlerlab_cli crawlerlab_benchmarks benchmark::benchmark Threads::Threads)
 if(TARGET crawlerlab_sweep_mpi)
@@ -61,6 +62,7 @@ if(CRAWLERLAB_BUILD_RENDER)
     reproduce/fig5_data.cpp
     reproduce/fig6.cpp
     reproduce/fig6_data.cpp
+    reproduce/plan.cpp
     reproduce/report.cpp
     reproduce/runs.cpp
     playback.cpp

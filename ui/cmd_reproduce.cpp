@@ -1,5 +1,9 @@
 // `crawlerlab reproduce FIGURE`: re-makes a figure of the paper into OUT/<figure>/ (data, plots,
-// report.md); `all` makes every figure and joins their reports into OUT/report.md.
+// report.md); `all` makes every figure and joins their reports into OUT/report.md. First every
+// run the figures read is trained as a sweep into OUT/runs (ui/reproduce/plan.h): here with
+// --jobs processes, over MPI ranks under mpirun, or one --shard I/N of a job array, after which
+// `--merge` makes the figures from the runs every shard trained.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -10,8 +14,11 @@
 #include "io/csv.h"
 #include "io/atomic_file.h"
 
+#include "store/sweep.h"
 #include "ui/cli.h"
+#include "ui/reproduce/plan.h"
 #include "ui/reproduce/reproduce.h"
+#include "ui/sweep_runner.h"
 
 namespace crawlerlab::cli {
 
@@ -20,7 +27,8 @@ namespace {
 struct ReproduceArgs {
   std::string figure;
   std::string out;
-  bool quick = false;
+  std::string shard;
+  bool quick = false, merge = false, jobs_given = false;
   int jobs = 0;
   std::uint64_t seed = 1;
 };
@@ -35,26 +43,13 @@ const std::vector<std::pair<std::string, FigureFn>>& figures() {
   return f;
 }
 
-int run_reproduce(const ReproduceArgs& a) {
-  std::string names;
-  for (auto& [name, fn] : figures()) names += (names.empty() ? "" : ", ") + name;
-  const bool all = a.figure == "all";
-  bool known = false;
-  for (auto& [name, fn] : figures()) known |= name == a.figure;
-  if (!all && !known)
-    throw UsageError("FIGURE: '" + a.figure + "' is not available (available: " + names + ", all)");
-  if (a.jobs < 0) throw UsageError("--jobs: must be >= 1 (0 = the number of cores)");
-  ReproduceOptions o;
-  o.out = a.out;
-  o.quick = a.quick;
-  o.seed = a.seed;
-  o.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  check_output_dir(o.out);
+// Makes the figures `chosen` from the trained runs in o.out/runs.
+int make_figures(const ReproduceOptions& o, const std::vector<std::string>& chosen, bool all) {
   RenderSession gl;
   std::string report = "# Reproduction of \"Learning to crawl\"" + std::string(o.quick ? " (quick run)" : "") + "\n\n";
   CsvWriter timings({"figure", "seconds"});
   for (auto& [name, fn] : figures()) {
-    if (!all && name != a.figure) continue;
+    if (std::find(chosen.begin(), chosen.end(), name) == chosen.end()) continue;
     const auto t0 = std::chrono::steady_clock::now();
     fn(o, gl);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -76,6 +71,80 @@ int run_reproduce(const ReproduceArgs& a) {
   return kExitOk;
 }
 
+// The training stage on this process (and, with `mpi`, on every rank), then the figures on
+// the root rank unless this is one shard of several.
+int reproduce_ranks(const ReproduceArgs& a, const ReproduceOptions& o, const std::vector<std::string>& chosen,
+                    const SweepGrid& g, const std::vector<int>& mine, Mpi* mpi, bool root) {
+  const std::string again = "crawlerlab reproduce " + a.figure + " --out " + o.out.string() + (o.quick ? " --quick" : "") +
+                            (o.seed != 1 ? " --seed " + std::to_string(o.seed) : "");
+  if (!a.merge) {
+    if (root) make_sweep_folders(o.out, "--out");
+#ifdef CRAWLERLAB_WITH_MPI
+    if (mpi) mpi->barrier();  // the folders exist before any rank trains
+#endif
+    const SweepTraining t = train_sweep_runs(o.out, g, mine, o.jobs, mpi, root, false);
+    if (!t.completed) return 130;  // the shell's code for a run stopped by a signal
+    if (!root) return kExitOk;     // rank 0 alone makes the figures
+  }
+  const SweepCounts c = count_sweep(o.out, g);
+  if (c.failed > 0) {
+    std::fprintf(stderr, "crawlerlab: reproduce: %d of %d runs failed (why: %s/<run>.json); no figure made\n", c.failed,
+                 c.total, (o.out / "status").c_str());
+    return kExitFailure;
+  }
+  if (c.missing > 0) {
+    if (!a.shard.empty()) {
+      std::fprintf(stderr, "reproduce: shard %s done; %d of %d runs are other shards' (once every shard is done: %s --merge)\n",
+                   a.shard.c_str(), c.missing, c.total, again.c_str());
+      return kExitOk;
+    }
+    std::fprintf(stderr, "crawlerlab: reproduce --merge: %d of %d runs are not trained yet (run every shard first: %s --shard I/N); "
+                 "no figure made\n", c.missing, c.total, again.c_str());
+    return kExitFailure;
+  }
+  return make_figures(o, chosen, a.figure == "all");
+}
+
+int run_reproduce(const ReproduceArgs& a) {
+  std::string names;
+  for (auto& [name, fn] : figures()) names += (names.empty() ? "" : ", ") + name;
+  const bool all = a.figure == "all";
+  bool known = false;
+  for (auto& [name, fn] : figures()) known |= name == a.figure;
+  if (!all && !known)
+    throw UsageError("FIGURE: '" + a.figure + "' is not available (available: " + names + ", all)");
+  if (a.jobs < 0) throw UsageError("--jobs: must be >= 1 (0 = the number of cores)");
+  if (a.merge && !a.shard.empty()) throw UsageError("--merge: not with --shard (merge once every shard is done)");
+  if (a.merge && a.jobs_given) throw UsageError("--jobs: not with --merge (it trains nothing)");
+  const std::pair<int, int> shard = a.shard.empty() ? std::pair<int, int>{0, 1} : parse_shard(a.shard);
+  ReproduceOptions o;
+  o.out = a.out;
+  o.quick = a.quick;
+  o.seed = a.seed;
+  o.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  check_output_dir(o.out);
+  std::vector<std::string> chosen;
+  for (auto& [name, fn] : figures())
+    if (all || name == a.figure) chosen.push_back(name);
+  // Every run is resolved and validated before anything is written.
+  const SweepGrid g = reproduce_grid(chosen, o);
+  const std::vector<int> mine = shard_runs(g, shard.first, shard.second);
+  const std::unique_ptr<Mpi> mpi = a.merge ? nullptr : start_mpi_if_launched(a.jobs_given, "reproduce");
+  const bool root = !mpi || mpi->rank() == 0;
+  try {
+    return reproduce_ranks(a, o, chosen, g, mine, mpi.get(), root);
+  } catch (const std::exception& e) {
+#ifdef CRAWLERLAB_WITH_MPI
+    if (!mpi) throw;
+    // One rank failing alone ends all of them.
+    std::fprintf(stderr, "crawlerlab: %s\n", e.what());
+    mpi->abort(dynamic_cast<const InputError*>(&e) ? kExitUsage : kExitFailure);
+#else
+    throw;
+#endif
+  }
+}
+
 }  // namespace
 
 void add_reproduce_command(CLI::App& app, Action& action) {
@@ -84,7 +153,11 @@ void add_reproduce_command(CLI::App& app, Action& action) {
   sub->add_option("figure", a->figure, "Figure to re-make (fig2, fig3, fig4, fig5, fig6, appendix, all)")->required();
   sub->add_option("--out,-o", a->out, "Output folder (one subfolder per figure)")->required();
   sub->add_flag("--quick", a->quick, "Reduced version (fewer points and seeds) that finishes in minutes");
-  sub->add_option("--jobs,-j", a->jobs, "Worker threads for independent runs (default: the core count)");
+  sub->add_option_function<int>("--jobs,-j", [a](int j) { a->jobs = j; a->jobs_given = true; },
+                                "Runs trained at once, and threads for evaluations (default: the core count)");
+  sub->add_option("--shard", a->shard, "Train only shard I of N (0-based) of the runs, e.g. $SLURM_ARRAY_TASK_ID/N; no figure")
+      ->type_name("I/N");
+  sub->add_flag("--merge", a->merge, "Make the figures from the runs the shards trained (trains nothing)");
   sub->add_option("--seed", a->seed, "Base seed; each run derives its own")->check(CLI::NonNegativeNumber)->capture_default_str();
   sub->callback([a, &action] { action = [a] { return run_reproduce(*a); }; });
 }

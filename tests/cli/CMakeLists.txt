@@ -33,7 +33,7 @@ if(CRAWLERLAB_BUILD_RENDER)
 endif()
 crawlerlab_test(kill_tests
   SERIAL
-  SOURCES kill_test.cpp run_cli.cpp
+  SOURCES kill_test.cpp compare_outputs.cpp run_cli.cpp
   LIBS ${KILL_TEST_LIBS}
   LABELS cli)
 target_compile_definitions(kill_tests PRIVATE CRAWLERLAB_EXE="$<TARGET_FILE:crawlerlab>")
@@ -42,4 +42,16 @@ add_dependencies(kill_tests crawlerlab)
 if(CRAWLERLAB_BUILD_RENDER)
   target_compile_definitions(bad_input_tests PRIVATE CRAWLERLAB_TEST_WITH_RENDER=1)
   target_compile_definitions(kill_tests PRIVATE CRAWLERLAB_TEST_WITH_RENDER=1)
+endif()
+
+# reproduce trains as a sweep: one go, two shards then --merge, and mpirun -np 2 give the same
+# files (the MPI case where the build has MPI and mpirun is found).
+if(CRAWLERLAB_BUILD_RENDER)
+  crawlerlab_test(reproduce_shard_tests
+    SOURCES reproduce_shard_test.cpp compare_outputs.cpp run_cli.cpp
+    LIBS crawlerlab_io nlohmann_json::nlohmann_json
+    LABELS cli)
+  target_compile_definitions(reproduce_shard_tests PRIVATE CRAWLERLAB_EXE="$<TARGET_FILE:crawlerlab>"
+                             CRAWLERLAB_TEST_MPI=$<BOOL:$<TARGET_EXISTS:crawlerlab_sweep_mpi>>)
+  add_dependencies(reproduce_shard_tests crawlerlab)
 endif()

@@ -23,6 +23,7 @@
 
 #include "io/atomic_file.h"
 #include "io/npy.h"
+#include "compare_outputs.h"
 #include "run_cli.h"
 
 #ifdef CRAWLERLAB_TEST_WITH_RENDER
@@ -122,40 +123,6 @@ int expect_complete_files(const fs::path& dir, const std::string& when) {
     EXPECT_EQ(why, "") << when << ": " << fs::relative(e.path(), dir).string() << " is incomplete";
   }
   return temps;
-}
-
-// What two outputs must share: the bytes of every file, except the JSON keys and files that
-// measure wall time (as scripts/compare-outputs.py compares them).
-std::map<std::string, std::string> comparable(const fs::path& dir) {
-  static const char* const kVolatile[] = {"seconds", "steps_per_second", "wall", "peak_", "rss", "out"};
-  std::function<void(nlohmann::json&)> scrub = [&](nlohmann::json& j) {
-    if (j.is_object()) {
-      for (auto it = j.begin(); it != j.end();) {
-        bool drop = false;
-        for (const char* k : kVolatile) drop |= it.key().find(k) != std::string::npos;
-        if (drop) it = j.erase(it);
-        else scrub(*it++);
-      }
-    } else if (j.is_array()) {
-      for (auto& x : j) scrub(x);
-    }
-  };
-  std::map<std::string, std::string> m;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (!e.is_regular_file()) continue;
-    const std::string rel = fs::relative(e.path(), dir).string();
-    const std::string name = e.path().filename().string();
-    if (name == "timings.csv" || e.path().extension() == ".md") {
-      m[rel] = "(wall times)";
-    } else if (e.path().extension() == ".json") {
-      nlohmann::json j = nlohmann::json::parse(read_file(e.path()));
-      scrub(j);
-      m[rel] = j.dump();
-    } else {
-      m[rel] = read_file(e.path());
-    }
-  }
-  return m;
 }
 
 void expect_same_outputs(const fs::path& expected, const fs::path& actual, const std::string& when) {

@@ -250,6 +250,12 @@ TEST_F(SweepCli, KilledMidRunThenRerunGivesTheSameResultsAndNoTemporaries) {
   for (const auto& e : fs::directory_iterator(killed / "runs"))
     if (!fs::exists(e.path() / "summary.json")) std::ofstream(e.path() / ".checkpoint.bin.tmp999999-0") << "partial";
   std::ofstream(killed / "status" / ".hive-ns7-s0.json.tmp999999-0") << "partial";
+  // A kill between a run's summary.json and its status file: the run is complete all the same.
+  for (const auto& e : fs::directory_iterator(killed / "runs"))
+    if (fs::exists(e.path() / "summary.json")) {
+      fs::remove(killed / "status" / (e.path().filename().string() + ".json"));
+      break;
+    }
 
   r = run_cli("sweep " + grid.string() + " --out " + killed.string() + " --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -112,17 +112,10 @@ std::string pulse_theory(const fs::path& dir, RenderSession& gl, const Reproduce
   return r.str();
 }
 
-// The learned architectures of (C): every one the paper shows but central, whose 2^11 x 2^12
-// table takes minutes per periodicity.
-std::vector<ArchSpec> periodicity_learners(bool quick) {
-  if (quick) return {{ArchKind::hive, 12, 1}, {ArchKind::cc, 12, 2}};
-  return {{ArchKind::hive, 12, 1}, {ArchKind::distributed, 12, 1}, {ArchKind::cc_hive, 12, 2}, {ArchKind::cc, 12, 2}};
-}
-
 // (C) Ns = 12, varying N: importance of each sucker (speed drop when it alone fails), for the
 // fixed policies and for each architecture's best policy learned at that N.
 std::string periodicity_importance(const fs::path& dir, RenderSession& gl, const ReproduceOptions& o) {
-  const std::vector<int> wavelengths = o.quick ? std::vector<int>{6, 12, 24} : std::vector<int>{3, 4, 6, 8, 10, 12, 16, 20, 24};
+  const std::vector<int> wavelengths = periodicity_wavelengths(o.quick);
   const std::vector<std::string> fixed = {"reference-hive", "pulse"};
   const auto learners = periodicity_learners(o.quick);
   const int ns = 12;
@@ -204,6 +197,16 @@ std::string periodicity_importance(const fs::path& dir, RenderSession& gl, const
 }
 
 }  // namespace
+
+// Every learner the paper shows but central, whose 2^11 x 2^12 table takes minutes per periodicity.
+std::vector<ArchSpec> periodicity_learners(bool quick) {
+  if (quick) return {{ArchKind::hive, 12, 1}, {ArchKind::cc, 12, 2}};
+  return {{ArchKind::hive, 12, 1}, {ArchKind::distributed, 12, 1}, {ArchKind::cc_hive, 12, 2}, {ArchKind::cc, 12, 2}};
+}
+
+std::vector<int> periodicity_wavelengths(bool quick) {
+  return quick ? std::vector<int>{6, 12, 24} : std::vector<int>{3, 4, 6, 8, 10, 12, 16, 20, 24};
+}
 
 void reproduce_appendix(const ReproduceOptions& o, RenderSession& gl) {
   const fs::path dir = o.out / "appendix";

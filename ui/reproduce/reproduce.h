@@ -43,6 +43,10 @@ std::vector<ArchSpec> fig3_specs(bool quick);
 // The Ns = 12 runs that Figs. 2, 4, 5 and 6 analyse (one per architecture; a subset of Fig. 3's).
 std::vector<ArchSpec> ns12_specs(bool quick);
 
+// The architectures the appendix trains at CPG periodicities N != Ns (Ns = 12), and those N.
+std::vector<ArchSpec> periodicity_learners(bool quick);
+std::vector<int> periodicity_wavelengths(bool quick);
+
 // Appendix: periodic crawler vs theory, pulse vs small-adhesion theory, N != Ns importance.
 void reproduce_appendix(const ReproduceOptions& o, RenderSession& gl);
 
