@@ -1,5 +1,6 @@
 // Fuzzes a policy file (store/policy_file.h) as load_policy_file reads it: JSON text (a syntax
-// error is a json::parse_error, which load_policy_file turns into an InputError), then the
+// error or a number out of range is a json::exception, which load_policy_file turns into an
+// InputError; the fuzzer found the second: '42e94967308'), then the
 // policy document. Bad input must be an InputError; anything else is a finding. A policy that
 // parses must write a document that parses back to the same document.
 #include <cstdint>
@@ -16,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error&) {
+  } catch (const nlohmann::json::exception&) {
     return 0;
   }
   PolicyFile f;

@@ -168,7 +168,8 @@ PolicyFile load_policy_file(const fs::path& path, const std::string& option) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error for syntax, out_of_range for a number past a double (1e400): both bad input.
     throw InputError(option + ": " + path.string() + ": not valid JSON (" + e.what() + ")");
   }
   return parse_policy_json(j, option + ": " + path.string());
