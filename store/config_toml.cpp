@@ -56,6 +56,13 @@ template std::uint64_t toml_value<std::uint64_t>(const toml::node&, const std::s
 template double toml_value<double>(const toml::node&, const std::string&);
 template std::string toml_value<std::string>(const toml::node&, const std::string&);
 
+void insert_u64(toml::table& t, std::string_view key, std::uint64_t v) {
+  // TOML integers are 64-bit signed: larger values (seeds) go as decimal strings, which
+  // toml_value<std::uint64_t> reads back.
+  if (v <= static_cast<std::uint64_t>(INT64_MAX)) t.insert(key, static_cast<int64_t>(v));
+  else t.insert(key, std::to_string(v));
+}
+
 toml::table parse_toml_file(const std::filesystem::path& path, const std::string& option) {
   std::string text;
   try {
@@ -130,8 +137,7 @@ void insert_fields(toml::table& t, const S& s, std::span<const Field<S>> fields)
           if constexpr (std::is_same_v<T, ChoiceRef>) {
             t.insert(f.name, std::string(m.name()));
           } else if constexpr (std::is_same_v<T, std::uint64_t>) {
-            if (*m <= static_cast<std::uint64_t>(INT64_MAX)) t.insert(f.name, static_cast<int64_t>(*m));
-            else t.insert(f.name, std::to_string(*m));
+            insert_u64(t, f.name, *m);
           } else if constexpr (std::is_same_v<T, long long>) {
             t.insert(f.name, static_cast<int64_t>(*m));
           } else {

@@ -27,6 +27,8 @@ toml::table parse_toml_file(const std::filesystem::path& path, const std::string
 toml::table parse_toml_text(std::string_view text, const std::string& source, const std::string& option);
 // Serialises a table as TOML text.
 std::string toml_text(const toml::table& t);
+// Inserts `v` under `key`: an integer up to INT64_MAX, else its decimal string.
+void insert_u64(toml::table& t, std::string_view key, std::uint64_t v);
 
 // Sets the field `f` of `s` from `node`; throws InputError naming `name` for a wrong type.
 template <class S>

@@ -86,9 +86,9 @@ int run_simulate(const SimulateOptions& o) {
     toml::table cfg{{"command", "simulate"},
                     {"policy", o.policy},
                     {"steps", o.steps},
-                    {"seed", static_cast<int64_t>(o.seed)},
                     {"fail", failures.random_count},
                     {"crawler", to_toml(p)}};
+    insert_u64(cfg, "seed", o.seed);
     toml::array persistent;
     for (int i : failures.persistent) persistent.push_back(i);
     cfg.insert("fail_sucker", persistent);

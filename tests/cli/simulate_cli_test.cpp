@@ -48,6 +48,30 @@ TEST(SimulateCli, SameSeedSameBytes) {
   std::filesystem::remove_all(dir);
 }
 
+// Seeds above 2^63 - 1 do not fit a TOML integer: config.toml holds them as decimal strings,
+// the way train's config.toml does, not as the negative number their bits make.
+TEST(SimulateCli, ConfigRecordsALargeSeedExactly) {
+  const auto dir = testing::fresh_temp_dir("simulate_big_seed");
+  for (const char* seed : {"9223372036854775807", "18446744073709551615"}) {
+    const auto r = run_cli(std::string("simulate --policy random --steps 10 --seed ") + seed + " --out " + (dir / seed).string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string cfg = read_file(dir / seed / "config.toml");
+    const std::string want = seed[0] == '9' ? std::string("seed = ") + seed : std::string("seed = '") + seed + "'";
+    EXPECT_NE(cfg.find(want), std::string::npos) << cfg;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// --wavelength 0 means N = Ns, as in train and in config files (simulate used to refuse it).
+TEST(SimulateCli, WavelengthZeroIsTheNumberOfSuckers) {
+  const auto zero = run_cli("simulate --suckers 12 --policy reference-hive --wavelength 0 --json");
+  const auto twelve = run_cli("simulate --suckers 12 --policy reference-hive --wavelength 12 --json");
+  ASSERT_EQ(zero.exit_code, 0) << zero.err;
+  ASSERT_EQ(twelve.exit_code, 0) << twelve.err;
+  EXPECT_EQ(nlohmann::json::parse(zero.out).at("velocity"), nlohmann::json::parse(twelve.out).at("velocity"));
+  EXPECT_NEAR(nlohmann::json::parse(zero.out).at("velocity").get<double>(), 0.01579067440, 1e-6 * 0.01579067440);
+}
+
 struct BadInput {
   const char* name;   // test name suffix
   const char* args;
