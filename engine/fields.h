@@ -68,8 +68,8 @@ struct Field {
   std::string_view help;    // one line for --help
   double min = -std::numeric_limits<double>::infinity();  // inclusive bounds of the value
   double max = std::numeric_limits<double>::infinity();
-  std::string_view must;    // what the check says when the value is out of bounds
-  std::string_view option;  // command-line option, "" for --name; "-" for none
+  std::string_view must = {};    // what the check says when the value is out of bounds
+  std::string_view option = {};  // command-line option, "" for --name; "-" for none
   bool min_open = false;    // the lower bound itself is refused
   bool max_open = false;    // the upper bound itself is refused
 };
