@@ -131,18 +131,8 @@ int run_reproduce(const ReproduceArgs& a) {
   const std::vector<int> mine = shard_runs(g, shard.first, shard.second);
   const std::unique_ptr<Mpi> mpi = a.merge ? nullptr : start_mpi_if_launched(a.jobs_given, "reproduce");
   const bool root = !mpi || mpi->rank() == 0;
-  try {
-    return reproduce_ranks(a, o, chosen, g, mine, mpi.get(), root);
-  } catch (const std::exception& e) {
-#ifdef CRAWLERLAB_WITH_MPI
-    if (!mpi) throw;
-    // One rank failing alone ends all of them.
-    std::fprintf(stderr, "crawlerlab: %s\n", e.what());
-    mpi->abort(dynamic_cast<const InputError*>(&e) ? kExitUsage : kExitFailure);
-#else
-    throw;
-#endif
-  }
+  // One rank failing alone (e.g. rank 0 cannot write --out) ends all of them.
+  return on_this_rank(mpi.get(), [&] { return reproduce_ranks(a, o, chosen, g, mine, mpi.get(), root); });
 }
 
 }  // namespace

@@ -95,18 +95,8 @@ int run_sweep(const SweepOptions& o) {
   }
   const std::unique_ptr<Mpi> mpi = start_mpi_if_launched(o.jobs_given, "sweep");
   const bool root = !mpi || mpi->rank() == 0;
-  try {
-    return sweep_ranks(o, g, text, mine, sharded, shard, mpi.get(), root);
-  } catch (const std::exception& e) {
-#ifdef CRAWLERLAB_WITH_MPI
-    if (!mpi) throw;
-    // One rank failing alone (e.g. rank 0 cannot write --out) ends all of them.
-    std::fprintf(stderr, "crawlerlab: %s\n", e.what());
-    mpi->abort(dynamic_cast<const InputError*>(&e) ? kExitUsage : kExitFailure);
-#else
-    throw;
-#endif
-  }
+  // One rank failing alone (e.g. rank 0 cannot write --out) ends all of them.
+  return on_this_rank(mpi.get(), [&] { return sweep_ranks(o, g, text, mine, sharded, shard, mpi.get(), root); });
 }
 
 }  // namespace

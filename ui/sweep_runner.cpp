@@ -53,6 +53,20 @@ std::unique_ptr<Mpi> start_mpi_if_launched([[maybe_unused]] bool jobs_given, [[m
 #endif
 }
 
+int on_this_rank([[maybe_unused]] Mpi* mpi, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+#ifdef CRAWLERLAB_WITH_MPI
+    if (!mpi) throw;
+    std::fprintf(stderr, "crawlerlab: %s\n", e.what());
+    mpi->abort(dynamic_cast<const InputError*>(&e) ? kExitUsage : kExitFailure);
+#else
+    throw;
+#endif
+  }
+}
+
 SweepTraining train_sweep_runs(const fs::path& dir, const SweepGrid& g, const std::vector<int>& mine, int jobs,
                                [[maybe_unused]] Mpi* mpi, bool root, bool sparse) {
   const std::vector<int> order = longest_first(g, mine);

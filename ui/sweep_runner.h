@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -33,6 +34,11 @@ std::pair<int, int> parse_shard(const std::string& s);
 // MPI for a command started by mpirun/srun among peers, else null. `jobs_given`: --jobs was
 // set, which has no meaning under MPI (start more ranks) and is refused.
 std::unique_ptr<Mpi> start_mpi_if_launched(bool jobs_given, const std::string& command);
+
+// Runs `body` (a command's work on this rank) and returns its exit code. Under MPI an
+// exception on one rank ends every rank (MPI_Finalize would wait for ranks that wait for it),
+// with exit code 2 for bad input, else 1; without MPI it propagates.
+int on_this_rank(Mpi* mpi, const std::function<int()>& body);
 
 // How the training of a grid's runs ended.
 struct SweepTraining {
