@@ -1,10 +1,11 @@
 # ui: the crawlerlab executable (CLI commands and the ImGui lab). It composes library pieces;
 # no physics and no learning maths here.
 
-# The command-line pieces that need no GL (options, policy arguments, the video spec parser):
+# The command-line pieces that need no GL (options, policy arguments, playback, the video spec parser):
 # a library so that the commands, the tests and fuzz/ share them.
 add_library(crawlerlab_cli STATIC
   cli.cpp
+  playback.cpp
   policy_arg.cpp
   video_spec.cpp
 )
@@ -29,6 +30,10 @@ if(TARGET crawlerlab_sweep_mpi)
 endif()
 
 if(CRAWLERLAB_BUILD_RENDER)
+  # The command-line pieces that draw: the video frame loop (`video` and the Python module).
+  add_library(crawlerlab_cli_render STATIC video_writer.cpp)
+  target_link_libraries(crawlerlab_cli_render PUBLIC crawlerlab_cli crawlerlab_render)
+
   # The interactive lab (ui/lab): its model, panel and frame loop, a library so tests drive it.
   add_library(crawlerlab_lab STATIC
     lab/lab_app.cpp
@@ -65,8 +70,7 @@ if(CRAWLERLAB_BUILD_RENDER)
     reproduce/plan.cpp
     reproduce/report.cpp
     reproduce/runs.cpp
-    playback.cpp
   )
-  target_link_libraries(crawlerlab PRIVATE crawlerlab_lab crawlerlab_render)
+  target_link_libraries(crawlerlab PRIVATE crawlerlab_lab crawlerlab_cli_render crawlerlab_render)
   target_compile_definitions(crawlerlab PRIVATE CRAWLERLAB_WITH_RENDER=1)
 endif()

@@ -4,15 +4,13 @@
 #include <cstdio>
 #include <memory>
 
-#include "render/render_target.h"
-#include "render/video_frame.h"
-#include "render/video_sink.h"
 #include "ui/cli.h"
 #include "ui/field_options.h"
 #include "store/config_toml.h"
 #include "ui/playback.h"
 #include "ui/render_session.h"
 #include "ui/video_spec.h"
+#include "ui/video_writer.h"
 
 namespace crawlerlab::cli {
 
@@ -26,21 +24,6 @@ struct VideoOptions {
   std::string title;
   CLI::App* sub = nullptr;
 };
-
-// Checks the timing and size fields; throws UsageError naming `prefix + field` (e.g. "--fps").
-void validate_video_spec(const VideoSpec& s, const std::string& prefix) {
-  render::VideoParams vp;
-  vp.width = s.width;
-  vp.height = s.height;
-  vp.fps = s.fps;
-  vp.crf = s.crf;
-  if (auto err = render::validate(vp); !err.empty()) throw UsageError(prefix + err);
-  if (!(s.seconds > 0) || s.seconds > 3600) throw UsageError(prefix + "seconds: must be in (0, 3600]");
-  if (s.steps_per_frame < 1) throw UsageError(prefix + "steps-per-frame: must be a positive integer");
-  if (s.columns < 1) throw UsageError(prefix + "columns: must be a positive integer");
-  if (!(s.strip_time > 0)) throw UsageError(prefix + "strip_time: must be positive");
-  if (s.crawlers.empty()) throw UsageError(prefix + "crawler: at least one [[crawler]] is needed");
-}
 
 bool given(const VideoOptions& o, const char* name) { return o.sub->count(name) > 0; }
 
@@ -80,44 +63,19 @@ int run_video(const VideoOptions& o) {
   prepare_output_file(s.out, "--out", ".mp4");
 
   RenderSession session;
-  render::VideoParams vp;
-  vp.width = s.width;
-  vp.height = s.height;
-  vp.fps = s.fps;
-  vp.crf = s.crf;
-  render::VideoFrameParams fp;
-  fp.title = s.title;
-  fp.width = s.width;
-  fp.height = s.height;
-  fp.columns = s.columns;
-  fp.strip_time = s.strip_time;
-  for (const auto& p : plays) fp.show_failing_key |= p->has_failures();
-  render::RenderTarget target(s.width, s.height);
-  render::VideoSink sink(s.out, vp);
-
-  const long long frames = std::max(1LL, std::llround(s.seconds * s.fps));
   Progress progress;
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<render::VideoPanel> panels(plays.size());
-  for (long long f = 0; f < frames; ++f) {
-    if (f > 0)
-      for (auto& p : plays)
-        for (int k = 0; k < s.steps_per_frame; ++k) p->step();
-    for (std::size_t i = 0; i < plays.size(); ++i) panels[i] = {&plays[i]->crawler(), &plays[i]->recorder(), plays[i]->caption()};
-    target.bind();
-    draw_video_frame(session.draw, panels, fp);
-    render::Image img = sink.acquire();
-    target.read(img);
-    sink.push(std::move(img));
-    progress.update("video: frame " + std::to_string(f + 1) + "/" + std::to_string(frames));
-  }
-  sink.finish();
+  long long frames = 0;
+  const std::string codec = write_video(s, plays, session.draw, [&](long long done, long long total) {
+    frames = total;
+    progress.update("video: frame " + std::to_string(done) + "/" + std::to_string(total));
+  });
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   char line[256];
   std::snprintf(line, sizeof line, "video: %lld frames in %.1f s (%.0f fps)", frames, secs, frames / std::max(secs, 1e-9));
   progress.done(line);
   std::printf("wrote %s (%lld frames, %dx%d, %d fps, %s)\n", s.out.c_str(), frames, s.width, s.height, s.fps,
-              sink.codec().c_str());
+              codec.c_str());
   return kExitOk;
 }
 
