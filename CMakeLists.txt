@@ -8,6 +8,7 @@ option(CRAWLERLAB_NATIVE       "Tune for this CPU (-march=native)"   OFF)
 option(CRAWLERLAB_MPI          "crawlerlab sweep over MPI, when an MPI is found" ON)
 option(CRAWLERLAB_SANITIZE     "Build every target with ASan + UBSan (its own build folder)" OFF)
 option(CRAWLERLAB_FUZZ         "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+option(CRAWLERLAB_PYTHON       "The crawlerlab Python module (pybind11, numpy), when they are found" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -62,6 +63,30 @@ if(CRAWLERLAB_MPI)
   endif()
 endif()
 
+if(CRAWLERLAB_PYTHON AND (CRAWLERLAB_SANITIZE OR CRAWLERLAB_FUZZ))
+  # An instrumented extension module needs the sanitizer runtime preloaded into python.
+  message(STATUS "Python module: not in sanitizer or fuzz builds")
+  set(CRAWLERLAB_PYTHON OFF)
+endif()
+if(CRAWLERLAB_PYTHON)
+  # Debian's python3, which the python3-* packages (numpy, pytest, nbclient) are installed for,
+  # over any other python3 earlier on PATH.
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG)
+  if(Python3_FOUND AND pybind11_FOUND)
+    # The static libraries go into the extension module too. -fno-semantic-interposition keeps
+    # the calls inside a library as direct (and inlinable) as without PIC.
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    add_compile_options(-fno-semantic-interposition)
+  else()
+    message(STATUS "Python module: needs Python 3 (development files) and pybind11: not built")
+    set(CRAWLERLAB_PYTHON OFF)
+  endif()
+endif()
+
 # Modules: io <- engine <- learning <- store <- ui; engine, io <- render <- ui ---
 add_subdirectory(io)
 add_subdirectory(engine)
@@ -73,6 +98,9 @@ endif()
 # Benchmarks are built even without tests: `crawlerlab bench` runs them.
 add_subdirectory(tests/bench)
 add_subdirectory(ui)
+if(CRAWLERLAB_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(CRAWLERLAB_BUILD_TESTS)
   enable_testing()

@@ -2,7 +2,8 @@
 # Installs the dependencies, builds CrawlerLab and runs the whole test suite (CTest, under a
 # virtual X display for the window tests). This is the README's test command and CI's.
 # Stages: the build without the renderer, the fuzz targets (scripts/fuzz.sh), the whole suite
-# under ASan + UBSan, then the Release build, last, so the log ends with CTest's summary.
+# under ASan + UBSan, then the Release build with the Python tests (pytest) and, last, its CTest
+# suite, so the log ends with CTest's summary.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh >/tmp/crawlerlab-install.log 2>&1 || { cat /tmp/crawlerlab-install.log; exit 1; }
@@ -30,6 +31,15 @@ cmake --build build-asan -j"$(nproc)"
 # Then the full build.
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
+# The Python module, its environments, rendering to numpy and the notebooks (pytest, with the
+# python the module was built for), before CTest so that the log ends with CTest's summary.
+python="$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' build/CMakeCache.txt)"
+if [ -n "$python" ] && [ -e build/python/crawlerlab/__init__.py ]; then
+  CRAWLERLAB_BUILD_DIR="$PWD/build" "$python" -m pytest -q -p no:cacheprovider tests/python
+else
+  echo "pytest: no Python module in this build (pybind11 or Python's development files missing)"
+  exit 1
+fi
 cd build
 # No label summary: the run ends with CTest's "N% tests passed" line and its total time.
 exec xvfb-run -a ctest --output-on-failure --no-label-summary -j"$(nproc)"

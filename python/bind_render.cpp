@@ -1,0 +1,170 @@
+// Rendering from Python through OSMesa (render/): a crawler as an (h, w, 3) uint8 array, and
+// kymographs. One GL context per process, made at the first call.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <memory>
+#include <string>
+
+#include "python/bindings.h"
+#include "python/params.h"
+#include "render/crawler_scene.h"
+#include "render/draw2d.h"
+#include "render/font.h"
+#include "render/gl_context.h"
+#include "render/kymograph_scene.h"
+#include "render/png_sink.h"
+#include "render/render_target.h"
+#include "ui/playback.h"
+#include "ui/video_writer.h"
+
+namespace py = pybind11;
+
+namespace crawlerlab::python {
+
+namespace {
+
+struct Gl {
+  render::GlContext context;
+  render::Font font;
+  render::Draw2D draw{font};
+};
+
+// The process's GL context, current on the calling thread.
+Gl& gl() {
+  static std::unique_ptr<Gl> g;
+  if (!g) g = std::make_unique<Gl>();
+  g->context.make_current();
+  return *g;
+}
+
+// Refuses a size outside what the current context can render.
+void check_size(int width, int height) {
+  const int most = render::RenderTarget::max_side();
+  if (width < 1 || height < 1 || width > most || height > most)
+    throw py::value_error("width, height: must be in 1.." + std::to_string(most) + ", got " + std::to_string(width) + "x" +
+                          std::to_string(height));
+}
+
+// A top-down RGBA image as an (h, w, 3) uint8 array.
+py::array_t<std::uint8_t> rgb_array(const render::Image& img) {
+  py::array_t<std::uint8_t> out({static_cast<py::ssize_t>(img.height), static_cast<py::ssize_t>(img.width), py::ssize_t{3}});
+  std::uint8_t* o = out.mutable_data();
+  for (size_t i = 0, n = static_cast<size_t>(img.width) * static_cast<size_t>(img.height); i < n; ++i) {
+    o[3 * i] = img.rgba[4 * i];
+    o[3 * i + 1] = img.rgba[4 * i + 1];
+    o[3 * i + 2] = img.rgba[4 * i + 2];
+  }
+  return out;
+}
+
+py::array_t<std::uint8_t> render_frame(const Crawler& c, int width, int height, const std::string& caption) {
+  Gl& g = gl();  // before check_size: the largest side is the context's
+  check_size(width, height);
+  render::RenderTarget target(width, height);
+  target.bind();
+  render::CrawlerSceneParams sp;
+  sp.caption = caption;
+  sp.readouts = false;  // no history to take a mean speed from
+  const render::Rect area{0, 0, static_cast<float>(width), static_cast<float>(height)};
+  g.draw.begin(width, height, sp.palette.background);
+  render::draw_crawler(g.draw, c, nullptr, area, render::fit_view(c.params(), area, c.center_of_mass()), sp);
+  g.draw.end();
+  return rgb_array(target.read_top_down());
+}
+
+py::array_t<std::uint8_t> kymograph(const std::string& policy, int suckers, long long steps, const std::string& channel,
+                                    std::uint64_t seed, const py::object& out, const py::kwargs& kw) {
+  if (steps < 1 || steps > 15000) throw py::value_error("steps: must be in 1..15000 (one pixel column per step)");
+  if (channel != "springs" && channel != "adhesion" && channel != "both")
+    throw py::value_error("channel: springs, adhesion or both, got '" + channel + "'");
+  cli::PlaybackSpec spec;
+  spec.params = crawler_params(suckers, kw);
+  spec.policy = policy;
+  spec.seed = seed;
+  cli::Playback play(spec, "");
+  for (long long s = 0; s < steps; ++s) play.step();
+  const Recorder& r = play.recorder();
+  render::KymographParams kp;
+  std::vector<render::KymographChannel> channels;
+  if (channel != "adhesion") channels.push_back(render::spring_channel(r, kp.palette));
+  if (channel != "springs") channels.push_back(render::adhesion_channel(r, kp.palette));
+  kp.title = play.caption();
+  kp.dt = spec.params.dt;
+  kp.t0 = r.time().front() - kp.dt;
+  Gl& g = gl();
+  const auto layout = render::kymograph_layout(channels, static_cast<int>(steps), kp);
+  check_size(layout.width, layout.height);
+  render::RenderTarget target(layout.width, layout.height);
+  target.bind();
+  render::draw_kymograph(g.draw, channels, static_cast<int>(steps), kp, layout);
+  const render::Image img = target.read_top_down();
+  if (!out.is_none()) render::write_png(py::str(out).cast<std::string>(), img);
+  return rgb_array(img);
+}
+
+// `crawlerlab video --policy ... --out out` for one crawler: the same frames, encoder settings
+// and bytes. Returns the codec.
+std::string write_video(const std::string& out, const std::string& policy, int suckers, double seconds, int fps,
+                        int width, int height, int steps_per_frame, std::uint64_t seed, const std::string& title,
+                        const py::kwargs& kw) {
+  cli::VideoSpec s;
+  s.out = out;
+  s.seconds = seconds;
+  s.fps = fps;
+  s.width = width;
+  s.height = height;
+  s.steps_per_frame = steps_per_frame;
+  s.title = title;
+  cli::PlaybackSpec c;
+  c.params = crawler_params(suckers, kw);
+  c.policy = policy;
+  c.seed = seed;
+  s.crawlers = {c};
+  cli::validate_video_spec(s, "");
+  std::vector<std::unique_ptr<cli::Playback>> plays;
+  plays.push_back(std::make_unique<cli::Playback>(c, ""));
+  cli::prepare_output_file(s.out, "out", ".mp4");
+  Gl& g = gl();
+  return cli::write_video(s, plays, g.draw);
+}
+
+// An (h, w, 3) uint8 array as the bytes of a PNG file (stb_image_write, as every PNG here).
+py::bytes png_of(const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& a) {
+  if (a.ndim() != 3 || a.shape(2) != 3 || a.shape(0) < 1 || a.shape(1) < 1)
+    throw py::value_error("image: expected an (height, width, 3) uint8 array");
+  render::Image img;
+  img.height = static_cast<int>(a.shape(0));
+  img.width = static_cast<int>(a.shape(1));
+  img.rgba.resize(static_cast<size_t>(img.width) * static_cast<size_t>(img.height) * 4);
+  const std::uint8_t* d = a.data();
+  for (size_t i = 0, n = static_cast<size_t>(img.width) * static_cast<size_t>(img.height); i < n; ++i) {
+    img.rgba[4 * i] = d[3 * i];
+    img.rgba[4 * i + 1] = d[3 * i + 1];
+    img.rgba[4 * i + 2] = d[3 * i + 2];
+    img.rgba[4 * i + 3] = 255;
+  }
+  return py::bytes(render::png_bytes(img));
+}
+
+}  // namespace
+
+void bind_render(py::module_& m) {
+  m.def("render_frame", &render_frame, py::arg("crawler"), py::arg("width") = 640, py::arg("height") = 240,
+        py::arg("caption") = "",
+        "The crawler as the video draws it: an (height, width, 3) uint8 array (OSMesa, the same bytes every run)");
+  m.def("kymograph", &kymograph, py::arg("policy") = "reference-hive", py::arg("suckers") = 12, py::arg("steps") = 1200,
+        py::arg("channel") = "both", py::arg("seed") = 1, py::arg("out") = py::none(),
+        "kymograph(policy, suckers=12, steps=1200, channel='both', seed=1, out=None, **params): spring bits and "
+        "adhesion over time as `crawlerlab kymograph` draws them, an (h, w, 3) uint8 array; out: also a PNG there");
+  m.def("write_video", &write_video, py::arg("out"), py::arg("policy") = "reference-hive", py::arg("suckers") = 12,
+        py::arg("seconds") = 10.0, py::arg("fps") = 30, py::arg("width") = 1280, py::arg("height") = 720,
+        py::arg("steps_per_frame") = 5, py::arg("seed") = 1, py::arg("title") = "",
+        "write_video(out, policy='reference-hive', suckers=12, seconds=10, fps=30, width=1280, height=720, "
+        "steps_per_frame=5, seed=1, title='', **params) -> codec: the MP4 `crawlerlab video` writes for these options");
+  m.def("png_bytes", &png_of, py::arg("image"),
+        "The bytes of a PNG of an (h, w, 3) uint8 array, e.g. for IPython.display.Image(data=...)");
+  m.attr("has_render") = true;
+}
+
+}  // namespace crawlerlab::python

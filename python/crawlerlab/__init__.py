@@ -1,0 +1,67 @@
+"""CrawlerLab from Python: the C++ engine, learners and renderer of the crawler of
+"Learning to crawl: benefits and limits of centralized vs distributed control".
+
+    >>> import crawlerlab
+    >>> crawlerlab.simulate("reference-hive", 12)["velocity"]   # the CLI's number
+    0.0157906744...
+
+Crawler and CrawlerBatch step the engine; Policy plays a built-in policy, a policy file or a
+train run folder; simulate() and train() are `crawlerlab simulate` and `crawlerlab train`;
+render_frame(), kymograph() and write_video() draw through OSMesa as the CLI does. crawlerlab.envs has Gymnasium- and
+PettingZoo-style environments.
+"""
+import json
+import os
+import shutil
+import tempfile
+
+from ._crawlerlab import (  # noqa: F401  (the public names)
+    Crawler,
+    CrawlerBatch,
+    NumericalInstability,
+    Policy,
+    fixed_policies,
+    has_render,
+    simulate,
+)
+from . import _crawlerlab
+
+if has_render:
+    from ._crawlerlab import kymograph, png_bytes, render_frame, write_video  # noqa: F401
+
+__all__ = ["Crawler", "CrawlerBatch", "NumericalInstability", "Policy", "fixed_policies", "simulate", "train",
+           "read_run", "render_frame", "kymograph", "write_video", "png_bytes", "has_render"]
+
+
+def read_run(path):
+    """A finished `train` run folder: {"summary": summary.json as a dict, "policies": [{velocity,
+    multiplicity, first_episode}, ...] in the order of policies.csv, "path": path}."""
+    with open(os.path.join(path, "summary.json")) as f:
+        summary = json.load(f)
+    return {"summary": summary, "policies": _crawlerlab._policies_of(str(path)), "path": str(path)}
+
+
+def train(arch="hive", suckers=12, seed=1, out=None, progress=None, **params):
+    """Trains `arch` on `suckers` suckers with the paper's protocol (the C++ Trainer, as
+    `crawlerlab train`), any [crawler] or [training] field of config.toml as a keyword
+    (centers=2, max_episodes=300, ...). out: the run folder to write (None: a temporary one,
+    removed after reading it). progress(dict) is called after every episode (phase, attempt,
+    episode, steps, epsilon, alpha, g, frozen_tables, steps_per_second). Ctrl-C stops with a
+    checkpoint (`crawlerlab train --resume out` continues) and raises KeyboardInterrupt.
+    Returns read_run(out)."""
+    if progress is not None and not callable(progress):
+        raise TypeError("progress: must be callable or None")
+    # Every parameter is checked before a folder is made.
+    _crawlerlab._check_train_params(arch, suckers, seed, **params)
+    temporary = out is None
+    folder = tempfile.mkdtemp(prefix="crawlerlab-train-") if temporary else os.fspath(out)
+    run_dir = os.path.join(folder, "run") if temporary else folder
+    try:
+        _crawlerlab._train_into(arch, suckers, seed, run_dir, progress, **params)
+        result = read_run(run_dir)
+    finally:
+        if temporary:
+            shutil.rmtree(folder, ignore_errors=True)
+    if temporary:
+        result["path"] = None
+    return result

@@ -1,0 +1,51 @@
+"""Rendering from Python through OSMesa: the CLI's bytes, deterministic frames."""
+import numpy as np
+import pytest
+
+import crawlerlab
+
+pytestmark = pytest.mark.skipif(not crawlerlab.has_render, reason="built without the renderer")
+
+
+def played_crawler(steps=200):
+    c = crawlerlab.Crawler(12)
+    pol = crawlerlab.Policy("reference-hive", 12)
+    for _ in range(steps):
+        c.step(pol.act(c))
+    return c
+
+
+def test_render_frame_is_an_rgb_array_the_same_every_time():
+    c = played_crawler()
+    a = crawlerlab.render_frame(c, 320, 120, "pi_H")
+    b = crawlerlab.render_frame(c, 320, 120, "pi_H")
+    assert a.shape == (120, 320, 3) and a.dtype == np.uint8
+    assert np.array_equal(a, b)
+    colours = {tuple(p) for p in a.reshape(-1, 3)[::7]}
+    assert len(colours) > 20, "a crawler, not a blank frame"
+    with pytest.raises(ValueError, match="width"):
+        crawlerlab.render_frame(c, 0, 120)
+
+
+def test_kymograph_writes_the_clis_png(cli, tmp_path):
+    img = crawlerlab.kymograph("pulse", 12, steps=400, out=str(tmp_path / "py.png"))
+    cli("kymograph", "--policy", "pulse", "--suckers", "12", "--steps", "400", "--out", str(tmp_path / "cli.png"))
+    assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
+    assert img.ndim == 3 and img.shape[2] == 3
+
+
+def test_write_video_writes_the_clis_mp4(cli, tmp_path):
+    codec = crawlerlab.write_video(str(tmp_path / "py.mp4"), "pulse", 12, seconds=1, width=320, height=240)
+    cli("video", "--policy", "pulse", "--suckers", "12", "--seconds", "1", "--size", "320x240", "--out", str(tmp_path / "cli.mp4"))
+    assert codec in ("libx264", "mpeg4")
+    assert (tmp_path / "py.mp4").read_bytes() == (tmp_path / "cli.mp4").read_bytes()
+    with pytest.raises(ValueError, match="out"):
+        crawlerlab.write_video(str(tmp_path / "x.avi"), seconds=1)
+
+
+def test_env_render_mode_rgb_array():
+    from crawlerlab.envs import CrawlerEnv
+    env = CrawlerEnv(suckers=8, render_mode="rgb_array", render_size=(200, 100))
+    env.reset()
+    frame = env.render()
+    assert frame.shape == (100, 200, 3)
