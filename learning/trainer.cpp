@@ -273,8 +273,9 @@ void Trainer::load_counters(BinaryReader& r) {
       r.fail("corrupt checkpoint (freeze state " + std::to_string(frozen[k]) + ")");
     if (frozen[k]) learner_->freeze(static_cast<int>(k), frozen[k] == 2 ? 0.0 : p_.schedule.epsilon_end);
   }
-  g_.resize(r.get<std::uint64_t>());
-  if (g_.size() != learner_->tables().size()) r.fail("wrong number of G curves");
+  // Checked before the resize: a corrupt count must not allocate (the fuzzer's 2^27 curves took 3 GB).
+  if (r.get<std::uint64_t>() != learner_->tables().size()) r.fail("wrong number of G curves");
+  g_.resize(learner_->tables().size());
   for (auto& g : g_) {
     g = r.get_vector<double>();
     if (g.size() > static_cast<size_t>(p_.max_episodes) || (training && g.size() != static_cast<size_t>(episode_)))

@@ -7,6 +7,7 @@
 #include <climits>
 #include <filesystem>
 #include <string>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "io/atomic_file.h"
@@ -273,6 +274,26 @@ TEST(Trainer, LoadRefusesStepsPerEpisodeItsAttemptCannotHave) {
   Trainer back(p);
   BinaryReader r(path);
   EXPECT_THROW(back.load(r), FileError);
+  std::filesystem::remove(path);
+}
+
+// The fuzzer's checkpoint (fuzz/corpus/checkpoint/state_huge_g_count, for the fuzz fixture's
+// run: hive, 4 suckers, protocol defaults) whose count of G curves is 2^27: refused before
+// anything is allocated for it (it used to reserve 3 GB first, then refuse).
+TEST(Trainer, LoadRefusesAHugeCountBeforeAllocatingIt) {
+  const std::string fuzzed = read_file(std::filesystem::path(CRAWLERLAB_LEARNING_TEST_DATA) / "checkpoint_huge_g_count.bin");
+  const auto path = std::filesystem::temp_directory_path() / ("crawlerlab_trainer_huge_" + std::to_string(::getpid()));
+  write_file_atomic(path, fuzzed.substr(1));  // its first byte picks the fuzz target's layer
+  TrainParams p;
+  p.arch = ArchKind::hive;
+  p.crawler.suckers = 4;
+  Trainer t(resolve(p));
+  rusage before{}, after{};
+  ::getrusage(RUSAGE_SELF, &before);
+  BinaryReader r(path);
+  EXPECT_THROW(t.load(r), FileError);
+  ::getrusage(RUSAGE_SELF, &after);
+  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 512L * 1024) << "KB of peak memory grown by a refused load";
   std::filesystem::remove(path);
 }
 
