@@ -29,7 +29,8 @@ FieldError validate(const ArchSpec& s) {
   if (s.suckers % s.centers != 0)
     return {"centers", "centers (" + std::to_string(s.centers) + ") must divide suckers (" + std::to_string(s.suckers) + ")"};
   const int n = s.suckers / s.centers;
-  if ((1ull << n) > kQTableMaxActions) {
+  // n < 64 first: a shift by 64 or more is undefined (the fuzzer's 846 suckers on 2 centres).
+  if (n >= 64 || (1ull << n) > kQTableMaxActions) {
     // Central has one centre by definition, so there the number of suckers is what to change.
     const std::string what = "suckers per centre (" + std::to_string(n) + ") must be <= 16: a centre has 2^n actions";
     if (s.kind == ArchKind::central) return {"suckers", "suckers must be <= 16 for central: " + what};

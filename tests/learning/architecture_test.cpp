@@ -58,6 +58,17 @@ TEST(Architecture, CentersMustDivideSuckers) {
   EXPECT_THROW(make_architecture({ArchKind::cc, 12, 5}), std::invalid_argument);
 }
 
+// Centres of 64 suckers or more are refused without an undefined shift (a fuzzer finding: 846
+// suckers on 2 centres; the ASan + UBSan stage stops on the shift).
+TEST(Architecture, HugeCentresAreRefusedNamingCenters) {
+  for (int ns : {34, 128, 846, 4096}) {
+    const FieldError e = validate(ArchSpec{ArchKind::cc_hive, ns, 2});
+    EXPECT_EQ(e.field, "centers") << ns;
+    EXPECT_NE(e.message.find("<= 16"), std::string::npos) << e.message;
+  }
+  EXPECT_EQ(validate(ArchSpec{ArchKind::central, 100, 1}).field, "suckers");
+}
+
 // The tables' values as vectors, to compare whole tables.
 std::vector<std::vector<double>> table_values(const QLearner& l) {
   std::vector<std::vector<double>> v;
