@@ -18,9 +18,12 @@ FUZZ_SECONDS="${FUZZ_SECONDS:-15}" bash scripts/fuzz.sh
 # aside: tests/sanitizers/lsan.supp) fails its test, and the binary the CLI tests run too.
 # Four tests are left to the Release run below, for time alone (each is minutes there and ten
 # times that instrumented): they train with the paper's full protocol or run a whole quick
-# reproduce, code paths the short-protocol tests cover under the sanitizers.
-ASAN_LONG='^(Trainer\.HiveLearnsPiHAsItsMostFrequentPolicyForMostSeeds|Trainer\.TwoControlCentresBeatReferenceHive|ReproduceQuick\..*|KillTest\.ReproduceRerunsToTheSameFiles)$'
-echo "sanitizers: every test but the long ones matching $ASAN_LONG (run in the Release suite)"
+# reproduce, code paths the short-protocol tests cover under the sanitizers. One more, the lab
+# window under Xvfb: GLX's driver leaks and is dlclose()d before LeakSanitizer reports, so no
+# suppression can name it (the same window headless, through OSMesa, runs here). The MPI cases
+# of the sweep and reproduce tests skip here for the same reason (Open MPI's plugins).
+ASAN_LONG='^(Trainer\.HiveLearnsPiHAsItsMostFrequentPolicyForMostSeeds|Trainer\.TwoControlCentresBeatReferenceHive|ReproduceQuick\..*|KillTest\.ReproduceRerunsToTheSameFiles|LabWindow\.ScreenshotUnderXvfbShowsPanelAndCrawler)$'
+echo "sanitizers: every test but those matching $ASAN_LONG (run in the Release suite)"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCRAWLERLAB_SANITIZE=ON
 cmake --build build-asan -j"$(nproc)"
 (cd build-asan &&

@@ -50,7 +50,14 @@ TEST(ReproduceShards, ShardsThenMergeAndMpiRanksGiveTheFilesOfOneRun) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_same_outputs(one, shards);
 
-  if (CRAWLERLAB_TEST_MPI && std::system("command -v mpirun >/dev/null 2>&1") == 0) {
+#ifdef CRAWLERLAB_SANITIZED
+  // Open MPI's plugins leak and are dlclose()d before LeakSanitizer reports (no module name to
+  // suppress): the MPI case is the Release suite's.
+  const bool mpi_case = false;
+#else
+  const bool mpi_case = CRAWLERLAB_TEST_MPI && std::system("command -v mpirun >/dev/null 2>&1") == 0;
+#endif
+  if (mpi_case) {
     const fs::path mpi = root / "mpi";
     // Open MPI refuses root without the flag; CI containers run as root.
     const std::string cmd = std::string("mpirun -np 2 --oversubscribe") + (::geteuid() == 0 ? " --allow-run-as-root " : " ") +
@@ -58,7 +65,7 @@ TEST(ReproduceShards, ShardsThenMergeAndMpiRanksGiveTheFilesOfOneRun) {
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
     expect_same_outputs(one, mpi);
   } else {
-    std::printf("no MPI in this build or no mpirun: the MPI case is not run\n");
+    std::printf("no MPI in this build, no mpirun, or a sanitizer build: the MPI case is not run\n");
   }
   if (!HasFailure()) fs::remove_all(root);
 }

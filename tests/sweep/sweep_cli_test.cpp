@@ -198,6 +198,11 @@ TEST_F(SweepCli, JobsAndShardsGiveTheSameBytes) {
 
 TEST_F(SweepCli, MpiRanksGiveTheSameBytesAsJobs1) {
   if (!have_mpirun()) GTEST_SKIP() << "built without MPI (CRAWLERLAB_MPI) or no mpirun on PATH";
+#ifdef CRAWLERLAB_SANITIZED
+  // Open MPI's plugins leak and are dlclose()d before LeakSanitizer reports, so their frames
+  // have no module a suppression could name: the MPI run is the Release suite's.
+  GTEST_SKIP() << "Open MPI under LeakSanitizer: its unloaded plugins' leaks cannot be suppressed by name";
+#endif
   const fs::path grid = write_grid(root_, std::string(kTinyGrid) + kTinyTraining);
   const std::string g = grid.string();
   CliResult r = run_cli("sweep " + g + " --out " + (root_ / "jobs1").string() + " --jobs 1");
