@@ -19,6 +19,9 @@ if(CRAWLERLAB_BUILD_RENDER)
   target_compile_definitions(crawlerlab_python PRIVATE CRAWLERLAB_PYTHON_RENDER=1)
 endif()
 
+# The python the module is built for: scripts/test.sh runs pytest with it.
+file(WRITE ${PROJECT_BINARY_DIR}/python/python-executable "${Python3_EXECUTABLE}\n")
+
 # The pure-Python files beside the module (copied again whenever they change).
 set(CRAWLERLAB_PYTHON_FILES crawlerlab/__init__.py crawlerlab/envs.py)
 foreach(f ${CRAWLERLAB_PYTHON_FILES})

@@ -36,7 +36,7 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
 # The Python module, its environments, rendering to numpy and the notebooks (pytest, with the
 # python the module was built for), before CTest so that the log ends with CTest's summary.
-python="$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' build/CMakeCache.txt)"
+python="$(cat build/python/python-executable 2>/dev/null || true)"
 if [ -n "$python" ] && [ -e build/python/crawlerlab/__init__.py ]; then
   CRAWLERLAB_BUILD_DIR="$PWD/build" "$python" -m pytest -q -p no:cacheprovider tests/python
 else
