@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <thread>
 
@@ -111,9 +112,18 @@ TEST(NothingLeft, SigintDuringVideoRemovesItsTemporary) { expect_signal_cleans_u
 TEST(NothingLeft, SigintDuringTrainStillCheckpoints) {
   const fs::path d = fresh_temp_dir("left_train_sigint");
   const std::string extra = "--steps-per-episode 20000 --max-episodes 3000 --schedule-episodes 2900 --plateau-start 2900";
-  const pid_t pid = spawn_cli(d, "train --arch hive --suckers 5" + tiny_training(extra) + " " + extra + " --out run",
-                              d.parent_path() / (d.filename().string() + ".log"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const fs::path log = d.parent_path() / (d.filename().string() + ".log");
+  const pid_t pid = spawn_cli(d, "train --arch hive --suckers 5" + tiny_training(extra) + " " + extra + " --out run", log);
+  // The first progress line comes after the first episode, so the handler is in place by then;
+  // a fixed sleep was too short for a sanitizer build on a loaded machine.
+  bool training = false;
+  for (int i = 0; i < 2400 && !training; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    training = text.find(" ep ") != std::string::npos;
+  }
+  ASSERT_TRUE(training) << "train printed no progress line within a minute";
   ::kill(pid, SIGINT);
   ASSERT_EQ(wait_cli(pid), 130) << "train did not stop with a checkpoint (too short a run?)";
   EXPECT_TRUE(fs::exists(d / "run" / "checkpoint.bin"));
