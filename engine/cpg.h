@@ -33,8 +33,9 @@ class Cpg {
     fill();
   }
 
-  // Rest length of every spring at the current time.
-  const double* rest_lengths() const { return rest_.data(); }
+  // Rest length of every spring at the current time. Padded for the crawler's force loop:
+  // index -1 holds the last spring's (the ring's wrap) or 0, index `springs` holds 0.
+  const double* rest_lengths() const { return rest_.data() + 1; }
   // Rest length of spring k computed directly with sin (reference for tests).
   double direct_rest_length(int k, double t) const;
 
@@ -42,17 +43,19 @@ class Cpg {
   void fill() {
     // sin(wt - phi) = sin(wt) cos(phi) - cos(wt) sin(phi). Locals, so that the stores to rest_
     // cannot alias the coefficients and the loop vectorises.
-    const int n = static_cast<int>(rest_.size());
+    const int n = static_cast<int>(cos_phi_.size());
     const double x0 = x0_, a = a_, sw = sin_wt_, cw = cos_wt_;
     const double* cp = cos_phi_.data();
     const double* sp = sin_phi_.data();
-    double* r = rest_.data();
+    double* r = rest_.data() + 1;
     for (int k = 0; k < n; ++k) r[k] = x0 + a * (sw * cp[k] - cw * sp[k]);
+    if (ring_) r[-1] = r[n - 1];
   }
   double x0_, a_, omega_, kw_;
   double cos_wt_ = 1, sin_wt_ = 0, cos_step_, sin_step_;
   int since_sync_ = 0;
-  std::vector<double> cos_phi_, sin_phi_, rest_;
+  bool ring_;
+  std::vector<double> cos_phi_, sin_phi_, rest_;  // rest_: springs + 2, see rest_lengths()
 };
 
 }  // namespace crawlerlab

@@ -5,25 +5,41 @@
 
 namespace crawlerlab {
 
-Crawler::Crawler(const CrawlerParams& p)
-    : p_(p), springs_(spring_count(p)), cpg_(p, spring_count(p)) {
-  if (auto err = validate(p); !err.empty()) throw std::invalid_argument(err.message);
+Friction friction_of(const CrawlerParams& p) {
+  Friction f{};
   const double zeta_adh = std::isinf(p.adhesion_eps) ? INFINITY : p.zeta0 * (1.0 + p.adhesion_eps);
   const double zeta[2] = {p.zeta0, zeta_adh};
   for (int s = 0; s < 2; ++s) {
-    mobility_[s] = std::isinf(zeta[s]) ? 0.0 : p.dt / zeta[s];
+    f.mobility[s] = std::isinf(zeta[s]) ? 0.0 : p.dt / zeta[s];
     if (p.mass > 0 && !std::isinf(zeta[s])) {
-      decay_[s] = std::exp(-zeta[s] * p.dt / p.mass);
-      gain_[s] = (1.0 - decay_[s]) / zeta[s];
+      f.decay[s] = std::exp(-zeta[s] * p.dt / p.mass);
+      f.gain[s] = (1.0 - f.decay[s]) / zeta[s];
     } else {
-      decay_[s] = 0.0;
-      gain_[s] = 0.0;
+      f.decay[s] = 0.0;
+      f.gain[s] = 0.0;
     }
+  }
+  return f;
+}
+
+const CrawlerParams& validated(const CrawlerParams& p) {
+  if (auto err = validate(p); !err.empty()) throw std::invalid_argument(err.message);
+  return p;
+}
+
+// Validated first: the CPG's arrays are sized from the parameters.
+Crawler::Crawler(const CrawlerParams& p)
+    : p_(validated(p)), springs_(spring_count(p)), cpg_(p, spring_count(p)) {
+  const Friction f = friction_of(p);
+  for (int s = 0; s < 2; ++s) {
+    mobility_[s] = f.mobility[s];
+    decay_[s] = f.decay[s];
+    gain_[s] = f.gain[s];
   }
   ring_offset_ = p.suckers * length_scale(p);
   x_.resize(p.suckers);
   v_.assign(p.suckers, 0.0);
-  ext_.resize(springs_);
+  ext_.assign(springs_ + 2, 0.0);
   bits_.resize(springs_);
   adhesion_.assign(p.suckers, 0);
   idle_.assign(p.suckers, 0);
@@ -41,26 +57,29 @@ void Crawler::reset() {
   std::fill(adhesion_.begin(), adhesion_.end(), 0);
   double sum = 0;
   for (double xi : x_) sum += xi;
-  cm_ = sum / p_.suckers;
-  velocity_ = 0;
+  sum_ = prev_sum_ = sum;  // velocity 0
   update_extensions();
   // Every spring starts exactly at its rest length, elongated by the >= 0 convention. Set the
   // bits from that fact rather than from the rounded cumulative positions.
   std::fill(bits_.begin(), bits_.end(), 1);
 }
 
-double Crawler::tension(int k) const { return ext_[k] - cpg_.rest_lengths()[k]; }
+double Crawler::tension(int k) const { return ext()[k] - cpg_.rest_lengths()[k]; }
 
 void Crawler::update_extensions() {
   const int ns = p_.suckers;
-  for (int k = 0; k < ns - 1; ++k) ext_[k] = x_[k + 1] - x_[k];
-  if (p_.periodic) ext_[ns - 1] = x_[0] + ring_offset_ - x_[ns - 1];
+  double* e = ext();
+  for (int k = 0; k < ns - 1; ++k) e[k] = x_[k + 1] - x_[k];
+  if (p_.periodic) {
+    e[ns - 1] = x_[0] + ring_offset_ - x_[ns - 1];
+    e[-1] = e[ns - 1];
+  }
 }
 
 void Crawler::check_finite() const {
   const double limit = 1e6 * ring_offset_;  // far beyond any physical stretch
   for (int i = 0; i < p_.suckers; ++i) {
-    const double rel = x_[i] - cm_;
+    const double rel = x_[i] - center_of_mass();
     if (!std::isfinite(x_[i]) || !(std::abs(rel) < limit))
       throw NumericalInstability("the simulation became numerically unstable at step " + std::to_string(steps_) +
                                  " (t = " + std::to_string(t_) + "); reduce dt (the explicit Euler limit is about "
@@ -83,8 +102,7 @@ void Crawler::restore(std::span<const double> x, std::span<const double> v, std:
   update_extensions();
   double sum = 0;
   for (double xi : x_) sum += xi;
-  cm_ = sum / p_.suckers;
-  velocity_ = 0;
+  sum_ = prev_sum_ = sum;  // velocity 0
 }
 
 }  // namespace crawlerlab

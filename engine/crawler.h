@@ -24,6 +24,17 @@ class NumericalInstability : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The per-step friction coefficients of an idle [0] and an adhering [1] sucker.
+struct Friction {
+  double mobility[2];  // dt / zeta, overdamped (kappa is in the force)
+  double decay[2];     // exp(-zeta dt / m), damped
+  double gain[2];      // (1 - decay) / zeta, damped
+};
+// Returns the coefficients of crawler `p` (infinite friction: mobility, decay and gain 0).
+Friction friction_of(const CrawlerParams& p);
+// Returns `p`; throws std::invalid_argument with validate()'s message when it is unusable.
+const CrawlerParams& validated(const CrawlerParams& p);
+
 class Crawler {
  public:
   // Builds a crawler at t = 0 with every spring at its rest length; throws std::invalid_argument
@@ -37,9 +48,7 @@ class Crawler {
   void step(std::span<const std::uint8_t> adhesion);
   // Advances one step, asking choose(i) for the adhesion bit (0 or 1) of sucker i, in order
   // i = 0..Ns-1, as it integrates: a learner decides its actions inside the physics loop.
-  // kUnpredictable (training's exploring actions): pick the mobility by table lookup, which
-  // costs a load, instead of a branch, which costs a pipeline flush whenever it is mispredicted.
-  template <bool kUnpredictable, class Choose>
+  template <class Choose>
   void step_choosing(Choose&& choose);
   // Advances `n` steps with no sucker adhering (equilibration).
   void idle_steps(int n);
@@ -64,18 +73,21 @@ class Crawler {
   double tension(int k) const;
 
   // Centre of mass, mean of the positions.
-  double center_of_mass() const { return cm_; }
-  // Instantaneous velocity (CM_new - CM_old) / dt of the last step.
-  double velocity() const { return velocity_; }
+  double center_of_mass() const { return sum_ / p_.suckers; }
+  // Instantaneous velocity (CM_new - CM_old) / dt of the last step. Divided here, not in the
+  // step: a run that does not ask (simulate, evaluation) keeps two divisions off every step.
+  double velocity() const { return (sum_ / p_.suckers - prev_sum_ / p_.suckers) / p_.dt; }
   // Reward of the last step: v if v > 0, else -1.
-  double reward() const { return velocity_ > 0 ? velocity_ : -1.0; }
+  double reward() const {
+    const double v = velocity();
+    return v > 0 ? v : -1.0;
+  }
 
   // Restores a state saved from positions(), velocities(), spring_bits(), time() and step_count().
   void restore(std::span<const double> x, std::span<const double> v, std::span<const std::uint8_t> bits,
                double t, long long steps);
 
  private:
-  void observe(const double* rest_at_start);
   void check_finite() const;
   // Positions are checked for finiteness this often: often enough to stop within a fraction of
   // a CPG period of a blow-up, rare enough to cost nothing in the hot loop.
@@ -89,83 +101,89 @@ class Crawler {
   double decay_[2];       // exp(-zeta dt / m), damped
   double gain_[2];        // (1 - decay) / zeta, damped
   double ring_offset_;    // the replica of sucker 0 sits this far right (periodic)
-  std::vector<double> x_, v_, ext_;  // ext_: x_{k+1} - x_k, kept from the last observation
+  // x_{k+1} - x_k from the last observation, padded like Cpg::rest_lengths(): ext_[0] is
+  // spring -1 (the ring's last spring, or 0), ext_[k + 1] spring k, then a 0.
+  std::vector<double> x_, v_, ext_;
+  double* ext() { return ext_.data() + 1; }
+  const double* ext() const { return ext_.data() + 1; }
   std::vector<std::uint8_t> bits_, adhesion_, idle_;
-  double t_ = 0, cm_ = 0, velocity_ = 0;
+  double t_ = 0;
+  double sum_ = 0, prev_sum_ = 0;  // sums of the positions after and before the last step
   long long steps_ = 0;
 };
 
 inline void Crawler::step(std::span<const std::uint8_t> adhesion) {
   const std::uint8_t* a = adhesion.data();
-  step_choosing<false>([a](int i) { return static_cast<std::uint32_t>(a[i] != 0); });
+  step_choosing([a](int i) { return static_cast<std::uint32_t>(a[i] != 0); });
 }
 
-template <bool kUnpredictable, class Choose>
+template <class Choose>
 inline void Crawler::step_choosing(Choose&& choose) {
   const int ns = p_.suckers;
-  const int nk = springs_;
   const double* rest = cpg_.rest_lengths();
   double* x = x_.data();
-  double* e = ext_.data();  // extensions x_{k+1} - x_k of the old positions
+  double* e = ext();  // extensions x_{k+1} - x_k: of the old positions up to k = i - 1 as sucker i moves
+  std::uint8_t* bits = bits_.data();
   std::uint8_t* adhesion = adhesion_.data();
   const double kappa = p_.kappa;
 
-  // Net spring force on each sucker from the old positions (Jacobi style): T_k = e_k - l_k(t),
-  // with T_{-1} = 0 and T_{Ns-1} = 0 for the open crawler (the ring closes on its last spring).
-  double t_prev = p_.periodic ? e[nk - 1] - rest[nk - 1] : 0.0;
+  // One pass over the suckers (Jacobi style: every force from the old positions): sucker i
+  // moves by its net spring force T_i - T_{i-1}, T_k = e_k - l_k(t); the padding of e and l
+  // gives T_{-1} = T_{Ns-1} = 0 - 0 for the open crawler and closes the ring on its last
+  // spring. The same pass observes spring i - 1 (both its ends have moved by then; its old
+  // extension was read as T_{i-1} one sucker before), so positions and extensions are not
+  // read back from memory a second time.
+  double t_prev = e[-1] - rest[-1];
   double sum = 0;
+  double x_left = 0;
+  auto observe_left = [&](int i, double xi) {
+    if (i > 0) {
+      e[i - 1] = xi - x_left;
+      bits[i - 1] = (e[i - 1] - rest[i - 1]) >= 0;
+    }
+    x_left = xi;
+  };
   if (p_.mass > 0) {
     double* v = v_.data();
     for (int i = 0; i < ns; ++i) {
       const std::uint32_t s = choose(i);
       adhesion[i] = static_cast<std::uint8_t>(s);
-      const double ti = (i < nk) ? e[i] - rest[i] : 0.0;
+      const double ti = e[i] - rest[i];
       // Exponential integrator for the friction: exact for constant force, stable for any m,
       // and equal to the overdamped Euler step in the limit m -> 0.
       v[i] = v[i] * decay_[s] + gain_[s] * (kappa * (ti - t_prev));
-      x[i] += p_.dt * v[i];
-      sum += x[i];
+      const double xi = x[i] + p_.dt * v[i];
+      x[i] = xi;
+      sum += xi;
       t_prev = ti;
+      observe_left(i, xi);
     }
   } else {
+    // The mobility by table lookup, not a branch: exploring actions make a branch on the
+    // adhesion bit unpredictable.
     const double mob[2] = {mobility_[0], mobility_[1]};
     for (int i = 0; i < ns; ++i) {
       const std::uint32_t s = choose(i);
       adhesion[i] = static_cast<std::uint8_t>(s);
-      const double ti = (i < nk) ? e[i] - rest[i] : 0.0;
-      double m;
-      if constexpr (kUnpredictable) m = mob[s];
-      else m = s ? mob[1] : mob[0];
-      x[i] += m * (kappa * (ti - t_prev));
-      sum += x[i];
+      const double ti = e[i] - rest[i];
+      const double xi = x[i] + mob[s] * (kappa * (ti - t_prev));
+      x[i] = xi;
+      sum += xi;
       t_prev = ti;
+      observe_left(i, xi);
     }
-  }
-
-  const double cm_new = sum / ns;
-  velocity_ = (cm_new - cm_) / p_.dt;
-  cm_ = cm_new;
-  observe(rest);
-  t_ += p_.dt;
-  ++steps_;
-  cpg_.advance(t_);
-  if (steps_ % kFiniteCheckEvery == 0 || !std::isfinite(cm_)) check_finite();
-}
-
-inline void Crawler::observe(const double* rest) {
-  // New extensions against the rest lengths at the step's start time.
-  const double* x = x_.data();
-  double* e = ext_.data();
-  std::uint8_t* bits = bits_.data();
-  const int ns = p_.suckers;
-  for (int k = 0; k < ns - 1; ++k) {
-    e[k] = x[k + 1] - x[k];
-    bits[k] = (e[k] - rest[k]) >= 0;
   }
   if (p_.periodic) {
     e[ns - 1] = x[0] + ring_offset_ - x[ns - 1];
     bits[ns - 1] = (e[ns - 1] - rest[ns - 1]) >= 0;
+    e[-1] = e[ns - 1];
   }
+  prev_sum_ = sum_;
+  sum_ = sum;
+  t_ += p_.dt;
+  ++steps_;
+  cpg_.advance(t_);
+  if (steps_ % kFiniteCheckEvery == 0 || !std::isfinite(sum)) check_finite();
 }
 
 }  // namespace crawlerlab

@@ -132,7 +132,7 @@ void QLearner::train_loop(Crawler& c, Rng& rng_out, long long steps) {
       std::uint64_t r = 0;
       if constexpr (kSuckers) {
         // Agent i is sucker i: each action is chosen inside the crawler's physics loop.
-        c.step_choosing<true>([&](int i) { return a[i] = binary_action(i, r); });
+        c.step_choosing([&](int i) { return a[i] = binary_action(i, r); });
       } else {
         for (int g = 0; g < agents; ++g) {
           if constexpr (kBinary) {
@@ -145,7 +145,7 @@ void QLearner::train_loop(Crawler& c, Rng& rng_out, long long steps) {
           }
         }
         arch_.actuate({a, static_cast<size_t>(agents)}, adhesion_);
-        c.step_choosing<true>([adhesion](int i) { return static_cast<std::uint32_t>(adhesion[i]); });
+        c.step_choosing([adhesion](int i) { return static_cast<std::uint32_t>(adhesion[i]); });
       }
       const double reward = c.reward();
       observe(s2);
