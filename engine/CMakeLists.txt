@@ -2,6 +2,7 @@
 add_library(crawlerlab_engine STATIC
   cpg.cpp
   crawler.cpp
+  crawler_lanes.cpp
   failures.cpp
   params.cpp
   recorder.cpp

@@ -5,6 +5,7 @@ add_library(crawlerlab_learning STATIC
   evaluation.cpp
   fixed_policies.cpp
   greedy_policy.cpp
+  lane_evaluation.cpp
   local_policy.cpp
   plateau.cpp
   policy_controller.cpp

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "learning/lane_evaluation.h"
+
 namespace crawlerlab {
 
 namespace {
@@ -33,6 +35,14 @@ void PolicySet::add_stored(const StoredPolicy& s) {
 }
 
 void PolicySet::evaluate_all(const CrawlerParams& crawler, const EvalOptions& opt) {
+  if (opt.failures.random_count == 0 && opt.failures.persistent.empty() && opt.recorder == nullptr) {
+    // Eight at a time in SIMD lanes: the same numbers as one by one (tests/learning).
+    std::vector<const GreedyPolicy*> ps;
+    for (const auto& s : policies_) ps.push_back(&s.policy);
+    const std::vector<double> v = evaluate_greedy_lanes(crawler, ps, opt.steps, opt.equilibration);
+    for (size_t i = 0; i < policies_.size(); ++i) policies_[i].velocity = v[i];
+    return;
+  }
   for (auto& s : policies_) {
     GreedyController c(s.policy);
     s.velocity = evaluate(crawler, c, opt).velocity;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/crawler.h"
+#include "engine/crawler_lanes.h"
 #include "learning/fixed_policies.h"
 
 namespace crawlerlab {
@@ -27,6 +28,30 @@ void BM_EngineStep(benchmark::State& state) {
   state.counters["steps_per_second"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_EngineStep)->Arg(5)->Arg(12)->Arg(30);
+
+// Eight crawlers in SIMD lanes, each under reference-hive (its actions by named state, as
+// LocalPolicy); steps_per_second counts crawler-steps, comparable with BM_EngineStep.
+void BM_LanesStep(benchmark::State& state) {
+  CrawlerParams p;
+  p.suckers = static_cast<int>(state.range(0));
+  CrawlerLanes c(p);
+  const auto actions = reference_hive_actions();
+  constexpr int L = CrawlerLanes::kLanes;
+  std::vector<std::int64_t> adh(static_cast<size_t>(p.suckers * L));
+  const int ns = p.suckers;
+  for (auto _ : state) {
+    const std::int64_t* b = c.spring_bits();
+    for (int l = 0; l < L; ++l) adh[l] = actions[kTailPush + b[l]];
+    for (int i = 1; i < ns - 1; ++i)
+      for (int l = 0; l < L; ++l) adh[i * L + l] = actions[(b[(i - 1) * L + l] << 1) | b[i * L + l]];
+    for (int l = 0; l < L; ++l) adh[(ns - 1) * L + l] = actions[kHeadPush + b[(ns - 2) * L + l]];
+    c.step(adh.data());
+  }
+  benchmark::DoNotOptimize(c.center_of_mass(0));
+  state.counters["steps_per_second"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * L, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_LanesStep)->Arg(5)->Arg(12)->Arg(30);
 
 // The straightforward kernel: what a first transcription of MODEL.md section 2 looks like.
 void BM_StraightforwardStep(benchmark::State& state) {

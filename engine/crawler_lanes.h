@@ -1,0 +1,69 @@
+// Eight crawlers of the same parameters advanced together, one per SIMD lane.
+//
+// Lane l does exactly what a Crawler does, operation for operation and in the same order
+// (the one-pass step of engine/crawler.h), so its positions, bits and speed are the same bits
+// as a Crawler given the same adhesion; only the loop over lanes is new, and it vectorises.
+// Evaluating many policies (a run's 501, robustness sweeps, the Python batch) plays them eight
+// at a time. The CPG is shared: every lane is at the same time.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "engine/cpg.h"
+#include "engine/params.h"
+
+namespace crawlerlab {
+
+class CrawlerLanes {
+ public:
+  static constexpr int kLanes = 8;
+
+  // Eight crawlers `p` at t = 0; throws std::invalid_argument with validate()'s message.
+  explicit CrawlerLanes(const CrawlerParams& p);
+
+  // Returns every lane to the initial condition.
+  void reset();
+  // Advances one step; adhesion[i * kLanes + l] in {0, 1} is sucker i of lane l. Bits and
+  // adhesion are 64-bit words, one per lane, so that each is a vector element like a position.
+  void step(const std::int64_t* adhesion);
+  // Advances `n` steps with no sucker adhering (equilibration).
+  void idle_steps(int n);
+
+  const CrawlerParams& params() const { return p_; }
+  int suckers() const { return p_.suckers; }
+  int springs() const { return springs_; }
+  double time() const { return t_; }
+  long long step_count() const { return steps_; }
+
+  // Spring bits after the last step, bits[k * kLanes + l] in {0, 1} for spring k of lane l.
+  const std::int64_t* spring_bits() const { return bits_.data(); }
+  // Position of sucker i of lane l.
+  double position(int l, int i) const { return x_[static_cast<size_t>(i * kLanes + l)]; }
+  // Centre of mass of lane l, the mean of its positions.
+  double center_of_mass(int l) const { return sum_[static_cast<size_t>(l)] / p_.suckers; }
+  // Velocity of lane l over the last step, (CM_new - CM_old) / dt.
+  double velocity(int l) const {
+    return (sum_[static_cast<size_t>(l)] / p_.suckers - prev_sum_[static_cast<size_t>(l)] / p_.suckers) / p_.dt;
+  }
+
+ private:
+  void check_finite() const;
+  static constexpr long long kFiniteCheckEvery = 64;  // as Crawler
+
+  CrawlerParams p_;
+  int springs_;
+  Cpg cpg_;
+  double mobility_[2], decay_[2], gain_[2];
+  double ring_offset_;
+  // [index * kLanes + lane]; ext_ is padded like Crawler's: row 0 is spring -1, row k + 1
+  // spring k, then a row of zeros.
+  std::vector<double> x_, v_, ext_;
+  std::vector<std::int64_t> bits_, idle_;
+  std::array<double, kLanes> sum_{}, prev_sum_{};
+  double t_ = 0;
+  long long steps_ = 0;
+};
+
+}  // namespace crawlerlab
