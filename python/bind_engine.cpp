@@ -4,11 +4,13 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "engine/crawler.h"
+#include "engine/crawler_lanes.h"
 #include "engine/speed.h"
 #include "python/bindings.h"
 #include "python/params.h"
@@ -37,59 +39,78 @@ py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast> adhesion_ar
 }
 
 // n crawlers of the same parameters, stepped together with the GIL released.
+// n crawlers in groups of eight SIMD lanes (engine/crawler_lanes.h): each is, bit for bit, the
+// Crawler it stands for; lanes past n in the last group idle and are never shown.
 class CrawlerBatch {
  public:
-  CrawlerBatch(int n, const CrawlerParams& p) : p_(p) {
+  static constexpr int L = CrawlerLanes::kLanes;
+
+  CrawlerBatch(int n, const CrawlerParams& p) : p_(p), n_(n) {
     if (n < 1) throw py::value_error("n: must be >= 1");
-    crawlers_.reserve(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i) crawlers_.emplace_back(p);
+    groups_.reserve(static_cast<size_t>((n + L - 1) / L));
+    for (int g = 0; g < (n + L - 1) / L; ++g) groups_.emplace_back(p);
+    adhesion_.assign(groups_.size() * static_cast<size_t>(p.suckers * L), 0);
   }
-  int size() const { return static_cast<int>(crawlers_.size()); }
+  int size() const { return n_; }
   int suckers() const { return p_.suckers; }
   void reset() {
-    for (auto& c : crawlers_) c.reset();
+    for (auto& g : groups_) g.reset();
+    std::fill(adhesion_.begin(), adhesion_.end(), 0);
   }
   void idle_steps(int steps) {
     py::gil_scoped_release release;
-    for (auto& c : crawlers_) c.idle_steps(steps);
+    for (auto& g : groups_) g.idle_steps(steps);
+    std::fill(adhesion_.begin(), adhesion_.end(), 0);
   }
-  // actions: (n, suckers) array, row i the adhesion of crawler i.
+  // actions: (n, suckers) array, row i the adhesion of crawler i (nonzero = adhere).
   void step(const py::object& actions) {
     auto a = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>::ensure(actions);
     if (!a || a.ndim() != 2 || a.shape(0) != size() || a.shape(1) != p_.suckers)
       throw py::value_error("actions: expected shape (" + std::to_string(size()) + ", " + std::to_string(p_.suckers) + ")");
     const std::uint8_t* d = a.data();
-    const size_t ns = static_cast<size_t>(p_.suckers);
+    const int ns = p_.suckers;
     py::gil_scoped_release release;
-    for (size_t i = 0; i < crawlers_.size(); ++i) crawlers_[i].step({d + i * ns, ns});
+    // Rows of crawlers to each group's [sucker][lane] words, a group at a time while they are
+    // in cache; a last group's lanes past n stay 0 (idle).
+    for (size_t g = 0; g < groups_.size(); ++g) {
+      std::int64_t* w = adhesion_.data() + g * static_cast<size_t>(ns * L);
+      const int lanes = std::min(L, n_ - static_cast<int>(g) * L);
+      const std::uint8_t* rows = d + g * static_cast<size_t>(L * ns);
+      for (int l = 0; l < lanes; ++l)
+        for (int i = 0; i < ns; ++i) w[i * L + l] = rows[l * ns + i] != 0;
+      groups_[g].step(w);
+    }
   }
+  // An (n, width) array whose row c is get(group of c, lane of c, column).
   template <class T, class Get>
   py::array_t<T> rows(int width, Get get) const {
     py::array_t<T> out({static_cast<py::ssize_t>(size()), static_cast<py::ssize_t>(width)});
     T* o = out.mutable_data();
-    for (const auto& c : crawlers_) {
-      const auto s = get(c);
-      std::copy(s.begin(), s.end(), o);
-      o += width;
-    }
+    for (int c = 0; c < n_; ++c)
+      for (int k = 0; k < width; ++k) *o++ = static_cast<T>(get(c / L, c % L, k));
     return out;
   }
+  // An n-vector of get(lanes of c, lane of c).
   template <class Get>
   py::array_t<double> each(Get get) const {
     py::array_t<double> out(static_cast<py::ssize_t>(size()));
     double* o = out.mutable_data();
-    for (const auto& c : crawlers_) *o++ = get(c);
+    for (int c = 0; c < n_; ++c) *o++ = get(groups_[static_cast<size_t>(c / L)], c % L);
     return out;
   }
-  const Crawler& at(int i) const {
-    if (i < 0 || i >= size()) throw py::index_error("crawler " + std::to_string(i) + " of " + std::to_string(size()));
-    return crawlers_[static_cast<size_t>(i)];
-  }
+  const CrawlerLanes& group(int g) const { return groups_[static_cast<size_t>(g)]; }
+  // The adhesion of sucker i of lane l of group g in the last step.
+  std::int64_t adhesion(int g, int l, int i) const { return adhesion_[word(g * L + l, i)]; }
   const CrawlerParams& params() const { return p_; }
 
  private:
+  size_t word(int c, int i) const {
+    return static_cast<size_t>(c / L) * static_cast<size_t>(p_.suckers * L) + static_cast<size_t>(i * L + c % L);
+  }
   CrawlerParams p_;
-  std::vector<Crawler> crawlers_;
+  int n_;
+  std::vector<CrawlerLanes> groups_;
+  std::vector<std::int64_t> adhesion_;  // per group, [sucker][lane]
 };
 
 }  // namespace
@@ -144,17 +165,23 @@ void bind_engine(py::module_& m) {
       .def("idle_steps", &CrawlerBatch::idle_steps, py::arg("steps"))
       .def("step", &CrawlerBatch::step, py::arg("actions"), "One step of every crawler: actions of shape (n, suckers)")
       .def_property_readonly("spring_bits", [](const CrawlerBatch& b) {
-        return b.rows<std::uint8_t>(spring_count(b.params()), [](const Crawler& c) { return c.spring_bits(); });
+        return b.rows<std::uint8_t>(spring_count(b.params()),
+                                    [&b](int g, int l, int k) { return b.group(g).spring_bits()[k * CrawlerBatch::L + l]; });
       })
       .def_property_readonly("adhesion", [](const CrawlerBatch& b) {
-        return b.rows<std::uint8_t>(b.suckers(), [](const Crawler& c) { return c.adhesion(); });
+        return b.rows<std::uint8_t>(b.suckers(), [&b](int g, int l, int i) { return b.adhesion(g, l, i); });
       })
       .def_property_readonly("positions", [](const CrawlerBatch& b) {
-        return b.rows<double>(b.suckers(), [](const Crawler& c) { return c.positions(); });
+        return b.rows<double>(b.suckers(), [&b](int g, int l, int i) { return b.group(g).position(l, i); });
       })
-      .def_property_readonly("center_of_mass", [](const CrawlerBatch& b) { return b.each([](const Crawler& c) { return c.center_of_mass(); }); })
-      .def_property_readonly("velocity", [](const CrawlerBatch& b) { return b.each([](const Crawler& c) { return c.velocity(); }); })
-      .def_property_readonly("reward", [](const CrawlerBatch& b) { return b.each([](const Crawler& c) { return c.reward(); }); });
+      .def_property_readonly("center_of_mass", [](const CrawlerBatch& b) { return b.each([](const CrawlerLanes& g, int l) { return g.center_of_mass(l); }); })
+      .def_property_readonly("velocity", [](const CrawlerBatch& b) { return b.each([](const CrawlerLanes& g, int l) { return g.velocity(l); }); })
+      .def_property_readonly("reward", [](const CrawlerBatch& b) {
+        return b.each([](const CrawlerLanes& g, int l) {
+          const double v = g.velocity(l);
+          return v > 0 ? v : -1.0;  // Crawler::reward()
+        });
+      });
 }
 
 }  // namespace crawlerlab::python

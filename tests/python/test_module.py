@@ -72,19 +72,23 @@ def test_bad_input_names_the_field():
         crawlerlab.train("cc", 12, max_episodes=1)
 
 
-def test_a_batch_is_its_crawlers_played_one_by_one():
+@pytest.mark.parametrize("n, params", [(7, dict(mass=0.2)), (19, dict()), (9, dict(periodic=True, wavelength=4))])
+def test_a_batch_is_its_crawlers_played_one_by_one(n, params):
+    # 7: one group of eight lanes, not full; 19: three groups; the ring crawler.
     rng = np.random.default_rng(3)
-    n, ns = 7, 12
-    batch = crawlerlab.CrawlerBatch(n, ns, mass=0.2)
-    single = [crawlerlab.Crawler(ns, mass=0.2) for _ in range(n)]
+    ns = 12
+    batch = crawlerlab.CrawlerBatch(n, ns, **params)
+    single = [crawlerlab.Crawler(ns, **params) for _ in range(n)]
     for _ in range(300):
-        a = rng.integers(0, 2, size=(n, ns), dtype=np.uint8)
+        a = rng.integers(0, 3, size=(n, ns), dtype=np.uint8)  # 2 adheres too: nonzero
         batch.step(a)
         for i, c in enumerate(single):
             c.step(a[i])
     assert batch.positions.tolist() == [list(c.positions) for c in single]
     assert batch.spring_bits.tolist() == [list(c.spring_bits) for c in single]
+    assert batch.adhesion.tolist() == [list(c.adhesion) for c in single]
     assert batch.center_of_mass.tolist() == [c.center_of_mass for c in single]
+    assert batch.velocity.tolist() == [c.velocity for c in single]
     assert batch.reward.tolist() == [c.reward for c in single]
     with pytest.raises(ValueError, match="actions"):
         batch.step(np.ones((n, ns - 1), np.uint8))
