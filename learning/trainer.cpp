@@ -1,5 +1,7 @@
 #include "learning/trainer.h"
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <algorithm>
 #include <cmath>
@@ -70,8 +72,19 @@ double Trainer::steps_left_at_best() const {
 void Trainer::train_steps(long long steps) {
   const double t0 = now_seconds();
   learner_->train(crawler_, rng_, steps);
+  const double seconds = now_seconds() - t0;
   learning_steps_ += steps;
-  learning_seconds_ += now_seconds() - t0;
+  learning_seconds_ += seconds;
+  if (phase_ == TrainPhase::exploration) {
+    exploration_steps_ += steps;
+    exploration_seconds_ += seconds;
+  }
+}
+
+long long Trainer::peak_rss_bytes() const {
+  rusage u{};
+  ::getrusage(RUSAGE_SELF, &u);
+  return std::max(stored_peak_rss_, static_cast<long long>(u.ru_maxrss) * 1024);  // Linux: in KiB
 }
 
 bool Trainer::play_episode(long long total, const std::function<bool()>& pause) {
@@ -173,6 +186,9 @@ std::vector<std::span<const double>> Trainer::save(BinaryWriter& w) const {
   w.put<long long>(steps_per_episode_);
   w.put<long long>(learning_steps_);
   w.put<double>(learning_seconds_);
+  w.put<long long>(exploration_steps_);
+  w.put<double>(exploration_seconds_);
+  w.put<long long>(peak_rss_bytes());
   w.put<long long>(episode_done_);
   for (int i = 0; i < 4; ++i) w.put<std::uint64_t>(rng_.state()[i]);
   w.put_vector(std::vector<double>(crawler_.positions().begin(), crawler_.positions().end()));
@@ -223,6 +239,9 @@ void Trainer::load_counters(BinaryReader& r) {
   steps_per_episode_ = r.get<long long>();
   learning_steps_ = r.get<long long>();
   learning_seconds_ = r.get<double>();
+  exploration_steps_ = r.get<long long>();
+  exploration_seconds_ = r.get<double>();
+  stored_peak_rss_ = r.get<long long>();
   episode_done_ = r.get<long long>();
   const bool training = phase_ == TrainPhase::training;
   const int episodes = training ? p_.max_episodes : p_.exploration_episodes;
@@ -239,6 +258,12 @@ void Trainer::load_counters(BinaryReader& r) {
     r.fail("corrupt checkpoint (steps into the episode " + std::to_string(episode_done_) + ")");
   if (learning_steps_ < 0 || !std::isfinite(learning_seconds_) || learning_seconds_ < 0)
     r.fail("corrupt checkpoint (learning steps or seconds)");
+  // Exploration's share: none while training; its seconds are a subset of the same sums, in
+  // another order, so they may exceed the total by rounding only.
+  if (exploration_steps_ < 0 || exploration_steps_ > learning_steps_ || (training && exploration_steps_ != 0) ||
+      !std::isfinite(exploration_seconds_) || exploration_seconds_ < 0 ||
+      exploration_seconds_ > learning_seconds_ * (1 + 1e-9) + 1e-9 || stored_peak_rss_ < 0)
+    r.fail("corrupt checkpoint (exploration steps or seconds, or peak memory)");
   std::uint64_t s[4];
   bool nonzero = false;
   for (auto& v : s) nonzero |= (v = r.get<std::uint64_t>()) != 0;
@@ -290,6 +315,7 @@ void Trainer::load_curve_and_policies(BinaryReader& r) {
   if (rows > r.remaining()) r.fail("truncated checkpoint");
   curve_.resize(rows);
   long long steps = episode_done_;
+  long long exploring = phase_ == TrainPhase::exploration ? episode_done_ : 0;
   for (auto& row : curve_) {
     const int phase = r.get<int>();
     if (phase != static_cast<int>(TrainPhase::training) && phase != static_cast<int>(TrainPhase::exploration))
@@ -308,9 +334,11 @@ void Trainer::load_curve_and_policies(BinaryReader& r) {
       if (!std::isfinite(value)) r.fail("corrupt checkpoint (a G value is not finite)");
     if (row.steps > std::numeric_limits<long long>::max() - steps) r.fail("corrupt checkpoint (step counts)");
     steps += row.steps;
+    if (row.phase == TrainPhase::exploration) exploring += row.steps;
   }
   // Every learning step belongs to a row of the curve or to the episode in progress.
-  if (steps != learning_steps_) r.fail("corrupt checkpoint (learning steps do not add up)");
+  if (steps != learning_steps_ || exploring != exploration_steps_)
+    r.fail("corrupt checkpoint (learning steps do not add up)");
   const auto n = r.get<std::uint64_t>();
   if (n > r.remaining()) r.fail("truncated checkpoint");
   long long stored = 0;

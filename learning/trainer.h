@@ -81,6 +81,12 @@ class Trainer {
   // Training and exploration steps so far and the wall seconds they took (all sessions).
   long long learning_steps() const { return learning_steps_; }
   double learning_seconds() const { return learning_seconds_; }
+  // The exploration phase's share of them (all sessions).
+  long long exploration_steps() const { return exploration_steps_; }
+  double exploration_seconds() const { return exploration_seconds_; }
+  // Peak resident memory in bytes: the largest of this process's so far and of the sessions
+  // before a resume (as stored in the checkpoint).
+  long long peak_rss_bytes() const;
   // Wall seconds of the final evaluation of the unique policies.
   double eval_seconds() const { return eval_seconds_; }
 
@@ -106,6 +112,9 @@ class Trainer {
   long long steps_per_episode_ = 0, learning_steps_ = 0;
   long long episode_done_ = 0;  // steps played of the current episode
   double learning_seconds_ = 0, eval_seconds_ = 0;
+  long long exploration_steps_ = 0;
+  double exploration_seconds_ = 0;
+  long long stored_peak_rss_ = 0;  // bytes, of the sessions before a resume
   std::vector<std::vector<double>> g_;  // per table, this attempt
   std::vector<CurveRow> curve_;
   PolicySet policies_;

@@ -13,7 +13,7 @@ import json
 import os
 import sys
 
-VOLATILE_KEYS = ("seconds", "steps_per_second", "wall", "peak_", "rss", "out", "host", "pid")
+VOLATILE_KEYS = ("seconds", "per_second", "wall", "peak_", "rss", "out", "host", "pid")
 
 
 def scrub(v):

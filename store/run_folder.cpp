@@ -29,7 +29,7 @@ double now_seconds() {
 
 // 03: the steps played of the episode in progress (checkpoints inside an episode) and a CRC-32
 // of everything before it as the file's last 4 bytes.
-constexpr char kMagic[8] = {'C', 'R', 'L', 'B', 'C', 'K', '0', '3'};
+constexpr char kMagic[8] = {'C', 'R', 'L', 'B', 'C', 'K', '0', '4'};  // 04: exploration's share, peak memory
 constexpr std::size_t kChecksumBytes = sizeof(std::uint32_t);
 // The first checkpoint comes early, so that a run killed in its first minute, or a disk that is
 // full, is known within seconds; later ones every checkpoint_seconds.
@@ -277,6 +277,9 @@ RunSummary summarize(const Trainer& t, double wall_seconds) {
   s.eval_seconds = t.eval_seconds();
   s.steps_per_second = s.learning_seconds > 0 ? static_cast<double>(s.learning_steps) / s.learning_seconds : 0.0;
   s.wall_seconds = wall_seconds;
+  s.exploration_steps = t.exploration_steps();
+  s.exploration_seconds = t.exploration_seconds();
+  s.peak_rss_bytes = t.peak_rss_bytes();
   return s;
 }
 
@@ -307,6 +310,19 @@ nlohmann::json to_json(const RunSummary& s) {
   j["eval_seconds"] = s.eval_seconds;
   j["steps_per_second"] = s.steps_per_second;
   j["wall_seconds"] = s.wall_seconds;
+  // Speed of each phase: learning steps per second while training and while exploring, and
+  // the final evaluation of the unique policies (MODEL.md section 6's steps each).
+  const auto rate = [](double n, double seconds) { return seconds > 0 ? n / seconds : 0.0; };
+  const long long training_steps = s.learning_steps - s.exploration_steps;
+  const double training_seconds = std::max(0.0, s.learning_seconds - s.exploration_seconds);
+  j["phases"] = {
+      {"training", {{"steps", training_steps}, {"seconds", training_seconds},
+                    {"steps_per_second", rate(static_cast<double>(training_steps), training_seconds)}}},
+      {"exploration", {{"steps", s.exploration_steps}, {"seconds", s.exploration_seconds},
+                       {"steps_per_second", rate(static_cast<double>(s.exploration_steps), s.exploration_seconds)}}},
+      {"evaluation", {{"policies", s.unique_policies}, {"seconds", s.eval_seconds},
+                      {"policies_per_second", rate(s.unique_policies, s.eval_seconds)}}}};
+  j["peak_rss_bytes"] = s.peak_rss_bytes;
   return j;
 }
 
@@ -337,6 +353,12 @@ RunSummary summary_from_json(const nlohmann::json& j, const std::string& where) 
     s.eval_seconds = j.at("eval_seconds").get<double>();
     s.steps_per_second = j.at("steps_per_second").get<double>();
     s.wall_seconds = j.at("wall_seconds").get<double>();
+    // Absent from the summaries of older runs: read as 0.
+    if (j.contains("phases")) {
+      s.exploration_steps = j.at("phases").at("exploration").at("steps").get<long long>();
+      s.exploration_seconds = j.at("phases").at("exploration").at("seconds").get<double>();
+    }
+    s.peak_rss_bytes = j.value("peak_rss_bytes", 0LL);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(where + ": " + e.what());
   }

@@ -46,6 +46,10 @@ struct RunSummary {
   double best_half_mean = 0, best_half_std = 0;
   long long learning_steps = 0;
   double learning_seconds = 0, eval_seconds = 0, steps_per_second = 0, wall_seconds = 0;
+  // The phases (summary.json's "phases"): training = learning minus exploration.
+  long long exploration_steps = 0;
+  double exploration_seconds = 0;
+  long long peak_rss_bytes = 0;  // 0 in summaries written before these were recorded
 };
 
 // Progress of a run being trained into a folder, after each episode.

@@ -10,7 +10,7 @@ namespace crawlerlab::testing {
 namespace fs = std::filesystem;
 
 std::map<std::string, std::string> comparable(const fs::path& dir) {
-  static const char* const kVolatile[] = {"seconds", "steps_per_second", "wall", "peak_", "rss", "out", "host", "pid"};
+  static const char* const kVolatile[] = {"seconds", "per_second", "wall", "peak_", "rss", "out", "host", "pid"};
   std::function<void(nlohmann::json&)> scrub = [&](nlohmann::json& j) {
     if (j.is_object()) {
       for (auto it = j.begin(); it != j.end();) {

@@ -111,10 +111,37 @@ TEST(TrainCli, SameSeedSameBytes) {
   }
   // The summary differs only by its wall times.
   json sa = json::parse(read_file(dir / "a" / "summary.json")), sb = json::parse(read_file(dir / "b" / "summary.json"));
-  for (json* s : {&sa, &sb})
-    for (const char* k : {"learning_seconds", "eval_seconds", "steps_per_second", "wall_seconds"}) s->erase(k);
+  for (json* s : {&sa, &sb}) {
+    for (const char* k : {"learning_seconds", "eval_seconds", "steps_per_second", "wall_seconds", "peak_rss_bytes"})
+      s->erase(k);
+    for (auto& [phase, v] : s->at("phases").items())
+      for (const char* k : {"seconds", "steps_per_second", "policies_per_second"}) v.erase(k);
+  }
   EXPECT_EQ(sa, sb);
   EXPECT_NE(read_file(dir / "a" / "learning_curve.csv"), read_file(dir / "c" / "learning_curve.csv"));
+  fs::remove_all(dir);
+}
+
+// summary.json (and train --json, which prints it) tells each phase's steps and speed and the
+// peak memory; the phases' steps add up to the run's learning steps.
+TEST(TrainCli, SummaryGivesEachPhaseAndThePeakMemory) {
+  const fs::path dir = testing::fresh_temp_dir("train_phases");
+  train_tiny_run(dir / "run");
+  const json s = json::parse(read_file(dir / "run" / "summary.json"));
+  const json& ph = s.at("phases");
+  const long long training = ph.at("training").at("steps"), exploring = ph.at("exploration").at("steps");
+  EXPECT_GT(training, 0);
+  EXPECT_GT(exploring, 0);
+  EXPECT_EQ(training + exploring, s.at("learning_steps").get<long long>());
+  EXPECT_EQ(exploring, 5 * 200) << "tiny_training(): 5 exploration episodes of 200 steps";
+  for (const char* p : {"training", "exploration"}) {
+    EXPECT_GT(ph.at(p).at("seconds").get<double>(), 0) << p;
+    EXPECT_NEAR(ph.at(p).at("steps_per_second").get<double>(),
+                ph.at(p).at("steps").get<double>() / ph.at(p).at("seconds").get<double>(), 1e-6 * ph.at(p).at("steps_per_second").get<double>())
+        << p;
+  }
+  EXPECT_EQ(ph.at("evaluation").at("policies"), s.at("unique_policies"));
+  EXPECT_GT(s.at("peak_rss_bytes").get<long long>(), 1 << 20) << "a process holds more than 1 MiB";
   fs::remove_all(dir);
 }
 

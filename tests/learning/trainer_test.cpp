@@ -291,8 +291,15 @@ TEST(Trainer, LoadRefusesAHugeCountBeforeAllocatingIt) {
   rusage before{}, after{};
   ::getrusage(RUSAGE_SELF, &before);
   BinaryReader r(path);
-  EXPECT_THROW(t.load(r), FileError);
+  std::string why;
+  try {
+    t.load(r);
+  } catch (const FileError& e) {
+    why = e.what();
+  }
   ::getrusage(RUSAGE_SELF, &after);
+  // Refused for its count, not for a field before it: the file still matches the layout.
+  EXPECT_NE(why.find("G curves"), std::string::npos) << why;
   EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 512L * 1024) << "KB of peak memory grown by a refused load";
   std::filesystem::remove(path);
 }
