@@ -228,11 +228,13 @@ TEST_F(SweepCli, KilledMidRunThenRerunGivesTheSameResultsAndNoTemporaries) {
   CliResult r = run_cli("sweep " + grid.string() + " --out " + ref.string() + " --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
-  // Five kills in turn, each of the invocation that resumed the last: the first mid-run before
-  // any run is complete, each later one once more runs are complete than at the kill before.
+  // Up to five kills in turn, each of the invocation that resumed the last: the first mid-run
+  // before any run is complete, each later one once more runs are complete than at the kill
+  // before. Two jobs can finish within one poll, so a kill may find two more complete: the
+  // kills stop while two runs are left, so that the last one still leaves work to resume.
   const int runs = 8;
-  int complete = 0;
-  for (int kill = 0; kill < 5; ++kill) {
+  int complete = 0, kills = 0;
+  for (int kill = 0; kill < 5 && complete < runs - 2; ++kill, ++kills) {
     const int before = complete;
     const pid_t pid = spawn({"sweep", grid.string(), "--out", killed.string(), "--jobs", "2"}, root_ / "killed.log");
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
@@ -250,6 +252,7 @@ TEST_F(SweepCli, KilledMidRunThenRerunGivesTheSameResultsAndNoTemporaries) {
     ASSERT_LT(complete, runs) << "kill " << kill << " came too late to test anything";
     EXPECT_FALSE(fs::exists(killed / "summary.csv"));
   }
+  EXPECT_GE(kills, 3) << "too few kills landed mid-sweep";
   // What a kill in the middle of a write leaves (AtomicFile's temporary name), planted so that
   // the check below does not depend on where this kill happened to land.
   for (const auto& e : fs::directory_iterator(killed / "runs"))
