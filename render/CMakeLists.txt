@@ -5,7 +5,7 @@
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED stb)
 pkg_check_modules(IMGUI REQUIRED imgui)
-pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libswscale libavutil)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil)
 
 # glad2 loader generated offline (see glad/README.md); generated code gets no project warnings.
 add_library(crawlerlab_glad STATIC glad/src/gl.c)
@@ -38,6 +38,7 @@ add_library(crawlerlab_render STATIC
   render_target.cpp
   strip.cpp
   video_frame.cpp
+  yuv.cpp
   video_sink.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.S
 )

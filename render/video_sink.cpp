@@ -5,13 +5,13 @@ extern "C" {
 #include <libavformat/avformat.h>
 #include <libavutil/imgutils.h>
 #include <libavutil/opt.h>
-#include <libswscale/swscale.h>
 }
 
 #include <algorithm>
 #include <stdexcept>
 
 #include "io/atomic_file.h"
+#include "render/yuv.h"
 
 namespace crawlerlab::render {
 
@@ -55,12 +55,10 @@ struct VideoSink::Encoder {
   AVStream* stream = nullptr;
   AVFrame* frame = nullptr;
   AVPacket* packet = nullptr;
-  SwsContext* sws = nullptr;
   long long next_pts = 0;
   bool header_written = false;
 
   ~Encoder() {
-    sws_freeContext(sws);
     av_packet_free(&packet);
     av_frame_free(&frame);
     avcodec_free_context(&ctx);
@@ -122,12 +120,6 @@ struct VideoSink::Encoder {
     frame->width = p.width;
     frame->height = p.height;
     check(av_frame_get_buffer(frame, 0), "frame buffer");
-    sws = sws_getContext(p.width, p.height, AV_PIX_FMT_RGBA, p.width, p.height, AV_PIX_FMT_YUV420P,
-                         SWS_BILINEAR | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr, nullptr, nullptr);
-    if (!sws) throw std::runtime_error("video: no RGBA -> yuv420p converter");
-    // RGB in, limited-range BT.709 out, as the stream is tagged.
-    sws_setColorspaceDetails(sws, sws_getCoefficients(SWS_CS_DEFAULT), 1, sws_getCoefficients(SWS_CS_ITU709), 0, 0,
-                             1 << 16, 1 << 16);
   }
 
   void drain() {
@@ -145,11 +137,9 @@ struct VideoSink::Encoder {
 
   void encode(const Image& img) {
     check(av_frame_make_writable(frame), "frame");
-    const int stride = img.width * 4;
-    // GL's bottom-up rows flip for free: start at the last row and walk a negative stride.
-    const std::uint8_t* src = img.bottom_up ? img.row(img.height - 1) : img.row(0);
-    const int src_stride = img.bottom_up ? -stride : stride;
-    sws_scale(sws, &src, &src_stride, 0, img.height, frame->data, frame->linesize);
+    // Limited-range BT.709, as the stream is tagged; GL's bottom-up rows are read in reverse.
+    rgba_to_yuv420p(img, {frame->data[0], frame->data[1], frame->data[2], frame->linesize[0], frame->linesize[1],
+                          frame->linesize[2]});
     frame->pts = next_pts++;
     check(avcodec_send_frame(ctx, frame), "encode");
     drain();

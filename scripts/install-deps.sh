@@ -14,7 +14,7 @@ $SUDO apt-get install -y -q --no-install-recommends \
   libosmesa6-dev \
   libimgui-dev \
   libstb-dev \
-  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev \
+  libavcodec-dev libavformat-dev libavutil-dev \
   libglfw3-dev \
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
