@@ -135,6 +135,12 @@ PlotFrame draw_axes(Draw2D& d, const Rect& b, const std::string& title, const st
 PlotFrame draw_line_plot(Draw2D& d, const Rect& bounds, const LinePlot& plot, const Palette& pal) {
   Range xr, yr;
   bool bars = false;
+  for (const auto& b : plot.bands)
+    for (size_t i = 0; i < std::min({b.x.size(), b.lo.size(), b.hi.size()}); ++i) {
+      xr.add(b.x[i]);
+      yr.add(b.lo[i]);
+      yr.add(b.hi[i]);
+    }
   for (const auto& s : plot.series) {
     for (size_t i = 0; i < s.y.size(); ++i) {
       xr.add(s.x[i]);
@@ -150,8 +156,24 @@ PlotFrame draw_line_plot(Draw2D& d, const Rect& bounds, const LinePlot& plot, co
   const PlotFrame f = draw_axes(d, bounds, plot.title, plot.x_label, plot.y_label, plot.x_min.value_or(xr.lo),
                                 plot.x_max.value_or(xr.hi), plot.y_min.value_or(yr.lo), plot.y_max.value_or(yr.hi), pal);
   d.set_clip(f.area);
+  for (const auto& b : plot.bands) {
+    const size_t m = std::min({b.x.size(), b.lo.size(), b.hi.size()});
+    const Color c = b.color.with_alpha(60);
+    for (size_t i = 1; i < m; ++i) {
+      if (!std::isfinite(b.lo[i - 1]) || !std::isfinite(b.hi[i - 1]) || !std::isfinite(b.lo[i]) || !std::isfinite(b.hi[i]))
+        continue;
+      const float x0 = f.px(b.x[i - 1]), x1 = f.px(b.x[i]);
+      d.triangle(x0, f.py(b.lo[i - 1]), x1, f.py(b.lo[i]), x1, f.py(b.hi[i]), c);
+      d.triangle(x0, f.py(b.lo[i - 1]), x1, f.py(b.hi[i]), x0, f.py(b.hi[i - 1]), c);
+    }
+  }
   for (const auto& s : plot.series) {
     const size_t n = std::min(s.x.size(), s.y.size());
+    if (s.style == SeriesStyle::faint_markers) {
+      for (size_t i = 0; i < n; ++i)
+        if (std::isfinite(s.y[i])) d.disc(f.px(s.x[i]), f.py(s.y[i]), 3.f, s.color.with_alpha(90));
+      continue;
+    }
     if (s.style == SeriesStyle::bars) {
       double dx = INFINITY;
       for (size_t i = 1; i < n; ++i) dx = std::min(dx, std::abs(s.x[i] - s.x[i - 1]));
@@ -204,6 +226,7 @@ PlotFrame draw_line_plot(Draw2D& d, const Rect& bounds, const LinePlot& plot, co
         if (s.label.empty()) continue;
         const float x = box.x + 8;
         if (s.style == SeriesStyle::bars) d.rect({x + 4, y - 5, 14, 10}, s.color.with_alpha(200));
+        else if (s.style == SeriesStyle::faint_markers) d.disc(x + 12, y, 3.f, s.color.with_alpha(90));
         else if (s.style == SeriesStyle::dashed) dashed_line(d, x, y, x + 24, y, 2, s.color);
         else if (s.style != SeriesStyle::markers) d.line(x, y, x + 24, y, 2, s.color);
         if (s.style == SeriesStyle::lines_markers || s.style == SeriesStyle::markers) d.disc(x + 12, y, 4.5f, s.color);

@@ -14,7 +14,8 @@
 namespace crawlerlab::render {
 
 // How a series is drawn.
-enum class SeriesStyle { lines_markers, lines, markers, dashed, bars };
+// faint_markers: small, pale markers (each seed of an ensemble behind its median).
+enum class SeriesStyle { lines_markers, lines, markers, dashed, bars, faint_markers };
 
 // One data series: y (and optional symmetric error) against x.
 struct Series {
@@ -24,10 +25,17 @@ struct Series {
   SeriesStyle style = SeriesStyle::lines_markers;
 };
 
+// A translucent area between lo and hi at each x (an interquartile range), under the series.
+struct Band {
+  std::vector<double> x, lo, hi;
+  Color color = rgb(0x1f77b4);
+};
+
 // A 2D plot with axes, ticks, labels and a legend.
 struct LinePlot {
   std::string title, x_label, y_label;
   std::vector<Series> series;
+  std::vector<Band> bands;
   std::optional<double> x_min, x_max, y_min, y_max;  // unset: from the data, padded
   bool legend = true;
 };

@@ -60,6 +60,7 @@ if(CRAWLERLAB_BUILD_RENDER)
     reproduce/fig2.cpp
     reproduce/fig2_data.cpp
     reproduce/fig3.cpp
+    reproduce/ensemble.cpp
     reproduce/fig3_data.cpp
     reproduce/fig4.cpp
     reproduce/fig4_data.cpp

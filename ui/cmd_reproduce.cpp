@@ -24,12 +24,15 @@ namespace crawlerlab::cli {
 
 namespace {
 
+// More seeds than any ensemble needs: a typo (--seeds 1000000) is refused, not trained.
+constexpr int kMaxSeeds = 1000;
+
 struct ReproduceArgs {
   std::string figure;
   std::string out;
   std::string shard;
   bool quick = false, merge = false, jobs_given = false;
-  int jobs = 0;
+  int jobs = 0, seeds = 1;
   std::uint64_t seed = 1;
 };
 
@@ -76,7 +79,8 @@ int make_figures(const ReproduceOptions& o, const std::vector<std::string>& chos
 int reproduce_ranks(const ReproduceArgs& a, const ReproduceOptions& o, const std::vector<std::string>& chosen,
                     const SweepGrid& g, const std::vector<int>& mine, Mpi* mpi, bool root) {
   const std::string again = "crawlerlab reproduce " + a.figure + " --out " + o.out.string() + (o.quick ? " --quick" : "") +
-                            (o.seed != 1 ? " --seed " + std::to_string(o.seed) : "");
+                            (o.seed != 1 ? " --seed " + std::to_string(o.seed) : "") +
+                            (o.seeds != 1 ? " --seeds " + std::to_string(o.seeds) : "");
   if (!a.merge) {
     if (root) make_sweep_folders(o.out, "--out");
 #ifdef CRAWLERLAB_WITH_MPI
@@ -114,6 +118,8 @@ int run_reproduce(const ReproduceArgs& a) {
   if (!all && !known)
     throw UsageError("FIGURE: '" + a.figure + "' is not available (available: " + names + ", all)");
   if (a.jobs < 0) throw UsageError("--jobs: must be >= 1 (0 = the number of cores)");
+  if (a.seeds < 1 || a.seeds > kMaxSeeds)
+    throw UsageError("--seeds: must be in 1.." + std::to_string(kMaxSeeds) + " (got " + std::to_string(a.seeds) + ")");
   if (a.merge && !a.shard.empty()) throw UsageError("--merge: not with --shard (merge once every shard is done)");
   if (a.merge && a.jobs_given) throw UsageError("--jobs: not with --merge (it trains nothing)");
   const std::pair<int, int> shard = a.shard.empty() ? std::pair<int, int>{0, 1} : parse_shard(a.shard);
@@ -121,6 +127,7 @@ int run_reproduce(const ReproduceArgs& a) {
   o.out = a.out;
   o.quick = a.quick;
   o.seed = a.seed;
+  o.seeds = a.seeds;
   o.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   check_output_dir(o.out);
   std::vector<std::string> chosen;
@@ -149,6 +156,10 @@ void add_reproduce_command(CLI::App& app, Action& action) {
       ->type_name("I/N");
   sub->add_flag("--merge", a->merge, "Make the figures from the runs the shards trained (trains nothing)");
   sub->add_option("--seed", a->seed, "Base seed; each run derives its own")->check(CLI::NonNegativeNumber)->capture_default_str();
+  sub->add_option("--seeds", a->seeds,
+                  "Independent trainings of every Fig. 3 point (medians, IQR and bootstrap intervals over them; "
+                  "the other figures read the first)")
+      ->capture_default_str();
   sub->callback([a, &action] { action = [a] { return run_reproduce(*a); }; });
 }
 

@@ -7,6 +7,7 @@
 #include "engine/theory.h"
 #include "learning/redundancy.h"
 #include "ui/reproduce/appendix_data.h"
+#include "ui/reproduce/ensemble.h"
 #include "ui/reproduce/fig2_data.h"
 #include "ui/reproduce/fig3_data.h"
 #include "ui/reproduce/fig4_data.h"
@@ -121,6 +122,41 @@ TEST(Appendix, PeriodicityImportanceRatesEveryCell) {
   const auto d = periodicity_importance_data(6, {3, 6}, {"pulse"}, {{pulse}, {pulse}}, ro, 2);
   ASSERT_EQ(d.cells.size(), 2u);
   EXPECT_EQ(d.at(1, 0).drop.size(), 6u);
+}
+
+// Quantiles interpolate linearly between order statistics (R's type 7).
+TEST(Ensemble, QuantilesInterpolate) {
+  const std::vector<double> v = {1, 2, 3, 4};
+  EXPECT_DOUBLE_EQ(quantile(v, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(quantile(v, 0.25), 1.75);
+  EXPECT_DOUBLE_EQ(quantile(v, 0), 1);
+  EXPECT_DOUBLE_EQ(quantile(v, 1), 4);
+  EXPECT_DOUBLE_EQ(quantile({7}, 0.3), 7);
+  EXPECT_THROW(quantile({}, 0.5), std::invalid_argument);
+}
+
+// The spread of a sample: median and quartiles of the values, a bootstrap interval around the
+// mean that is repeatable, narrower for a tighter sample, and a point for equal values.
+TEST(Ensemble, SpreadOfSeeds) {
+  const Spread s = spread_of({0.0128, 0.0089, 0.0098, 0.0119, 0.0154, 0.0152, 0.0131, 0.0158}, 3);
+  EXPECT_EQ(s.n, 8);
+  EXPECT_NEAR(s.median, (0.0128 + 0.0131) / 2, 1e-15);
+  EXPECT_NEAR(s.mean, 0.012862500, 1e-12);
+  EXPECT_LT(s.q1, s.median);
+  EXPECT_GT(s.q3, s.median);
+  EXPECT_LT(s.ci_low, s.mean);
+  EXPECT_GT(s.ci_high, s.mean);
+  // The interval of a mean of 8 with this spread (sd 0.0025) is about +- 0.0017 wide.
+  EXPECT_GT(s.ci_high - s.ci_low, 0.001);
+  EXPECT_LT(s.ci_high - s.ci_low, 0.005);
+  const Spread again = spread_of({0.0128, 0.0089, 0.0098, 0.0119, 0.0154, 0.0152, 0.0131, 0.0158}, 3);
+  EXPECT_EQ(again.ci_low, s.ci_low);
+  EXPECT_EQ(again.ci_high, s.ci_high);
+  const Spread same = spread_of({0.5, 0.5, 0.5}, 1);
+  EXPECT_EQ(same.ci_low, 0.5);
+  EXPECT_EQ(same.ci_high, 0.5);
+  EXPECT_EQ(same.q1, 0.5);
+  EXPECT_THROW(spread_of({}, 1), std::invalid_argument);
 }
 
 }  // namespace

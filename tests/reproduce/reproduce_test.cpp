@@ -173,5 +173,66 @@ TEST(ReproduceQuick, Fig3AndFig6ShowThePapersPropertiesForAnyJobs) {
   fs::remove_all(root, ec);
 }
 
+// --seeds 3: three runs per Fig. 3 point, every one in fig3.csv, their spread in
+// fig3_ensemble.csv, the report over seeds; seed index 0 is the run of a single-seed reproduce,
+// which then reads it back without training.
+TEST(ReproduceQuick, Fig3OverThreeSeeds) {
+  const fs::path root = testing::fresh_temp_dir("reproduce_seeds");
+  const fs::path out = root / "s3";
+  auto r = run_cli("reproduce fig3 --quick --seeds 3 --jobs 2 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Table rows = read_csv(out / "fig3" / "fig3.csv");
+  std::map<std::string, std::set<std::string>> seeds_of;  // point -> seed indices
+  std::map<std::string, std::set<std::string>> seed_values;
+  std::map<std::string, std::string> seed0_mean;
+  for (const auto& row : rows) {
+    const std::string point = row.at("arch") + "/" + row.at("centers") + "/" + row.at("suckers");
+    seeds_of[point].insert(row.at("seed_index"));
+    seed_values[point].insert(row.at("seed"));
+    if (row.at("seed_index") == "0") seed0_mean[point] = row.at("best_mean");
+  }
+  ASSERT_FALSE(seeds_of.empty());
+  for (const auto& [point, idx] : seeds_of) {
+    EXPECT_EQ(idx, (std::set<std::string>{"0", "1", "2"})) << point;
+    EXPECT_EQ(seed_values[point].size(), 3u) << point << ": three different seeds";
+  }
+  const Table ens = read_csv(out / "fig3" / "fig3_ensemble.csv");
+  EXPECT_EQ(ens.size(), seeds_of.size());
+  for (const auto& e : ens) {
+    EXPECT_EQ(e.at("seeds"), "3");
+    const double q1 = std::stod(e.at("best_mean_q1")), med = std::stod(e.at("best_mean_median")),
+                 q3 = std::stod(e.at("best_mean_q3")), mean = std::stod(e.at("best_mean_mean"));
+    EXPECT_LE(q1, med);
+    EXPECT_LE(med, q3);
+    EXPECT_LE(std::stod(e.at("best_mean_ci_low")), mean);
+    EXPECT_GE(std::stod(e.at("best_mean_ci_high")), mean);
+    const double f = std::stod(e.at("converged_fraction"));
+    EXPECT_TRUE(f == 0 || std::abs(f - 1.0 / 3) < 1e-9 || std::abs(f - 2.0 / 3) < 1e-9 || f == 1) << f;
+  }
+  const std::string report = read_file(out / "fig3" / "report.md");
+  EXPECT_NE(report.find("over 3 seeds"), std::string::npos);
+  EXPECT_NE(report.find(" of 3 |"), std::string::npos) << "the paired comparisons";
+  for (const char* png : {"fig3a_distributed.png", "fig3b_centralized.png"}) EXPECT_TRUE(fs::exists(out / "fig3" / png));
+
+  // One seed again, in the same folder: the seed-0 runs are read back, nothing is trained.
+  int folders = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(out / "runs")) ++folders;
+  EXPECT_EQ(folders, static_cast<int>(rows.size()));
+  r = run_cli("reproduce fig3 --quick --jobs 2 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  int after = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(out / "runs")) ++after;
+  EXPECT_EQ(after, folders);
+  const Table single = read_csv(out / "fig3" / "fig3.csv");
+  EXPECT_EQ(single.size(), seeds_of.size());
+  for (const auto& row : single) {
+    const std::string point = row.at("arch") + "/" + row.at("centers") + "/" + row.at("suckers");
+    EXPECT_EQ(row.at("best_mean"), seed0_mean[point]) << point;
+  }
+  EXPECT_FALSE(fs::exists(out / "fig3" / "fig3_ensemble.csv")) << "a stale ensemble beside a single-seed fig3.csv";
+  std::error_code ec;
+  fs::remove_all(root, ec);
+}
+
 }  // namespace
 }  // namespace crawlerlab

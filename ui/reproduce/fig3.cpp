@@ -1,13 +1,16 @@
 // Fig. 3 of the paper: crawling speed vbar versus Ns for every architecture (best-250 mean and
 // standard deviation), with the random, semi-random and pulse policies as reference lines.
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
+#include "engine/random.h"
 #include "io/csv.h"
 #include "io/atomic_file.h"
 #include "render/plot.h"
 #include "render/png_sink.h"
 #include "ui/cli.h"
+#include "ui/reproduce/ensemble.h"
 #include "ui/reproduce/fig3_data.h"
 #include "ui/reproduce/reproduce.h"
 #include "ui/reproduce/runs.h"
@@ -54,6 +57,179 @@ std::vector<ArchSpec> ns12_specs(bool) {
           {ArchKind::central, 12, 1}};
 }
 
+namespace {
+
+// One point of Fig. 3 over the seeds: its runs, seed index 0 first.
+struct Point {
+  ArchSpec spec;
+  std::vector<const RunResult*> runs;
+  Spread best_mean, best_velocity;
+  double converged_fraction = 0, unique_median = 0;
+};
+
+std::vector<Point> points_over_seeds(const std::vector<ArchSpec>& specs, const std::vector<std::vector<RunResult>>& by_seed,
+                                     std::uint64_t seed) {
+  std::vector<Point> points;
+  for (size_t i = 0; i < specs.size(); ++i) {
+    Point pt;
+    pt.spec = specs[i];
+    std::vector<double> mean, best, unique;
+    int converged = 0;
+    for (const auto& runs : by_seed) {
+      const RunResult& r = runs[i];
+      pt.runs.push_back(&r);
+      mean.push_back(r.best.mean);
+      best.push_back(r.best_policy().velocity);
+      unique.push_back(static_cast<double>(r.policies.policies().size()));
+      converged += r.converged_episode > 0;
+    }
+    // Each point's bootstrap has its own stream, so adding a point changes no other interval.
+    pt.best_mean = spread_of(mean, derive_seed(seed ^ 0xB0075u, 2 * i));
+    pt.best_velocity = spread_of(best, derive_seed(seed ^ 0xB0075u, 2 * i + 1));
+    pt.converged_fraction = static_cast<double>(converged) / static_cast<double>(by_seed.size());
+    std::sort(unique.begin(), unique.end());
+    pt.unique_median = quantile(unique, 0.5);
+    points.push_back(std::move(pt));
+  }
+  return points;
+}
+
+// Fig. 3 over `o.seeds` seeds: every run's row, the spread of each point, plots with the
+// across-seed median, its interquartile band and each seed faintly, and which of the paper's
+// comparisons hold in how many seeds.
+void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vector<int>& ns,
+                   const std::vector<ArchSpec>& specs, const std::vector<std::vector<RunResult>>& by_seed,
+                   const References& ref) {
+  const fs::path dir = o.out / "fig3";
+  const int seeds = static_cast<int>(by_seed.size());
+  CsvWriter csv({"arch", "centers", "suckers", "seed_index", "seed", "best_mean", "best_std", "best_count", "best_velocity",
+                 "unique_policies", "converged_episode", "learning_steps"});
+  CsvWriter times({"arch", "centers", "suckers", "seed_index", "learning_seconds", "eval_seconds"});
+  for (size_t i = 0; i < specs.size(); ++i)
+    for (int k = 0; k < seeds; ++k) {
+      const RunResult& r = by_seed[static_cast<size_t>(k)][i];
+      const std::string_view arch = arch_name(r.params.arch);
+      csv.row(arch, r.params.centers, r.params.crawler.suckers, k, r.params.seed, r.best.mean, r.best.std, r.best.count,
+              r.best_policy().velocity, r.policies.policies().size(), r.converged_episode, r.learning_steps);
+      times.row(arch, r.params.centers, r.params.crawler.suckers, k, format_num("%.3f", r.learning_seconds),
+                format_num("%.3f", r.eval_seconds));
+    }
+  write_file_atomic(dir / "fig3.csv", csv.text());
+  write_file_atomic(dir / "timings.csv", times.text());
+  const std::vector<Point> points = points_over_seeds(specs, by_seed, o.seed);
+  CsvWriter ens({"arch", "centers", "suckers", "seeds", "best_mean_median", "best_mean_q1", "best_mean_q3", "best_mean_mean",
+                 "best_mean_ci_low", "best_mean_ci_high", "best_velocity_median", "best_velocity_q1", "best_velocity_q3",
+                 "converged_fraction", "unique_policies_median"});
+  for (const auto& pt : points)
+    ens.row(arch_name(pt.spec.kind), has_centers(pt.spec.kind) ? pt.spec.centers : 0, pt.spec.suckers, seeds, pt.best_mean.median, pt.best_mean.q1,
+            pt.best_mean.q3, pt.best_mean.mean, pt.best_mean.ci_low, pt.best_mean.ci_high, pt.best_velocity.median,
+            pt.best_velocity.q1, pt.best_velocity.q3, pt.converged_fraction, pt.unique_median);
+  write_file_atomic(dir / "fig3_ensemble.csv", ens.text());
+
+  // Per (architecture, K): the seeds faintly, the interquartile band, the median on top.
+  auto add_series = [&](LinePlot& plot, ArchKind kind, int centers, render::Color color, SeriesStyle style) {
+    render::Band band{{}, {}, {}, color};
+    Series each{"", {}, {}, {}, color, SeriesStyle::faint_markers};
+    Series median{arch_label({kind, 0, centers}), {}, {}, {}, color, style};
+    for (const auto& pt : points) {
+      if (pt.spec.kind != kind || (has_centers(kind) && pt.spec.centers != centers)) continue;
+      const double x = pt.spec.suckers;
+      band.x.push_back(x);
+      band.lo.push_back(pt.best_mean.q1);
+      band.hi.push_back(pt.best_mean.q3);
+      for (const RunResult* r : pt.runs) {
+        each.x.push_back(x);
+        each.y.push_back(r->best.mean);
+      }
+      median.x.push_back(x);
+      median.y.push_back(pt.best_mean.median);
+    }
+    if (median.x.empty()) return;
+    plot.bands.push_back(band);
+    plot.series.push_back(each);
+    plot.series.push_back(median);
+  };
+  const std::string what = "median and interquartile range over " + std::to_string(seeds) + " seeds of the best-" +
+                           std::to_string(by_seed[0].front().params.best_count) + " mean";
+  LinePlot a;
+  a.title = "Fig. 3a: distributed architectures, " + what;
+  a.x_label = "number of suckers Ns";
+  a.y_label = "vbar (x0 per unit time)";
+  add_references(a, ns, ref);
+  add_series(a, ArchKind::hive, 1, render::series_color(0), SeriesStyle::lines_markers);
+  add_series(a, ArchKind::distributed, 1, render::series_color(3), SeriesStyle::lines_markers);
+  LinePlot b;
+  b.title = "Fig. 3b: centralized architectures, " + what;
+  b.x_label = a.x_label;
+  b.y_label = a.y_label;
+  add_references(b, ns, ref);
+  for (ArchKind k : {ArchKind::cc, ArchKind::cc_hive})
+    for (int c : {2, 3, 4})
+      add_series(b, k, c, render::series_color(c + 1), k == ArchKind::cc ? SeriesStyle::lines_markers : SeriesStyle::markers);
+  add_series(b, ArchKind::central, 1, render::rgb(0x000000), SeriesStyle::lines_markers);
+  for (LinePlot* p : {&a, &b}) p->x_max = ns.back() + 0.45 * (ns.back() - ns.front());
+  render::write_png(dir / "fig3a_distributed.png", render::render_line_plot(gl.draw, a, 1000, 620));
+  render::write_png(dir / "fig3b_centralized.png", render::render_line_plot(gl.draw, b, 1000, 620));
+
+  auto find = [&](ArchKind k, int n, int c) -> const Point* {
+    for (const auto& pt : points)
+      if (pt.spec.kind == k && pt.spec.suckers == n && (!has_centers(k) || pt.spec.centers == c)) return &pt;
+    return nullptr;
+  };
+  std::ostringstream r;
+  r << "## Fig. 3: speed versus number of suckers, over " << seeds << " seeds\n\n"
+    << (o.quick ? "*Quick run: shortened training (see runs/*/config.toml), fewer Ns.*\n\n" : "")
+    << "![distributed](fig3a_distributed.png)\n![centralized](fig3b_centralized.png)\n\n"
+    << "Each line is the median over seeds of the best-" << by_seed[0].front().params.best_count
+    << " mean, the band its interquartile range, the pale dots the seeds. Data: `fig3.csv` (every run), "
+       "`fig3_ensemble.csv` (median, quartiles, bootstrap 95% interval of the mean, converged fraction, "
+       "unique policies per point), `references.csv`.\n\n"
+    << "| Ns | pulse | hive | distributed | cc K=2 | cc-hive K=2 | central |\n|---|---|---|---|---|---|---|\n";
+  for (size_t i = 0; i < ns.size(); ++i) {
+    r << "| " << ns[i] << " | " << format_num("%.4f", ref.pulse[i]) << " |";
+    for (auto [k, c] : std::vector<std::pair<ArchKind, int>>{
+             {ArchKind::hive, 1}, {ArchKind::distributed, 1}, {ArchKind::cc, 2}, {ArchKind::cc_hive, 2}, {ArchKind::central, 1}}) {
+      const Point* pt = find(k, ns[i], c);
+      r << " "
+        << (pt ? format_num("%.4f", pt->best_mean.median) + " [" + format_num("%.4f", pt->best_mean.q1) + ", " +
+                     format_num("%.4f", pt->best_mean.q3) + "]"
+               : "-")
+        << " |";
+    }
+    r << "\n";
+  }
+  // Paired by seed index: seed k of one architecture against seed k of the other.
+  r << "\nMedian [interquartile range] of the best-mean. Comparisons, paired by seed (bootstrap 95% interval "
+       "of the mean difference):\n\n| A - B | Ns | A above B in | mean difference [95% interval] | paper |\n|---|---|---|---|---|\n";
+  struct Claim {
+    ArchSpec a, b;
+    const char* paper;
+  };
+  std::uint64_t stream = 0;
+  for (int n : ns)
+    for (const Claim& c : {Claim{{ArchKind::distributed, n, 1}, {ArchKind::hive, n, 1}, "distributed above hive"},
+                           Claim{{ArchKind::cc, n, 2}, {ArchKind::hive, n, 1}, "cc K=2 above hive (centralised faster)"},
+                           Claim{{ArchKind::central, n, 1}, {ArchKind::distributed, n, 1}, "central above distributed (+17% at Ns = 12)"}}) {
+      const Point* pa = find(c.a.kind, n, c.a.centers);
+      const Point* pb = find(c.b.kind, n, c.b.centers);
+      if (!pa || !pb) continue;
+      std::vector<double> diff;
+      int holds = 0;
+      for (int k = 0; k < seeds; ++k) {
+        diff.push_back(pa->runs[static_cast<size_t>(k)]->best.mean - pb->runs[static_cast<size_t>(k)]->best.mean);
+        holds += diff.back() > 0;
+      }
+      const Spread d = spread_of(diff, derive_seed(o.seed ^ 0xC1A1u, stream++));
+      r << "| " << arch_label(c.a) << " - " << arch_label(c.b) << " | " << n << " | " << holds << " of " << seeds << " | "
+        << format_num("%.5f", d.mean) << " [" << format_num("%.5f", d.ci_low) << ", " << format_num("%.5f", d.ci_high)
+        << "] | " << c.paper << " |\n";
+    }
+  r << "\n";
+  write_report(dir, r.str());
+}
+
+}  // namespace
+
 void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   const fs::path dir = o.out / "fig3";
   check_output_dir(dir);
@@ -63,6 +239,15 @@ void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   Progress progress;
   progress.done("fig3: reference policies");
   const References ref = reference_speeds(ns, o.quick ? 2 : 5, o.seed, o.jobs);
+  CsvWriter rcsv({"suckers", "random", "semi_random", "pulse"});
+  for (size_t i = 0; i < ns.size(); ++i) rcsv.row(ns[i], ref.random[i], ref.semi_random[i], ref.pulse[i]);
+  write_file_atomic(dir / "references.csv", rcsv.text());
+  if (o.seeds > 1) {
+    std::vector<std::vector<RunResult>> by_seed = {runs};
+    for (int k = 1; k < o.seeds; ++k) by_seed.push_back(ensure_runs(specs, o, 0, k));
+    fig3_ensemble(o, gl, ns, specs, by_seed, ref);
+    return;
+  }
 
   CsvWriter csv({"arch", "centers", "suckers", "best_mean", "best_std", "best_count", "best_velocity", "unique_policies",
                  "converged_episode", "learning_steps"});
@@ -77,9 +262,9 @@ void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   }
   write_file_atomic(dir / "fig3.csv", csv.text());
   write_file_atomic(dir / "timings.csv", times.text());
-  CsvWriter rcsv({"suckers", "random", "semi_random", "pulse"});
-  for (size_t i = 0; i < ns.size(); ++i) rcsv.row(ns[i], ref.random[i], ref.semi_random[i], ref.pulse[i]);
-  write_file_atomic(dir / "references.csv", rcsv.text());
+  // An ensemble of an earlier --seeds run in this folder would no longer describe fig3.csv.
+  std::error_code ec;
+  fs::remove(dir / "fig3_ensemble.csv", ec);
 
   // One series per (architecture, K): best-250 mean with its standard deviation as error bar.
   auto series_of = [&](ArchKind kind, int centers, int color, SeriesStyle style, double shift) {

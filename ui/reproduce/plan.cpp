@@ -10,17 +10,24 @@ namespace crawlerlab::cli {
 
 namespace {
 
-// The runs one figure reads: (architecture, CPG periodicity N; 0 is N = Ns), as its
-// ensure_runs() calls ask for them.
-std::vector<std::pair<ArchSpec, int>> figure_runs(const std::string& figure, bool quick) {
-  std::vector<std::pair<ArchSpec, int>> runs;
+// One run a figure reads: architecture, CPG periodicity N (0 is N = Ns) and seed index.
+struct FigureRun {
+  ArchSpec spec;
+  int wavelength = 0, seed_index = 0;
+};
+
+// The runs one figure reads, as its ensure_runs() calls ask for them: Fig. 3 every point over
+// the seeds, the others the first seed.
+std::vector<FigureRun> figure_runs(const std::string& figure, const ReproduceOptions& o) {
+  std::vector<FigureRun> runs;
   if (figure == "fig3") {
-    for (const auto& s : fig3_specs(quick)) runs.emplace_back(s, 0);
+    for (int k = 0; k < o.seeds; ++k)
+      for (const auto& s : fig3_specs(o.quick)) runs.push_back({s, 0, k});
   } else if (figure == "appendix") {
-    for (int w : periodicity_wavelengths(quick))
-      for (const auto& s : periodicity_learners(quick)) runs.emplace_back(s, w);
+    for (int w : periodicity_wavelengths(o.quick))
+      for (const auto& s : periodicity_learners(o.quick)) runs.push_back({s, w, 0});
   } else {
-    for (const auto& s : ns12_specs(quick)) runs.emplace_back(s, 0);
+    for (const auto& s : ns12_specs(o.quick)) runs.push_back({s, 0, 0});
   }
   return runs;
 }
@@ -34,9 +41,9 @@ SweepGrid reproduce_grid(const std::vector<std::string>& figures, const Reproduc
   g.columns = {"arch", "suckers", "centers", "wavelength"};
   std::set<std::string> seen;
   for (const auto& figure : figures) {
-    for (const auto& [spec, wavelength] : figure_runs(figure, o.quick)) {
+    for (const auto& [spec, wavelength, seed_index] : figure_runs(figure, o)) {
       SweepRun r;
-      r.params = reproduce_train_params(spec, o, wavelength);
+      r.params = reproduce_train_params(spec, o, wavelength, seed_index);
       const FieldError err = validate(r.params);
       if (!err.empty())
         throw UsageError("reproduce: " + arch_label(spec) + " Ns=" + std::to_string(spec.suckers) + ": " + err.message);

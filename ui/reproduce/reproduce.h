@@ -20,6 +20,7 @@ struct ReproduceOptions {
   bool quick = false;         // fewer points and seeds: minutes, for tests and demos
   int jobs = 1;               // worker threads for independent runs
   std::uint64_t seed = 1;     // base seed; each run derives its own
+  int seeds = 1;              // independent trainings of each Fig. 3 point (seed index 0 is the one run of seeds = 1)
 };
 
 // Writes `text` as OUT/<figure>/report.md (atomically) and returns the path.

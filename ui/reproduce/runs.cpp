@@ -71,7 +71,7 @@ RunResult train_one(const TrainParams& p, const fs::path& dir) {
 
 }  // namespace
 
-TrainParams reproduce_train_params(const ArchSpec& arch, const ReproduceOptions& o, int wavelength) {
+TrainParams reproduce_train_params(const ArchSpec& arch, const ReproduceOptions& o, int wavelength, int seed_index) {
   TrainParams p;
   p.arch = arch.kind;
   p.centers = arch.centers;
@@ -79,7 +79,9 @@ TrainParams reproduce_train_params(const ArchSpec& arch, const ReproduceOptions&
   // N = Ns is the default crawler: the same run folder and seed as without a wavelength.
   if (wavelength == arch.suckers) wavelength = 0;
   p.crawler.wavelength = wavelength;
+  // Seed index 0 is the seed of a single-seed reproduce, so --seeds S adds runs to it.
   p.seed = run_seed(arch, wavelength, o.seed);
+  if (seed_index > 0) p.seed = derive_seed(p.seed, static_cast<std::uint64_t>(seed_index));
   if (o.quick) {
     // A third of the schedule, one attempt and 50 exploration episodes: seconds per run, still
     // long enough for hive to find pi_H and cc K=2 to beat it at Ns = 12.
@@ -104,11 +106,12 @@ std::string run_name(const TrainParams& p, bool quick) {
   return quick ? name + "-quick" : name;
 }
 
-std::vector<RunResult> ensure_runs(const std::vector<ArchSpec>& specs, const ReproduceOptions& o, int wavelength) {
+std::vector<RunResult> ensure_runs(const std::vector<ArchSpec>& specs, const ReproduceOptions& o, int wavelength,
+                                   int seed_index) {
   std::vector<RunResult> results(specs.size());
   std::vector<TrainParams> params;
   for (const auto& s : specs) {
-    params.push_back(reproduce_train_params(s, o, wavelength));
+    params.push_back(reproduce_train_params(s, o, wavelength, seed_index));
     const FieldError err = validate(params.back());
     if (!err.empty()) throw UsageError("reproduce: " + arch_label(s) + " Ns=" + std::to_string(s.suckers) + ": " + err.message);
   }

@@ -34,13 +34,15 @@ struct RunResult {
 };
 
 // The training parameters of a reproduce run (the paper's protocol; shortened under --quick),
-// with CPG periodicity N = `wavelength` (0: N = Ns).
-TrainParams reproduce_train_params(const ArchSpec& arch, const ReproduceOptions& o, int wavelength = 0);
+// with CPG periodicity N = `wavelength` (0: N = Ns), the `seed_index`-th of its seeds (0: the
+// seed of a reproduce without --seeds).
+TrainParams reproduce_train_params(const ArchSpec& arch, const ReproduceOptions& o, int wavelength = 0, int seed_index = 0);
 // Folder name of the run, e.g. "cc-ns12-k2-seed123-quick" ("-wavelength6" before the seed for N != Ns).
 std::string run_name(const TrainParams& p, bool quick);
 // Trains (or reads back, or resumes) every spec at CPG periodicity `wavelength` (0: N = Ns),
 // `o.jobs` at a time; results in spec order.
-std::vector<RunResult> ensure_runs(const std::vector<ArchSpec>& specs, const ReproduceOptions& o, int wavelength = 0);
+std::vector<RunResult> ensure_runs(const std::vector<ArchSpec>& specs, const ReproduceOptions& o, int wavelength = 0,
+                                   int seed_index = 0);
 // Reads a run folder's learning_curve.csv.
 std::vector<CurveRow> read_learning_curve(const std::filesystem::path& dir);
 // A short label for plots and tables: "hive", "cc K=2", "central".
