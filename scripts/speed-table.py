@@ -1,0 +1,69 @@
+#!/usr/bin/env python3
+"""The README's speed table, from `crawlerlab bench --json` and nothing else.
+
+Runs the engine, lanes, training and evaluation benchmarks ROUNDS times (each round one
+`crawlerlab bench --json` call, so every benchmark of a round shares the machine's state of the
+moment), and prints a Markdown table: the median of each figure, its range, and its median
+ratio to BM_StraightforwardStep/12 of the same round, the baseline the speed targets are set
+against. The machine is shared: read the ratios, not the absolute figures.
+
+    python3 scripts/speed-table.py [--exe build/ui/crawlerlab] [--rounds 5] [--min-time 0.3]
+"""
+import argparse
+import json
+import statistics
+import subprocess
+import sys
+
+FILTER = ("BM_(EngineStep|LanesStep|StraightforwardStep)/(5|12|30)$|BM_Train[A-Za-z0-9]+/(12|15)$"
+          "|BM_EvalPolicies[A-Za-z]+/12$")
+BASE = "BM_StraightforwardStep/12"
+
+
+def figure(b):
+    """The benchmark's rate: steps (or policies) per second."""
+    for key in ("steps_per_second", "policies_per_second"):
+        if key in b:
+            return key, b[key]
+    raise KeyError(f"{b['name']}: no rate counter")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--exe", default="build/ui/crawlerlab", help="the crawlerlab program")
+    ap.add_argument("--rounds", type=int, default=5, help="bench runs to take the median of (default 5)")
+    ap.add_argument("--min-time", default="0.3", help="seconds per benchmark per round (default 0.3)")
+    ap.add_argument("--filter", default=FILTER, help="benchmarks to run (a regular expression)")
+    ap.add_argument("--json", action="store_true", help="print the rounds' figures as JSON instead")
+    a = ap.parse_args()
+    if a.rounds < 1:
+        ap.error("--rounds: must be >= 1")
+    rounds = []
+    for r in range(a.rounds):
+        print(f"round {r + 1}/{a.rounds}", file=sys.stderr)
+        out = subprocess.run([a.exe, "bench", "--json", "--min-time", a.min_time, "--filter", a.filter],
+                             capture_output=True, text=True, check=True).stdout
+        rounds.append({b["name"]: b for b in json.loads(out)["benchmarks"]})
+    if a.json:
+        json.dump([{n: figure(b)[1] for n, b in r.items()} for r in rounds], sys.stdout, indent=1)
+        print()
+        return
+    names = list(rounds[0])
+    print(f"| benchmark | median | range | / `{BASE}` (evaluation: / one by one) |")
+    print("|---|---|---|---|")
+    for n in names:
+        key, _ = figure(rounds[0][n])
+        values = [figure(r[n])[1] for r in rounds if n in r]
+        # Policies per second against one by one; steps per second against the plain kernel.
+        base = "BM_EvalPoliciesOneByOne/12" if key == "policies_per_second" else BASE
+        ratios = [figure(r[n])[1] / figure(r[base])[1] for r in rounds if n in r and base in r]
+        unit = "policies/s" if key == "policies_per_second" else "steps/s"
+        scale, prefix = (1e3, "k") if key == "policies_per_second" else (1e6, "M")
+        ratio = f"{statistics.median(ratios):.2f}" if ratios else "-"
+        print(f"| `{n}` | {statistics.median(values) / scale:.3g} {prefix} {unit} | "
+              f"{min(values) / scale:.3g}-{max(values) / scale:.3g} | {ratio} |")
+    print(f"\n{a.rounds} rounds of `{a.exe} bench --json --min-time {a.min_time}`", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
