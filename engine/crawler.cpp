@@ -29,13 +29,7 @@ const CrawlerParams& validated(const CrawlerParams& p) {
 
 // Validated first: the CPG's arrays are sized from the parameters.
 Crawler::Crawler(const CrawlerParams& p)
-    : p_(validated(p)), springs_(spring_count(p)), cpg_(p, spring_count(p)) {
-  const Friction f = friction_of(p);
-  for (int s = 0; s < 2; ++s) {
-    mobility_[s] = f.mobility[s];
-    decay_[s] = f.decay[s];
-    gain_[s] = f.gain[s];
-  }
+    : p_(validated(p)), springs_(spring_count(p)), cpg_(p, spring_count(p)), f_(friction_of(p)) {
   ring_offset_ = p.suckers * length_scale(p);
   x_.resize(p.suckers);
   v_.assign(p.suckers, 0.0);

@@ -97,9 +97,7 @@ class Crawler {
   CrawlerParams p_;
   int springs_;
   Cpg cpg_;
-  double mobility_[2];    // dt / zeta for (idle, adhering), overdamped; kappa is in the force
-  double decay_[2];       // exp(-zeta dt / m), damped
-  double gain_[2];        // (1 - decay) / zeta, damped
+  Friction f_;            // mobility (overdamped; kappa is in the force), decay and gain (damped)
   double ring_offset_;    // the replica of sucker 0 sits this far right (periodic)
   // x_{k+1} - x_k from the last observation, padded like Cpg::rest_lengths(): ext_[0] is
   // spring -1 (the ring's last spring, or 0), ext_[k + 1] spring k, then a 0.
@@ -151,7 +149,7 @@ inline void Crawler::step_choosing(Choose&& choose) {
       const double ti = e[i] - rest[i];
       // Exponential integrator for the friction: exact for constant force, stable for any m,
       // and equal to the overdamped Euler step in the limit m -> 0.
-      v[i] = v[i] * decay_[s] + gain_[s] * (kappa * (ti - t_prev));
+      v[i] = v[i] * f_.decay[s] + f_.gain[s] * (kappa * (ti - t_prev));
       const double xi = x[i] + p_.dt * v[i];
       x[i] = xi;
       sum += xi;
@@ -161,7 +159,7 @@ inline void Crawler::step_choosing(Choose&& choose) {
   } else {
     // The mobility by table lookup, not a branch: exploring actions make a branch on the
     // adhesion bit unpredictable.
-    const double mob[2] = {mobility_[0], mobility_[1]};
+    const double mob[2] = {f_.mobility[0], f_.mobility[1]};
     for (int i = 0; i < ns; ++i) {
       const std::uint32_t s = choose(i);
       adhesion[i] = static_cast<std::uint8_t>(s);

@@ -24,13 +24,7 @@ constexpr int L = CrawlerLanes::kLanes;
 }  // namespace
 
 CrawlerLanes::CrawlerLanes(const CrawlerParams& p)
-    : p_(validated(p)), springs_(spring_count(p)), cpg_(p, spring_count(p)) {
-  const Friction f = friction_of(p);
-  for (int s = 0; s < 2; ++s) {
-    mobility_[s] = f.mobility[s];
-    decay_[s] = f.decay[s];
-    gain_[s] = f.gain[s];
-  }
+    : p_(validated(p)), springs_(spring_count(p)), cpg_(p, spring_count(p)), f_(friction_of(p)) {
   ring_offset_ = p.suckers * length_scale(p);
   x_.assign(static_cast<size_t>(p.suckers * L), 0.0);
   v_.assign(static_cast<size_t>(p.suckers * L), 0.0);
@@ -159,7 +153,7 @@ CRAWLERLAB_LANE_CLONES void lane_step(const LaneStep& s) {
 
 void CrawlerLanes::step(const std::int64_t* adhesion) {
   prev_sum_ = sum_;
-  const LaneStep s{p_.suckers, p_.periodic, p_.mass > 0, p_.kappa, p_.dt, ring_offset_, mobility_, decay_, gain_,
+  const LaneStep s{p_.suckers, p_.periodic, p_.mass > 0, p_.kappa, p_.dt, ring_offset_, f_.mobility, f_.decay, f_.gain,
                    cpg_.rest_lengths(), adhesion, x_.data(), v_.data(), ext_.data() + L, bits_.data(), sum_.data()};
   lane_step(s);
   t_ += p_.dt;

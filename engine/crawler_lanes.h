@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/cpg.h"
+#include "engine/crawler.h"
 #include "engine/params.h"
 
 namespace crawlerlab {
@@ -55,7 +56,7 @@ class CrawlerLanes {
   CrawlerParams p_;
   int springs_;
   Cpg cpg_;
-  double mobility_[2], decay_[2], gain_[2];
+  Friction f_;
   double ring_offset_;
   // [index * kLanes + lane]; ext_ is padded like Crawler's: row 0 is spring -1, row k + 1
   // spring k, then a row of zeros.
