@@ -1,5 +1,5 @@
-// Rendering from Python through OSMesa (render/): a crawler as an (h, w, 3) uint8 array, and
-// kymographs. One GL context per process, made at the first call.
+// Rendering from Python through OSMesa (render/): a crawler as an (h, w, 3) uint8 array,
+// kymographs, strips and videos. One GL context per process, made at the first call.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
@@ -16,6 +16,7 @@
 #include "render/png_sink.h"
 #include "render/render_target.h"
 #include "ui/playback.h"
+#include "ui/strip_writer.h"
 #include "ui/video_writer.h"
 
 namespace py = pybind11;
@@ -129,6 +130,28 @@ std::string write_video(const std::string& out, const std::string& policy, int s
   return cli::write_video(s, plays, g.draw);
 }
 
+// `crawlerlab strip --policy ... --out out`: the same frames, title and pixels.
+py::array_t<std::uint8_t> strip(const std::string& policy, int suckers, int frames, double interval, int width,
+                                int panel_height, std::uint64_t seed, const std::string& title, const py::object& out,
+                                const py::kwargs& kw) {
+  cli::PlaybackSpec c;
+  c.params = crawler_params(suckers, kw);
+  c.policy = policy;
+  c.seed = seed;
+  cli::StripSpec s;
+  s.frames = frames;
+  s.interval = interval;
+  s.strip.width = width;
+  s.strip.panel_height = panel_height;
+  s.strip.title = title;
+  cli::validate_strip_spec(s, c.params.dt, "");
+  cli::Playback play(c, "");
+  Gl& g = gl();
+  const render::Image img = cli::render_strip_of(play, s, g.draw);
+  if (!out.is_none()) render::write_png(py::str(out).cast<std::string>(), img);
+  return rgb_array(img);
+}
+
 // An (h, w, 3) uint8 array as the bytes of a PNG file (stb_image_write, as every PNG here).
 py::bytes png_of(const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& a) {
   if (a.ndim() != 3 || a.shape(2) != 3 || a.shape(0) < 1 || a.shape(1) < 1)
@@ -162,6 +185,11 @@ void bind_render(py::module_& m) {
         py::arg("steps_per_frame") = 5, py::arg("seed") = 1, py::arg("title") = "",
         "write_video(out, policy='reference-hive', suckers=12, seconds=10, fps=30, width=1280, height=720, "
         "steps_per_frame=5, seed=1, title='', **params) -> codec: the MP4 `crawlerlab video` writes for these options");
+  m.def("strip", &strip, py::arg("policy") = "reference-hive", py::arg("suckers") = 12, py::arg("frames") = 6,
+        py::arg("interval") = 10.0, py::arg("width") = 1200, py::arg("panel_height") = 120, py::arg("seed") = 1,
+        py::arg("title") = "", py::arg("out") = py::none(),
+        "strip(policy='reference-hive', suckers=12, frames=6, interval=10, width=1200, panel_height=120, seed=1, "
+        "title='', out=None, **params): `crawlerlab strip`'s filmstrip, an (h, w, 3) uint8 array; out: also its PNG");
   m.def("png_bytes", &png_of, py::arg("image"),
         "The bytes of a PNG of an (h, w, 3) uint8 array, e.g. for IPython.display.Image(data=...)");
   m.attr("has_render") = true;

@@ -31,7 +31,7 @@ endif()
 
 if(CRAWLERLAB_BUILD_RENDER)
   # The command-line pieces that draw: the video frame loop (`video` and the Python module).
-  add_library(crawlerlab_cli_render STATIC video_writer.cpp)
+  add_library(crawlerlab_cli_render STATIC strip_writer.cpp video_writer.cpp)
   target_link_libraries(crawlerlab_cli_render PUBLIC crawlerlab_cli crawlerlab_render)
 
   # The interactive lab (ui/lab): its model, panel and frame loop, a library so tests drive it.

@@ -7,7 +7,7 @@
 
 Crawler and CrawlerBatch step the engine; Policy plays a built-in policy, a policy file or a
 train run folder; simulate() and train() are `crawlerlab simulate` and `crawlerlab train`;
-render_frame(), kymograph() and write_video() draw through OSMesa as the CLI does. crawlerlab.envs has Gymnasium- and
+render_frame(), kymograph(), strip() and write_video() draw through OSMesa as the CLI does. crawlerlab.envs has Gymnasium- and
 PettingZoo-style environments.
 """
 import json
@@ -27,10 +27,10 @@ from ._crawlerlab import (  # noqa: F401  (the public names)
 from . import _crawlerlab
 
 if has_render:
-    from ._crawlerlab import kymograph, png_bytes, render_frame, write_video  # noqa: F401
+    from ._crawlerlab import kymograph, png_bytes, render_frame, strip, write_video  # noqa: F401
 
 __all__ = ["Crawler", "CrawlerBatch", "NumericalInstability", "Policy", "fixed_policies", "simulate", "train",
-           "read_run", "render_frame", "kymograph", "write_video", "png_bytes", "has_render"]
+           "read_run", "render_frame", "kymograph", "strip", "write_video", "png_bytes", "has_render"]
 
 
 def read_run(path):

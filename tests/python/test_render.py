@@ -34,6 +34,19 @@ def test_kymograph_writes_the_clis_png(cli, tmp_path):
     assert img.ndim == 3 and img.shape[2] == 3
 
 
+def test_strip_writes_the_clis_png(cli, tmp_path):
+    img = crawlerlab.strip("reference-hive", 10, frames=4, interval=7.5, width=600, out=str(tmp_path / "py.png"),
+                           wavelength=5)
+    cli("strip", "--policy", "reference-hive", "--suckers", "10", "--frames", "4", "--interval", "7.5", "--width", "600",
+        "--wavelength", "5", "--out", str(tmp_path / "cli.png"))
+    assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
+    assert img.shape[1] == 600 and img.shape[2] == 3
+    with pytest.raises(ValueError, match="frames"):
+        crawlerlab.strip(frames=0)
+    with pytest.raises(ValueError, match="interval"):
+        crawlerlab.strip(interval=1e300)
+
+
 def test_write_video_writes_the_clis_mp4(cli, tmp_path):
     codec = crawlerlab.write_video(str(tmp_path / "py.mp4"), "pulse", 12, seconds=1, width=320, height=240)
     cli("video", "--policy", "pulse", "--suckers", "12", "--seconds", "1", "--size", "320x240", "--out", str(tmp_path / "cli.mp4"))
