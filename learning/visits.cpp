@@ -49,15 +49,36 @@ std::size_t distinct_spring_words(const Recorder& rec) {
   return words.size();
 }
 
-double compression_band_velocity(const Recorder& rec, double dt) {
+namespace {
+// Compression onsets (bit 1 -> 0), as step indices, of each spring.
+std::vector<std::vector<size_t>> compression_onsets(const Recorder& rec) {
   const size_t nk = static_cast<size_t>(rec.springs()), n = rec.size();
-  if (nk < 2 || n < 3) return NAN;
   const auto& bits = rec.spring_bits();
-  // Onset times (step indices) per spring.
   std::vector<std::vector<size_t>> onsets(nk);
   for (size_t t = 1; t < n; ++t)
     for (size_t k = 0; k < nk; ++k)
       if (bits[(t - 1) * nk + k] == 1 && bits[t * nk + k] == 0) onsets[k].push_back(t);
+  return onsets;
+}
+}  // namespace
+
+double compression_band_velocity_in_time(const Recorder& rec, double dt, int wavelength) {
+  if (rec.springs() < 1 || rec.size() < 3) return NAN;
+  double total = 0;
+  size_t intervals = 0;
+  for (const auto& on : compression_onsets(rec))
+    if (on.size() >= 2) {
+      total += static_cast<double>(on.back() - on.front());
+      intervals += on.size() - 1;
+    }
+  if (intervals == 0) return NAN;
+  return wavelength / (total / static_cast<double>(intervals) * dt);
+}
+
+double compression_band_velocity(const Recorder& rec, double dt) {
+  const size_t nk = static_cast<size_t>(rec.springs()), n = rec.size();
+  if (nk < 2 || n < 3) return NAN;
+  const std::vector<std::vector<size_t>> onsets = compression_onsets(rec);
   double total = 0;
   size_t pairs = 0;
   for (size_t k = 0; k + 1 < nk; ++k) {

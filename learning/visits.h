@@ -34,4 +34,11 @@ std::size_t distinct_spring_words(const Recorder& rec);
 // no band travels. Compare with the CPG's omega N / (2 pi).
 double compression_band_velocity(const Recorder& rec, double dt);
 
+// The same velocity measured in time: N divided by the mean interval between successive
+// compression onsets of one spring (a band per wavelength of N springs passes each spring once a
+// period), over every spring. It needs no band to reach the next spring, so it reads a
+// pattern that repeats in time even where the front is ragged. NaN when no spring is
+// compressed twice.
+double compression_band_velocity_in_time(const Recorder& rec, double dt, int wavelength);
+
 }  // namespace crawlerlab

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "engine/local_state.h"
 #include "learning/evaluation.h"
@@ -61,6 +62,22 @@ TEST(BandVelocity, IdleRingCarriesTheCpgWave) {
     const double cpg = p.omega * ns / (2 * std::numbers::pi);
     EXPECT_NEAR(v, cpg, 0.05 * cpg) << "Ns = " << ns;
   }
+}
+
+TEST(BandVelocity, InTimeEveryBandPassesEachSpringOncePerCpgPeriod) {
+  // The idle ring oscillates at the CPG's period; pi_H's bands follow the CPG too (the issue's
+  // 0.1908 for pi_H at Ns = 12), so N / onset interval is omega N / (2 pi) within 1%.
+  for (const char* policy : {"idle", "reference-hive"}) {
+    CrawlerParams p;
+    p.suckers = 12;
+    p.periodic = std::string(policy) == "idle";
+    const double v = compression_band_velocity_in_time(record(policy, p, 20000), p.dt, 12);
+    const double cpg = p.omega * 12 / (2 * std::numbers::pi);
+    EXPECT_NEAR(v, cpg, 0.01 * cpg) << policy;
+  }
+  CrawlerParams p;
+  p.suckers = 6;
+  EXPECT_TRUE(std::isnan(compression_band_velocity_in_time(record("idle", p, 2), p.dt, 6))) << "too short to see two onsets";
 }
 
 TEST(CanBeInState, MatchesTheStatesAVisitMapEverSees) {

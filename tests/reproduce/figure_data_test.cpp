@@ -92,6 +92,8 @@ TEST(Fig6, PlaysThePoliciesThenARandomOne) {
   EXPECT_EQ(d.policies[0].label, "hive");
   EXPECT_EQ(d.policies[1].label, kRandomDeterministic);
   EXPECT_EQ(d.cpg_velocity, cpg_phase_velocity(p));
+  EXPECT_TRUE(std::isfinite(d.policies[0].band_velocity_in_time) || std::isfinite(d.policies[1].band_velocity_in_time))
+      << "a policy whose springs are never compressed twice in 20000 steps";
   for (const auto& x : d.policies) {
     EXPECT_GT(x.words, 0u);
     EXPECT_LE(x.words, 2048u);

@@ -56,15 +56,16 @@ void reproduce_fig6(const ReproduceOptions& o, RenderSession& gl) {
   const auto& played = data.policies;
   const double cpg = data.cpg_velocity;
 
-  CsvWriter csv({"policy", "velocity", "distinct_spring_words", "band_velocity", "cpg_velocity"});
+  CsvWriter csv({"policy", "velocity", "distinct_spring_words", "band_velocity", "band_velocity_in_time", "cpg_velocity"});
   std::vector<std::string> labels;
-  std::vector<double> words, bands;
+  std::vector<double> words, bands, bands_in_time;
   for (const auto& p : played) {
     const std::string tag = file_tag(p.label);
-    csv.row(p.label, p.velocity, p.words, p.band_velocity, cpg);
+    csv.row(p.label, p.velocity, p.words, p.band_velocity, p.band_velocity_in_time, cpg);
     labels.push_back(p.label);
     words.push_back(static_cast<double>(p.words));
     bands.push_back(std::isfinite(p.band_velocity) ? p.band_velocity : 0);
+    bands_in_time.push_back(std::isfinite(p.band_velocity_in_time) ? p.band_velocity_in_time : 0);
     draw_kymograph_png(dir / ("fig6a_kymograph_" + tag + ".png"), gl, *p.rec,
                        "Fig. 6a: " + p.label + ", Ns = 12 (vbar " + format_num("%.4f", p.velocity) + ")", crawler.dt);
     const size_t n = static_cast<size_t>(kWindow);
@@ -79,19 +80,31 @@ void reproduce_fig6(const ReproduceOptions& o, RenderSession& gl) {
                                                                    "distinct words", labels, {{"", words}}),
                                              1000, 560));
   auto band_plot = render::category_bars("Fig. 6: compression-band phase velocity vs the CPG's omega N / (2 pi)",
-                                         "springs per unit time", labels, {{"", bands}});
+                                         "springs per unit time", labels,
+                                         {{"spring to spring", bands}, {"N / onset interval", bands_in_time}});
   band_plot.series.push_back({"CPG omega N / (2 pi)", {-0.6, static_cast<double>(labels.size()) - 0.4}, {cpg, cpg}, {},
                               render::rgb(0x000000), render::SeriesStyle::dashed});
   render::write_png(dir / "fig6c_band_velocity.png", render::render_line_plot(gl.draw, band_plot, 1000, 560));
 
   std::ostringstream r;
   r << "## Fig. 6: travelling waves of compression (Ns = 12)\n\n"
-    << "| policy | vbar | distinct spring words (20000 steps) | band velocity (springs / time) | CPG omega N/(2 pi) |\n"
-    << "|---|---|---|---|---|\n";
+    << "| policy | vbar | distinct spring words (20000 steps) | band velocity, spring to spring | band velocity, N / onset "
+       "interval | CPG omega N/(2 pi) |\n"
+    << "|---|---|---|---|---|---|\n";
+  auto band = [](double v) { return std::isfinite(v) ? format_num("%.5f", v) : std::string("no band"); };
   for (const auto& p : played)
-    r << "| " << p.label << " | " << format_num("%.5f", p.velocity) << " | " << p.words << " | "
-      << (std::isfinite(p.band_velocity) ? format_num("%.5f", p.band_velocity) : std::string("no band")) << " | "
-      << format_num("%.5f", cpg) << " |\n";
+    r << "| " << p.label << " | " << format_num("%.5f", p.velocity) << " | " << p.words << " | " << band(p.band_velocity)
+      << " | " << band(p.band_velocity_in_time) << " | " << format_num("%.5f", cpg) << " |\n";
+  r << "\nTwo estimators, both in springs per unit time: *spring to spring* is 1 over the mean delay from a "
+       "spring's compression onset to the next onset of its right neighbour (the slope of a band's front in the "
+       "kymograph; ragged fronts make it spread); *N / onset interval* is N over the mean time between successive "
+       "onsets of one spring (a band per wavelength passes each spring once a period), a measurement in time that "
+       "is comparable with the paper's number. It counts every onset, so where adhesion makes a spring flicker "
+       "(compressed more than once per CPG period) it measures how often the pattern repeats, not a band: onsets "
+       "per spring and CPG period, ";
+  for (const auto& p : played)
+    r << p.label << " " << (std::isfinite(p.band_velocity_in_time) ? format_num("%.2f", p.band_velocity_in_time / cpg) : "-")
+      << (&p == &played.back() ? ".\n" : ", ");
   r << "\nThe paper: every optimal policy shows compression bands travelling at 0.19108 springs per unit\n"
     << "time (CPG: 0.19099); the random deterministic policy shows no clear band; the best central policy\n"
     << "visits only 26 of the 2048 spring words, every other policy more.\n\n"

@@ -28,6 +28,7 @@ Fig6Data fig6_data(const CrawlerParams& crawler, const std::vector<std::pair<std
     p.velocity = evaluate(crawler, c, eo).velocity;
     p.words = distinct_spring_words(*p.rec);
     p.band_velocity = compression_band_velocity(*p.rec, crawler.dt);
+    p.band_velocity_in_time = compression_band_velocity_in_time(*p.rec, crawler.dt, wavelength_of(crawler));
   });
   d.cpg_velocity = cpg_phase_velocity(crawler);
   return d;

@@ -18,7 +18,8 @@ struct Fig6Policy {
   std::string label;
   double velocity = 0;
   std::size_t words = 0;           // distinct global spring words in the evaluation
-  double band_velocity = NAN;      // springs per unit time; NaN: no band travels
+  double band_velocity = NAN;      // springs per unit time, from spring to spring; NaN: no band travels
+  double band_velocity_in_time = NAN;  // N / the mean interval between one spring's onsets
   std::unique_ptr<Recorder> rec;   // the whole evaluation, for the kymographs
 };
 
