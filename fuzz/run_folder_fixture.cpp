@@ -24,20 +24,29 @@ fs::path make_folder() {
 
 }  // namespace
 
-const RunFolder& fuzz_run_folder() {
-  static const RunFolder folder = [] {
+const RunFolder& fuzz_run_folder(bool keyed) {
+  static const fs::path root = make_folder();
+  static const RunFolder hive = [] {
     TrainParams p;
     p.arch = ArchKind::hive;
     p.crawler.suckers = 4;
-    return RunFolder::create(make_folder() / "run", resolve(p));
+    return RunFolder::create(root / "run", resolve(p));
   }();
-  return folder;
+  if (!keyed) return hive;
+  static const RunFolder cc = [] {
+    TrainParams p;
+    p.arch = ArchKind::cc;
+    p.centers = 2;
+    p.crawler.suckers = 4;
+    return RunFolder::create(root / "run-cc", resolve(p));
+  }();
+  return cc;
 }
 
-void write_run_file(const char* name, std::string_view bytes) {
+void write_run_file(const char* name, std::string_view bytes, bool keyed) {
   // A plain write: the readers see exactly these bytes, and the fuzzer's speed matters more
   // than atomicity here.
-  std::ofstream f(fuzz_run_folder().dir() / name, std::ios::binary | std::ios::trunc);
+  std::ofstream f(fuzz_run_folder(keyed).dir() / name, std::ios::binary | std::ios::trunc);
   f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   if (!f) std::abort();
 }

@@ -9,9 +9,10 @@
 
 namespace crawlerlab::fuzz {
 
-// The fuzz process's run folder (config.toml written, nothing else).
-const RunFolder& fuzz_run_folder();
-// Writes `bytes` as the file `name` of the fuzz run folder (replacing it).
-void write_run_file(const char* name, std::string_view bytes);
+// The fuzz process's run folder (config.toml written, nothing else); `keyed`, a second one of
+// cc K=2 on 4 suckers, whose tables are keyed (learning/q_table.h).
+const RunFolder& fuzz_run_folder(bool keyed = false);
+// Writes `bytes` as the file `name` of that run folder (replacing it).
+void write_run_file(const char* name, std::string_view bytes, bool keyed = false);
 
 }  // namespace crawlerlab::fuzz

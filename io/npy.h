@@ -33,16 +33,26 @@ constexpr const char* npy_descr() {
   else return "<i8";
 }
 
+// Writes an NPY file atomically from consecutive pieces of its data (row-major), streamed:
+// neither the data nor the pieces are copied in memory.
+template <class T>
+void write_npy_pieces(const std::filesystem::path& path, std::span<const std::span<const T>> pieces,
+                      std::vector<std::size_t> shape) {
+  std::size_t n = 1, have = 0;
+  for (auto s : shape) n *= s;
+  for (const auto& piece : pieces) have += piece.size();
+  if (n != have) throw std::invalid_argument("npy: shape does not match the data size");
+  AtomicFile f(path);
+  f.write(npy_header(npy_descr<T>(), shape));
+  for (const auto& piece : pieces) f.write(piece.data(), piece.size() * sizeof(T));
+  f.commit();
+}
+
 // Writes an NPY file atomically, streaming the data (no copy of it in memory).
 template <class T>
 void write_npy(const std::filesystem::path& path, std::span<const T> data, std::vector<std::size_t> shape) {
-  std::size_t n = 1;
-  for (auto s : shape) n *= s;
-  if (n != data.size()) throw std::invalid_argument("npy: shape does not match the data size");
-  AtomicFile f(path);
-  f.write(npy_header(npy_descr<T>(), shape));
-  f.write(data.data(), data.size() * sizeof(T));
-  f.commit();
+  const std::span<const T> one[] = {data};
+  write_npy_pieces<T>(path, one, std::move(shape));
 }
 
 // Reads an NPY file of any of the dtypes above (little-endian, C order); throws FileError

@@ -63,6 +63,14 @@ double table_memory_bytes(const ArchSpec& s) {
   return total;
 }
 
+double table_memory_floor_bytes(const ArchSpec& s) {
+  double total = 0;
+  for (const auto& t : table_shapes(s))
+    total += t.actions > 2 ? q_table_bytes(1, t.actions) + t.states * kQTableBytesPerKeyedState
+                           : q_table_bytes(t.states, t.actions);
+  return total;
+}
+
 int shared_init_source(const ArchSpec& s, int t) {
   if (s.kind == ArchKind::distributed) return t >= 1 && t <= s.suckers - 2 ? 1 : t;
   if (s.kind == ArchKind::cc) return 0;

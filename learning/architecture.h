@@ -45,8 +45,11 @@ struct TableShape {
 FieldError validate(const ArchSpec& spec);
 // The tables the spec needs, in table order.
 std::vector<TableShape> table_shapes(const ArchSpec& spec);
-// Total memory of those tables, in bytes (learning/q_table.h).
+// Total memory of those tables with every row held, in bytes (learning/q_table.h).
 double table_memory_bytes(const ArchSpec& spec);
+// The least memory those tables hold, in bytes: a keyed table (more than two actions) holds
+// its per-state bookkeeping and the rows a run visits, at least one; a dense one all its rows.
+double table_memory_floor_bytes(const ArchSpec& spec);
 // The table whose initial values table t copies when one draw is shared per kind of agent
 // (MODEL.md 5, the authors' code): distributed, every inner sucker copies the first inner one
 // (table 1) while the tail and the head draw their own; cc, every centre copies centre 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 #include "engine/local_state.h"
@@ -29,9 +30,33 @@ void QLearner::randomize(Rng& rng, QInit init) {
   for (size_t t = 0; t < tables_.size(); ++t) {
     const int source = init == QInit::shared ? shared_init_source(arch_.spec(), static_cast<int>(t)) : static_cast<int>(t);
     // Sources come first in table order, so a copy reads values already drawn.
-    if (source == static_cast<int>(t)) tables_[t].randomize(rng);
+    // Control centres' and central's tables are keyed (their rows written when first visited):
+    // one key per drawn table, a copy takes its source's key.
+    if (tables_[t].actions() > 2)
+      tables_[t].randomize_keyed(source == static_cast<int>(t) ? rng.next() : tables_[static_cast<size_t>(source)].key());
+    else if (source == static_cast<int>(t)) tables_[t].randomize(rng);
     else tables_[t].assign(tables_[static_cast<size_t>(source)].values());
   }
+}
+
+double QLearner::table_bytes_held() const {
+  double bytes = 0;
+  for (const auto& t : tables_) bytes += t.bytes_held();
+  return bytes;
+}
+
+void QLearner::check_memory() const {
+  const double held = table_bytes_held();
+  if (held <= memory_limit_) return;
+  std::uint64_t rows = 0;
+  for (const auto& t : tables_)
+    if (t.keyed()) rows += t.resident_row_count();
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "max_table_gb: the Q tables hold %.3g GB after %llu visited rows, above the limit of %.3g GB: stopped "
+                "(raise --max-table-gb)",
+                held / 1e9, static_cast<unsigned long long>(rows), memory_limit_ / 1e9);
+  throw TableMemoryError(buf);
 }
 
 void QLearner::set_rates(double alpha, double epsilon) {
@@ -125,7 +150,17 @@ void QLearner::train_loop(Crawler& c, Rng& rng_out, long long steps) {
     const std::uint32_t explore = 0u - static_cast<std::uint32_t>((half >> 1) < thr[g]);
     return (half & explore & 1u) | (greedy & ~explore);
   };
+  // A keyed table writes a row when its state is first observed; what it then holds is
+  // checked against the memory limit.
+  auto touch = [&](const std::uint32_t* states) {
+    if constexpr (!kBinary) {
+      bool grew = false;
+      for (int g = 0; g < agents; ++g) grew = tables[table_of[g]].touch(states[g]) || grew;
+      if (grew) check_memory();
+    }
+  };
   observe(s);
+  touch(s);
   try {
     for (long long step = 0; step < steps; ++step) {
       // Drawn for every agent, exploring or not, so the stream does not depend on Q.
@@ -141,7 +176,7 @@ void QLearner::train_loop(Crawler& c, Rng& rng_out, long long steps) {
             const QTable& q = tables[table_of[g]];
             r = rng.next();
             const std::uint32_t random = static_cast<std::uint32_t>(r & (q.actions() - 1));
-            a[g] = (r >> (64 - kWideBits)) < thr[g] ? random : q.greedy(s[g]);
+            a[g] = (r >> (64 - kWideBits)) < thr[g] ? random : q.greedy_live(s[g]);
           }
         }
         arch_.actuate({a, static_cast<size_t>(agents)}, adhesion_);
@@ -149,6 +184,7 @@ void QLearner::train_loop(Crawler& c, Rng& rng_out, long long steps) {
       }
       const double reward = c.reward();
       observe(s2);
+      touch(s2);
       // In agent order: with a shared table, later agents see earlier agents' updates.
       for (int g = 0; g < agents; ++g) {
         if constexpr (kBinary) {
@@ -158,7 +194,7 @@ void QLearner::train_loop(Crawler& c, Rng& rng_out, long long steps) {
           v += alpha[g] * (reward + gamma * next_max - v);
         } else {
           QTable& q = tables[table_of[g]];
-          if (alpha[g] != 0) q.update(s[g], a[g], alpha[g], reward + gamma * q.max(s2[g]));
+          if (alpha[g] != 0) q.update(s[g], a[g], alpha[g], reward + gamma * q.max_live(s2[g]));
         }
       }
       std::swap(s, s2);

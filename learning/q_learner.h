@@ -6,7 +6,9 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <span>
+#include <stdexcept>
 #include <string_view>
 #include <vector>
 
@@ -24,13 +26,20 @@ enum class QInit { shared, independent };
 // Names of the QInit values, in value order (the [training] field `init`).
 std::span<const std::string_view> q_init_names();
 
+// Thrown by training when the keyed tables' visited rows grow past the memory limit.
+struct TableMemoryError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 class QLearner {
  public:
   // Allocates the architecture's tables (all zero: call randomize()); `arch` must outlive it.
   QLearner(const Architecture& arch, double gamma = 0.999);
 
   // Fills the tables with uniform [0, 1) values from rng in table order: with `shared`, a table
-  // that copies another (shared_init_source) takes its values and draws nothing.
+  // that copies another (shared_init_source) takes its values and draws nothing. A table of
+  // more than two actions is keyed (QTable::randomize_keyed) by one draw, a copy by its
+  // source's key.
   void randomize(Rng& rng, QInit init = QInit::shared);
 
   // Sets the learning rate of every table and the exploration rate of every agent.
@@ -47,6 +56,11 @@ class QLearner {
   // Runs `steps` training steps of crawler c, drawing exploration from rng.
   void train(Crawler& c, Rng& rng, long long steps);
 
+  // Training throws TableMemoryError once the tables hold more than `bytes`.
+  void set_memory_limit(double bytes) { memory_limit_ = bytes; }
+  // The bytes the tables hold now (QTable::bytes_held).
+  double table_bytes_held() const;
+
   const Architecture& architecture() const { return arch_; }
   std::vector<QTable>& tables() { return tables_; }
   const std::vector<QTable>& tables() const { return tables_; }
@@ -58,6 +72,7 @@ class QLearner {
   template <bool kSuckers, bool kBinary>
   void train_loop(Crawler& c, Rng& rng, long long steps);
   void set_thresholds();
+  void check_memory() const;
 
   const Architecture& arch_;
   double gamma_;
@@ -68,6 +83,7 @@ class QLearner {
   std::vector<std::uint8_t> frozen_;   // per table
   std::vector<double> frozen_epsilon_; // per table, used while frozen
   double alpha_all_ = 0, epsilon_all_ = 0;
+  double memory_limit_ = std::numeric_limits<double>::infinity();
   std::vector<std::uint32_t> state_, next_, action_;
   std::vector<std::uint8_t> adhesion_;
 };

@@ -1,15 +1,48 @@
 #include "learning/q_table.h"
 
+#include <sys/mman.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <new>
 #include <stdexcept>
 
 namespace crawlerlab {
+
+namespace {
+constexpr std::size_t kMappedBytes = std::size_t{1} << 20;
+}  // namespace
+
+template <class T>
+T* LazyZeroAllocator<T>::allocate(std::size_t n) {
+  const std::size_t bytes = n * sizeof(T);
+  if (bytes >= kMappedBytes) {
+    // No reservation: a keyed table maps all its rows and touches only the visited ones; the
+    // trainer keeps what it holds within max_table_gb.
+    void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+    return static_cast<T*>(p);
+  }
+  void* p = std::calloc(std::max<std::size_t>(n, 1), sizeof(T));
+  if (!p) throw std::bad_alloc();
+  return static_cast<T*>(p);
+}
+
+template <class T>
+void LazyZeroAllocator<T>::deallocate(T* p, std::size_t n) {
+  if (n * sizeof(T) >= kMappedBytes) ::munmap(p, n * sizeof(T));
+  else std::free(p);
+}
+
+template struct LazyZeroAllocator<double>;
+template struct LazyZeroAllocator<std::uint16_t>;
 
 QTable::QTable(std::uint32_t states, std::uint32_t actions)
     : states_(states), actions_(actions) {
   if (states == 0 || actions == 0 || (actions & (actions - 1)) != 0 || actions > kQTableMaxActions)
     throw std::invalid_argument("QTable: actions must be a power of two in 1..65536 and states >= 1");
-  q_.assign(static_cast<std::size_t>(states) * actions, 0.0);
-  tree_.assign(static_cast<std::size_t>(states) * actions, 0);
+  q_.resize(static_cast<std::size_t>(states) * actions);
+  if (actions > 2) tree_.resize(static_cast<std::size_t>(states) * actions);
 }
 
 void QTable::build_row(std::size_t r) {
@@ -25,14 +58,84 @@ void QTable::build_row(std::size_t r) {
 }
 
 void QTable::randomize(Rng& rng) {
+  keyed_ = false;
   for (double& v : q_) v = rng.uniform();
   for (std::uint32_t s = 0; s < states_; ++s) build_row(row(s));
 }
 
+void QTable::randomize_keyed(std::uint64_t key) {
+  if (!keyed_) {
+    row_state_.assign(states_, kNever);
+    init_max_.assign(states_, 0.0);
+    init_greedy_.assign(states_, 0);
+    resident_ = 0;
+  }
+  keyed_ = true;
+  key_ = key;
+  for (auto& st : row_state_)
+    if (st == kLive) st = kHeld;
+  // Every row's initial maximum, for G and the greedy policy of unvisited states: the one pass
+  // over all entries of the table (2^31 at Ns = 16, a few seconds), written nowhere.
+  for (std::uint32_t s = 0; s < states_; ++s) {
+    const std::uint64_t base = static_cast<std::uint64_t>(s) * actions_;
+    double best = keyed_uniform(key, base);
+    std::uint32_t arg = 0;
+    for (std::uint32_t a = 1; a < actions_; ++a) {
+      const double v = keyed_uniform(key, base + a);
+      if (v > best) best = v, arg = a;
+    }
+    init_max_[s] = best;
+    init_greedy_[s] = static_cast<std::uint16_t>(arg);
+  }
+}
+
+bool QTable::fill(std::uint32_t s) {
+  const std::size_t r = row(s);
+  for (std::uint32_t a = 0; a < actions_; ++a) q_[r + a] = keyed_uniform(key_, r + a);
+  build_row(r);
+  const bool fresh = row_state_[s] == kNever;
+  row_state_[s] = kLive;
+  if (fresh) ++resident_;
+  return fresh;
+}
+
 void QTable::assign(std::span<const double> values) {
   if (values.size() != q_.size()) throw std::invalid_argument("QTable::assign: wrong number of values");
+  keyed_ = false;
   std::copy(values.begin(), values.end(), q_.begin());
   for (std::uint32_t s = 0; s < states_; ++s) build_row(row(s));
+}
+
+std::vector<std::uint32_t> QTable::resident_rows() const {
+  std::vector<std::uint32_t> rows;
+  for (std::uint32_t s = 0; s < row_state_.size(); ++s)
+    if (row_state_[s] != kNever) rows.push_back(s);
+  return rows;
+}
+
+void QTable::restore(std::uint64_t key, std::span<const std::uint32_t> resident, std::span<const std::uint32_t> live,
+                     std::span<const double> values) {
+  if (values.size() != live.size() * static_cast<std::size_t>(actions_))
+    throw std::invalid_argument("QTable::restore: wrong number of values");
+  keyed_ = false;  // starts from a table that holds nothing
+  randomize_keyed(key);
+  for (auto s : resident) {
+    if (s >= states_) throw std::invalid_argument("QTable::restore: row out of range");
+    if (row_state_[s] == kNever) ++resident_;
+    row_state_[s] = kHeld;
+  }
+  for (std::size_t k = 0; k < live.size(); ++k) {
+    const std::uint32_t s = live[k];
+    if (s >= states_ || row_state_[s] != kHeld) throw std::invalid_argument("QTable::restore: a live row is not held");
+    std::copy_n(values.data() + k * actions_, actions_, q_.data() + row(s));
+    build_row(row(s));
+    row_state_[s] = kLive;
+  }
+}
+
+double QTable::bytes_held() const {
+  if (!keyed_) return q_table_bytes(states_, actions_);
+  return q_table_bytes(resident_, actions_) + states_ * kQTableBytesPerKeyedState;
 }
 
 double QTable::mean_max() const {

@@ -49,7 +49,7 @@ const std::array<F, 25> kTrainFields = {{
      "must be in [0, 1]"},
     {"eval_steps", REF(eval_steps), "Greedy steps of each policy's evaluation", 1, kMaxSteps, "must be >= 1"},
     {"best_count", REF(best_count), "Policies in the best-half statistics", 1, 2147483647, "must be >= 1"},
-    {"max_table_gb", REF(max_table_gb), "Refuse Q tables larger than this many GB", 0, kInf, "must be > 0", "", true},
+    {"max_table_gb", REF(max_table_gb), "Largest memory the Q tables may hold, in GB (checked as keyed tables write visited rows)", 0, kInf, "must be > 0", "", true},
     {"checkpoint_seconds", REF(checkpoint_seconds), "Seconds between checkpoints", 0, kInf, "must be >= 0", "", false,
      true},
 }};
@@ -105,11 +105,13 @@ FieldError validate(const TrainParams& p) {
     return {"centers", "centers: required for " + std::string(arch_name(p.arch)) + " (K control centres, dividing suckers)"};
   if (auto err = validate(p.spec()); !err.empty()) return err;
   if (auto err = check_fields(p, train_fields()); !err.empty()) return err;
-  const double bytes = table_memory_bytes(p.spec());
+  // The least the tables hold; what a keyed table's visited rows add is checked as they are
+  // written (QLearner::set_memory_limit).
+  const double bytes = table_memory_floor_bytes(p.spec());
   if (bytes > p.max_table_gb * 1e9) {
     char buf[256];
     std::snprintf(buf, sizeof buf,
-                  "max_table_gb is %g GB, but the Q tables of %s on %d suckers would need %.3g GB (%.0f bytes): refused",
+                  "max_table_gb is %g GB, but the Q tables of %s on %d suckers need at least %.3g GB (%.0f bytes): refused",
                   p.max_table_gb, std::string(arch_name(p.arch)).c_str(), p.crawler.suckers, bytes / 1e9, bytes);
     return {"max_table_gb", buf};
   }

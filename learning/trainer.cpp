@@ -21,6 +21,7 @@ Trainer::Trainer(const TrainParams& p)
     : p_(p), crawler_(p.crawler), rng_(derive_seed(p.seed, kTrainStream)) {
   arch_ = make_architecture(p.spec());
   learner_ = std::make_unique<QLearner>(*arch_, p.gamma);
+  learner_->set_memory_limit(p.max_table_gb * 1e9);
   epsilon_ = p.schedule.epsilon();
   alpha_ = p.schedule.alpha();
   steps_per_episode_ = p.steps_per_episode;
@@ -220,9 +221,28 @@ std::vector<std::span<const double>> Trainer::save(BinaryWriter& w) const {
     w.put<double>(s.velocity);
     w.put_vector(flatten(s.policy));
   }
-  // Q tables last: the bulk of the bytes, streamed by the writer rather than copied here.
+  // Per table: whether it is keyed and, if so, its key, the rows it holds and which are live.
+  // Then the Q values last, the bulk of the bytes, streamed by the writer rather than copied
+  // here: all of a dense table, the live rows of a keyed one.
   std::vector<std::span<const double>> tables;
-  for (const auto& t : learner_->tables()) tables.push_back(t.values());
+  for (const auto& t : learner_->tables()) {
+    w.put<std::uint8_t>(t.keyed() ? 1 : 0);
+    if (!t.keyed()) continue;
+    w.put<std::uint64_t>(t.key());
+    const auto rows = t.resident_rows();
+    std::vector<std::uint8_t> live;
+    for (auto s : rows) live.push_back(t.live(s) ? 1 : 0);
+    w.put_vector(rows);
+    w.put_vector(live);
+  }
+  for (const auto& t : learner_->tables()) {
+    if (!t.keyed()) {
+      tables.push_back(t.values());
+      continue;
+    }
+    for (auto s : t.resident_rows())
+      if (t.live(s)) tables.push_back(t.row_values(s));
+  }
   return tables;
 }
 
@@ -367,14 +387,46 @@ void Trainer::load_curve_and_policies(BinaryReader& r) {
 void Trainer::load(BinaryReader& r) {
   load_counters(r);
   load_curve_and_policies(r);
-  for (auto& table : learner_->tables()) {
-    std::vector<double> q(static_cast<size_t>(table.states()) * table.actions());
+  load_tables(r);
+  r.expect_end();
+}
+
+void Trainer::load_tables(BinaryReader& r) {
+  struct Keyed {
+    std::uint64_t key = 0;
+    std::vector<std::uint32_t> resident, live;
+  };
+  auto& tables = learner_->tables();
+  std::vector<Keyed> keyed(tables.size());
+  for (size_t k = 0; k < tables.size(); ++k) {
+    const auto flag = r.get<std::uint8_t>();
+    // Whether a table is keyed follows from its shape (more than two actions).
+    if (flag != (tables[k].actions() > 2 ? 1 : 0)) r.fail("corrupt checkpoint (kind of table " + std::to_string(k) + ")");
+    if (!flag) continue;
+    keyed[k].key = r.get<std::uint64_t>();
+    keyed[k].resident = r.get_vector<std::uint32_t>();
+    const auto live = r.get_vector<std::uint8_t>();
+    if (live.size() != keyed[k].resident.size()) r.fail("corrupt checkpoint (rows of table " + std::to_string(k) + ")");
+    for (size_t i = 0; i < live.size(); ++i) {
+      const std::uint32_t s = keyed[k].resident[i];
+      if (s >= tables[k].states() || (i > 0 && s <= keyed[k].resident[i - 1]) || live[i] > 1)
+        r.fail("corrupt checkpoint (rows of table " + std::to_string(k) + ")");
+      if (live[i]) keyed[k].live.push_back(s);
+    }
+  }
+  for (size_t k = 0; k < tables.size(); ++k) {
+    QTable& table = tables[k];
+    const size_t rows = table.actions() > 2 ? keyed[k].live.size() : table.states();
+    // Checked before the vector is sized: a corrupt row list must not allocate.
+    if (static_cast<double>(rows) * table.actions() * sizeof(double) > static_cast<double>(r.remaining()))
+      r.fail("truncated checkpoint");
+    std::vector<double> q(rows * table.actions());
     r.get_raw(q.data(), q.size() * sizeof(double));
     for (double value : q)
       if (!std::isfinite(value)) r.fail("corrupt checkpoint (a Q value is not finite)");
-    table.assign(q);
+    if (table.actions() > 2) table.restore(keyed[k].key, keyed[k].resident, keyed[k].live, q);
+    else table.assign(q);
   }
-  r.expect_end();
 }
 
 }  // namespace crawlerlab

@@ -98,6 +98,7 @@ class Trainer {
   bool play_episode(long long total, const std::function<bool()>& pause);
   void load_counters(BinaryReader& r);
   void load_curve_and_policies(BinaryReader& r);
+  void load_tables(BinaryReader& r);
   CurveRow episode_row(double epsilon, double alpha, long long steps) const;
 
   TrainParams p_;

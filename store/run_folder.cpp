@@ -29,7 +29,7 @@ double now_seconds() {
 
 // 03: the steps played of the episode in progress (checkpoints inside an episode) and a CRC-32
 // of everything before it as the file's last 4 bytes.
-constexpr char kMagic[8] = {'C', 'R', 'L', 'B', 'C', 'K', '0', '4'};  // 04: exploration's share, peak memory
+constexpr char kMagic[8] = {'C', 'R', 'L', 'B', 'C', 'K', '0', '5'};  // 05: keyed tables' visited rows
 constexpr std::size_t kChecksumBytes = sizeof(std::uint32_t);
 // The first checkpoint comes early, so that a run killed in its first minute, or a disk that is
 // full, is known within seconds; later ones every checkpoint_seconds.
@@ -235,9 +235,22 @@ void RunFolder::write_results(const Trainer& t, double wall_seconds) const {
   const size_t cols = ps.empty() ? 0 : flat.size() / ps.size();
   write_npy<std::int32_t>(dir_ / "policies.npy", flat, {ps.size(), cols});
   const auto& tables = t.learner().tables();
-  for (size_t k = 0; k < tables.size(); ++k)
-    write_npy<double>(dir_ / ("q_table_" + std::to_string(k) + ".npy"), tables[k].values(),
-                      {tables[k].states(), tables[k].actions()});
+  for (size_t k = 0; k < tables.size(); ++k) {
+    const std::string name = "q_table_" + std::to_string(k);
+    const QTable& q = tables[k];
+    if (!q.keyed()) {
+      write_npy<double>(dir_ / (name + ".npy"), q.values(), {q.states(), q.actions()});
+      continue;
+    }
+    // A keyed table: the rows its final attempt visited, and which states they are (every
+    // other state still holds its initial values).
+    std::vector<std::int32_t> states;
+    std::vector<std::span<const double>> rows;
+    for (auto s : q.resident_rows())
+      if (q.live(s)) states.push_back(static_cast<std::int32_t>(s)), rows.push_back(q.row_values(s));
+    write_npy_pieces<double>(dir_ / (name + ".npy"), rows, {rows.size(), q.actions()});
+    write_npy<std::int32_t>(dir_ / (name + "_states.npy"), states, {states.size()});
+  }
   const StoredPolicy& best = ps[static_cast<size_t>(t.policies().best())];
   write_file_atomic(best_policy_path(), policy_json(best.policy, best.velocity, &params_.crawler).dump(2) + "\n");
   nlohmann::json j = to_json(summarize(t, wall_seconds));
@@ -280,6 +293,17 @@ RunSummary summarize(const Trainer& t, double wall_seconds) {
   s.exploration_steps = t.exploration_steps();
   s.exploration_seconds = t.exploration_seconds();
   s.peak_rss_bytes = t.peak_rss_bytes();
+  for (const auto& q : t.learner().tables()) {
+    TableSummary ts;
+    ts.states = q.states();
+    ts.actions = q.actions();
+    ts.keyed = q.keyed();
+    if (q.keyed())
+      for (auto r : q.resident_rows()) ts.rows_visited += q.live(r) ? 1 : 0;
+    ts.rows_held = q.resident_row_count();
+    ts.bytes_held = q.bytes_held();
+    s.tables.push_back(ts);
+  }
   return s;
 }
 
@@ -323,6 +347,14 @@ nlohmann::json to_json(const RunSummary& s) {
       {"evaluation", {{"policies", s.unique_policies}, {"seconds", s.eval_seconds},
                       {"policies_per_second", rate(s.unique_policies, s.eval_seconds)}}}};
   j["peak_rss_bytes"] = s.peak_rss_bytes;
+  // Per Q table: its shape, and the rows it holds (a keyed table: those visited in any attempt;
+  // rows_visited: in the final one, null for a dense table, which holds every row).
+  nlohmann::json tables = nlohmann::json::array();
+  for (const auto& t : s.tables)
+    tables.push_back({{"states", t.states}, {"actions", t.actions}, {"keyed", t.keyed},
+                      {"rows_visited", t.keyed ? nlohmann::json(t.rows_visited) : nlohmann::json(nullptr)},
+                      {"rows_held", t.rows_held}, {"bytes_held", t.bytes_held}});
+  j["q_tables"] = tables;
   return j;
 }
 
@@ -359,6 +391,17 @@ RunSummary summary_from_json(const nlohmann::json& j, const std::string& where) 
       s.exploration_seconds = j.at("phases").at("exploration").at("seconds").get<double>();
     }
     s.peak_rss_bytes = j.value("peak_rss_bytes", 0LL);
+    if (j.contains("q_tables"))
+      for (const auto& t : j.at("q_tables")) {
+        TableSummary ts;
+        ts.states = t.at("states").get<std::uint32_t>();
+        ts.actions = t.at("actions").get<std::uint32_t>();
+        ts.keyed = t.at("keyed").get<bool>();
+        ts.rows_visited = t.at("rows_visited").is_null() ? 0 : t.at("rows_visited").get<std::uint32_t>();
+        ts.rows_held = t.at("rows_held").get<std::uint32_t>();
+        ts.bytes_held = t.at("bytes_held").get<double>();
+        s.tables.push_back(ts);
+      }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(where + ": " + e.what());
   }

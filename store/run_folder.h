@@ -10,7 +10,8 @@
 //                       every checkpoint_seconds; removed when the run completes
 //   policies.csv        id, multiplicity, velocity, first_episode (0 = end of training)
 //   policies.npy        int32 (unique policies x all table rows): greedy action of each row
-//   q_table_<t>.npy     final Q of table t (states x actions)
+//   q_table_<t>.npy     final Q of table t (states x actions; a keyed table: its visited rows,
+//   q_table_<t>_states.npy  and which states they are)
 //   best_policy.json    the fastest policy as a policy file (store/policy_file.h)
 //   summary.json        RunSummary; written last, so its presence marks a complete run
 #pragma once
@@ -30,6 +31,15 @@
 namespace crawlerlab {
 
 // What summary.json says of a completed run (one schema for every writer).
+// What one Q table of a run holds at its end (summary.json's "q_tables").
+struct TableSummary {
+  std::uint32_t states = 0, actions = 0;
+  bool keyed = false;
+  std::uint32_t rows_visited = 0;  // keyed: rows live in the final attempt
+  std::uint32_t rows_held = 0;     // rows in memory (keyed: visited in any attempt)
+  double bytes_held = 0;
+};
+
 struct RunSummary {
   std::string arch;
   int suckers = 0, centers = 0;
@@ -50,6 +60,7 @@ struct RunSummary {
   long long exploration_steps = 0;
   double exploration_seconds = 0;
   long long peak_rss_bytes = 0;  // 0 in summaries written before these were recorded
+  std::vector<TableSummary> tables;  // empty in summaries written before they were recorded
 };
 
 // Progress of a run being trained into a folder, after each episode.

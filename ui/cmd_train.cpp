@@ -180,6 +180,9 @@ int run_train(const TrainOptions& o) {
       // The same configuration fails the same way on every resume: nothing worth keeping.
       if (fresh) fresh->discard();
       throw;
+    } catch (const TableMemoryError&) {
+      if (fresh) fresh->discard();  // likewise: the limit is part of the configuration
+      throw;
     } catch (...) {
       if (fresh && !folder->has_checkpoint()) fresh->discard();  // nothing to resume
       throw;

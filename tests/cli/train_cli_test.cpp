@@ -145,6 +145,42 @@ TEST(TrainCli, SummaryGivesEachPhaseAndThePeakMemory) {
   fs::remove_all(dir);
 }
 
+// Central's keyed table: summary.json says how many rows it visited and what it holds, and
+// q_table_0.npy holds those rows with q_table_0_states.npy naming them.
+TEST(TrainCli, CentralSummaryCountsTheRowsItsTableVisited) {
+  const fs::path dir = testing::fresh_temp_dir("train_central_rows");
+  const auto r = run_cli("train --arch central --suckers 8" + tiny_training() + " --out " + (dir / "run").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json s = json::parse(read_file(dir / "run" / "summary.json"));
+  ASSERT_EQ(s.at("q_tables").size(), 1u);
+  const json& t = s.at("q_tables")[0];
+  EXPECT_EQ(t.at("states"), 128);
+  EXPECT_EQ(t.at("actions"), 256);
+  EXPECT_TRUE(t.at("keyed").get<bool>());
+  const int visited = t.at("rows_visited");
+  EXPECT_GT(visited, 0);
+  EXPECT_LE(visited, t.at("rows_held").get<int>());
+  EXPECT_LE(t.at("rows_held").get<int>(), 128);
+  EXPECT_DOUBLE_EQ(t.at("bytes_held").get<double>(), t.at("rows_held").get<double>() * 256 * 10 + 128 * 11);
+  const NpyArray q = read_npy(dir / "run" / "q_table_0.npy"), states = read_npy(dir / "run" / "q_table_0_states.npy");
+  EXPECT_EQ(q.shape, (std::vector<std::size_t>{static_cast<std::size_t>(visited), 256}));
+  EXPECT_EQ(states.shape, (std::vector<std::size_t>{static_cast<std::size_t>(visited)}));
+  fs::remove_all(dir);
+}
+
+// What a keyed table holds is checked as rows are written: a run past the limit stops, names
+// max_table_gb and leaves no folder (the same configuration would stop the same way again).
+TEST(TrainCli, CentralPastItsMemoryLimitStopsAndLeavesNothing) {
+  const fs::path dir = testing::fresh_temp_dir("train_central_limit");
+  const auto r = run_cli("train --arch central --suckers 8 --max-table-gb 0.00001" + tiny_training() + " --out " +
+                              (dir / "run").string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("max_table_gb"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("visited rows"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "run"));
+  fs::remove_all(dir);
+}
+
 struct BadInput {
   const char* name;   // test name suffix
   const char* args;

@@ -72,7 +72,12 @@ TEST(Architecture, HugeCentresAreRefusedNamingCenters) {
 // The tables' values as vectors, to compare whole tables.
 std::vector<std::vector<double>> table_values(const QLearner& l) {
   std::vector<std::vector<double>> v;
-  for (const auto& t : l.tables()) v.emplace_back(t.values().begin(), t.values().end());
+  // Entry by entry: a keyed table (more than two actions) holds only the rows it visited.
+  for (const auto& t : l.tables()) {
+    v.emplace_back();
+    for (std::uint32_t s = 0; s < t.states(); ++s)
+      for (std::uint32_t a = 0; a < t.actions(); ++a) v.back().push_back(t.value(s, a));
+  }
   return v;
 }
 
@@ -175,16 +180,26 @@ TEST(TrainParams, InitDefaultsToSharedAndCentralRoundsToThreeDecimals) {
   EXPECT_EQ(threshold_decimals(2), 0);
 }
 
-TEST(TrainParams, CentralAt15FitsAndAt16IsRefused) {
+TEST(TrainParams, CentralAt16IsCheckedForWhatItHoldsNotForItsDenseSize) {
   TrainParams p;
   p.arch = ArchKind::central;
-  p.crawler.suckers = 15;
-  EXPECT_TRUE(validate(resolve(p)).empty()) << validate(resolve(p)).message;
-  EXPECT_NEAR(table_memory_bytes(resolve(p).spec()), 5.37e9, 0.01e9);
   p.crawler.suckers = 16;
+  // Dense, 2^15 x 2^16 entries would be 21.5 GB; keyed, the table holds its visited rows.
+  EXPECT_NEAR(table_memory_bytes(resolve(p).spec()), 21.5e9, 0.05e9);
+  EXPECT_TRUE(validate(resolve(p)).empty()) << validate(resolve(p)).message;
+  // The least it holds: one row (655 KB) and 11 bytes per state (360 KB).
+  EXPECT_DOUBLE_EQ(table_memory_floor_bytes(resolve(p).spec()), q_table_bytes(1, 1u << 16) + (1u << 15) * kQTableBytesPerKeyedState);
+  p.max_table_gb = 0.0005;
   const FieldError err = validate(resolve(p));
   EXPECT_EQ(err.field, "max_table_gb") << err.message;
-  EXPECT_NE(err.message.find("21.5 GB"), std::string::npos) << err.message;
+  EXPECT_NE(err.message.find("at least"), std::string::npos) << err.message;
+  // Dense tables (two actions) count every row.
+  p.arch = ArchKind::hive;
+  EXPECT_EQ(table_memory_floor_bytes(resolve(p).spec()), table_memory_bytes(resolve(p).spec()));
+  p.arch = ArchKind::central;
+  p.crawler.suckers = 17;
+  p.max_table_gb = 8;
+  EXPECT_EQ(validate(resolve(p)).field, "suckers");
 }
 
 TEST(TrainParams, ResolveFillsTheArchitectureDefaults) {

@@ -46,8 +46,10 @@ std::uint64_t training_hash(ArchSpec spec, QInit init) {
     h.add(c);
   }
   TrajectoryHash tables;
+  // Every entry, visited or not (a keyed table's unvisited rows give their initial values).
   for (const auto& t : learner.tables())
-    for (double v : t.values()) tables.add_bits(v);
+    for (std::uint32_t st = 0; st < t.states(); ++st)
+      for (std::uint32_t a = 0; a < t.actions(); ++a) tables.add_bits(t.value(st, a));
   return h.value() ^ (tables.value() * 3);
 }
 
@@ -58,6 +60,11 @@ TEST(Determinism, TrainingHashesEqualStoredConstants) {
   // architectures with several tables of a kind (distributed, cc) start from copies of one draw.
   // The independent start keeps the constants pinned before, the same loops from the old draws;
   // hive and central have one table, so both starts give their old constants.
+  // Re-pinned once more for keyed tables (issue 12 item 4): cc with several suckers per centre
+  // and central draw their initial values from a counter-based generator keyed by (one draw,
+  // row, action), written when a row is first visited, instead of row by row from the
+  // trainer's stream; the two-action loops (hive, distributed, cc with one sucker per centre)
+  // keep theirs.
   struct Case {
     ArchSpec spec;
     QInit init;
@@ -67,13 +74,13 @@ TEST(Determinism, TrainingHashesEqualStoredConstants) {
       {{ArchKind::hive, 12, 1}, QInit::shared, 0x05940648fec1b541ull},
       {{ArchKind::distributed, 12, 1}, QInit::shared, 0x36423ad124c54ccfull},
       {{ArchKind::cc, 6, 6}, QInit::shared, 0x23183537950317c8ull},
-      {{ArchKind::cc, 12, 2}, QInit::shared, 0x4beee169ee2d2774ull},
-      {{ArchKind::central, 8, 1}, QInit::shared, 0x250d985e7037693cull},
+      {{ArchKind::cc, 12, 2}, QInit::shared, 0x0086109bb9b41c46ull},
+      {{ArchKind::central, 8, 1}, QInit::shared, 0xf074f910a0ad8fb5ull},
       {{ArchKind::hive, 12, 1}, QInit::independent, 0x05940648fec1b541ull},
       {{ArchKind::distributed, 12, 1}, QInit::independent, 0x806b0989d0227ce9ull},
       {{ArchKind::cc, 6, 6}, QInit::independent, 0x2f564f4d340839d9ull},
-      {{ArchKind::cc, 12, 2}, QInit::independent, 0xe100a0799b7d1d81ull},
-      {{ArchKind::central, 8, 1}, QInit::independent, 0x250d985e7037693cull},
+      {{ArchKind::cc, 12, 2}, QInit::independent, 0x46aa8c90c04a0b2aull},
+      {{ArchKind::central, 8, 1}, QInit::independent, 0xf074f910a0ad8fb5ull},
   };
   for (const auto& c : cases) {
     const std::uint64_t h = training_hash(c.spec, c.init);

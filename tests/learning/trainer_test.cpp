@@ -179,8 +179,8 @@ TEST(Trainer, AdvancesOneEpisodeAtATimeAndReportsTheEnd) {
 
 // Long episodes whose length is not a multiple of the CPG's re-synchronisation period, so that a
 // pause falls inside episodes and between chunks that are not episode-aligned.
-TrainParams long_episode_params() {
-  TrainParams p = testing::short_protocol(ArchKind::hive, 5, 0);
+TrainParams long_episode_params(ArchKind kind = ArchKind::hive, int suckers = 5) {
+  TrainParams p = testing::short_protocol(kind, suckers, 0);
   p.steps_per_episode = 150001;
   p.exploration_steps = 100003;
   p.schedule.episodes = 4;
@@ -219,8 +219,20 @@ TEST(Trainer, PausingInsideEpisodesChangesNoBit) {
   }
 }
 
-TEST(Trainer, SavedInsideAnEpisodeLoadsAndFinishesBitForBit) {
-  const TrainParams p = long_episode_params();
+// Every entry of every table equal (a keyed table's unvisited rows included), and the rows held.
+void expect_same_tables(const Trainer& a, const Trainer& b) {
+  ASSERT_EQ(a.learner().tables().size(), b.learner().tables().size());
+  for (size_t k = 0; k < a.learner().tables().size(); ++k) {
+    const QTable& x = a.learner().tables()[k];
+    const QTable& y = b.learner().tables()[k];
+    EXPECT_EQ(x.resident_row_count(), y.resident_row_count()) << "table " << k;
+    for (std::uint32_t s = 0; s < x.states(); ++s)
+      for (std::uint32_t act = 0; act < x.actions(); ++act)
+        ASSERT_EQ(x.value(s, act), y.value(s, act)) << "table " << k << " row " << s << " action " << act;
+  }
+}
+
+void expect_saved_inside_an_episode_finishes_bit_for_bit(const TrainParams& p) {
   Trainer whole(p);
   run_to_end(whole);
   // Pause in the middle of the second training episode, save, and continue in a new trainer.
@@ -228,7 +240,8 @@ TEST(Trainer, SavedInsideAnEpisodeLoadsAndFinishesBitForBit) {
   int polls = 0;
   EpisodeReport r;
   do r = first.advance([&] { return ++polls == 4; });
-  while (!r.paused);
+  while (!r.paused && !first.done());
+  ASSERT_TRUE(r.paused) << "the run ended before its fourth poll";
   ASSERT_GT(first.episode_progress(), 0);
   BinaryWriter w;
   const auto tables = first.save(w);
@@ -244,10 +257,32 @@ TEST(Trainer, SavedInsideAnEpisodeLoadsAndFinishesBitForBit) {
   run_to_end(second);
   ASSERT_EQ(second.curve().size(), whole.curve().size());
   EXPECT_EQ(second.curve().back().g, whole.curve().back().g);
-  for (size_t k = 0; k < whole.learner().tables().size(); ++k) {
-    const auto a = whole.learner().tables()[k].values(), b = second.learner().tables()[k].values();
-    EXPECT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end())) << "table " << k;
+  expect_same_tables(whole, second);
+}
+
+TEST(Trainer, SavedInsideAnEpisodeLoadsAndFinishesBitForBit) {
+  expect_saved_inside_an_episode_finishes_bit_for_bit(long_episode_params());
+}
+
+// Central's table is keyed: the checkpoint holds its key, its visited rows and their values.
+TEST(Trainer, CentralSavedInsideAnEpisodeLoadsAndFinishesBitForBit) {
+  expect_saved_inside_an_episode_finishes_bit_for_bit(long_episode_params(ArchKind::central, 6));
+}
+
+// A keyed table's visited rows are held against max_table_gb as they are written.
+TEST(Trainer, CentralStopsWhenItsVisitedRowsExceedTheMemoryLimit) {
+  TrainParams p = testing::short_protocol(ArchKind::central, 8, 0);
+  p.max_table_gb = 1e-5;  // 10 KB: the bookkeeping (1.4 KB) and three rows of 2.5 KB
+  ASSERT_TRUE(validate(p).empty()) << validate(p).message;
+  Trainer t(p);
+  std::string why;
+  try {
+    run_to_end(t);
+  } catch (const TableMemoryError& e) {
+    why = e.what();
   }
+  EXPECT_NE(why.find("max_table_gb"), std::string::npos) << why;
+  EXPECT_LE(t.learner().table_bytes_held(), 1e4 + q_table_bytes(1, 256));
 }
 
 // A checkpoint's steps per episode is what its attempt gives: a corrupt LLONG_MAX is refused,

@@ -296,7 +296,7 @@ TEST_F(SweepCli, TwoSweepsAtOnceNeverTrainARunTwice) {
 
 TEST_F(SweepCli, AFailingRunIsRecordedAndTheOthersGoOn) {
   const fs::path grid = write_grid(root_, std::string("[sweep]\narch = [\"central\", \"hive\"]\nsuckers = 12\n") +
-                                              kTinyTraining + "max_table_gb = 0.01\n");
+                                              kTinyTraining + "max_table_gb = 0.00001\n");
   const fs::path dir = root_ / "out";
   const CliResult r = run_cli("sweep " + grid.string() + " --out " + dir.string() + " --json");
   EXPECT_EQ(r.exit_code, 1) << r.err;

@@ -129,7 +129,7 @@ TEST(SweepGrid, BadGridsNameTheField) {
 }
 
 TEST(SweepGrid, ARunWhoseTablesExceedTheLimitIsAFailedRunNotABadGrid) {
-  const SweepGrid g = parse("[sweep]\narch = [\"hive\", \"central\"]\nsuckers = 12\n[training]\nmax_table_gb = 0.01\n");
+  const SweepGrid g = parse("[sweep]\narch = [\"hive\", \"central\"]\nsuckers = 12\n[training]\nmax_table_gb = 0.00001\n");
   ASSERT_EQ(g.runs.size(), 2u);
   EXPECT_TRUE(g.runs[0].error.empty());
   EXPECT_NE(g.runs[1].error.find("max_table_gb"), std::string::npos) << g.runs[1].error;
