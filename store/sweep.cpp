@@ -336,13 +336,19 @@ nlohmann::json value_json(const TrainParams& p, const std::string& field) {
 
 }  // namespace
 
+bool is_memory_failure(const std::string& error) { return error.rfind("max_table_gb", 0) == 0; }
+
 SweepCounts count_sweep(const fs::path& dir, const SweepGrid& g) {
   SweepCounts c;
   for (const auto& r : g.runs) {
     ++c.total;
-    switch (read_record(dir, r).state) {
+    const RunRecord rec = read_record(dir, r);
+    switch (rec.state) {
       case RunState::done: ++c.done; break;
-      case RunState::failed: ++c.failed; break;
+      case RunState::failed:
+        ++c.failed;
+        c.failed_memory += is_memory_failure(rec.error);
+        break;
       case RunState::missing: ++c.missing; break;
     }
   }

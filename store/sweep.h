@@ -61,7 +61,10 @@ bool run_sweep_local(const std::filesystem::path& dir, const SweepGrid& g, const
 // Where the sweep stands on disk.
 struct SweepCounts {
   int total = 0, done = 0, failed = 0, missing = 0;
+  int failed_memory = 0;  // of the failed: their Q tables outgrew max_table_gb
 };
+// Whether a failed run's error says its Q tables outgrew max_table_gb (up front or while training).
+bool is_memory_failure(const std::string& error);
 // Counts the runs of `g` that `dir` holds complete, failed, or neither yet.
 SweepCounts count_sweep(const std::filesystem::path& dir, const SweepGrid& g);
 // Writes DIR/summary.csv and DIR/summary.json (one row per run of `g`, in grid order) and

@@ -4,6 +4,7 @@
 // --jobs processes, over MPI ranks under mpirun, or one --shard I/N of a job array, after which
 // `--merge` makes the figures from the runs every shard trained.
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -18,6 +19,7 @@
 #include "ui/cli.h"
 #include "ui/reproduce/plan.h"
 #include "ui/reproduce/reproduce.h"
+#include "ui/reproduce/runs.h"
 #include "ui/sweep_runner.h"
 
 namespace crawlerlab::cli {
@@ -34,6 +36,7 @@ struct ReproduceArgs {
   bool quick = false, merge = false, jobs_given = false;
   int jobs = 0, seeds = 1;
   std::uint64_t seed = 1;
+  double max_table_gb = 0;  // 0: reproduce_memory_gb()
 };
 
 using FigureFn = void (*)(const ReproduceOptions&, RenderSession&);
@@ -80,7 +83,8 @@ int reproduce_ranks(const ReproduceArgs& a, const ReproduceOptions& o, const std
                     const SweepGrid& g, const std::vector<int>& mine, Mpi* mpi, bool root) {
   const std::string again = "crawlerlab reproduce " + a.figure + " --out " + o.out.string() + (o.quick ? " --quick" : "") +
                             (o.seed != 1 ? " --seed " + std::to_string(o.seed) : "") +
-                            (o.seeds != 1 ? " --seeds " + std::to_string(o.seeds) : "");
+                            (o.seeds != 1 ? " --seeds " + std::to_string(o.seeds) : "") +
+                            (a.max_table_gb > 0 ? " --max-table-gb " + format_num("%g", a.max_table_gb) : "");
   if (!a.merge) {
     if (root) make_sweep_folders(o.out, "--out");
 #ifdef CRAWLERLAB_WITH_MPI
@@ -91,9 +95,13 @@ int reproduce_ranks(const ReproduceArgs& a, const ReproduceOptions& o, const std
     if (!root) return kExitOk;     // rank 0 alone makes the figures
   }
   const SweepCounts c = count_sweep(o.out, g);
-  if (c.failed > 0) {
-    std::fprintf(stderr, "crawlerlab: reproduce: %d of %d runs failed (why: %s/<run>.json); no figure made\n", c.failed,
-                 c.total, (o.out / "status").c_str());
+  // Runs whose tables outgrew this machine's memory are points Fig. 3 skips, saying so.
+  if (c.failed_memory > 0)
+    std::fprintf(stderr, "reproduce: %d run(s) not trained: their Q tables outgrew --max-table-gb %g (why: %s/<run>.json)\n",
+                 c.failed_memory, o.max_table_gb, (o.out / "status").c_str());
+  if (c.failed > c.failed_memory) {
+    std::fprintf(stderr, "crawlerlab: reproduce: %d of %d runs failed (why: %s/<run>.json); no figure made\n",
+                 c.failed - c.failed_memory, c.total, (o.out / "status").c_str());
     return kExitFailure;
   }
   if (c.missing > 0) {
@@ -128,6 +136,9 @@ int run_reproduce(const ReproduceArgs& a) {
   o.quick = a.quick;
   o.seed = a.seed;
   o.seeds = a.seeds;
+  if (a.max_table_gb < 0 || !std::isfinite(a.max_table_gb))
+    throw UsageError("--max-table-gb: must be > 0 (got " + std::to_string(a.max_table_gb) + ")");
+  o.max_table_gb = a.max_table_gb > 0 ? a.max_table_gb : reproduce_memory_gb();
   o.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   check_output_dir(o.out);
   std::vector<std::string> chosen;
@@ -160,6 +171,10 @@ void add_reproduce_command(CLI::App& app, Action& action) {
                   "Independent trainings of every Fig. 3 point (medians, IQR and bootstrap intervals over them; "
                   "the other figures read the first)")
       ->capture_default_str();
+  sub->add_option("--max-table-gb", a->max_table_gb,
+                  "Memory each run's Q tables may hold, in GB (default: 8, or half of this machine's memory when "
+                  "less); a Fig. 3 point whose tables outgrow it is skipped, and the report says so")
+      ->type_name("GB");
   sub->callback([a, &action] { action = [a] { return run_reproduce(*a); }; });
 }
 

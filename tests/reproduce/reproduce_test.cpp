@@ -176,6 +176,36 @@ TEST(ReproduceQuick, Fig3AndFig6ShowThePapersPropertiesForAnyJobs) {
 // --seeds 3: three runs per Fig. 3 point, every one in fig3.csv, their spread in
 // fig3_ensemble.csv, the report over seeds; seed index 0 is the run of a single-seed reproduce,
 // which then reads it back without training.
+// A point whose Q tables outgrow --max-table-gb is not trained: Fig. 3 is made without it, and
+// its report says which and why. 10 KB holds central at Ns = 5 (16 rows of 320 bytes) but
+// not at 8 (during training) or 12 (up front).
+TEST(ReproduceQuick, Fig3SkipsPointsWhoseTablesOutgrowTheMemoryAndSaysSo) {
+  const fs::path root = testing::fresh_temp_dir("reproduce_memory");
+  const fs::path out = root / "m";
+  const auto r = run_cli("reproduce fig3 --quick --jobs 2 --max-table-gb 0.00001 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("not trained"), std::string::npos) << r.err;
+  const std::string report = read_file(out / "fig3" / "report.md");
+  for (const char* line : {"**Not trained:** central at Ns = 8", "**Not trained:** central at Ns = 12"})
+    EXPECT_NE(report.find(line), std::string::npos) << line << "\n" << report;
+  std::set<std::string> central;
+  int rows = 0;
+  for (const auto& row : read_csv(out / "fig3" / "fig3.csv")) {
+    ++rows;
+    if (row.at("arch") == "central") central.insert(row.at("suckers"));
+  }
+  EXPECT_EQ(central, (std::set<std::string>{"5"}));
+  size_t skipped = 0;
+  for (size_t at = report.find("**Not trained:**"); at != std::string::npos; at = report.find("**Not trained:**", at + 1)) ++skipped;
+  size_t runs = 0;  // the training stage's status files: one per run of the plan
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(out / "status")) ++runs;
+  EXPECT_GT(skipped, 2u);
+  EXPECT_EQ(rows + skipped, runs) << "every point is either in fig3.csv or named as not trained";
+  EXPECT_TRUE(fs::exists(out / "fig3" / "fig3b_centralized.png"));
+  std::error_code ec;
+  fs::remove_all(root, ec);
+}
+
 TEST(ReproduceQuick, Fig3OverThreeSeeds) {
   const fs::path root = testing::fresh_temp_dir("reproduce_seeds");
   const fs::path out = root / "s3";

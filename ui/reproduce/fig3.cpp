@@ -46,8 +46,12 @@ std::vector<ArchSpec> fig3_specs(bool quick) {
     for (ArchKind k : {ArchKind::cc, ArchKind::cc_hive})
       for (int c : {2, 3, 4})
         if (ns % c == 0 && ns / c <= 10) specs.push_back({k, ns, c});  // 2^9 x 2^10 tables at most
-    // Central's 2^(Ns-1) x 2^Ns table (Ns = 15: 2 GB); the paper's training failed beyond 15.
-    if (ns <= 12) specs.push_back({ArchKind::central, ns, 1});
+    // Central's 2^(Ns-1) x 2^Ns table, keyed (it holds the rows it visits); the paper's
+    // training failed beyond 15.
+    if (ns <= 12 || (!quick && ns == 15)) specs.push_back({ArchKind::central, ns, 1});
+    // Table 1's footnote: "10 or 15 suckers per control center"; 15 at Ns = 30, K = 2.
+    if (!quick && ns == 30)
+      for (ArchKind k : {ArchKind::cc, ArchKind::cc_hive}) specs.push_back({k, ns, 2});
   }
   return specs;
 }
@@ -99,7 +103,7 @@ std::vector<Point> points_over_seeds(const std::vector<ArchSpec>& specs, const s
 // comparisons hold in how many seeds.
 void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vector<int>& ns,
                    const std::vector<ArchSpec>& specs, const std::vector<std::vector<RunResult>>& by_seed,
-                   const References& ref) {
+                   const References& ref, const std::string& skipped) {
   const fs::path dir = o.out / "fig3";
   const int seeds = static_cast<int>(by_seed.size());
   CsvWriter csv({"arch", "centers", "suckers", "seed_index", "seed", "best_mean", "best_std", "best_count", "best_velocity",
@@ -224,8 +228,19 @@ void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vect
         << format_num("%.5f", d.mean) << " [" << format_num("%.5f", d.ci_low) << ", " << format_num("%.5f", d.ci_high)
         << "] | " << c.paper << " |\n";
     }
-  r << "\n";
+  r << "\n" << skipped;
   write_report(dir, r.str());
+}
+
+// The report's lines for points not trained, and why; empty when every point was.
+std::string skipped_lines(const std::vector<RunResult>& runs) {
+  std::ostringstream r;
+  for (const auto& run : runs)
+    if (!run.skipped.empty())
+      r << "- **Not trained:** " << arch_label(run.params.spec()) << " at Ns = " << run.params.crawler.suckers
+        << " (seed " << run.params.seed << "): " << run.skipped << "\n";
+  if (!r.str().empty()) r << "\n";
+  return r.str();
 }
 
 }  // namespace
@@ -235,7 +250,8 @@ void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   check_output_dir(dir);
   const auto ns = fig3_suckers(o.quick);
   const auto specs = fig3_specs(o.quick);
-  const auto runs = ensure_runs(specs, o);
+  // Points whose tables outgrow this machine's memory are skipped, and the report says so.
+  auto runs = ensure_runs(specs, o, 0, 0, true);
   Progress progress;
   progress.done("fig3: reference policies");
   const References ref = reference_speeds(ns, o.quick ? 2 : 5, o.seed, o.jobs);
@@ -244,10 +260,24 @@ void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   write_file_atomic(dir / "references.csv", rcsv.text());
   if (o.seeds > 1) {
     std::vector<std::vector<RunResult>> by_seed = {runs};
-    for (int k = 1; k < o.seeds; ++k) by_seed.push_back(ensure_runs(specs, o, 0, k));
-    fig3_ensemble(o, gl, ns, specs, by_seed, ref);
+    for (int k = 1; k < o.seeds; ++k) by_seed.push_back(ensure_runs(specs, o, 0, k, true));
+    // A point is shown when every seed of it was trained.
+    std::string skipped;
+    for (const auto& seed_runs : by_seed) skipped += skipped_lines(seed_runs);
+    std::vector<ArchSpec> kept;
+    std::vector<std::vector<RunResult>> kept_runs(by_seed.size());
+    for (size_t i = 0; i < specs.size(); ++i) {
+      bool all = true;
+      for (const auto& seed_runs : by_seed) all = all && seed_runs[i].skipped.empty();
+      if (!all) continue;
+      kept.push_back(specs[i]);
+      for (size_t k = 0; k < by_seed.size(); ++k) kept_runs[k].push_back(by_seed[k][i]);
+    }
+    fig3_ensemble(o, gl, ns, kept, kept_runs, ref, skipped);
     return;
   }
+  const std::string skipped = skipped_lines(runs);
+  std::erase_if(runs, [](const RunResult& r) { return !r.skipped.empty(); });
 
   CsvWriter csv({"arch", "centers", "suckers", "best_mean", "best_std", "best_count", "best_velocity", "unique_policies",
                  "converged_episode", "learning_steps"});
@@ -345,7 +375,7 @@ void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   if (h12 && d12)
     r << "| distributed / hive at Ns = 12 | " << format_num("%.3f", d12->best.mean / h12->best.mean)
       << " | > 1 (1CC is +17% over distributed, +30% over hive) |\n";
-  r << "| random policy | " << format_num("%.2g", ref.random[0]) << " (Ns = " << ns[0] << ") | about 0 |\n\n";
+  r << "| random policy | " << format_num("%.2g", ref.random[0]) << " (Ns = " << ns[0] << ") | about 0 |\n\n" << skipped;
   write_report(dir, r.str());
 }
 

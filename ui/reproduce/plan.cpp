@@ -45,8 +45,10 @@ SweepGrid reproduce_grid(const std::vector<std::string>& figures, const Reproduc
       SweepRun r;
       r.params = reproduce_train_params(spec, o, wavelength, seed_index);
       const FieldError err = validate(r.params);
-      if (!err.empty())
+      // Tables this machine cannot hold are a failed run (Fig. 3 then skips the point), not a bad plan.
+      if (!err.empty() && err.field != "max_table_gb")
         throw UsageError("reproduce: " + arch_label(spec) + " Ns=" + std::to_string(spec.suckers) + ": " + err.message);
+      r.error = err.message;
       r.name = run_name(r.params, o.quick);
       if (!seen.insert(r.name).second) continue;
       r.point = static_cast<int>(g.runs.size());

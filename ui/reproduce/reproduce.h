@@ -21,6 +21,7 @@ struct ReproduceOptions {
   int jobs = 1;               // worker threads for independent runs
   std::uint64_t seed = 1;     // base seed; each run derives its own
   int seeds = 1;              // independent trainings of each Fig. 3 point (seed index 0 is the one run of seeds = 1)
+  double max_table_gb = 8;    // memory each run's Q tables may hold (cli: reproduce_memory_gb() by default)
 };
 
 // Writes `text` as OUT/<figure>/report.md (atomically) and returns the path.

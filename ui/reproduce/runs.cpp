@@ -1,9 +1,13 @@
 // Shared trainings of `crawlerlab reproduce` (see runs.h).
 #include "ui/reproduce/runs.h"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <mutex>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "engine/random.h"
@@ -11,6 +15,7 @@
 #include "learning/parallel.h"
 #include "store/config_toml.h"
 #include "store/run_folder.h"
+#include "store/sweep.h"
 #include "ui/cli.h"
 
 namespace crawlerlab::cli {
@@ -65,14 +70,42 @@ RunResult train_one(const TrainParams& p, const fs::path& dir) {
     run = RunFolder::create(dir, p, "reproduce");
     t = std::make_unique<Trainer>(p);
   }
-  run->train(*t);
+  try {
+    run->train(*t);
+  } catch (const TableMemoryError& e) {
+    // Deterministic: the same run would outgrow the limit again, so nothing is kept.
+    fs::remove_all(dir, ec);
+    RunResult skipped;
+    skipped.params = p;
+    skipped.skipped = e.what();
+    return skipped;
+  }
   return result_of(*run, false);
+}
+
+// The error of a sweep status file that records a run failed for its tables' memory, else "".
+std::string memory_failure_of(const fs::path& status) {
+  std::error_code ec;
+  if (!fs::is_regular_file(status, ec)) return {};
+  try {
+    const nlohmann::json j = nlohmann::json::parse(read_file(status));
+    const std::string error = j.is_object() && j.value("status", "") == "failed" ? j.value("error", "") : "";
+    return is_memory_failure(error) ? error : "";
+  } catch (const std::exception&) {
+    return {};  // an unreadable status: the run is tried, which reports what is wrong
+  }
 }
 
 }  // namespace
 
+double reproduce_memory_gb() {
+  const double physical = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
+  return std::min(TrainParams{}.max_table_gb, physical > 0 ? 0.5 * physical / 1e9 : TrainParams{}.max_table_gb);
+}
+
 TrainParams reproduce_train_params(const ArchSpec& arch, const ReproduceOptions& o, int wavelength, int seed_index) {
   TrainParams p;
+  p.max_table_gb = o.max_table_gb;
   p.arch = arch.kind;
   p.centers = arch.centers;
   p.crawler.suckers = arch.suckers;
@@ -107,13 +140,18 @@ std::string run_name(const TrainParams& p, bool quick) {
 }
 
 std::vector<RunResult> ensure_runs(const std::vector<ArchSpec>& specs, const ReproduceOptions& o, int wavelength,
-                                   int seed_index) {
+                                   int seed_index, bool may_skip) {
   std::vector<RunResult> results(specs.size());
   std::vector<TrainParams> params;
   for (const auto& s : specs) {
     params.push_back(reproduce_train_params(s, o, wavelength, seed_index));
     const FieldError err = validate(params.back());
-    if (!err.empty()) throw UsageError("reproduce: " + arch_label(s) + " Ns=" + std::to_string(s.suckers) + ": " + err.message);
+    if (!err.empty() && (err.field != "max_table_gb" || !may_skip))
+      throw UsageError("reproduce: " + arch_label(s) + " Ns=" + std::to_string(s.suckers) + ": " + err.message);
+    if (!err.empty()) {
+      results[params.size() - 1].params = params.back();
+      results[params.size() - 1].skipped = err.message;
+    }
   }
   const fs::path root = o.out / "runs";
   check_output_dir(root);
@@ -122,16 +160,32 @@ std::vector<RunResult> ensure_runs(const std::vector<ArchSpec>& specs, const Rep
   int finished = 0;
   parallel_for(static_cast<int>(specs.size()), o.jobs, [&](int i) {
     const TrainParams& p = params[static_cast<size_t>(i)];
-    results[static_cast<size_t>(i)] = train_one(p, root / run_name(p, o.quick));
+    const std::string name = run_name(p, o.quick);
+    // The training stage (a sweep) records a run that outgrew the memory as failed: not tried again.
+    if (may_skip && results[static_cast<size_t>(i)].skipped.empty()) {
+      const std::string error = memory_failure_of(o.out / "status" / (name + ".json"));
+      if (!error.empty()) results[static_cast<size_t>(i)].params = p, results[static_cast<size_t>(i)].skipped = error;
+    }
+    if (results[static_cast<size_t>(i)].skipped.empty()) results[static_cast<size_t>(i)] = train_one(p, root / name);
     std::lock_guard lock(m);
     const auto& r = results[static_cast<size_t>(i)];
-    char line[200];
+    char line[600];
     const std::string n = p.crawler.wavelength != 0 ? " N=" + std::to_string(p.crawler.wavelength) : "";
+    if (!r.skipped.empty()) {
+      std::snprintf(line, sizeof line, "runs: %d/%zu %s Ns=%d%s skipped: %s", ++finished, specs.size(),
+                    arch_label(p.spec()).c_str(), p.crawler.suckers, n.c_str(), r.skipped.c_str());
+      progress.done(line);
+      return;
+    }
     std::snprintf(line, sizeof line, "runs: %d/%zu %s Ns=%d%s %s (best %.4g)", ++finished, specs.size(),
                   arch_label(p.spec()).c_str(), p.crawler.suckers, n.c_str(), r.reused ? "reused" : "trained",
                   r.best_policy().velocity);
     progress.update(line);
   });
+  for (const auto& r : results)
+    if (!r.skipped.empty() && !may_skip)
+      throw std::runtime_error("reproduce: " + arch_label(r.params.spec()) + " Ns=" + std::to_string(r.params.crawler.suckers) +
+                               ": " + r.skipped);
   return results;
 }
 

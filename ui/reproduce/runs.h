@@ -28,6 +28,8 @@ struct RunResult {
   double learning_seconds = 0;   // wall time of training + exploration (all sessions)
   double eval_seconds = 0;       // wall time of evaluating the unique policies (this session)
   bool reused = false;           // read back from an earlier reproduce
+  std::string skipped;           // not empty: not trained, and why (its tables outgrew the memory
+                                 // this machine allows); every other field is then unset
 
   // The fastest unique policy.
   const StoredPolicy& best_policy() const { return policies.policies()[static_cast<size_t>(policies.best())]; }
@@ -40,9 +42,14 @@ TrainParams reproduce_train_params(const ArchSpec& arch, const ReproduceOptions&
 // Folder name of the run, e.g. "cc-ns12-k2-seed123-quick" ("-wavelength6" before the seed for N != Ns).
 std::string run_name(const TrainParams& p, bool quick);
 // Trains (or reads back, or resumes) every spec at CPG periodicity `wavelength` (0: N = Ns),
-// `o.jobs` at a time; results in spec order.
+// `o.jobs` at a time; results in spec order. A run whose Q tables would hold more than this
+// machine allows (reproduce_memory_gb) is skipped, its result saying why, with `may_skip`; an
+// error without.
 std::vector<RunResult> ensure_runs(const std::vector<ArchSpec>& specs, const ReproduceOptions& o, int wavelength = 0,
-                                   int seed_index = 0);
+                                   int seed_index = 0, bool may_skip = false);
+// The memory a reproduce run's Q tables may hold, in GB: max_table_gb's default (8), or half of
+// this machine's physical memory when that is less.
+double reproduce_memory_gb();
 // Reads a run folder's learning_curve.csv.
 std::vector<CurveRow> read_learning_curve(const std::filesystem::path& dir);
 // A short label for plots and tables: "hive", "cc K=2", "central".
