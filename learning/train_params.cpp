@@ -12,7 +12,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMaxSteps = 1e15, kMaxEpisodes = 1e7;
 using F = Field<TrainParams>;
 #define REF(member) [](TrainParams& p) -> FieldRef { return &p.member; }
-const std::array<F, 25> kTrainFields = {{
+const std::array<F, 26> kTrainFields = {{
     {"centers", REF(centers), "Control centres K (cc, cc-hive; must divide Ns)", 0, 4096, "must be in 1..suckers"},
     {"seed", REF(seed), "The run's one random seed (default 1)", 0, 18446744073709551615.0, "must be an integer >= 0"},
     {"gamma", REF(gamma), "Discount factor", 0, 1, "must be in [0, 1)", "", false, true},
@@ -32,6 +32,9 @@ const std::array<F, 25> kTrainFields = {{
      kMaxSteps, "must be >= 1"},
     {"retry_extra_steps", REF(retry_extra_steps), "Steps added to each episode on a retry (0: default)", 0, kMaxSteps,
      "must be >= 0"},
+    {"retry_keeps_tables", REF(retry_keeps_tables),
+     "A retry keeps the learned Q values and restarts the schedule (a variant; the paper draws new tables)", 0, 0, "",
+     "--retry-keeps-tables"},
     {"plateau_start", REF(plateau.start), "First episode of the plateau test", 1, kMaxEpisodes, "must be >= 1"},
     {"plateau_window", REF(plateau.window), "Episodes per mean of the plateau test", 1, kMaxEpisodes, "must be >= 1"},
     {"plateau_threshold", REF(plateau.threshold), "Plateau when the rounded distance is <= this (0: default)", 0,

@@ -41,6 +41,8 @@ struct TrainParams {
   long long steps_per_episode = 0;  // 0: hive 6000, distributed 54000, cc-hive K=2 60000,
                                     // cc K=2 100000, central 1000000, other cc 20000
   long long retry_extra_steps = 0;  // 0: 6000 for sucker agents, 20000 for control centres
+  bool retry_keeps_tables = false;  // a retry keeps the learned Q (a labelled variant; the paper
+                                    // and the authors' code draw new tables)
   PlateauParams plateau{1000, 100, 0, -1};  // threshold 0: 0.01, central 0.005; decimals < 0:
                                             // the threshold's (2 for 0.01, 3 for 0.005)
 

@@ -30,9 +30,9 @@ Trainer::Trainer(const TrainParams& p)
 
 Trainer::~Trainer() = default;
 
-void Trainer::start_attempt() {
+void Trainer::start_attempt(bool new_tables) {
   learner_->unfreeze_all();
-  learner_->randomize(rng_, p_.init);
+  if (new_tables) learner_->randomize(rng_, p_.init);
   episode_ = 0;
   g_.assign(arch_->tables().size(), {});
 }
@@ -147,7 +147,7 @@ EpisodeReport Trainer::advance(const std::function<bool()>& pause) {
       if (attempt_ < p_.max_attempts) {
         ++attempt_;
         steps_per_episode_ += p_.retry_extra_steps;
-        start_attempt();
+        start_attempt(!p_.retry_keeps_tables);
       } else {
         start_exploration();  // no plateau in any attempt: explore the last one anyway
       }

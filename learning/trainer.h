@@ -91,7 +91,8 @@ class Trainer {
   double eval_seconds() const { return eval_seconds_; }
 
  private:
-  void start_attempt();
+  // A new attempt: schedule from its start, every agent learning, new tables unless told not to.
+  void start_attempt(bool new_tables = true);
   void start_exploration();
   void train_steps(long long steps);
   // Plays what is left of an episode of `total` steps; false when pause() stopped it early.

@@ -269,6 +269,35 @@ TEST(Trainer, CentralSavedInsideAnEpisodeLoadsAndFinishesBitForBit) {
   expect_saved_inside_an_episode_finishes_bit_for_bit(long_episode_params(ArchKind::central, 6));
 }
 
+// retry_keeps_tables: the second attempt starts from the first one's learned values (the
+// default draws new tables); the schedule and the longer episodes are the same either way.
+TEST(Trainer, RetryKeepsTheLearnedTablesOnlyWhenAsked) {
+  TrainParams p = testing::short_protocol(ArchKind::hive, 5, 0);
+  p.plateau.threshold = 1e-12;  // never a plateau: attempt 1 ends in a retry
+  p.plateau.decimals = 15;
+  p = resolve(p);
+  TrainParams keeps = p, one = p;
+  keeps.retry_keeps_tables = true;
+  one.max_attempts = 1;  // the same first attempt, then exploration: its tables as attempt 1 left them
+  Trainer a(keeps), b(p), c(one);
+  for (int e = 0; e < p.max_episodes; ++e) {
+    a.advance();
+    b.advance();
+    c.advance();
+  }
+  ASSERT_EQ(a.attempts(), 2);
+  ASSERT_EQ(b.attempts(), 2);
+  const auto qa = a.learner().tables()[0].values(), qb = b.learner().tables()[0].values(),
+             qc = c.learner().tables()[0].values();
+  EXPECT_TRUE(std::equal(qa.begin(), qa.end(), qc.begin(), qc.end())) << "the kept tables are attempt 1's";
+  EXPECT_FALSE(std::equal(qb.begin(), qb.end(), qc.begin(), qc.end())) << "by default a retry draws new tables";
+  a.advance();
+  b.advance();
+  EXPECT_EQ(a.curve().back().attempt, 2);
+  EXPECT_EQ(a.curve().back().steps, b.curve().back().steps) << "longer episodes either way";
+  EXPECT_EQ(a.curve().back().epsilon, b.curve().back().epsilon) << "the schedule restarts either way";
+}
+
 // A keyed table's visited rows are held against max_table_gb as they are written.
 TEST(Trainer, CentralStopsWhenItsVisitedRowsExceedTheMemoryLimit) {
   TrainParams p = testing::short_protocol(ArchKind::central, 8, 0);
