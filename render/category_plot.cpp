@@ -37,4 +37,28 @@ LinePlot category_bars(const std::string& title, const std::string& y_label, con
   return p;
 }
 
+LinePlot category_strips(const std::string& title, const std::string& y_label, const std::vector<std::string>& categories,
+                         const std::vector<Strip>& strips) {
+  LinePlot p;
+  p.title = title;
+  p.y_label = y_label;
+  p.x_min = -0.6;
+  p.x_max = static_cast<double>(categories.size()) - 0.4;
+  std::string names;
+  for (size_t c = 0; c < categories.size(); ++c) {
+    const double x = static_cast<double>(c);
+    const Color color = series_color(static_cast<int>(c));
+    const Strip& s = strips[c];
+    p.bands.push_back({{x - 0.3, x + 0.3}, {s.q1, s.q1}, {s.q3, s.q3}, color});
+    Series dots{"", {}, s.values, {}, color.with_alpha(150), SeriesStyle::markers};
+    const double n = static_cast<double>(s.values.size());
+    for (size_t k = 0; k < s.values.size(); ++k) dots.x.push_back(x + 0.4 * ((static_cast<double>(k) + 0.5) / n - 0.5));
+    p.series.push_back(dots);
+    p.series.push_back({categories[c], {x - 0.3, x + 0.3}, {s.median, s.median}, {}, color, SeriesStyle::lines});
+    names += (c ? ", " : "") + std::to_string(c) + " = " + categories[c];
+  }
+  p.x_label = names;
+  return p;
+}
+
 }  // namespace crawlerlab::render

@@ -22,4 +22,16 @@ struct BarGroup {
 LinePlot category_bars(const std::string& title, const std::string& y_label, const std::vector<std::string>& categories,
                        const std::vector<BarGroup>& groups);
 
+// One category of a strip plot: every value (e.g. one per seed) and their quartiles.
+struct Strip {
+  std::vector<double> values;
+  double median = 0, q1 = 0, q3 = 0;
+};
+
+// A plot with `categories` along x (at 0, 1, ...), each its own colour: a translucent box from
+// q1 to q3, a line at the median (in the legend) and each value as a translucent dot, spread sideways
+// so equal values stay visible.
+LinePlot category_strips(const std::string& title, const std::string& y_label, const std::vector<std::string>& categories,
+                         const std::vector<Strip>& strips);
+
 }  // namespace crawlerlab::render

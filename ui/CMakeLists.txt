@@ -64,11 +64,14 @@ if(CRAWLERLAB_BUILD_RENDER)
     reproduce/fig3_data.cpp
     reproduce/fig4.cpp
     reproduce/fig4_data.cpp
+    reproduce/fig4_seeds.cpp
     reproduce/fig5.cpp
     reproduce/fig5_data.cpp
+    reproduce/fig5_seeds.cpp
     reproduce/fig6.cpp
     reproduce/fig6_data.cpp
     reproduce/plan.cpp
+    reproduce/points.cpp
     reproduce/report.cpp
     reproduce/runs.cpp
   )

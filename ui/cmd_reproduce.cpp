@@ -34,7 +34,7 @@ struct ReproduceArgs {
   std::string out;
   std::string shard;
   bool quick = false, merge = false, jobs_given = false;
-  int jobs = 0, seeds = 1;
+  int jobs = 0, seeds = 1, seeds_rest = -1, seeds_big = -1;  // -1: as many as the tier above
   std::uint64_t seed = 1;
   double max_table_gb = 0;  // 0: reproduce_memory_gb()
 };
@@ -84,6 +84,8 @@ int reproduce_ranks(const ReproduceArgs& a, const ReproduceOptions& o, const std
   const std::string again = "crawlerlab reproduce " + a.figure + " --out " + o.out.string() + (o.quick ? " --quick" : "") +
                             (o.seed != 1 ? " --seed " + std::to_string(o.seed) : "") +
                             (o.seeds != 1 ? " --seeds " + std::to_string(o.seeds) : "") +
+                            (a.seeds_rest > 0 ? " --seeds-rest " + std::to_string(a.seeds_rest) : "") +
+                            (a.seeds_big > 0 ? " --seeds-big " + std::to_string(a.seeds_big) : "") +
                             (a.max_table_gb > 0 ? " --max-table-gb " + format_num("%g", a.max_table_gb) : "");
   if (!a.merge) {
     if (root) make_sweep_folders(o.out, "--out");
@@ -136,6 +138,12 @@ int run_reproduce(const ReproduceArgs& a) {
   o.quick = a.quick;
   o.seed = a.seed;
   o.seeds = a.seeds;
+  for (auto [value, name] : {std::pair{a.seeds_rest, "--seeds-rest"}, std::pair{a.seeds_big, "--seeds-big"}})
+    if (value != -1 && (value < 1 || value > a.seeds))
+      throw UsageError(std::string(name) + ": must be in 1..--seeds (" + std::to_string(a.seeds) + "), got " +
+                       std::to_string(value));
+  o.seeds_rest = a.seeds_rest > 0 ? a.seeds_rest : o.seeds;
+  o.seeds_big = a.seeds_big > 0 ? a.seeds_big : o.seeds_rest;
   if (a.max_table_gb < 0 || !std::isfinite(a.max_table_gb))
     throw UsageError("--max-table-gb: must be > 0 (got " + std::to_string(a.max_table_gb) + ")");
   o.max_table_gb = a.max_table_gb > 0 ? a.max_table_gb : reproduce_memory_gb();
@@ -168,9 +176,13 @@ void add_reproduce_command(CLI::App& app, Action& action) {
   sub->add_flag("--merge", a->merge, "Make the figures from the runs the shards trained (trains nothing)");
   sub->add_option("--seed", a->seed, "Base seed; each run derives its own")->check(CLI::NonNegativeNumber)->capture_default_str();
   sub->add_option("--seeds", a->seeds,
-                  "Independent trainings of every Fig. 3 point (medians, IQR and bootstrap intervals over them; "
-                  "the other figures read the first)")
+                  "Independent trainings of each Fig. 3 point that the paper's claims compare (hive, distributed, "
+                  "cc K=2, central at Ns <= 12; distributed at 15): medians, IQR and bootstrap intervals over them, "
+                  "in Figs. 3, 4 and 5")
       ->capture_default_str();
+  sub->add_option("--seeds-rest", a->seeds_rest, "Seeds of the other Fig. 3 points (default: --seeds)");
+  sub->add_option("--seeds-big", a->seeds_big,
+                  "Seeds of the largest tables: central beyond Ns = 12, centres of 15 suckers (default: --seeds-rest)");
   sub->add_option("--max-table-gb", a->max_table_gb,
                   "Memory each run's Q tables may hold, in GB (default: 8, or half of this machine's memory when "
                   "less); a Fig. 3 point whose tables outgrow it is skipped, and the report says so")

@@ -13,7 +13,7 @@ crawlerlab_test(figure_data_tests
   SOURCES figure_data_test.cpp
           ${PROJECT_SOURCE_DIR}/ui/reproduce/appendix_data.cpp ${PROJECT_SOURCE_DIR}/ui/reproduce/fig2_data.cpp
           ${PROJECT_SOURCE_DIR}/ui/reproduce/fig3_data.cpp ${PROJECT_SOURCE_DIR}/ui/reproduce/fig4_data.cpp
-          ${PROJECT_SOURCE_DIR}/ui/reproduce/ensemble.cpp
+          ${PROJECT_SOURCE_DIR}/ui/reproduce/ensemble.cpp ${PROJECT_SOURCE_DIR}/ui/reproduce/points.cpp
           ${PROJECT_SOURCE_DIR}/ui/reproduce/fig5_data.cpp ${PROJECT_SOURCE_DIR}/ui/reproduce/fig6_data.cpp
   LIBS crawlerlab_learning
   LABELS reproduce)

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "engine/theory.h"
 #include "learning/redundancy.h"
@@ -13,6 +15,7 @@
 #include "ui/reproduce/fig4_data.h"
 #include "ui/reproduce/fig5_data.h"
 #include "ui/reproduce/fig6_data.h"
+#include "ui/reproduce/points.h"
 #include "learning/fixed_policies.h"
 
 namespace crawlerlab::cli {
@@ -159,6 +162,38 @@ TEST(Ensemble, SpreadOfSeeds) {
   EXPECT_EQ(same.ci_high, 0.5);
   EXPECT_EQ(same.q1, 0.5);
   EXPECT_THROW(spread_of({}, 1), std::invalid_argument);
+}
+
+// Paired by seed index: as many pairs as the shorter side, "holds" where a is above b.
+TEST(Ensemble, PairedBySeed) {
+  const Paired p = paired_by_seed({3, 1, 5, 9}, {2, 2, 4}, 7);
+  EXPECT_EQ(p.n, 3);
+  EXPECT_EQ(p.holds, 2);
+  EXPECT_DOUBLE_EQ(p.diff.mean, 1.0 / 3);
+  EXPECT_DOUBLE_EQ(p.diff.median, 1);
+  EXPECT_THROW(paired_by_seed({}, {1}, 7), std::invalid_argument);
+  EXPECT_EQ(median_iqr({4, 1, 3, 2}, "%.2f"), "2.50 [1.75, 3.25]");
+}
+
+// --seeds 10 --seeds-rest 5 --seeds-big 3: the points of the paper's claims get 10 seeds, the
+// largest tables 3, every other point 5; no tier gets more than --seeds.
+TEST(Points, SeedTiersOfFig3) {
+  ReproduceOptions o;
+  o.seeds = 10;
+  o.seeds_rest = 5;
+  o.seeds_big = 3;
+  std::map<std::string, int> n;
+  for (const ArchSpec& a : fig3_specs(false))
+    n[std::string(arch_name(a.kind)) + "/" + std::to_string(a.centers) + "/" + std::to_string(a.suckers)] = fig3_seeds(a, o);
+  for (const char* core : {"hive/1/5", "hive/1/12", "distributed/1/10", "distributed/1/15", "cc/2/12", "central/1/5", "central/1/12"})
+    EXPECT_EQ(n.at(core), 10) << core;
+  for (const char* rest : {"hive/1/15", "hive/1/30", "cc/3/12", "cc-hive/2/12", "cc/4/20", "cc/3/30", "cc/2/20"})
+    EXPECT_EQ(n.at(rest), 5) << rest;
+  for (const char* big : {"central/1/15", "cc/2/30", "cc-hive/2/30"}) EXPECT_EQ(n.at(big), 3) << big;
+  o.seeds = 2;
+  for (const ArchSpec& a : fig3_specs(false)) EXPECT_LE(fig3_seeds(a, o), 2);
+  o.seeds = o.seeds_rest = o.seeds_big = 1;
+  for (const ArchSpec& a : fig3_specs(true)) EXPECT_EQ(fig3_seeds(a, o), 1);
 }
 
 }  // namespace

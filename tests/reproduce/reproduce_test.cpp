@@ -173,9 +173,6 @@ TEST(ReproduceQuick, Fig3AndFig6ShowThePapersPropertiesForAnyJobs) {
   fs::remove_all(root, ec);
 }
 
-// --seeds 3: three runs per Fig. 3 point, every one in fig3.csv, their spread in
-// fig3_ensemble.csv, the report over seeds; seed index 0 is the run of a single-seed reproduce,
-// which then reads it back without training.
 // A point whose Q tables outgrow --max-table-gb is not trained: Fig. 3 is made without it, and
 // its report says which and why. 10 KB holds central at Ns = 5 (16 rows of 320 bytes) but
 // not at 8 (during training) or 12 (up front).
@@ -206,6 +203,9 @@ TEST(ReproduceQuick, Fig3SkipsPointsWhoseTablesOutgrowTheMemoryAndSaysSo) {
   fs::remove_all(root, ec);
 }
 
+// --seeds 3: three runs per Fig. 3 point, every one in fig3.csv, their spread in
+// fig3_ensemble.csv, the report over seeds; seed index 0 is the run of a single-seed reproduce,
+// which then reads it back without training.
 TEST(ReproduceQuick, Fig3OverThreeSeeds) {
   const fs::path root = testing::fresh_temp_dir("reproduce_seeds");
   const fs::path out = root / "s3";
@@ -244,10 +244,32 @@ TEST(ReproduceQuick, Fig3OverThreeSeeds) {
   EXPECT_NE(report.find(" of 3 |"), std::string::npos) << "the paired comparisons";
   for (const char* png : {"fig3a_distributed.png", "fig3b_centralized.png"}) EXPECT_TRUE(fs::exists(out / "fig3" / png));
 
-  // One seed again, in the same folder: the seed-0 runs are read back, nothing is trained.
   int folders = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(out / "runs")) ++folders;
   EXPECT_EQ(folders, static_cast<int>(rows.size()));
+
+  // Figs. 4 and 5 over the same seeds read Fig. 3's Ns = 12 runs: every seed's value, strip
+  // plots, the claims as k of 3; nothing new is trained.
+  for (const char* fig : {"fig4", "fig5"}) {
+    r = run_cli(std::string("reproduce ") + fig + " --quick --seeds 3 --jobs 2 --out " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << fig << ": " << r.err;
+    std::map<std::string, std::set<std::string>> seeds_of_arch;
+    for (const auto& row : read_csv(out / fig / (std::string(fig) + "_seeds.csv")))
+      seeds_of_arch[row.at("arch")].insert(row.at("seed_index"));
+    EXPECT_EQ(seeds_of_arch.size(), 5u) << fig << ": the five Ns = 12 architectures";
+    for (const auto& [arch, idx] : seeds_of_arch) EXPECT_EQ(idx, (std::set<std::string>{"0", "1", "2"})) << fig << " " << arch;
+    const std::string rep = read_file(out / fig / "report.md");
+    EXPECT_NE(rep.find("### Over seeds"), std::string::npos) << fig;
+    EXPECT_NE(rep.find(" of 3 |"), std::string::npos) << fig << ": the claims over seeds";
+  }
+  for (const char* png : {"fig4/fig4b_one_failure_seeds.png", "fig4/fig4d_head_drop_seeds.png", "fig5/fig5a_distinct_seeds.png",
+                          "fig5/fig5a_most_frequent_seeds.png"})
+    EXPECT_TRUE(fs::exists(out / png)) << png;
+  int now = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(out / "runs")) ++now;
+  EXPECT_EQ(now, folders) << "figs 4 and 5 read fig3's runs";
+
+  // One seed again, in the same folder: the seed-0 runs are read back, nothing is trained.
   r = run_cli("reproduce fig3 --quick --jobs 2 --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   int after = 0;
@@ -260,6 +282,10 @@ TEST(ReproduceQuick, Fig3OverThreeSeeds) {
     EXPECT_EQ(row.at("best_mean"), seed0_mean[point]) << point;
   }
   EXPECT_FALSE(fs::exists(out / "fig3" / "fig3_ensemble.csv")) << "a stale ensemble beside a single-seed fig3.csv";
+  r = run_cli("reproduce fig4 --quick --jobs 2 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(out / "fig4" / "fig4_seeds.csv")) << "stale seeds beside a single-seed fig4";
+  EXPECT_EQ(read_file(out / "fig4" / "report.md").find("### Over seeds"), std::string::npos);
   std::error_code ec;
   fs::remove_all(root, ec);
 }

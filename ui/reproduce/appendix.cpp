@@ -199,15 +199,6 @@ std::string periodicity_importance(const fs::path& dir, RenderSession& gl, const
 }  // namespace
 
 // Every learner the paper shows but central, whose 2^11 x 2^12 table takes minutes per periodicity.
-std::vector<ArchSpec> periodicity_learners(bool quick) {
-  if (quick) return {{ArchKind::hive, 12, 1}, {ArchKind::cc, 12, 2}};
-  return {{ArchKind::hive, 12, 1}, {ArchKind::distributed, 12, 1}, {ArchKind::cc_hive, 12, 2}, {ArchKind::cc, 12, 2}};
-}
-
-std::vector<int> periodicity_wavelengths(bool quick) {
-  return quick ? std::vector<int>{6, 12, 24} : std::vector<int>{3, 4, 6, 8, 10, 12, 16, 20, 24};
-}
-
 void reproduce_appendix(const ReproduceOptions& o, RenderSession& gl) {
   const fs::path dir = o.out / "appendix";
   check_output_dir(dir);

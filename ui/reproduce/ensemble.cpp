@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "engine/random.h"
@@ -40,6 +41,31 @@ Spread spread_of(std::vector<double> values, std::uint64_t seed, int resamples) 
   s.ci_low = quantile(means, 0.025);
   s.ci_high = quantile(means, 0.975);
   return s;
+}
+
+Paired paired_by_seed(const std::vector<double>& a, const std::vector<double>& b, std::uint64_t seed) {
+  const size_t n = std::min(a.size(), b.size());
+  if (n == 0) throw std::invalid_argument("paired comparison of no values");
+  std::vector<double> d;
+  Paired p;
+  for (size_t k = 0; k < n; ++k) {
+    d.push_back(a[k] - b[k]);
+    p.holds += d.back() > 0;
+  }
+  p.n = static_cast<int>(n);
+  p.diff = spread_of(d, seed);
+  return p;
+}
+
+std::string median_iqr(const std::vector<double>& values, const char* fmt) {
+  std::vector<double> v = values;
+  std::sort(v.begin(), v.end());
+  auto f = [&](double x) {
+    char b[64];
+    std::snprintf(b, sizeof b, fmt, x);
+    return std::string(b);
+  };
+  return f(quantile(v, 0.5)) + " [" + f(quantile(v, 0.25)) + ", " + f(quantile(v, 0.75)) + "]";
 }
 
 }  // namespace crawlerlab::cli

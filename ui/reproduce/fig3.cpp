@@ -33,34 +33,6 @@ void add_references(LinePlot& plot, const std::vector<int>& ns, const References
 
 }  // namespace
 
-std::vector<int> fig3_suckers(bool quick) {
-  return quick ? std::vector<int>{5, 8, 12, 20} : std::vector<int>{5, 8, 10, 12, 15, 20, 25, 30};
-}
-
-std::vector<ArchSpec> fig3_specs(bool quick) {
-  std::vector<ArchSpec> specs;
-  for (int ns : fig3_suckers(quick)) {
-    specs.push_back({ArchKind::hive, ns, 1});
-    // The paper's distributed training did not converge beyond 15 suckers.
-    if (ns <= 15) specs.push_back({ArchKind::distributed, ns, 1});
-    for (ArchKind k : {ArchKind::cc, ArchKind::cc_hive})
-      for (int c : {2, 3, 4})
-        if (ns % c == 0 && ns / c <= 10) specs.push_back({k, ns, c});  // 2^9 x 2^10 tables at most
-    // Central's 2^(Ns-1) x 2^Ns table, keyed (it holds the rows it visits); the paper's
-    // training failed beyond 15.
-    if (ns <= 12 || (!quick && ns == 15)) specs.push_back({ArchKind::central, ns, 1});
-    // Table 1's footnote: "10 or 15 suckers per control center"; 15 at Ns = 30, K = 2.
-    if (!quick && ns == 30)
-      for (ArchKind k : {ArchKind::cc, ArchKind::cc_hive}) specs.push_back({k, ns, 2});
-  }
-  return specs;
-}
-
-std::vector<ArchSpec> ns12_specs(bool) {
-  return {{ArchKind::hive, 12, 1}, {ArchKind::distributed, 12, 1}, {ArchKind::cc_hive, 12, 2}, {ArchKind::cc, 12, 2},
-          {ArchKind::central, 12, 1}};
-}
-
 namespace {
 
 // One point of Fig. 3 over the seeds: its runs, seed index 0 first.
@@ -71,7 +43,7 @@ struct Point {
   double converged_fraction = 0, unique_median = 0;
 };
 
-std::vector<Point> points_over_seeds(const std::vector<ArchSpec>& specs, const std::vector<std::vector<RunResult>>& by_seed,
+std::vector<Point> points_over_seeds(const std::vector<ArchSpec>& specs, const std::vector<std::vector<RunResult>>& per_point,
                                      std::uint64_t seed) {
   std::vector<Point> points;
   for (size_t i = 0; i < specs.size(); ++i) {
@@ -79,8 +51,7 @@ std::vector<Point> points_over_seeds(const std::vector<ArchSpec>& specs, const s
     pt.spec = specs[i];
     std::vector<double> mean, best, unique;
     int converged = 0;
-    for (const auto& runs : by_seed) {
-      const RunResult& r = runs[i];
+    for (const RunResult& r : per_point[i]) {
       pt.runs.push_back(&r);
       mean.push_back(r.best.mean);
       best.push_back(r.best_policy().velocity);
@@ -90,7 +61,7 @@ std::vector<Point> points_over_seeds(const std::vector<ArchSpec>& specs, const s
     // Each point's bootstrap has its own stream, so adding a point changes no other interval.
     pt.best_mean = spread_of(mean, derive_seed(seed ^ 0xB0075u, 2 * i));
     pt.best_velocity = spread_of(best, derive_seed(seed ^ 0xB0075u, 2 * i + 1));
-    pt.converged_fraction = static_cast<double>(converged) / static_cast<double>(by_seed.size());
+    pt.converged_fraction = static_cast<double>(converged) / static_cast<double>(per_point[i].size());
     std::sort(unique.begin(), unique.end());
     pt.unique_median = quantile(unique, 0.5);
     points.push_back(std::move(pt));
@@ -98,20 +69,27 @@ std::vector<Point> points_over_seeds(const std::vector<ArchSpec>& specs, const s
   return points;
 }
 
-// Fig. 3 over `o.seeds` seeds: every run's row, the spread of each point, plots with the
-// across-seed median, its interquartile band and each seed faintly, and which of the paper's
-// comparisons hold in how many seeds.
+// "10 seeds" or, when the points differ, "3-10 seeds".
+std::string seeds_text(const std::vector<std::vector<RunResult>>& per_point) {
+  size_t lo = per_point.front().size(), hi = lo;
+  for (const auto& runs : per_point) lo = std::min(lo, runs.size()), hi = std::max(hi, runs.size());
+  return (lo == hi ? std::to_string(hi) : std::to_string(lo) + "-" + std::to_string(hi)) + " seeds";
+}
+
+// Fig. 3 over the seeds of each point (fig3_seeds): every run's row, the spread of each point,
+// plots with the across-seed median, its interquartile band and each seed faintly, and which
+// of the paper's comparisons hold in how many seeds.
 void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vector<int>& ns,
-                   const std::vector<ArchSpec>& specs, const std::vector<std::vector<RunResult>>& by_seed,
+                   const std::vector<ArchSpec>& specs, const std::vector<std::vector<RunResult>>& per_point,
                    const References& ref, const std::string& skipped) {
   const fs::path dir = o.out / "fig3";
-  const int seeds = static_cast<int>(by_seed.size());
+  const RunResult& first = per_point.front().front();
   CsvWriter csv({"arch", "centers", "suckers", "seed_index", "seed", "best_mean", "best_std", "best_count", "best_velocity",
                  "unique_policies", "converged_episode", "learning_steps"});
   CsvWriter times({"arch", "centers", "suckers", "seed_index", "learning_seconds", "eval_seconds"});
-  for (size_t i = 0; i < specs.size(); ++i)
-    for (int k = 0; k < seeds; ++k) {
-      const RunResult& r = by_seed[static_cast<size_t>(k)][i];
+  for (const auto& runs : per_point)
+    for (size_t k = 0; k < runs.size(); ++k) {
+      const RunResult& r = runs[k];
       const std::string_view arch = arch_name(r.params.arch);
       csv.row(arch, r.params.centers, r.params.crawler.suckers, k, r.params.seed, r.best.mean, r.best.std, r.best.count,
               r.best_policy().velocity, r.policies.policies().size(), r.converged_episode, r.learning_steps);
@@ -120,14 +98,15 @@ void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vect
     }
   write_file_atomic(dir / "fig3.csv", csv.text());
   write_file_atomic(dir / "timings.csv", times.text());
-  const std::vector<Point> points = points_over_seeds(specs, by_seed, o.seed);
+  const std::vector<Point> points = points_over_seeds(specs, per_point, o.seed);
   CsvWriter ens({"arch", "centers", "suckers", "seeds", "best_mean_median", "best_mean_q1", "best_mean_q3", "best_mean_mean",
                  "best_mean_ci_low", "best_mean_ci_high", "best_velocity_median", "best_velocity_q1", "best_velocity_q3",
                  "converged_fraction", "unique_policies_median"});
   for (const auto& pt : points)
-    ens.row(arch_name(pt.spec.kind), has_centers(pt.spec.kind) ? pt.spec.centers : 0, pt.spec.suckers, seeds, pt.best_mean.median, pt.best_mean.q1,
-            pt.best_mean.q3, pt.best_mean.mean, pt.best_mean.ci_low, pt.best_mean.ci_high, pt.best_velocity.median,
-            pt.best_velocity.q1, pt.best_velocity.q3, pt.converged_fraction, pt.unique_median);
+    ens.row(arch_name(pt.spec.kind), has_centers(pt.spec.kind) ? pt.spec.centers : 0, pt.spec.suckers, pt.runs.size(),
+            pt.best_mean.median, pt.best_mean.q1, pt.best_mean.q3, pt.best_mean.mean, pt.best_mean.ci_low,
+            pt.best_mean.ci_high, pt.best_velocity.median, pt.best_velocity.q1, pt.best_velocity.q3, pt.converged_fraction,
+            pt.unique_median);
   write_file_atomic(dir / "fig3_ensemble.csv", ens.text());
 
   // Per (architecture, K): the seeds faintly, the interquartile band, the median on top.
@@ -153,8 +132,8 @@ void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vect
     plot.series.push_back(each);
     plot.series.push_back(median);
   };
-  const std::string what = "median and interquartile range over " + std::to_string(seeds) + " seeds of the best-" +
-                           std::to_string(by_seed[0].front().params.best_count) + " mean";
+  const std::string what = "median and interquartile range over " + seeds_text(per_point) + " of the best-" +
+                           std::to_string(first.params.best_count) + " mean";
   LinePlot a;
   a.title = "Fig. 3a: distributed architectures, " + what;
   a.x_label = "number of suckers Ns";
@@ -181,13 +160,16 @@ void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vect
     return nullptr;
   };
   std::ostringstream r;
-  r << "## Fig. 3: speed versus number of suckers, over " << seeds << " seeds\n\n"
+  r << "## Fig. 3: speed versus number of suckers, over " << seeds_text(per_point) << "\n\n"
     << (o.quick ? "*Quick run: shortened training (see runs/*/config.toml), fewer Ns.*\n\n" : "")
     << "![distributed](fig3a_distributed.png)\n![centralized](fig3b_centralized.png)\n\n"
-    << "Each line is the median over seeds of the best-" << by_seed[0].front().params.best_count
+    << "Each line is the median over seeds of the best-" << first.params.best_count
     << " mean, the band its interquartile range, the pale dots the seeds. Data: `fig3.csv` (every run), "
        "`fig3_ensemble.csv` (median, quartiles, bootstrap 95% interval of the mean, converged fraction, "
        "unique policies per point), `references.csv`.\n\n"
+    << "Seeds per point: " << o.seeds << " for hive, distributed, cc K=2 and central at Ns <= 12 and distributed at 15; "
+    << std::min(o.seeds, o.seeds_rest) << " for the other points; " << std::min(o.seeds, o.seeds_big)
+    << " for central beyond 12 and centres of 15 suckers (`--seeds`, `--seeds-rest`, `--seeds-big`).\n\n"
     << "| Ns | pulse | hive | distributed | cc K=2 | cc-hive K=2 | central |\n|---|---|---|---|---|---|---|\n";
   for (size_t i = 0; i < ns.size(); ++i) {
     r << "| " << ns[i] << " | " << format_num("%.4f", ref.pulse[i]) << " |";
@@ -208,23 +190,26 @@ void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vect
   struct Claim {
     ArchSpec a, b;
     const char* paper;
+    int only_ns = 0;  // not 0: the claim is the paper's at this Ns alone
   };
   std::uint64_t stream = 0;
   for (int n : ns)
     for (const Claim& c : {Claim{{ArchKind::distributed, n, 1}, {ArchKind::hive, n, 1}, "distributed above hive"},
                            Claim{{ArchKind::cc, n, 2}, {ArchKind::hive, n, 1}, "cc K=2 above hive (centralised faster)"},
-                           Claim{{ArchKind::central, n, 1}, {ArchKind::distributed, n, 1}, "central above distributed (+17% at Ns = 12)"}}) {
+                           Claim{{ArchKind::central, n, 1}, {ArchKind::distributed, n, 1}, "central above distributed (+17% at Ns = 12)"},
+                           Claim{{ArchKind::central, n, 1}, {ArchKind::cc, n, 2}, "central (1 CC) the fastest at Ns <= 12"},
+                           Claim{{ArchKind::cc, n, 3}, {ArchKind::central, n, 1}, "central under 3 CCs at Ns = 15 (slightly)", 15},
+                           Claim{{ArchKind::cc_hive, n, 3}, {ArchKind::central, n, 1}, "central under 3 CCs at Ns = 15 (slightly)", 15}}) {
+      if (c.only_ns != 0 && c.only_ns != n) continue;
       const Point* pa = find(c.a.kind, n, c.a.centers);
       const Point* pb = find(c.b.kind, n, c.b.centers);
       if (!pa || !pb) continue;
-      std::vector<double> diff;
-      int holds = 0;
-      for (int k = 0; k < seeds; ++k) {
-        diff.push_back(pa->runs[static_cast<size_t>(k)]->best.mean - pb->runs[static_cast<size_t>(k)]->best.mean);
-        holds += diff.back() > 0;
-      }
-      const Spread d = spread_of(diff, derive_seed(o.seed ^ 0xC1A1u, stream++));
-      r << "| " << arch_label(c.a) << " - " << arch_label(c.b) << " | " << n << " | " << holds << " of " << seeds << " | "
+      std::vector<double> va, vb;
+      for (const RunResult* run : pa->runs) va.push_back(run->best.mean);
+      for (const RunResult* run : pb->runs) vb.push_back(run->best.mean);
+      const Paired p = paired_by_seed(va, vb, derive_seed(o.seed ^ 0xC1A1u, stream++));
+      const Spread& d = p.diff;
+      r << "| " << arch_label(c.a) << " - " << arch_label(c.b) << " | " << n << " | " << p.holds << " of " << p.n << " | "
         << format_num("%.5f", d.mean) << " [" << format_num("%.5f", d.ci_low) << ", " << format_num("%.5f", d.ci_high)
         << "] | " << c.paper << " |\n";
     }
@@ -232,14 +217,13 @@ void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vect
   write_report(dir, r.str());
 }
 
-// The report's lines for points not trained, and why; empty when every point was.
+// The report's lines for the runs not trained, and why; empty when every run was.
 std::string skipped_lines(const std::vector<RunResult>& runs) {
   std::ostringstream r;
   for (const auto& run : runs)
     if (!run.skipped.empty())
       r << "- **Not trained:** " << arch_label(run.params.spec()) << " at Ns = " << run.params.crawler.suckers
         << " (seed " << run.params.seed << "): " << run.skipped << "\n";
-  if (!r.str().empty()) r << "\n";
   return r.str();
 }
 
@@ -251,7 +235,7 @@ void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   const auto ns = fig3_suckers(o.quick);
   const auto specs = fig3_specs(o.quick);
   // Points whose tables outgrow this machine's memory are skipped, and the report says so.
-  auto runs = ensure_runs(specs, o, 0, 0, true);
+  auto runs = o.seeds > 1 ? std::vector<RunResult>{} : ensure_runs(specs, o, 0, 0, true);
   Progress progress;
   progress.done("fig3: reference policies");
   const References ref = reference_speeds(ns, o.quick ? 2 : 5, o.seed, o.jobs);
@@ -259,24 +243,24 @@ void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   for (size_t i = 0; i < ns.size(); ++i) rcsv.row(ns[i], ref.random[i], ref.semi_random[i], ref.pulse[i]);
   write_file_atomic(dir / "references.csv", rcsv.text());
   if (o.seeds > 1) {
-    std::vector<std::vector<RunResult>> by_seed = {runs};
-    for (int k = 1; k < o.seeds; ++k) by_seed.push_back(ensure_runs(specs, o, 0, k, true));
+    std::vector<std::vector<RunResult>> per_point = ensure_runs_over_seeds(specs, o, true);
     // A point is shown when every seed of it was trained.
     std::string skipped;
-    for (const auto& seed_runs : by_seed) skipped += skipped_lines(seed_runs);
     std::vector<ArchSpec> kept;
-    std::vector<std::vector<RunResult>> kept_runs(by_seed.size());
+    std::vector<std::vector<RunResult>> kept_runs;
     for (size_t i = 0; i < specs.size(); ++i) {
-      bool all = true;
-      for (const auto& seed_runs : by_seed) all = all && seed_runs[i].skipped.empty();
-      if (!all) continue;
+      skipped += skipped_lines(per_point[i]);
+      if (std::any_of(per_point[i].begin(), per_point[i].end(), [](const RunResult& r) { return !r.skipped.empty(); }))
+        continue;
       kept.push_back(specs[i]);
-      for (size_t k = 0; k < by_seed.size(); ++k) kept_runs[k].push_back(by_seed[k][i]);
+      kept_runs.push_back(std::move(per_point[i]));
     }
+    if (!skipped.empty()) skipped += "\n";
     fig3_ensemble(o, gl, ns, kept, kept_runs, ref, skipped);
     return;
   }
-  const std::string skipped = skipped_lines(runs);
+  std::string skipped = skipped_lines(runs);
+  if (!skipped.empty()) skipped += "\n";
   std::erase_if(runs, [](const RunResult& r) { return !r.skipped.empty(); });
 
   CsvWriter csv({"arch", "centers", "suckers", "best_mean", "best_std", "best_count", "best_velocity", "unique_policies",

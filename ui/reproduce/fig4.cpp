@@ -11,6 +11,7 @@
 #include "render/png_sink.h"
 #include "ui/cli.h"
 #include "ui/reproduce/fig4_data.h"
+#include "ui/reproduce/figure_seeds.h"
 #include "ui/reproduce/reproduce.h"
 #include "ui/reproduce/runs.h"
 
@@ -58,7 +59,10 @@ void reproduce_fig4(const ReproduceOptions& o, RenderSession& gl) {
   const fs::path dir = o.out / "fig4";
   check_output_dir(dir);
   const auto specs = ns12_specs(o.quick);
-  const auto runs = ensure_runs(specs, o);
+  // Seed index 0 of every point: the run of a reproduce without --seeds, shown in full.
+  const auto per_point = ensure_runs_over_seeds(specs, o);
+  std::vector<RunResult> runs;
+  for (const auto& seeds : per_point) runs.push_back(seeds.front());
   Progress progress;
   progress.done("fig4: robustness of the best Ns = 12 policies");
   std::vector<LabelledPolicy> policies;
@@ -152,6 +156,14 @@ void reproduce_fig4(const ReproduceOptions& o, RenderSession& gl) {
     r << "![visits " << arch_label(run.params.spec()) << "](fig4e_visits_" << file_tag(arch_label(run.params.spec())) << ".png) "
       << "![adhesion " << arch_label(run.params.spec()) << "](fig4e_adhesion_" << file_tag(arch_label(run.params.spec())) << ".png)\n";
   r << "\n";
+  std::error_code ec;
+  if (o.seeds > 1) {
+    progress.done("fig4: robustness over seeds");
+    r << fig4_over_seeds(o, gl, per_point);
+  } else {
+    // Files of an earlier --seeds run in this folder would no longer describe this one.
+    for (const char* f : {"fig4_seeds.csv", "fig4b_one_failure_seeds.png", "fig4d_head_drop_seeds.png"}) fs::remove(dir / f, ec);
+  }
   write_report(dir, r.str());
 }
 

@@ -9,6 +9,7 @@
 #include "render/png_sink.h"
 #include "ui/cli.h"
 #include "ui/reproduce/fig5_data.h"
+#include "ui/reproduce/figure_seeds.h"
 #include "ui/reproduce/reproduce.h"
 #include "ui/reproduce/runs.h"
 
@@ -22,7 +23,10 @@ using render::SeriesStyle;
 void reproduce_fig5(const ReproduceOptions& o, RenderSession& gl) {
   const fs::path dir = o.out / "fig5";
   check_output_dir(dir);
-  const auto runs = ensure_runs(ns12_specs(o.quick), o);
+  // Seed index 0 of every point: the run of a reproduce without --seeds, shown in full.
+  const auto per_point = ensure_runs_over_seeds(ns12_specs(o.quick), o);
+  std::vector<RunResult> runs;
+  for (const auto& seeds : per_point) runs.push_back(seeds.front());
   Progress progress;
   progress.done("fig5: redundancy of the learned policies");
   std::vector<Fig5Row> rows;
@@ -73,6 +77,13 @@ void reproduce_fig5(const ReproduceOptions& o, RenderSession& gl) {
     << "peaks at the best one and a few much slower ones near zero speed.\n\n";
   for (const auto& l : labels) r << "![" << l << "](fig5_histogram_" << file_tag(l) << ".png)\n";
   r << "\n";
+  std::error_code ec;
+  if (o.seeds > 1) {
+    r << fig5_over_seeds(o, gl, per_point);
+  } else {
+    // Files of an earlier --seeds run in this folder would no longer describe this one.
+    for (const char* f : {"fig5_seeds.csv", "fig5a_distinct_seeds.png", "fig5a_most_frequent_seeds.png"}) fs::remove(dir / f, ec);
+  }
   write_report(dir, r.str());
 }
 

@@ -189,6 +189,21 @@ std::vector<RunResult> ensure_runs(const std::vector<ArchSpec>& specs, const Rep
   return results;
 }
 
+std::vector<std::vector<RunResult>> ensure_runs_over_seeds(const std::vector<ArchSpec>& specs, const ReproduceOptions& o,
+                                                           bool may_skip) {
+  std::vector<std::vector<RunResult>> out(specs.size());
+  for (int k = 0; k < o.seeds; ++k) {
+    std::vector<ArchSpec> these;
+    std::vector<size_t> where;
+    for (size_t i = 0; i < specs.size(); ++i)
+      if (k < fig3_seeds(specs[i], o)) these.push_back(specs[i]), where.push_back(i);
+    if (these.empty()) break;
+    std::vector<RunResult> runs = ensure_runs(these, o, 0, k, may_skip);
+    for (size_t j = 0; j < runs.size(); ++j) out[where[j]].push_back(std::move(runs[j]));
+  }
+  return out;
+}
+
 std::vector<CurveRow> read_learning_curve(const fs::path& dir) { return RunFolder::open(dir, "reproduce").read_curve(); }
 
 std::string arch_label(const ArchSpec& a) {

@@ -47,6 +47,10 @@ std::string run_name(const TrainParams& p, bool quick);
 // error without.
 std::vector<RunResult> ensure_runs(const std::vector<ArchSpec>& specs, const ReproduceOptions& o, int wavelength = 0,
                                    int seed_index = 0, bool may_skip = false);
+// Every spec over its seeds (fig3_seeds(spec, o)): result[i][k] is spec i's k-th seed, seed
+// index 0 first; skipped runs as in ensure_runs.
+std::vector<std::vector<RunResult>> ensure_runs_over_seeds(const std::vector<ArchSpec>& specs, const ReproduceOptions& o,
+                                                           bool may_skip = false);
 // The memory a reproduce run's Q tables may hold, in GB: max_table_gb's default (8), or half of
 // this machine's physical memory when that is less.
 double reproduce_memory_gb();
