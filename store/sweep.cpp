@@ -430,7 +430,10 @@ SweepTally::SweepTally(const SweepGrid& g, const std::vector<int>& mine) : g_(g)
   start_ = now_seconds();
 }
 
-void SweepTally::started(int) { ++running_; }
+void SweepTally::started(int) {
+  ++running_;
+  ++handed_out_;
+}
 
 void SweepTally::finished(int run, const RunOutcome& o) {
   if (running_ > 0) --running_;

@@ -86,10 +86,13 @@ class SweepTally {
   std::string line() const;
   int failed() const { return failed_; }
   int trained() const { return trained_; }
+  int running() const { return running_; }
+  // True once every run has been handed out: no start follows an outcome any more.
+  bool all_started() const { return handed_out_ >= total_; }
 
  private:
   const SweepGrid& g_;
-  int total_ = 0, trained_ = 0, complete_ = 0, failed_ = 0, running_ = 0;
+  int total_ = 0, trained_ = 0, complete_ = 0, failed_ = 0, running_ = 0, handed_out_ = 0;
   double cost_left_ = 0, cost_trained_ = 0, start_ = 0;
 };
 

@@ -74,15 +74,20 @@ SweepTraining train_sweep_runs(const fs::path& dir, const SweepGrid& g, const st
   Progress progress(!root, sparse);
   SweepHooks hooks;
   hooks.should_stop = [] { return g_stop != 0; };
+  // Runs train at once on this many slots (rank 0 trains too under MPI). The line is shown
+  // once they are filled: shown at each start, the throttle keeps one with a slot still empty.
+  const int slots = mpi ? mpi->size() : jobs;
   hooks.on_start = [&](int run) {
     tally.started(run);
-    progress.update(tally.line());
+    if (tally.running() >= slots || tally.all_started()) progress.update(tally.line());
   };
   hooks.on_outcome = [&](int run, const RunOutcome& out) {
     tally.finished(run, out);
     if (out.result == RunResult::failed)
       std::fprintf(stderr, "sweep: %s failed: %s\n", g.runs[static_cast<size_t>(run)].name.c_str(), out.error.c_str());
-    progress.update(tally.line());
+    // While runs wait, the next start follows at once and shows the line with its slot filled
+    // (shown here, it would say one running too few, and the throttle would keep it).
+    if (tally.all_started()) progress.update(tally.line());
   };
   SweepTraining t;
   {
