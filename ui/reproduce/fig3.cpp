@@ -213,6 +213,17 @@ void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vect
         << format_num("%.5f", d.mean) << " [" << format_num("%.5f", d.ci_low) << ", " << format_num("%.5f", d.ci_high)
         << "] | " << c.paper << " |\n";
     }
+  // The ensemble's cost: measured per run, extrapolated to K cores.
+  double total = 0, longest = 0;
+  size_t count = 0;
+  for (const auto& runs : per_point)
+    for (const RunResult& run : runs) total += run.learning_seconds, longest = std::max(longest, run.learning_seconds), ++count;
+  r << "\nTraining time (`timings.csv`): " << format_num("%.2f", total / 3600) << " core-hours over "
+    << count << " runs, the longest "
+    << format_num("%.0f", longest) << " s. *Extrapolated* to K cores (`--jobs K`, or `mpirun -n K`), as the larger of "
+       "the total / K and the longest run:";
+  for (int k : {2, 8, 32, 128})
+    r << " K = " << k << ": " << format_num("%.1f", std::max(total / k, longest) / 60) << " min" << (k == 128 ? ".\n" : ";");
   r << "\n" << skipped;
   write_report(dir, r.str());
 }
