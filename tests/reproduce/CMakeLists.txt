@@ -1,7 +1,7 @@
 # End-to-end tests of `crawlerlab reproduce --quick`: files, plots, the paper's properties that a
 # quick run shows, and independence of --jobs.
 crawlerlab_test(reproduce_tests
-  SOURCES ../cli/run_cli.cpp reproduce_test.cpp
+  SOURCES ../cli/run_cli.cpp reproduce_test.cpp ${PROJECT_SOURCE_DIR}/ui/reproduce/points.cpp
   LIBS crawlerlab_render crawlerlab_engine nlohmann_json::nlohmann_json
   LABELS reproduce)
 target_include_directories(reproduce_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli)

@@ -190,9 +190,11 @@ TEST(Points, SeedTiersOfFig3) {
   for (const char* rest : {"hive/1/15", "hive/1/30", "cc/3/12", "cc-hive/2/12", "cc/4/20", "cc/3/30", "cc/2/20"})
     EXPECT_EQ(n.at(rest), 5) << rest;
   for (const char* big : {"central/1/15", "cc/2/30", "cc-hive/2/30"}) EXPECT_EQ(n.at(big), 3) << big;
+  EXPECT_EQ(periodicity_seeds(o), 5) << "the appendix's learners: as many as the other points";
   o.seeds = 2;
   for (const ArchSpec& a : fig3_specs(false)) EXPECT_LE(fig3_seeds(a, o), 2);
   o.seeds = o.seeds_rest = o.seeds_big = 1;
+  EXPECT_EQ(periodicity_seeds(o), 1);
   for (const ArchSpec& a : fig3_specs(true)) EXPECT_EQ(fig3_seeds(a, o), 1);
 }
 

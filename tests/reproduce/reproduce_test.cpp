@@ -12,6 +12,7 @@
 #include "io/npy.h"
 #include "render/png_sink.h"
 #include "run_cli.h"
+#include "ui/reproduce/points.h"
 
 namespace crawlerlab {
 namespace {
@@ -268,6 +269,19 @@ TEST(ReproduceQuick, Fig3OverThreeSeeds) {
   int now = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(out / "runs")) ++now;
   EXPECT_EQ(now, folders) << "figs 4 and 5 read fig3's runs";
+
+  // The appendix trains its learners at each N over the seeds too, and rates every seed's policy.
+  r = run_cli("reproduce appendix --quick --seeds 3 --jobs 2 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::map<std::string, std::set<std::string>> seeds_of_cell;
+  for (const auto& row : read_csv(out / "appendix" / "periodicity_importance_seeds.csv"))
+    seeds_of_cell[row.at("arch") + "/" + row.at("N")].insert(row.at("seed_index"));
+  EXPECT_EQ(seeds_of_cell.size(), cli::periodicity_learners(true).size() * cli::periodicity_wavelengths(true).size());
+  for (const auto& [cell, idx] : seeds_of_cell) EXPECT_EQ(idx, (std::set<std::string>{"0", "1", "2"})) << cell;
+  EXPECT_NE(read_file(out / "appendix" / "report.md").find("Over 3 seeds"), std::string::npos);
+  int with_appendix = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(out / "runs")) ++with_appendix;
+  folders = with_appendix;
 
   // One seed again, in the same folder: the seed-0 runs are read back, nothing is trained.
   r = run_cli("reproduce fig3 --quick --jobs 2 --out " + out.string());

@@ -112,6 +112,55 @@ std::string pulse_theory(const fs::path& dir, RenderSession& gl, const Reproduce
   return r.str();
 }
 
+// (C) over seeds: the best policy of each seed's run of every learner at every N, rated like
+// seed 0's; writes periodicity_importance_seeds.csv, returns the report's lines.
+std::string importance_over_seeds(const fs::path& dir, const ReproduceOptions& o, const std::vector<ArchSpec>& learners,
+                                  const std::vector<int>& wavelengths, const RobustnessOptions& ro) {
+  const int ns = 12, seeds = periodicity_seeds(o);
+  // runs[k][w][l]: learner l trained at wavelength w, seed index k.
+  std::vector<std::vector<std::vector<RunResult>>> runs(static_cast<size_t>(seeds));
+  for (int k = 0; k < seeds; ++k)
+    for (int w : wavelengths) runs[static_cast<size_t>(k)].push_back(ensure_runs(learners, o, w, k));
+  std::vector<std::string> names;
+  for (int k = 0; k < seeds; ++k)
+    for (const auto& a : learners) names.push_back(arch_label(a) + " seed " + std::to_string(k));
+  std::vector<std::vector<PolicyMaker>> makers(wavelengths.size());
+  for (size_t w = 0; w < wavelengths.size(); ++w)
+    for (size_t k = 0; k < static_cast<size_t>(seeds); ++k)
+      for (size_t l = 0; l < learners.size(); ++l) {
+        const RunResult& run = runs[k][w][l];
+        makers[w].push_back([&run](const CrawlerParams&) -> std::unique_ptr<Controller> {
+          return std::make_unique<GreedyController>(run.best_policy().policy, "learned");
+        });
+      }
+  const PeriodicityImportance imp = periodicity_importance_data(ns, wavelengths, names, makers, ro, o.jobs);
+  CsvWriter csv({"arch", "N", "seed_index", "seed", "most_important", "head_drop"});
+  std::vector<int> long_head(learners.size()), long_cells(learners.size()), short_head(learners.size()),
+      short_cells(learners.size());
+  for (size_t w = 0; w < wavelengths.size(); ++w)
+    for (size_t k = 0; k < static_cast<size_t>(seeds); ++k)
+      for (size_t l = 0; l < learners.size(); ++l) {
+        const SuckerImportance& cell = imp.at(w, k * learners.size() + l);
+        const bool head = cell.most_important == ns - 1, is_long = wavelengths[w] >= ns;
+        (is_long ? long_cells : short_cells)[l] += 1;
+        (is_long ? long_head : short_head)[l] += head;
+        csv.row(arch_label(learners[l]), wavelengths[w], k, runs[k][w][l].params.seed, cell.most_important,
+                cell.drop[static_cast<size_t>(ns - 1)]);
+      }
+  write_file_atomic(dir / "periodicity_importance_seeds.csv", csv.text());
+  std::ostringstream r;
+  int lh = 0, lc = 0, sh = 0, sc = 0;
+  r << "\nOver " << seeds << " seeds (every seed's run at every N, `periodicity_importance_seeds.csv`): the head "
+    << "the most important sucker in\n\n| learner | N >= Ns | N < Ns |\n|---|---|---|\n";
+  for (size_t l = 0; l < learners.size(); ++l) {
+    r << "| " << arch_label(learners[l]) << " | " << long_head[l] << " of " << long_cells[l] << " | " << short_head[l]
+      << " of " << short_cells[l] << " |\n";
+    lh += long_head[l], lc += long_cells[l], sh += short_head[l], sc += short_cells[l];
+  }
+  r << "| all | " << lh << " of " << lc << " | " << sh << " of " << sc << " |\n";
+  return r.str();
+}
+
 // (C) Ns = 12, varying N: importance of each sucker (speed drop when it alone fails), for the
 // fixed policies and for each architecture's best policy learned at that N.
 std::string periodicity_importance(const fs::path& dir, RenderSession& gl, const ReproduceOptions& o) {
@@ -172,6 +221,7 @@ std::string periodicity_importance(const fs::path& dir, RenderSession& gl, const
   r << "\nLearned policies with the head most important: " << head_when_long << " of " << cells_long
     << " for N >= Ns, " << head_when_short << " of " << cells_short << " for N < Ns.\n";
   write_file_atomic(dir / "periodicity_importance.csv", csv.text());
+  if (periodicity_seeds(o) > 1) r << importance_over_seeds(dir, o, learners, wavelengths, ro);
   for (size_t k = 0; k < policies.size(); ++k) {
     render::HeatMap m;
     m.title = "Speed drop when one sucker fails, " + policies[k] + ", Ns = 12";

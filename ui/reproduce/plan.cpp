@@ -17,8 +17,8 @@ struct FigureRun {
 };
 
 // The runs one figure reads, as its ensure_runs() calls ask for them: Fig. 3 every point over
-// its seeds (fig3_seeds), the appendix the first seed, Figs. 2, 4, 5 and 6 the Ns = 12 points
-// over theirs (Fig. 3's runs).
+// its seeds (fig3_seeds), the appendix its learners at each N over periodicity_seeds, Figs. 2,
+// 4, 5 and 6 the Ns = 12 points over theirs (Fig. 3's runs).
 std::vector<FigureRun> figure_runs(const std::string& figure, const ReproduceOptions& o) {
   std::vector<FigureRun> runs;
   if (figure == "fig3") {
@@ -26,8 +26,9 @@ std::vector<FigureRun> figure_runs(const std::string& figure, const ReproduceOpt
       for (const auto& s : fig3_specs(o.quick))
         if (k < fig3_seeds(s, o)) runs.push_back({s, 0, k});
   } else if (figure == "appendix") {
-    for (int w : periodicity_wavelengths(o.quick))
-      for (const auto& s : periodicity_learners(o.quick)) runs.push_back({s, w, 0});
+    for (int k = 0; k < periodicity_seeds(o); ++k)
+      for (int w : periodicity_wavelengths(o.quick))
+        for (const auto& s : periodicity_learners(o.quick)) runs.push_back({s, w, k});
   } else {
     for (const auto& s : ns12_specs(o.quick))
       for (int k = 0; k < fig3_seeds(s, o); ++k) runs.push_back({s, 0, k});

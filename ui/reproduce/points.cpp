@@ -51,4 +51,6 @@ std::vector<int> periodicity_wavelengths(bool quick) {
   return quick ? std::vector<int>{6, 12, 24} : std::vector<int>{3, 4, 6, 8, 10, 12, 16, 20, 24};
 }
 
+int periodicity_seeds(const ReproduceOptions& o) { return std::min(o.seeds, o.seeds_rest); }
+
 }  // namespace crawlerlab::cli

@@ -37,5 +37,7 @@ std::vector<ArchSpec> ns12_specs(bool quick);
 // The architectures the appendix trains at CPG periodicities N != Ns (Ns = 12), and those N.
 std::vector<ArchSpec> periodicity_learners(bool quick);
 std::vector<int> periodicity_wavelengths(bool quick);
+// How many seeds `o` trains of each appendix learner at each N: as many as Fig. 3's other points.
+int periodicity_seeds(const ReproduceOptions& o);
 
 }  // namespace crawlerlab::cli
