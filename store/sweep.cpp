@@ -94,9 +94,8 @@ void write_status(const fs::path& dir, const SweepRun& r, const nlohmann::json& 
   write_file_atomic(status_path(dir, r), j.dump(2) + "\n");
 }
 
-nlohmann::json read_status(const fs::path& dir, const SweepRun& r) {
+nlohmann::json read_status_file(const fs::path& p) {
   std::error_code ec;
-  const fs::path p = status_path(dir, r);
   if (!fs::is_regular_file(p, ec)) return nullptr;
   try {
     return nlohmann::json::parse(read_file(p));
@@ -104,6 +103,17 @@ nlohmann::json read_status(const fs::path& dir, const SweepRun& r) {
     return nullptr;
   }
 }
+
+nlohmann::json read_status(const fs::path& dir, const SweepRun& r) { return read_status_file(status_path(dir, r)); }
+
+}  // namespace
+
+std::string recorded_error(const fs::path& dir, const std::string& name) {
+  const nlohmann::json s = read_status_file(dir / "status" / (name + ".json"));
+  return s.is_object() && s.value("status", "") == "failed" ? s.value("error", "") : "";
+}
+
+namespace {
 
 std::string config_text(const TrainParams& p) { return toml_text(train_config_document(p)); }
 
@@ -266,8 +276,8 @@ bool run_sweep_local(const fs::path& dir, const SweepGrid& g, const std::vector<
         case kChildInterrupted: o.result = RunResult::interrupted; break;
         default: {
           o.result = RunResult::failed;
-          const nlohmann::json s = read_status(dir, r);
-          o.error = s.is_object() ? s.value("error", "") : "exit code " + std::to_string(WEXITSTATUS(status));
+          o.error = recorded_error(dir, r.name);
+          if (o.error.empty()) o.error = "exit code " + std::to_string(WEXITSTATUS(status));
         }
       }
     } else {

@@ -65,6 +65,9 @@ struct SweepCounts {
 };
 // Whether a failed run's error says its Q tables outgrew max_table_gb (up front or while training).
 bool is_memory_failure(const std::string& error);
+// The error that DIR/status/<name>.json records for a failed run; "" when it records no
+// failure, or is missing or unreadable.
+std::string recorded_error(const std::filesystem::path& dir, const std::string& name);
 // Counts the runs of `g` that `dir` holds complete, failed, or neither yet.
 SweepCounts count_sweep(const std::filesystem::path& dir, const SweepGrid& g);
 // Writes DIR/summary.csv and DIR/summary.json (one row per run of `g`, in grid order) and

@@ -8,7 +8,6 @@
 #include <deque>
 #include <thread>
 
-#include "io/atomic_file.h"
 
 namespace crawlerlab {
 
@@ -16,14 +15,6 @@ namespace {
 
 // Worker -> rank 0: {run just finished or -1, its RunResult}; rank 0 -> worker: {run or -1, wait for its lock}.
 constexpr int kTagRequest = 1, kTagAssign = 2;
-
-nlohmann::json status_error(const std::filesystem::path& dir, const SweepRun& r) {
-  try {
-    return nlohmann::json::parse(read_file(dir / "status" / (r.name + ".json"))).value("error", "");
-  } catch (const std::exception&) {
-    return "";
-  }
-}
 
 }  // namespace
 
@@ -116,7 +107,7 @@ bool run_sweep_mpi(const MpiSession& mpi, const std::filesystem::path& dir, cons
       if (done[0] >= 0) {
         RunOutcome o;
         o.result = static_cast<RunResult>(done[1]);
-        if (o.result == RunResult::failed) o.error = status_error(dir, g.runs[static_cast<size_t>(done[0])]);
+        if (o.result == RunResult::failed) o.error = recorded_error(dir, g.runs[static_cast<size_t>(done[0])].name);
         finished(done[0], o);
       }
       int job[2] = {-1, 0};

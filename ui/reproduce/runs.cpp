@@ -7,7 +7,6 @@
 #include <chrono>
 #include <mutex>
 #include <cstdio>
-#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "engine/random.h"
@@ -83,19 +82,6 @@ RunResult train_one(const TrainParams& p, const fs::path& dir) {
   return result_of(*run, false);
 }
 
-// The error of a sweep status file that records a run failed for its tables' memory, else "".
-std::string memory_failure_of(const fs::path& status) {
-  std::error_code ec;
-  if (!fs::is_regular_file(status, ec)) return {};
-  try {
-    const nlohmann::json j = nlohmann::json::parse(read_file(status));
-    const std::string error = j.is_object() && j.value("status", "") == "failed" ? j.value("error", "") : "";
-    return is_memory_failure(error) ? error : "";
-  } catch (const std::exception&) {
-    return {};  // an unreadable status: the run is tried, which reports what is wrong
-  }
-}
-
 }  // namespace
 
 double reproduce_memory_gb() {
@@ -163,8 +149,8 @@ std::vector<RunResult> ensure_runs(const std::vector<ArchSpec>& specs, const Rep
     const std::string name = run_name(p, o.quick);
     // The training stage (a sweep) records a run that outgrew the memory as failed: not tried again.
     if (may_skip && results[static_cast<size_t>(i)].skipped.empty()) {
-      const std::string error = memory_failure_of(o.out / "status" / (name + ".json"));
-      if (!error.empty()) results[static_cast<size_t>(i)].params = p, results[static_cast<size_t>(i)].skipped = error;
+      const std::string error = recorded_error(o.out, name);
+      if (is_memory_failure(error)) results[static_cast<size_t>(i)].params = p, results[static_cast<size_t>(i)].skipped = error;
     }
     if (results[static_cast<size_t>(i)].skipped.empty()) results[static_cast<size_t>(i)] = train_one(p, root / name);
     std::lock_guard lock(m);
