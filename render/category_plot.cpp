@@ -1,6 +1,8 @@
 // Bar charts over named categories (see category_plot.h).
 #include "render/category_plot.h"
 
+#include <algorithm>
+
 namespace crawlerlab::render {
 
 LinePlot category_bars(const std::string& title, const std::string& y_label, const std::vector<std::string>& categories,
@@ -12,6 +14,12 @@ LinePlot category_bars(const std::string& title, const std::string& y_label, con
   p.x_min = -0.6;
   p.x_max = n - 0.4;
   p.y_min = 0;
+  // Headroom above the tallest bar for the legend in the top-right corner (a line per entry).
+  double top = 0;
+  for (const auto& g : groups)
+    for (double v : g.values) top = std::max(top, v);
+  const double entries = static_cast<double>(groups.size() == 1 ? categories.size() : groups.size());
+  if (top > 0) p.y_max = top * (1.1 + 0.07 * entries);
   if (groups.size() == 1) {
     // Plot bars are 0.8 * (x range / 20) wide for a one-point series; that is narrow but legible.
     p.x_label = "";
