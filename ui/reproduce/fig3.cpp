@@ -185,12 +185,17 @@ void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vect
     r << "\n";
   }
   // Paired by seed index: seed k of one architecture against seed k of the other.
-  r << "\nMedian [interquartile range] of the best-mean. Comparisons, paired by seed (bootstrap 95% interval "
-       "of the mean difference):\n\n| A - B | Ns | A above B in | mean difference [95% interval] | paper |\n|---|---|---|---|---|\n";
+  r << "\nMedian [interquartile range] of the best-mean. Comparisons, paired by seed, of the best-"
+    << first.params.best_count << " mean and of the best policy (bootstrap 95% interval of the mean difference):\n\n"
+    << "| A - B | Ns | best-mean: A above B in | mean difference [95% interval] | best policy: A above B in | "
+       "mean difference [95% interval] | paper |\n|---|---|---|---|---|---|---|\n";
   struct Claim {
     ArchSpec a, b;
     const char* paper;
     int only_ns = 0;  // not 0: the claim is the paper's at this Ns alone
+  };
+  auto interval = [](const Spread& d) {
+    return format_num("%.5f", d.mean) + " [" + format_num("%.5f", d.ci_low) + ", " + format_num("%.5f", d.ci_high) + "]";
   };
   std::uint64_t stream = 0;
   for (int n : ns)
@@ -204,14 +209,13 @@ void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vect
       const Point* pa = find(c.a.kind, n, c.a.centers);
       const Point* pb = find(c.b.kind, n, c.b.centers);
       if (!pa || !pb) continue;
-      std::vector<double> va, vb;
-      for (const RunResult* run : pa->runs) va.push_back(run->best.mean);
-      for (const RunResult* run : pb->runs) vb.push_back(run->best.mean);
-      const Paired p = paired_by_seed(va, vb, derive_seed(o.seed ^ 0xC1A1u, stream++));
-      const Spread& d = p.diff;
-      r << "| " << arch_label(c.a) << " - " << arch_label(c.b) << " | " << n << " | " << p.holds << " of " << p.n << " | "
-        << format_num("%.5f", d.mean) << " [" << format_num("%.5f", d.ci_low) << ", " << format_num("%.5f", d.ci_high)
-        << "] | " << c.paper << " |\n";
+      std::vector<double> ma, mb, ba, bb;
+      for (const RunResult* run : pa->runs) ma.push_back(run->best.mean), ba.push_back(run->best_policy().velocity);
+      for (const RunResult* run : pb->runs) mb.push_back(run->best.mean), bb.push_back(run->best_policy().velocity);
+      const Paired pm = paired_by_seed(ma, mb, derive_seed(o.seed ^ 0xC1A1u, stream++));
+      const Paired pv = paired_by_seed(ba, bb, derive_seed(o.seed ^ 0xC1A2u, stream));
+      r << "| " << arch_label(c.a) << " - " << arch_label(c.b) << " | " << n << " | " << pm.holds << " of " << pm.n << " | "
+        << interval(pm.diff) << " | " << pv.holds << " of " << pv.n << " | " << interval(pv.diff) << " | " << c.paper << " |\n";
     }
   // The ensemble's cost: measured per run, extrapolated to K cores.
   double total = 0, longest = 0;
