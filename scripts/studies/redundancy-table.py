@@ -17,6 +17,8 @@ import statistics
 import sys
 import tomllib
 
+from study_csv import write_rows
+
 BINS = 50
 
 
@@ -52,10 +54,7 @@ def main():
     if not runs:
         sys.exit(f"{sweep}/runs: no complete run yet")
     out.mkdir(parents=True, exist_ok=True)
-    with open(out / "runs.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(runs[0]))
-        w.writeheader()
-        w.writerows(runs)
+    write_rows(out / "runs.csv", runs)
     cells = {}
     for r in runs:
         cells.setdefault((r["exploration_alpha"], r["exploration_epsilon"]), []).append(r)
@@ -67,10 +66,7 @@ def main():
             v = [r[k] for r in rs]
             row[k + "_median"], row[k + "_min"], row[k + "_max"] = statistics.median(v), min(v), max(v)
         table.append(row)
-    with open(out / "cells.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(table[0]))
-        w.writeheader()
-        w.writerows(table)
+    write_rows(out / "cells.csv", table)
     print("| exploration alpha | epsilon | seeds | distinct policies | largest multiplicity | in the top bin of 50 | best-250 mean |")
     print("|---|---|---|---|---|---|---|")
     for row in table:

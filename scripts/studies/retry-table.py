@@ -10,12 +10,13 @@ attempt is the same run and only what a retry does differs. Writes OUT_DIR/runs.
 OUT_DIR/cells.csv (per Ns and setting: median, range, how many seeds retried) and prints the
 cells and the paired differences as Markdown tables.
 """
-import csv
 import json
 import pathlib
 import statistics
 import sys
 import tomllib
+
+from study_csv import write_rows
 
 
 def read_run(folder):
@@ -37,10 +38,7 @@ def main():
         sys.exit("no complete run yet")
     out.mkdir(parents=True, exist_ok=True)
     runs.sort(key=lambda r: (r["suckers"], r["retry_keeps_tables"], r["seed"]))
-    with open(out / "runs.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(runs[0]))
-        w.writeheader()
-        w.writerows(runs)
+    write_rows(out / "runs.csv", runs)
     cells = {}
     for r in runs:
         cells.setdefault((r["suckers"], r["retry_keeps_tables"]), []).append(r)
@@ -52,10 +50,7 @@ def main():
                      "best_half_mean_median": statistics.median(means), "best_half_mean_min": min(means),
                      "best_half_mean_max": max(means),
                      "best_velocity_median": statistics.median(r["best_velocity"] for r in rs)})
-    with open(out / "cells.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_rows(out / "cells.csv", rows)
     print("| Ns | retry keeps tables | seeds | retried | converged | best-250 mean: median [min, max] | best velocity, median |")
     print("|---|---|---|---|---|---|---|")
     for c in rows:

@@ -248,7 +248,6 @@ std::string periodicity_importance(const fs::path& dir, RenderSession& gl, const
 
 }  // namespace
 
-// Every learner the paper shows but central, whose 2^11 x 2^12 table takes minutes per periodicity.
 void reproduce_appendix(const ReproduceOptions& o, RenderSession& gl) {
   const fs::path dir = o.out / "appendix";
   check_output_dir(dir);

@@ -42,6 +42,7 @@ std::vector<ArchSpec> ns12_specs(bool) {
           {ArchKind::central, 12, 1}};
 }
 
+// Every learner the paper shows but central, whose 2^11 x 2^12 table takes minutes per periodicity.
 std::vector<ArchSpec> periodicity_learners(bool quick) {
   if (quick) return {{ArchKind::hive, 12, 1}, {ArchKind::cc, 12, 2}};
   return {{ArchKind::hive, 12, 1}, {ArchKind::distributed, 12, 1}, {ArchKind::cc_hive, 12, 2}, {ArchKind::cc, 12, 2}};
