@@ -25,6 +25,26 @@ void LocalPolicy::act(const Crawler& c, Rng&, std::span<std::uint8_t> adhesion) 
   adhesion[ns - 1] = t[ns - 1][kHeadPush + b[ns - 2]];
 }
 
+void LocalPolicy::play(Crawler& c, Rng&, std::span<std::uint8_t>, long long n) {
+  // choose(i) runs before sucker i moves, and the pass observes spring i - 1 only after that,
+  // so springs i - 1 and i still hold the last step's bits: the observation act() would see.
+  const std::uint8_t* b = c.spring_bits().data();
+  const StateActions* t = tables_.data();
+  const int ns = c.suckers();
+  if (c.params().periodic) {
+    const auto bits = c.spring_bits();
+    for (long long s = 0; s < n; ++s)
+      c.step_choosing([&](int i) -> std::uint32_t { return t[i][named_state(bits, ns, i, true)]; });
+    return;
+  }
+  for (long long s = 0; s < n; ++s)
+    c.step_choosing([&](int i) -> std::uint32_t {
+      if (i == 0) return t[0][kTailPush + b[0]];
+      if (i == ns - 1) return t[ns - 1][kHeadPush + b[ns - 2]];
+      return t[i][(b[i - 1] << 1) | b[i]];
+    });
+}
+
 bool LocalPolicy::shared() const {
   return std::all_of(tables_.begin(), tables_.end(), [&](const StateActions& t) { return t == tables_[0]; });
 }

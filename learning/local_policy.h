@@ -24,6 +24,9 @@ class LocalPolicy : public Controller {
 
   // Sets adhesion[i] = table_i[named state of sucker i].
   void act(const Crawler& c, Rng& rng, std::span<std::uint8_t> adhesion) override;
+  // Plays n steps choosing each sucker's action inside the crawler's pass (Crawler::step_choosing):
+  // the same bits as act() then step(), without the second pass over the suckers.
+  void play(Crawler& c, Rng& rng, std::span<std::uint8_t> adhesion, long long n) override;
   std::string name() const override { return name_; }
 
   // The table of sucker i.

@@ -37,6 +37,11 @@ void Rollout::step() {
 }
 
 void Rollout::run(long long n) {
+  // With nothing between controller and crawler, the controller may fuse its steps.
+  if (!recorder_ && forced_.empty() && failures_.none()) {
+    controller_->play(crawler_, rng_, adhesion_, n);
+    return;
+  }
   for (long long s = 0; s < n; ++s) step();
 }
 

@@ -9,6 +9,7 @@
 #include "engine/crawler.h"
 #include "engine/crawler_lanes.h"
 #include "learning/fixed_policies.h"
+#include "learning/rollout.h"
 
 namespace crawlerlab {
 namespace {
@@ -28,6 +29,22 @@ void BM_EngineStep(benchmark::State& state) {
   state.counters["steps_per_second"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_EngineStep)->Arg(5)->Arg(12)->Arg(30);
+
+// The loop of `simulate` and of evaluation: Rollout::run under reference-hive, where nothing
+// stands between the policy and the crawler, so LocalPolicy::play chooses every action inside
+// the crawler's pass (the same bits as BM_EngineStep's act, then step).
+void BM_SimulateStep(benchmark::State& state) {
+  CrawlerParams p;
+  p.suckers = static_cast<int>(state.range(0));
+  auto policy = make_fixed_policy("reference-hive", p);
+  Rollout r(p, *policy);
+  constexpr long long kSteps = 1000;
+  for (auto _ : state) r.run(kSteps);
+  benchmark::DoNotOptimize(r.crawler().center_of_mass());
+  state.counters["steps_per_second"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kSteps, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SimulateStep)->Arg(5)->Arg(12)->Arg(30);
 
 // Eight crawlers in SIMD lanes, each under reference-hive (its actions by named state, as
 // LocalPolicy); steps_per_second counts crawler-steps, comparable with BM_EngineStep.

@@ -138,5 +138,45 @@ TEST(Rollout, ResetReplaysTheSameTrajectory) {
   EXPECT_EQ(r.crawler().center_of_mass(), cm);
 }
 
+// run() without a recorder, failures or forced suckers lets the controller fuse its steps
+// (LocalPolicy::play chooses inside the crawler's pass): the same bits as stepping one by one.
+TEST(Rollout, RunWithNothingBetweenPlaysTheSameBitsAsStepping) {
+  CrawlerParams damped = crawler(12), ring = crawler(12), small = crawler(3);
+  damped.mass = 0.5;
+  ring.periodic = true;
+  Rng table_rng(9);
+  std::vector<StateActions> per_sucker(12);
+  for (auto& t : per_sucker)
+    for (auto& a : t) a = static_cast<std::uint8_t>(table_rng.bit());
+  for (const CrawlerParams& p : {crawler(12), damped, ring, small}) {
+    std::vector<std::unique_ptr<Controller>> players;
+    players.push_back(make_fixed_policy("reference-hive", p));
+    players.push_back(make_fixed_policy("random", p));
+    players.push_back(make_fixed_policy("pulse", p));
+    if (p.suckers == 12) players.push_back(std::make_unique<LocalPolicy>("tables", per_sucker));
+    for (auto& c : players) {
+      Rollout fused(p, *c, {}, 4), stepped(p, *c, {}, 4);
+      fused.equilibrate();
+      stepped.equilibrate();
+      fused.run(1500);
+      for (int s = 0; s < 1500; ++s) stepped.step();
+      const Crawler &a = fused.crawler(), &b = stepped.crawler();
+      SCOPED_TRACE(c->name() + " on " + std::to_string(p.suckers) + (p.periodic ? " ring" : "") +
+                   (p.mass > 0 ? " damped" : ""));
+      EXPECT_EQ(std::vector<double>(a.positions().begin(), a.positions().end()),
+                std::vector<double>(b.positions().begin(), b.positions().end()));
+      EXPECT_EQ(std::vector<double>(a.velocities().begin(), a.velocities().end()),
+                std::vector<double>(b.velocities().begin(), b.velocities().end()));
+      EXPECT_EQ(std::vector<int>(a.spring_bits().begin(), a.spring_bits().end()),
+                std::vector<int>(b.spring_bits().begin(), b.spring_bits().end()));
+      EXPECT_EQ(std::vector<int>(a.adhesion().begin(), a.adhesion().end()),
+                std::vector<int>(b.adhesion().begin(), b.adhesion().end()));
+      EXPECT_EQ(a.center_of_mass(), b.center_of_mass());
+      EXPECT_EQ(a.velocity(), b.velocity());
+      EXPECT_EQ(a.time(), b.time());
+    }
+  }
+}
+
 }  // namespace
 }  // namespace crawlerlab
