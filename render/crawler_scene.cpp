@@ -219,7 +219,7 @@ void draw_space_time(Draw2D& d, const Recorder& h, const CrawlerParams& p, const
   // costs llvmpipe a few microseconds, and shading the strip's pixels about 2 ms a frame.
   if (n > 0 && rows > 0) {
     const int bx = static_cast<int>(std::lround(area.x)), bw = static_cast<int>(std::lround(area.w));
-    Image img = make_image(bw, rows, pal.panel.packed());
+    Image& img = d.scratch_image(bw, rows, pal.panel.packed());  // bottom-up: row 0 is the oldest
     auto column = [&](float x0c, float x1c, const std::uint8_t* data, int stride, int index, Color one, Color zero) {
       const int l = std::max(0, static_cast<int>(std::round(x0c)) - bx), r = std::min(bw, static_cast<int>(std::round(x1c)) - bx);
       if (r <= l) return;
@@ -227,7 +227,7 @@ void draw_space_time(Draw2D& d, const Recorder& h, const CrawlerParams& p, const
         const long long step = n - 1 - static_cast<long long>(row * steps_per_row);
         if (step < 0) break;  // older than the recording: the panel shows
         const Color c = data[step * stride + index] ? one : zero;
-        std::uint8_t* px = img.row(row);
+        std::uint8_t* px = img.row(rows - 1 - row);
         for (int x = l; x < r; ++x) {
           std::uint8_t* p = px + x * 4;
           p[0] = c.r, p[1] = c.g, p[2] = c.b, p[3] = c.a;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <string>
 
 #include "render/assets.h"
@@ -165,10 +166,14 @@ void Draw2D::blit(int x, int y, const Image& img) {
   if (x1 <= x0 || y1 <= y0) return;
   flush();
   const int w = x1 - x0, h = y1 - y0;
-  blit_rows_.resize(static_cast<size_t>(w) * h * 4);
-  for (int r = 0; r < h; ++r) {
-    const std::uint8_t* src = img.row(img.bottom_up ? img.height - 1 - (y0 - y + r) : y0 - y + r) + (x0 - x) * 4;
-    std::copy(src, src + w * 4, blit_rows_.data() + static_cast<size_t>(h - 1 - r) * w * 4);
+  const std::uint8_t* pixels = img.rgba.data();
+  if (!img.bottom_up || w != img.width || h != img.height) {
+    blit_rows_.resize(static_cast<size_t>(w) * h * 4);
+    for (int r = 0; r < h; ++r) {
+      const std::uint8_t* src = img.row(img.bottom_up ? img.height - 1 - (y0 - y + r) : y0 - y + r) + (x0 - x) * 4;
+      std::copy(src, src + w * 4, blit_rows_.data() + static_cast<size_t>(h - 1 - r) * w * 4);
+    }
+    pixels = blit_rows_.data();
   }
   // The source texture lives on unit 1 so that unit 0 keeps the font atlas bound.
   glActiveTexture(GL_TEXTURE1);
@@ -181,7 +186,12 @@ void Draw2D::blit(int x, int y, const Image& img) {
   }
   glBindTexture(GL_TEXTURE_2D, blit_texture_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, blit_rows_.data());
+  if (w == blit_w_ && h == blit_h_) {
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+  } else {
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+    blit_w_ = w, blit_h_ = h;
+  }
   glActiveTexture(GL_TEXTURE0);
   GLint draw_fb = 0, read_fb = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_fb);
@@ -193,6 +203,17 @@ void Draw2D::blit(int x, int y, const Image& img) {
   if (clipped_) glEnable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_fb));
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw_fb));
+}
+
+Image& Draw2D::scratch_image(int w, int h, std::uint32_t rgba) {
+  scratch_.width = w;
+  scratch_.height = h;
+  scratch_.bottom_up = true;
+  scratch_.rgba.resize(static_cast<size_t>(w) * h * 4);
+  const std::uint8_t c[4] = {static_cast<std::uint8_t>(rgba >> 24), static_cast<std::uint8_t>(rgba >> 16),
+                             static_cast<std::uint8_t>(rgba >> 8), static_cast<std::uint8_t>(rgba)};
+  for (std::size_t i = 0; i < scratch_.rgba.size(); i += 4) std::memcpy(&scratch_.rgba[i], c, 4);
+  return scratch_;
 }
 
 void Draw2D::flush() {

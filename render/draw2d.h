@@ -54,10 +54,15 @@ class Draw2D {
   void disc(float cx, float cy, float radius, Color c);
   // Fills a triangle (flat shapes such as markers and arrow heads).
   void triangle(float x0, float y0, float x1, float y1, float x2, float y2, Color c);
-  // Copies the opaque top-down image `img` unscaled to the framebuffer with its top-left pixel
-  // at (x, y), cropped to the clip; no blending. A same-size blit is a memory copy on llvmpipe,
-  // where shading the same pixels costs about 10 ns each.
+  // Copies the opaque image `img` unscaled to the framebuffer with its top-left pixel at (x, y),
+  // cropped to the clip; no blending. A same-size blit is a memory copy on llvmpipe, where
+  // shading the same pixels costs about 10 ns each. A bottom-up image that needs no cropping is
+  // uploaded as it is, without a copy.
   void blit(int x, int y, const Image& img);
+  // Returns an image of w x h pixels filled with `rgba`, stored bottom-up (GL's order) for
+  // blit(), and reused from call to call: one made per frame would allocate and fault in fresh
+  // pages every frame. Valid until the next call.
+  Image& scratch_image(int w, int h, std::uint32_t rgba);
   // Draws UTF-8 text with the top of its line at y; returns its width.
   float text(float x, float y, std::string_view s, float size, Color c, Align align = Align::left);
   // Draws text vertically centred on y.
@@ -84,7 +89,9 @@ class Draw2D {
   GLuint program_ = 0, vao_ = 0, vbo_ = 0, atlas_ = 0;
   GLint viewport_loc_ = -1;
   GLuint blit_texture_ = 0, blit_fbo_ = 0;  // made on the first blit()
-  std::vector<std::uint8_t> blit_rows_;  // the image's rows bottom-up, as GL stores them
+  int blit_w_ = 0, blit_h_ = 0;         // the texture's size: same size, no new storage
+  std::vector<std::uint8_t> blit_rows_;  // a cropped or top-down image's rows bottom-up, as GL stores them
+  Image scratch_;
   int width_ = 0, height_ = 0;
   bool clipped_ = false;
   GLint clip_[4] = {0, 0, 0, 0};  // the scissor box of set_clip(), GL rows from the bottom
