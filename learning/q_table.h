@@ -153,21 +153,28 @@ class QTable {
   bool fill(std::uint32_t s);
 
   // Walks from the leaf of action a to the root, recomputing winners. Leaves are implicit
-  // (node A + a); a node's left subtree holds the lower actions, so `>=` sends ties left.
+  // (node A + a); a node's left subtree holds the lower actions, so `>=` sends ties left. The
+  // winner climbing from below and its value stay in registers: each level loads only the
+  // sibling's winner and value, which do not wait for the level below, so a level costs a
+  // comparison and a select on the chain instead of a store-to-load round trip.
   void repair(std::size_t r, std::uint32_t a) {
     if (actions_ <= 2) return;
     const double* q = q_.data() + r;
     std::uint16_t* t = tree_.data() + r;
-    std::uint32_t node = (actions_ + a) >> 1;
-    while (node >= 1) {
-      const std::uint32_t l = 2 * node, rr = l + 1;
-      const std::uint32_t wl = l >= actions_ ? l - actions_ : t[l];
-      const std::uint32_t wr = rr >= actions_ ? rr - actions_ : t[rr];
-      const std::uint16_t w = static_cast<std::uint16_t>(q[wl] >= q[wr] ? wl : wr);
+    std::uint32_t child = actions_ + a, w = a;
+    double qw = q[a];
+    while (child > 1) {
+      const std::uint32_t sibling = child ^ 1u, node = child >> 1;
+      const std::uint32_t ws = sibling >= actions_ ? sibling - actions_ : t[sibling];
+      const double qs = q[ws];
+      // The same comparison as q[left] >= q[right] ? left : right.
+      const bool take = (child & 1u) ? (qs >= qw) : !(qw >= qs);
+      w = take ? ws : w;
+      qw = take ? qs : qw;
       // A node whose winner neither changed nor is `a` has unchanged inputs above it.
       if (t[node] == w && w != a) return;
-      t[node] = w;
-      node >>= 1;
+      t[node] = static_cast<std::uint16_t>(w);
+      child = node;
     }
   }
 
