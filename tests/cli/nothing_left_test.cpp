@@ -88,7 +88,9 @@ TEST(NothingLeft, KymographThatCannotRenderLeavesNoFolder) {
 void expect_signal_cleans_up_video(int sig) {
   const fs::path d = fresh_temp_dir("left_video_signal_" + std::to_string(sig));
   ::setenv("LP_NUM_THREADS", "1", 1);
-  const pid_t pid = spawn_cli(d, "video --policy pulse --seconds 600 --size 160x120 --out sub/film.mp4", d.parent_path() / (d.filename().string() + ".log"));
+  // The process's output goes beside the folder, so that it is not among what the folder holds.
+  const fs::path log = d.parent_path() / (d.filename().string() + ".log");
+  const pid_t pid = spawn_cli(d, "video --policy pulse --seconds 600 --size 160x120 --out sub/film.mp4", log);
   bool writing = false;
   for (int i = 0; i < 400 && !writing; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
@@ -101,6 +103,7 @@ void expect_signal_cleans_up_video(int sig) {
   EXPECT_EQ(wait_cli(pid), -sig);
   EXPECT_FALSE(fs::exists(d / "sub")) << "signal " << sig << " left the temporary or its folder";
   fs::remove_all(d);
+  fs::remove(log);  // kept only when an assertion above stopped the test early
 }
 
 TEST(NothingLeft, SigtermDuringVideoRemovesItsTemporary) { expect_signal_cleans_up_video(SIGTERM); }
@@ -132,6 +135,7 @@ TEST(NothingLeft, SigintDuringTrainStillCheckpoints) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(d / "run" / "summary.json"));
   fs::remove_all(d);
+  fs::remove(log);
 }
 
 }  // namespace
