@@ -40,6 +40,7 @@ add_library(crawlerlab_render STATIC
   video_frame.cpp
   yuv.cpp
   video_sink.cpp
+  shared_library.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.S
 )
 enable_language(ASM)
@@ -47,8 +48,20 @@ target_include_directories(crawlerlab_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(crawlerlab_render SYSTEM PRIVATE ${STB_INCLUDE_DIRS} ${IMGUI_INCLUDE_DIRS})
 # libimgui.a provides the font atlas (ImFontAtlas; stb_truetype from libstb); only its core objects are pulled in.
 target_link_directories(crawlerlab_render PUBLIC ${IMGUI_LIBRARY_DIRS})
+# OSMesa and libav are opened at run time, when a command first renders or encodes
+# (shared_library.h): only their headers are needed here, and the file name of OSMesa's
+# library, which its headers do not carry.
+target_include_directories(crawlerlab_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS} ${LIBAV_INCLUDE_DIRS})
+find_library(CRAWLERLAB_OSMESA_LIBRARY NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
+get_filename_component(osmesa_real ${CRAWLERLAB_OSMESA_LIBRARY} REALPATH)
+get_filename_component(osmesa_real ${osmesa_real} NAME)
+string(REGEX MATCH "^libOSMesa\\.so\\.[0-9]+" osmesa_soname ${osmesa_real})
+if(NOT osmesa_soname)
+  set(osmesa_soname libOSMesa.so)
+endif()
+set_source_files_properties(gl_context.cpp PROPERTIES COMPILE_DEFINITIONS "CRAWLERLAB_OSMESA_SONAME=\"${osmesa_soname}\"")
 target_link_libraries(crawlerlab_render
-  PUBLIC crawlerlab_engine crawlerlab_io crawlerlab_glad PkgConfig::OSMESA PkgConfig::LIBAV Threads::Threads
+  PUBLIC crawlerlab_engine crawlerlab_io crawlerlab_glad Threads::Threads ${CMAKE_DL_LIBS}
   PRIVATE ${IMGUI_LIBRARIES})
 
 # The lab's GL pieces (ui/lab): Dear ImGui's OpenGL3 backend compiled against glad (it then

@@ -4,6 +4,8 @@
 
 #include <cctype>
 
+#include "render/shared_library.h"
+
 namespace crawlerlab::render {
 
 void load_gl(GLADloadfunc loader) {
@@ -26,14 +28,29 @@ std::string sanitized_renderer(const std::string& renderer) {
 }
 
 namespace {
-GLADapiproc osmesa_proc(const char* name) { return reinterpret_cast<GLADapiproc>(OSMesaGetProcAddress(name)); }
+
+// OSMesa's four entry points, resolved on the first context (render/shared_library.h).
+struct OsMesa {
+  SharedLibrary lib{CRAWLERLAB_OSMESA_SONAME, "libOSMesa.so"};
+#define CRAWLERLAB_OSMESA_FUNCTION(name) decltype(&::name) name = lib.function<decltype(&::name)>(#name);
+  CRAWLERLAB_OSMESA_FUNCTION(OSMesaCreateContextAttribs)
+  CRAWLERLAB_OSMESA_FUNCTION(OSMesaMakeCurrent)
+  CRAWLERLAB_OSMESA_FUNCTION(OSMesaDestroyContext)
+  CRAWLERLAB_OSMESA_FUNCTION(OSMesaGetProcAddress)
+#undef CRAWLERLAB_OSMESA_FUNCTION
+};
+
+const OsMesa& osmesa() { return loaded_api<OsMesa, GlError>("OSMesa"); }
+
+GLADapiproc osmesa_proc(const char* name) { return reinterpret_cast<GLADapiproc>(osmesa().OSMesaGetProcAddress(name)); }
+
 }  // namespace
 
 GlContext::GlContext() {
   const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
                          OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                          OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
-  ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
+  ctx_ = osmesa().OSMesaCreateContextAttribs(attribs, nullptr);
   if (!ctx_) throw GlError("OSMesa: cannot create a GL 3.3 core-profile context");
   make_current();
   load_gl(osmesa_proc);
@@ -43,11 +60,11 @@ GlContext::GlContext() {
 }
 
 GlContext::~GlContext() {
-  if (ctx_) OSMesaDestroyContext(ctx_);
+  if (ctx_) osmesa().OSMesaDestroyContext(ctx_);
 }
 
 void GlContext::make_current() {
-  if (!OSMesaMakeCurrent(ctx_, dummy_, GL_UNSIGNED_BYTE, 16, 16)) throw GlError("OSMesa: cannot make the context current");
+  if (!osmesa().OSMesaMakeCurrent(ctx_, dummy_, GL_UNSIGNED_BYTE, 16, 16)) throw GlError("OSMesa: cannot make the context current");
 }
 
 }  // namespace crawlerlab::render

@@ -11,15 +11,59 @@ extern "C" {
 #include <stdexcept>
 
 #include "io/atomic_file.h"
+#include "render/shared_library.h"
 #include "render/yuv.h"
 
 namespace crawlerlab::render {
 
 namespace {
 
+// The libav functions this file calls, by library, resolved when the first video is opened
+// (render/shared_library.h); the file names carry the major versions of the headers.
+#define CRAWLERLAB_LIBAV_FUNCTIONS(X) \
+  X(avutil, av_strerror) \
+  X(avutil, av_opt_set) \
+  X(avutil, av_dict_set) \
+  X(avutil, av_dict_free) \
+  X(avutil, av_frame_alloc) \
+  X(avutil, av_frame_free) \
+  X(avutil, av_frame_get_buffer) \
+  X(avutil, av_frame_make_writable) \
+  X(avutil, av_log_set_level) \
+  X(avcodec, avcodec_find_encoder_by_name) \
+  X(avcodec, avcodec_alloc_context3) \
+  X(avcodec, avcodec_free_context) \
+  X(avcodec, avcodec_open2) \
+  X(avcodec, avcodec_parameters_from_context) \
+  X(avcodec, avcodec_send_frame) \
+  X(avcodec, avcodec_receive_packet) \
+  X(avcodec, av_packet_alloc) \
+  X(avcodec, av_packet_free) \
+  X(avcodec, av_packet_rescale_ts) \
+  X(avformat, avformat_alloc_output_context2) \
+  X(avformat, avformat_new_stream) \
+  X(avformat, avformat_free_context) \
+  X(avformat, avio_open) \
+  X(avformat, avio_closep) \
+  X(avformat, avformat_write_header) \
+  X(avformat, av_interleaved_write_frame) \
+  X(avformat, av_write_trailer)
+
+struct LibAv {
+  SharedLibrary avutil{"libavutil.so." AV_STRINGIFY(LIBAVUTIL_VERSION_MAJOR)};
+  SharedLibrary avcodec{"libavcodec.so." AV_STRINGIFY(LIBAVCODEC_VERSION_MAJOR)};
+  SharedLibrary avformat{"libavformat.so." AV_STRINGIFY(LIBAVFORMAT_VERSION_MAJOR)};
+#define CRAWLERLAB_LIBAV_MEMBER(lib, name) decltype(&::name) name = lib.function<decltype(&::name)>(#name);
+  CRAWLERLAB_LIBAV_FUNCTIONS(CRAWLERLAB_LIBAV_MEMBER)
+#undef CRAWLERLAB_LIBAV_MEMBER
+};
+
+const LibAv& libav() { return loaded_api<LibAv>("video"); }
+
 std::string av_message(int err) {
+  const LibAv& av = libav();
   char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(err, buf, sizeof buf);
+  av.av_strerror(err, buf, sizeof buf);
   return buf;
 }
 
@@ -45,11 +89,13 @@ std::string validate(const VideoParams& p) {
 
 std::string resolve_codec(const VideoParams& p) {
   if (!p.codec.empty()) return p.codec;
-  return avcodec_find_encoder_by_name("libx264") ? "libx264" : "mpeg4";
+  const LibAv& av = libav();
+  return av.avcodec_find_encoder_by_name("libx264") ? "libx264" : "mpeg4";
 }
 
 // The libav state, touched by the worker thread only (after construction).
 struct VideoSink::Encoder {
+  const LibAv& av = libav();
   AVFormatContext* fmt = nullptr;
   AVCodecContext* ctx = nullptr;
   AVStream* stream = nullptr;
@@ -59,23 +105,23 @@ struct VideoSink::Encoder {
   bool header_written = false;
 
   ~Encoder() {
-    av_packet_free(&packet);
-    av_frame_free(&frame);
-    avcodec_free_context(&ctx);
+    av.av_packet_free(&packet);
+    av.av_frame_free(&frame);
+    av.avcodec_free_context(&ctx);
     if (fmt) {
-      if (fmt->pb) avio_closep(&fmt->pb);
-      avformat_free_context(fmt);
+      if (fmt->pb) av.avio_closep(&fmt->pb);
+      av.avformat_free_context(fmt);
     }
   }
 
   void open(const std::filesystem::path& file, const VideoParams& p, const std::string& codec_name) {
-    const AVCodec* codec = avcodec_find_encoder_by_name(codec_name.c_str());
+    const AVCodec* codec = av.avcodec_find_encoder_by_name(codec_name.c_str());
     if (!codec) throw std::runtime_error("video: encoder " + codec_name + " not available");
-    check(avformat_alloc_output_context2(&fmt, nullptr, "mp4", file.c_str()), "mp4 muxer");
+    check(av.avformat_alloc_output_context2(&fmt, nullptr, "mp4", file.c_str()), "mp4 muxer");
     // Bit-exact: no library version strings, so the same frames give the same bytes.
     fmt->flags |= AVFMT_FLAG_BITEXACT;
-    stream = avformat_new_stream(fmt, nullptr);
-    ctx = avcodec_alloc_context3(codec);
+    stream = av.avformat_new_stream(fmt, nullptr);
+    ctx = av.avcodec_alloc_context3(codec);
     if (!stream || !ctx) throw std::runtime_error("video: out of memory");
     ctx->width = p.width;
     ctx->height = p.height;
@@ -90,8 +136,8 @@ struct VideoSink::Encoder {
     ctx->colorspace = AVCOL_SPC_BT709;
     ctx->color_range = AVCOL_RANGE_MPEG;
     if (codec_name == "libx264") {
-      av_opt_set(ctx->priv_data, "preset", p.preset.c_str(), 0);
-      av_opt_set(ctx->priv_data, "crf", std::to_string(p.crf).c_str(), 0);
+      av.av_opt_set(ctx->priv_data, "preset", p.preset.c_str(), 0);
+      av.av_opt_set(ctx->priv_data, "crf", std::to_string(p.crf).c_str(), 0);
     } else {
       // mpeg4 has no CRF: map it onto a fixed quantiser of similar quality.
       ctx->flags |= AV_CODEC_FLAG_QSCALE;
@@ -99,57 +145,57 @@ struct VideoSink::Encoder {
       ctx->max_b_frames = 0;
     }
     if (fmt->oformat->flags & AVFMT_GLOBALHEADER) ctx->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-    check(avcodec_open2(ctx, codec, nullptr), "open encoder " + codec_name);
-    check(avcodec_parameters_from_context(stream->codecpar, ctx), "stream parameters");
+    check(av.avcodec_open2(ctx, codec, nullptr), "open encoder " + codec_name);
+    check(av.avcodec_parameters_from_context(stream->codecpar, ctx), "stream parameters");
     stream->time_base = ctx->time_base;
     if (!(fmt->oformat->flags & AVFMT_NOFILE)) {
-      const int err = avio_open(&fmt->pb, file.c_str(), AVIO_FLAG_WRITE);
+      const int err = av.avio_open(&fmt->pb, file.c_str(), AVIO_FLAG_WRITE);
       if (err < 0) throw FileError("cannot write " + file.string() + ": " + av_message(err));
     }
     AVDictionary* opts = nullptr;
-    av_dict_set(&opts, "movflags", "+faststart", 0);
-    const int err = avformat_write_header(fmt, &opts);
-    av_dict_free(&opts);
+    av.av_dict_set(&opts, "movflags", "+faststart", 0);
+    const int err = av.avformat_write_header(fmt, &opts);
+    av.av_dict_free(&opts);
     check(err, "mp4 header");
     header_written = true;
 
-    frame = av_frame_alloc();
-    packet = av_packet_alloc();
+    frame = av.av_frame_alloc();
+    packet = av.av_packet_alloc();
     if (!frame || !packet) throw std::runtime_error("video: out of memory");
     frame->format = ctx->pix_fmt;
     frame->width = p.width;
     frame->height = p.height;
-    check(av_frame_get_buffer(frame, 0), "frame buffer");
+    check(av.av_frame_get_buffer(frame, 0), "frame buffer");
   }
 
   void drain() {
     for (;;) {
-      const int err = avcodec_receive_packet(ctx, packet);
+      const int err = av.avcodec_receive_packet(ctx, packet);
       if (err == AVERROR(EAGAIN) || err == AVERROR_EOF) return;
       check(err, "encode");
       // Every frame lasts one tick; without a duration the mp4 edit list drops the last frame.
       if (packet->duration == 0) packet->duration = 1;
-      av_packet_rescale_ts(packet, ctx->time_base, stream->time_base);
+      av.av_packet_rescale_ts(packet, ctx->time_base, stream->time_base);
       packet->stream_index = stream->index;
-      check(av_interleaved_write_frame(fmt, packet), "write packet");
+      check(av.av_interleaved_write_frame(fmt, packet), "write packet");
     }
   }
 
   void encode(const Image& img) {
-    check(av_frame_make_writable(frame), "frame");
+    check(av.av_frame_make_writable(frame), "frame");
     // Limited-range BT.709, as the stream is tagged; GL's bottom-up rows are read in reverse.
     rgba_to_yuv420p(img, {frame->data[0], frame->data[1], frame->data[2], frame->linesize[0], frame->linesize[1],
                           frame->linesize[2]});
     frame->pts = next_pts++;
-    check(avcodec_send_frame(ctx, frame), "encode");
+    check(av.avcodec_send_frame(ctx, frame), "encode");
     drain();
   }
 
   void close() {
-    check(avcodec_send_frame(ctx, nullptr), "flush");
+    check(av.avcodec_send_frame(ctx, nullptr), "flush");
     drain();
-    check(av_write_trailer(fmt), "mp4 trailer");
-    check(avio_closep(&fmt->pb), "close file");
+    check(av.av_write_trailer(fmt), "mp4 trailer");
+    check(av.avio_closep(&fmt->pb), "close file");
   }
 };
 
@@ -158,7 +204,7 @@ VideoSink::VideoSink(std::filesystem::path path, VideoParams params)
   if (auto err = validate(params_); !err.empty()) throw std::invalid_argument(err);
   // libav logs every encoder's settings at info level; the process-wide level keeps stderr for
   // progress and errors.
-  av_log_set_level(AV_LOG_ERROR);
+  libav().av_log_set_level(AV_LOG_ERROR);
   codec_ = resolve_codec(params_);
   file_ = std::make_unique<AtomicFile>(path_, false);
   enc_ = std::make_unique<Encoder>();

@@ -48,6 +48,24 @@ TEST(VideoCommand, WritesADecodableMp4AndIsDeterministic) {
   EXPECT_EQ(read_file(a), read_file(b)) << "the same command gave different bytes";
 }
 
+// OSMesa (with LLVM) and libav are opened when a command first renders or encodes, so the
+// commands that do neither start without them (the loader reports what it maps: LD_DEBUG).
+TEST(StartUp, OnlyCommandsThatRenderLoadOsMesaAndLibav) {
+  auto loads = [](const std::string& err, const char* lib) {
+    return err.find(std::string("file=") + lib) != std::string::npos;
+  };
+  std::string err;
+  ASSERT_EQ(run("simulate --suckers 5 --steps 100", &err, "LD_DEBUG=files"), 0) << err;
+  EXPECT_FALSE(loads(err, "libOSMesa")) << "simulate loaded OSMesa";
+  EXPECT_FALSE(loads(err, "libavcodec")) << "simulate loaded libav";
+  EXPECT_FALSE(loads(err, "libLLVM")) << "simulate loaded LLVM";
+  const fs::path out = out_dir() / "start_up.mp4";
+  ASSERT_EQ(run("video --policy pulse --seconds 0.2 --fps 10 --size 64x48 --out " + out.string(), &err, "LD_DEBUG=files"), 0);
+  EXPECT_TRUE(loads(err, "libOSMesa")) << "the loader's report names no OSMesa: the check above proves nothing";
+  EXPECT_TRUE(loads(err, "libavcodec"));
+  EXPECT_TRUE(probe_video(out).ok);
+}
+
 TEST(VideoCommand, BadInputExitsWithTwoAndNoFile) {
   const fs::path out = out_dir() / "bad.mp4";
   fs::remove(out);
