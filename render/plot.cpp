@@ -130,6 +130,53 @@ PlotFrame draw_axes(Draw2D& d, const Rect& b, const std::string& title, const st
   return f;
 }
 
+// How many of the plot's drawn points fall inside `box`: markers, and lines, bars and bands
+// sampled every 4 pixels along their length.
+int points_hidden(const LinePlot& plot, const PlotFrame& f, const Rect& box) {
+  int hidden = 0;
+  auto point = [&](float x, float y) {
+    hidden += x >= box.x && x <= box.right() && y >= box.y && y <= box.bottom();
+  };
+  auto segment = [&](double x0, double y0, double x1, double y1) {
+    if (!std::isfinite(y0) || !std::isfinite(y1)) return;
+    const float px0 = f.px(x0), py0 = f.py(y0), px1 = f.px(x1), py1 = f.py(y1);
+    const int steps = std::clamp(static_cast<int>(std::hypot(px1 - px0, py1 - py0) / 4), 1, 10000);
+    for (int k = 0; k <= steps; ++k) point(px0 + (px1 - px0) * k / steps, py0 + (py1 - py0) * k / steps);
+  };
+  for (const auto& b : plot.bands)
+    for (size_t i = 1; i < std::min({b.x.size(), b.lo.size(), b.hi.size()}); ++i) {
+      segment(b.x[i - 1], b.lo[i - 1], b.x[i], b.lo[i]);
+      segment(b.x[i - 1], b.hi[i - 1], b.x[i], b.hi[i]);
+    }
+  for (const auto& s : plot.series) {
+    const size_t n = std::min(s.x.size(), s.y.size());
+    for (size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(s.y[i])) continue;
+      if (s.style == SeriesStyle::bars) segment(s.x[i], std::clamp(0.0, f.y_min, f.y_max), s.x[i], s.y[i]);
+      else point(f.px(s.x[i]), f.py(s.y[i]));
+      const bool lines = s.style != SeriesStyle::bars && s.style != SeriesStyle::markers &&
+                         s.style != SeriesStyle::faint_markers;
+      if (lines && i > 0) segment(s.x[i - 1], s.y[i - 1], s.x[i], s.y[i]);
+    }
+  }
+  return hidden;
+}
+
+// The legend's box (w x h): in the corner of the plotting area where it hides the fewest drawn
+// points, top right when several hide equally few.
+Rect legend_box(const LinePlot& plot, const PlotFrame& f, float w, float h) {
+  const float left = f.area.x + 8, right = f.area.right() - w - 8, top = f.area.y + 8, bottom = f.area.bottom() - h - 8;
+  const Rect corners[] = {{right, top, w, h}, {left, top, w, h}, {right, bottom, w, h}, {left, bottom, w, h}};
+  Rect best = corners[0];
+  int fewest = points_hidden(plot, f, best);
+  for (const Rect& c : corners) {
+    if (fewest == 0) break;
+    const int hidden = points_hidden(plot, f, c);
+    if (hidden < fewest) fewest = hidden, best = c;
+  }
+  return best;
+}
+
 }  // namespace
 
 PlotFrame draw_line_plot(Draw2D& d, const Rect& bounds, const LinePlot& plot, const Palette& pal) {
@@ -153,7 +200,7 @@ PlotFrame draw_line_plot(Draw2D& d, const Rect& bounds, const LinePlot& plot, co
   if (bars) yr.add(0.0);
   xr.pad();
   yr.pad();
-  const PlotFrame f = draw_axes(d, bounds, plot.title, plot.x_label, plot.y_label, plot.x_min.value_or(xr.lo),
+  PlotFrame f = draw_axes(d, bounds, plot.title, plot.x_label, plot.y_label, plot.x_min.value_or(xr.lo),
                                 plot.x_max.value_or(xr.hi), plot.y_min.value_or(yr.lo), plot.y_max.value_or(yr.hi), pal);
   d.set_clip(f.area);
   for (const auto& b : plot.bands) {
@@ -218,7 +265,8 @@ PlotFrame draw_line_plot(Draw2D& d, const Rect& bounds, const LinePlot& plot, co
       }
     if (entries > 0) {
       const float lh = d.line_height(kTickSize) + 4;
-      const Rect box{f.area.right() - w - 52, f.area.y + 8, w + 44, lh * entries + 8};
+      const Rect box = legend_box(plot, f, w + 44, lh * entries + 8);
+      f.legend = box;
       d.rect(box, pal.background.with_alpha(230));
       d.rect_outline(box, 1, pal.grid);
       float y = box.y + 4 + lh / 2;

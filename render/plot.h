@@ -60,6 +60,7 @@ std::string tick_label(double value, double step);
 struct PlotFrame {
   Rect area;                          // the plotting area inside the axes
   double x_min = 0, x_max = 1, y_min = 0, y_max = 1;
+  Rect legend;                        // where the legend was drawn (zero size: no legend)
   // Pixel x of data x.
   float px(double x) const { return area.x + static_cast<float>((x - x_min) / (x_max - x_min)) * area.w; }
   // Pixel y of data y (y grows upwards in data, downwards in pixels).

@@ -56,6 +56,38 @@ TEST(LinePlot, MarkersLandWhereTheFrameMapsTheData) {
   write_png(test::output_dir() / "plot_line.png", img);
 }
 
+// The legend takes the corner where it hides the fewest points: top right when that corner is
+// empty, elsewhere when the data fill it, and then over none of the markers.
+TEST(LinePlot, TheLegendMovesOffTheDataItWouldHide) {
+  auto& g = test::gl();
+  auto legend_of = [&](const Series& s, PlotFrame* frame) {
+    LinePlot plot;
+    plot.series.push_back(s);
+    RenderTarget rt(600, 400);
+    rt.bind();
+    g.draw.begin(600, 400, Palette{}.background);
+    *frame = draw_line_plot(g.draw, {0, 0, 600, 400}, plot);
+    g.draw.end();
+    return frame->legend;
+  };
+  auto inside = [](const Rect& r, float x, float y) { return x >= r.x && x <= r.right() && y >= r.y && y <= r.bottom(); };
+  Series low;
+  low.label = "rising late";
+  low.style = SeriesStyle::markers;
+  for (int i = 0; i <= 20; ++i) low.x.push_back(i), low.y.push_back(i < 15 ? 0.0 : 1.0);
+  PlotFrame f;
+  const Rect free_corner = legend_of(low, &f);  // the top right holds the late points
+  EXPECT_GT(free_corner.w, 0);
+  EXPECT_LT(free_corner.x, f.area.x + f.area.w / 2) << "the legend stayed over the points at the top right";
+  for (size_t i = 0; i < low.x.size(); ++i)
+    EXPECT_FALSE(inside(free_corner, f.px(low.x[i]), f.py(low.y[i]))) << "point " << i << " is under the legend";
+  Series falling = low;
+  for (auto& y : falling.y) y = 1.0 - y;  // now the top right is empty
+  const Rect top_right = legend_of(falling, &f);
+  EXPECT_GT(top_right.x, f.area.x + f.area.w / 2);
+  EXPECT_LT(top_right.y, f.area.y + f.area.h / 2);
+}
+
 TEST(HeatMap, CellsTakeTheirValueColour) {
   auto& g = test::gl();
   HeatMap m;
