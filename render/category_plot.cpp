@@ -14,17 +14,18 @@ LinePlot category_bars(const std::string& title, const std::string& y_label, con
   p.x_min = -0.6;
   p.x_max = n - 0.4;
   p.y_min = 0;
-  // Headroom above the tallest bar for the legend in the top-right corner (a line per entry).
+  p.x_categories = categories;
+  // Headroom above the tallest bar for a legend of the groups (a line per group).
   double top = 0;
   for (const auto& g : groups)
     for (double v : g.values) top = std::max(top, v);
-  const double entries = static_cast<double>(groups.size() == 1 ? categories.size() : groups.size());
+  const double entries = groups.size() == 1 ? 0.0 : static_cast<double>(groups.size());
   if (top > 0) p.y_max = top * (1.1 + 0.07 * entries);
   if (groups.size() == 1) {
     // Plot bars are 0.8 * (x range / 20) wide for a one-point series; that is narrow but legible.
-    p.x_label = "";
+    // The axis names each bar: no legend.
     for (size_t c = 0; c < categories.size(); ++c)
-      p.series.push_back({categories[c], {static_cast<double>(c)}, {groups[0].values[c]}, {}, series_color(static_cast<int>(c)),
+      p.series.push_back({"", {static_cast<double>(c)}, {groups[0].values[c]}, {}, series_color(static_cast<int>(c)),
                           SeriesStyle::bars});
     return p;
   }
@@ -39,9 +40,6 @@ LinePlot category_bars(const std::string& title, const std::string& y_label, con
                           {},
                           series_color(static_cast<int>(g)),
                           SeriesStyle::bars});
-  std::string names;
-  for (size_t c = 0; c < categories.size(); ++c) names += (c ? ", " : "") + std::to_string(c) + " = " + categories[c];
-  p.x_label = names;
   return p;
 }
 
@@ -52,7 +50,7 @@ LinePlot category_strips(const std::string& title, const std::string& y_label, c
   p.y_label = y_label;
   p.x_min = -0.6;
   p.x_max = static_cast<double>(categories.size()) - 0.4;
-  std::string names;
+  p.x_categories = categories;
   for (size_t c = 0; c < categories.size(); ++c) {
     const double x = static_cast<double>(c);
     const Color color = series_color(static_cast<int>(c));
@@ -62,10 +60,8 @@ LinePlot category_strips(const std::string& title, const std::string& y_label, c
     const double n = static_cast<double>(s.values.size());
     for (size_t k = 0; k < s.values.size(); ++k) dots.x.push_back(x + 0.4 * ((static_cast<double>(k) + 0.5) / n - 0.5));
     p.series.push_back(dots);
-    p.series.push_back({categories[c], {x - 0.3, x + 0.3}, {s.median, s.median}, {}, color, SeriesStyle::lines});
-    names += (c ? ", " : "") + std::to_string(c) + " = " + categories[c];
+    p.series.push_back({"", {x - 0.3, x + 0.3}, {s.median, s.median}, {}, color, SeriesStyle::lines});
   }
-  p.x_label = names;
   return p;
 }
 

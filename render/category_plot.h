@@ -1,6 +1,5 @@
-// Bar charts over named categories (e.g. one bar per learning architecture, paper Figs. 4b, 4d
-// and 5a) on top of render/plot.h: each category is its own coloured series, so the legend
-// names the bars.
+// Bar charts and strip plots over named categories (e.g. one bar per learning architecture,
+// paper Figs. 4b, 4d and 5a) on top of render/plot.h: the x axis names the categories.
 #pragma once
 
 #include <string>
@@ -18,7 +17,7 @@ struct BarGroup {
 
 // A plot with `categories` along x (at 0, 1, ...), one bar per group side by side in each
 // category (bars 4% of the x range wide: up to about 5 categories of 2 groups). With one
-// group, each category gets its own colour and legend entry instead.
+// group, each category gets its own colour instead, and no legend.
 LinePlot category_bars(const std::string& title, const std::string& y_label, const std::vector<std::string>& categories,
                        const std::vector<BarGroup>& groups);
 
@@ -29,8 +28,8 @@ struct Strip {
 };
 
 // A plot with `categories` along x (at 0, 1, ...), each its own colour: a translucent box from
-// q1 to q3, a line at the median (in the legend) and each value as a translucent dot, spread sideways
-// so equal values stay visible.
+// q1 to q3, a line at the median and each value as a translucent dot, spread sideways so equal
+// values stay visible.
 LinePlot category_strips(const std::string& title, const std::string& y_label, const std::vector<std::string>& categories,
                          const std::vector<Strip>& strips);
 

@@ -201,7 +201,13 @@ PlotFrame draw_line_plot(Draw2D& d, const Rect& bounds, const LinePlot& plot, co
   xr.pad();
   yr.pad();
   PlotFrame f = draw_axes(d, bounds, plot.title, plot.x_label, plot.y_label, plot.x_min.value_or(xr.lo),
-                                plot.x_max.value_or(xr.hi), plot.y_min.value_or(yr.lo), plot.y_max.value_or(yr.hi), pal);
+                          plot.x_max.value_or(xr.hi), plot.y_min.value_or(yr.lo), plot.y_max.value_or(yr.hi), pal, 20,
+                          plot.x_categories.empty() ? nullptr : &plot.x_categories);
+  for (size_t c = 0; c < plot.x_categories.size(); ++c) {
+    const float x = std::round(f.px(static_cast<double>(c)));
+    d.line(x, f.area.bottom(), x, f.area.bottom() + 5, 1, pal.text);
+    d.text(x, f.area.bottom() + 7, plot.x_categories[c], kTickSize, pal.text, Align::center);
+  }
   d.set_clip(f.area);
   for (const auto& b : plot.bands) {
     const size_t m = std::min({b.x.size(), b.lo.size(), b.hi.size()});

@@ -38,6 +38,7 @@ struct LinePlot {
   std::vector<Band> bands;
   std::optional<double> x_min, x_max, y_min, y_max;  // unset: from the data, padded
   bool legend = true;
+  std::vector<std::string> x_categories;  // names under x = 0, 1, ... instead of numeric x ticks
 };
 
 // A matrix of values shown as coloured cells (rows top to bottom), with a colour bar.

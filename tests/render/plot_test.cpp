@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 
+#include "render/category_plot.h"
 #include "render/png_sink.h"
 #include "render/render_target.h"
 #include "render_fixture.h"
@@ -86,6 +87,46 @@ TEST(LinePlot, TheLegendMovesOffTheDataItWouldHide) {
   const Rect top_right = legend_of(falling, &f);
   EXPECT_GT(top_right.x, f.area.x + f.area.w / 2);
   EXPECT_LT(top_right.y, f.area.y + f.area.h / 2);
+}
+
+// Category plots name their categories on the x axis (no numbered ticks and key in the label);
+// a legend is left only where groups need naming.
+TEST(CategoryPlots, TheAxisNamesTheCategories) {
+  const std::vector<std::string> names = {"hive", "distributed", "central"};
+  const LinePlot single = category_bars("t", "v", names, {{"", {0.5, 0.9, 0.8}}});
+  EXPECT_EQ(single.x_categories, names);
+  EXPECT_TRUE(single.x_label.empty());
+  for (const auto& s : single.series) EXPECT_TRUE(s.label.empty()) << "a legend repeats the axis";
+  const LinePlot grouped = category_bars("t", "v", names, {{"first", {1, 2, 3}}, {"second", {2, 3, 4}}});
+  EXPECT_EQ(grouped.x_categories, names);
+  std::vector<std::string> legend;
+  for (const auto& s : grouped.series)
+    if (!s.label.empty()) legend.push_back(s.label);
+  EXPECT_EQ(legend, (std::vector<std::string>{"first", "second"}));
+  const LinePlot strips = category_strips("t", "v", names, {{{1, 2}, 1.5, 1, 2}, {{2, 3}, 2.5, 2, 3}, {{3}, 3, 3, 3}});
+  EXPECT_EQ(strips.x_categories, names);
+  for (const auto& s : strips.series) EXPECT_TRUE(s.label.empty());
+
+  auto& g = test::gl();
+  RenderTarget rt(600, 400);
+  rt.bind();
+  g.draw.begin(600, 400, Palette{}.background);
+  const PlotFrame f = draw_line_plot(g.draw, {0, 0, 600, 400}, single);
+  g.draw.end();
+  EXPECT_EQ(f.legend.w, 0) << "a legend was drawn with nothing to name";
+  // Each name sits centred under its category: the columns of text pixels (darker than the
+  // background) below x = c span about the name's width, far more than a tick's digit.
+  const Image img = rt.read_top_down();
+  for (size_t c = 0; c < names.size(); ++c) {
+    const int x = static_cast<int>(std::round(f.px(static_cast<double>(c))));
+    int left = 1 << 20, right = -1;
+    for (int y = static_cast<int>(f.area.bottom()) + 8; y < static_cast<int>(f.area.bottom()) + 24; ++y)
+      for (int dx = -60; dx <= 60; ++dx)
+        if ((pixel(img, x + dx, y) >> 24) < 160) left = std::min(left, dx), right = std::max(right, dx);
+    const float width = g.draw.text_width(names[c], 14);  // plot.cpp's tick size
+    EXPECT_GT(right - left, width * 0.7) << "no name under category " << c;
+    EXPECT_LT(std::abs((left + right) / 2.0), 6) << "the name of category " << c << " is not centred";
+  }
 }
 
 TEST(HeatMap, CellsTakeTheirValueColour) {

@@ -67,8 +67,7 @@ std::string fig4_over_seeds(const ReproduceOptions& o, RenderSession& gl, const 
     head.push_back(strip_of(a.head_drop));
   }
   auto strips = [&](const std::string& title, const std::string& y, const std::vector<render::Strip>& s) {
-    render::LinePlot p = render::category_strips(title, y, labels, s);
-    p.x_max = static_cast<double>(labels.size()) + 0.9;  // room for the legend
+    const render::LinePlot p = render::category_strips(title, y, labels, s);
     return render::render_line_plot(gl.draw, p, 1000, 560);
   };
   render::write_png(dir / "fig4b_one_failure_seeds.png",

@@ -57,7 +57,6 @@ std::string fig5_over_seeds(const ReproduceOptions& o, RenderSession& gl, const 
     std::vector<render::Strip> s;
     for (const auto& x : v) s.push_back(strip_of(x));
     render::LinePlot p = render::category_strips(title, y, labels, s);
-    p.x_max = static_cast<double>(labels.size()) + 0.9;  // room for the legend
     p.y_min = 0;
     return render::render_line_plot(gl.draw, p, 1000, 560);
   };
