@@ -130,6 +130,11 @@ PlotFrame draw_axes(Draw2D& d, const Rect& b, const std::string& title, const st
   return f;
 }
 
+bool dashed_style(SeriesStyle s) { return s == SeriesStyle::dashed || s == SeriesStyle::dashed_markers; }
+bool marker_style(SeriesStyle s) {
+  return s == SeriesStyle::lines_markers || s == SeriesStyle::markers || s == SeriesStyle::dashed_markers;
+}
+
 // How many of the plot's drawn points fall inside `box`: markers, and lines, bars and bands
 // sampled every 4 pixels along their length.
 int points_hidden(const LinePlot& plot, const PlotFrame& f, const Rect& box) {
@@ -242,7 +247,7 @@ PlotFrame draw_line_plot(Draw2D& d, const Rect& bounds, const LinePlot& plot, co
     if (s.style != SeriesStyle::markers)
       for (size_t i = 1; i < n; ++i) {
         if (!std::isfinite(s.y[i - 1]) || !std::isfinite(s.y[i])) continue;
-        if (s.style == SeriesStyle::dashed)
+        if (dashed_style(s.style))
           dashed_line(d, f.px(s.x[i - 1]), f.py(s.y[i - 1]), f.px(s.x[i]), f.py(s.y[i]), 2, s.color);
         else
           d.line(f.px(s.x[i - 1]), f.py(s.y[i - 1]), f.px(s.x[i]), f.py(s.y[i]), 2, s.color);
@@ -254,7 +259,7 @@ PlotFrame draw_line_plot(Draw2D& d, const Rect& bounds, const LinePlot& plot, co
       d.line(x - 4, lo, x + 4, lo, 1.5f, s.color);
       d.line(x - 4, hi, x + 4, hi, 1.5f, s.color);
     }
-    if (s.style == SeriesStyle::lines_markers || s.style == SeriesStyle::markers)
+    if (marker_style(s.style))
       for (size_t i = 0; i < n; ++i)
         if (std::isfinite(s.y[i])) d.disc(f.px(s.x[i]), f.py(s.y[i]), 4.5f, s.color);
   }
@@ -281,9 +286,9 @@ PlotFrame draw_line_plot(Draw2D& d, const Rect& bounds, const LinePlot& plot, co
         const float x = box.x + 8;
         if (s.style == SeriesStyle::bars) d.rect({x + 4, y - 5, 14, 10}, s.color.with_alpha(200));
         else if (s.style == SeriesStyle::faint_markers) d.disc(x + 12, y, 3.f, s.color.with_alpha(90));
-        else if (s.style == SeriesStyle::dashed) dashed_line(d, x, y, x + 24, y, 2, s.color);
+        else if (dashed_style(s.style)) dashed_line(d, x, y, x + 24, y, 2, s.color);
         else if (s.style != SeriesStyle::markers) d.line(x, y, x + 24, y, 2, s.color);
-        if (s.style == SeriesStyle::lines_markers || s.style == SeriesStyle::markers) d.disc(x + 12, y, 4.5f, s.color);
+        if (marker_style(s.style)) d.disc(x + 12, y, 4.5f, s.color);
         d.text_centered_y(x + 32, y, s.label, kTickSize, pal.text);
         y += lh;
       }

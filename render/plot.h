@@ -14,8 +14,9 @@
 namespace crawlerlab::render {
 
 // How a series is drawn.
-// faint_markers: small, pale markers (each seed of an ensemble behind its median).
-enum class SeriesStyle { lines_markers, lines, markers, dashed, bars, faint_markers };
+// faint_markers: small, pale markers (each seed of an ensemble behind its median);
+// dashed_markers: a dashed line through markers (a variant beside a solid lines_markers series).
+enum class SeriesStyle { lines_markers, lines, markers, dashed, bars, faint_markers, dashed_markers };
 
 // One data series: y (and optional symmetric error) against x.
 struct Series {

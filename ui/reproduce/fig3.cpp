@@ -146,9 +146,11 @@ void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vect
   b.x_label = a.x_label;
   b.y_label = a.y_label;
   add_references(b, ns, ref);
+  // Same colour for the same K; cc-hive dashed, so the lines and the legend tell them apart.
   for (ArchKind k : {ArchKind::cc, ArchKind::cc_hive})
     for (int c : {2, 3, 4})
-      add_series(b, k, c, render::series_color(c + 1), k == ArchKind::cc ? SeriesStyle::lines_markers : SeriesStyle::markers);
+      add_series(b, k, c, render::series_color(c + 1),
+                 k == ArchKind::cc ? SeriesStyle::lines_markers : SeriesStyle::dashed_markers);
   add_series(b, ArchKind::central, 1, render::rgb(0x000000), SeriesStyle::lines_markers);
   for (LinePlot* p : {&a, &b}) p->x_max = ns.back() + 0.45 * (ns.back() - ns.front());
   render::write_png(dir / "fig3a_distributed.png", render::render_line_plot(gl.draw, a, 1000, 620));
@@ -319,11 +321,11 @@ void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   b.x_label = a.x_label;
   b.y_label = a.y_label;
   add_references(b, ns, ref);
-  // Same colour for the same K; cc-hive as markers only, so the legend tells them apart.
+  // Same colour for the same K; cc-hive dashed, so the lines and the legend tell them apart.
   double shift = -0.3;
   for (ArchKind k : {ArchKind::cc, ArchKind::cc_hive})
     for (int c : {2, 3, 4}) {
-      Series s = series_of(k, c, c + 1, k == ArchKind::cc ? SeriesStyle::lines_markers : SeriesStyle::markers, shift);
+      Series s = series_of(k, c, c + 1, k == ArchKind::cc ? SeriesStyle::lines_markers : SeriesStyle::dashed_markers, shift);
       shift += 0.1;
       if (!s.x.empty()) b.series.push_back(s);
     }
