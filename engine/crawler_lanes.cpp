@@ -8,15 +8,6 @@
 
 #include "engine/crawler.h"
 
-// The step is compiled for AVX-512, AVX2 and the baseline x86-64, and the loader picks the
-// widest the CPU has (GCC's function multiversioning): the default build stays portable. None
-// of them contracts a multiply and an add (-ffp-contract=off), so all give the same bits.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define CRAWLERLAB_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define CRAWLERLAB_LANE_CLONES
-#endif
-
 namespace crawlerlab {
 
 namespace {

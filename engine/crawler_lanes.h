@@ -15,6 +15,16 @@
 #include "engine/crawler.h"
 #include "engine/params.h"
 
+// Loops over lanes are compiled for AVX-512, AVX2 and the baseline x86-64, and the loader picks
+// the widest the CPU has (GCC's function multiversioning): the default build stays portable.
+// None of them contracts a multiply and an add (-ffp-contract=off), so all give the same bits.
+// For the .cpp files that define such loops (this one's step, lane evaluation).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define CRAWLERLAB_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define CRAWLERLAB_LANE_CLONES
+#endif
+
 namespace crawlerlab {
 
 class CrawlerLanes {

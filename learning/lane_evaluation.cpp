@@ -13,16 +13,9 @@ namespace {
 
 constexpr int L = CrawlerLanes::kLanes;
 
-// Compiled for AVX-512, AVX2 and the baseline, as the lanes' step (engine/crawler_lanes.cpp):
-// its shifts by a per-lane amount are one instruction from AVX2 on.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define CRAWLERLAB_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define CRAWLERLAB_LANE_CLONES
-#endif
-
 // Sucker agents in lanes, as sucker_states(): tail, inner (left << 1 | right), head; each
-// sucker's action is the bit of its table row in rows[i * L + l].
+// sucker's action is the bit of its table row in rows[i * L + l]. (Cloned like the lanes' step:
+// its shifts by a per-lane amount are one instruction from AVX2 on.)
 CRAWLERLAB_LANE_CLONES void act_sucker_agents(const std::int64_t* __restrict rows, std::int64_t tail_row,
                                               std::int64_t head_row, int ns, const std::int64_t* __restrict bits,
                                               std::int64_t* __restrict adhesion) {
