@@ -32,12 +32,10 @@ namespace {
 // OSMesa's four entry points, resolved on the first context (render/shared_library.h).
 struct OsMesa {
   SharedLibrary lib{CRAWLERLAB_OSMESA_SONAME, "libOSMesa.so"};
-#define CRAWLERLAB_OSMESA_FUNCTION(name) decltype(&::name) name = lib.function<decltype(&::name)>(#name);
-  CRAWLERLAB_OSMESA_FUNCTION(OSMesaCreateContextAttribs)
-  CRAWLERLAB_OSMESA_FUNCTION(OSMesaMakeCurrent)
-  CRAWLERLAB_OSMESA_FUNCTION(OSMesaDestroyContext)
-  CRAWLERLAB_OSMESA_FUNCTION(OSMesaGetProcAddress)
-#undef CRAWLERLAB_OSMESA_FUNCTION
+  CRAWLERLAB_LIBRARY_FUNCTION(lib, OSMesaCreateContextAttribs)
+  CRAWLERLAB_LIBRARY_FUNCTION(lib, OSMesaMakeCurrent)
+  CRAWLERLAB_LIBRARY_FUNCTION(lib, OSMesaDestroyContext)
+  CRAWLERLAB_LIBRARY_FUNCTION(lib, OSMesaGetProcAddress)
 };
 
 const OsMesa& osmesa() { return loaded_api<OsMesa, GlError>("OSMesa"); }

@@ -36,6 +36,10 @@ class SharedLibrary {
   std::string name_;
 };
 
+// In an Api struct: the member `name`, the function `name` of its SharedLibrary member `lib`,
+// typed by the library's own declaration of it.
+#define CRAWLERLAB_LIBRARY_FUNCTION(lib, name) decltype(&::name) name = lib.function<decltype(&::name)>(#name);
+
 // Returns the one Api (a struct of SharedLibrary members and the functions resolved from them),
 // built on its first use; when that fails it throws Error with `what` and the reason, and the
 // next call tries again.

@@ -20,42 +20,37 @@ namespace {
 
 // The libav functions this file calls, by library, resolved when the first video is opened
 // (render/shared_library.h); the file names carry the major versions of the headers.
-#define CRAWLERLAB_LIBAV_FUNCTIONS(X) \
-  X(avutil, av_strerror) \
-  X(avutil, av_opt_set) \
-  X(avutil, av_dict_set) \
-  X(avutil, av_dict_free) \
-  X(avutil, av_frame_alloc) \
-  X(avutil, av_frame_free) \
-  X(avutil, av_frame_get_buffer) \
-  X(avutil, av_frame_make_writable) \
-  X(avutil, av_log_set_level) \
-  X(avcodec, avcodec_find_encoder_by_name) \
-  X(avcodec, avcodec_alloc_context3) \
-  X(avcodec, avcodec_free_context) \
-  X(avcodec, avcodec_open2) \
-  X(avcodec, avcodec_parameters_from_context) \
-  X(avcodec, avcodec_send_frame) \
-  X(avcodec, avcodec_receive_packet) \
-  X(avcodec, av_packet_alloc) \
-  X(avcodec, av_packet_free) \
-  X(avcodec, av_packet_rescale_ts) \
-  X(avformat, avformat_alloc_output_context2) \
-  X(avformat, avformat_new_stream) \
-  X(avformat, avformat_free_context) \
-  X(avformat, avio_open) \
-  X(avformat, avio_closep) \
-  X(avformat, avformat_write_header) \
-  X(avformat, av_interleaved_write_frame) \
-  X(avformat, av_write_trailer)
-
 struct LibAv {
   SharedLibrary avutil{"libavutil.so." AV_STRINGIFY(LIBAVUTIL_VERSION_MAJOR)};
   SharedLibrary avcodec{"libavcodec.so." AV_STRINGIFY(LIBAVCODEC_VERSION_MAJOR)};
   SharedLibrary avformat{"libavformat.so." AV_STRINGIFY(LIBAVFORMAT_VERSION_MAJOR)};
-#define CRAWLERLAB_LIBAV_MEMBER(lib, name) decltype(&::name) name = lib.function<decltype(&::name)>(#name);
-  CRAWLERLAB_LIBAV_FUNCTIONS(CRAWLERLAB_LIBAV_MEMBER)
-#undef CRAWLERLAB_LIBAV_MEMBER
+  CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_strerror)
+  CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_opt_set)
+  CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_dict_set)
+  CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_dict_free)
+  CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_frame_alloc)
+  CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_frame_free)
+  CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_frame_get_buffer)
+  CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_frame_make_writable)
+  CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_log_set_level)
+  CRAWLERLAB_LIBRARY_FUNCTION(avcodec, avcodec_find_encoder_by_name)
+  CRAWLERLAB_LIBRARY_FUNCTION(avcodec, avcodec_alloc_context3)
+  CRAWLERLAB_LIBRARY_FUNCTION(avcodec, avcodec_free_context)
+  CRAWLERLAB_LIBRARY_FUNCTION(avcodec, avcodec_open2)
+  CRAWLERLAB_LIBRARY_FUNCTION(avcodec, avcodec_parameters_from_context)
+  CRAWLERLAB_LIBRARY_FUNCTION(avcodec, avcodec_send_frame)
+  CRAWLERLAB_LIBRARY_FUNCTION(avcodec, avcodec_receive_packet)
+  CRAWLERLAB_LIBRARY_FUNCTION(avcodec, av_packet_alloc)
+  CRAWLERLAB_LIBRARY_FUNCTION(avcodec, av_packet_free)
+  CRAWLERLAB_LIBRARY_FUNCTION(avcodec, av_packet_rescale_ts)
+  CRAWLERLAB_LIBRARY_FUNCTION(avformat, avformat_alloc_output_context2)
+  CRAWLERLAB_LIBRARY_FUNCTION(avformat, avformat_new_stream)
+  CRAWLERLAB_LIBRARY_FUNCTION(avformat, avformat_free_context)
+  CRAWLERLAB_LIBRARY_FUNCTION(avformat, avio_open)
+  CRAWLERLAB_LIBRARY_FUNCTION(avformat, avio_closep)
+  CRAWLERLAB_LIBRARY_FUNCTION(avformat, avformat_write_header)
+  CRAWLERLAB_LIBRARY_FUNCTION(avformat, av_interleaved_write_frame)
+  CRAWLERLAB_LIBRARY_FUNCTION(avformat, av_write_trailer)
 };
 
 const LibAv& libav() { return loaded_api<LibAv>("video"); }
