@@ -16,7 +16,8 @@ SharedLibrary::SharedLibrary(std::initializer_list<const char*> names) {
     }
     tried += (tried.empty() ? "" : ", ") + std::string(n);
     const char* err = ::dlerror();
-    reason = err ? err : "unknown reason";
+    // The first name's reason: the later ones are fallbacks, and their "not found" says less.
+    if (reason.empty()) reason = err ? err : "unknown reason";
   }
   throw std::runtime_error("cannot load " + tried + ": " + reason);
 }
