@@ -73,71 +73,133 @@ struct LaneStep {
 };
 
 // The vectors never cross a call that is not inlined, so the warning that their ABI differs
-// between the clones' targets does not apply.
+// between the targets does not apply.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
-// Eight lanes as one value (GCC's vector extensions: one AVX-512 register, two AVX2 or four
-// SSE2 ones), loaded and stored through memcpy because the rows need not be 64-byte aligned.
-typedef double Vd __attribute__((vector_size(8 * L)));
-typedef std::int64_t Vl __attribute__((vector_size(8 * L)));
+// The lanes as L / W chunks of W doubles, each chunk one native register: W = 8 for AVX-512, 4
+// for AVX2, 2 for SSE2. (One eight-lane GCC vector on AVX2 was lowered through the stack, lane
+// by lane where it indexed: no faster than the scalar step on Zen 3.) Rows are loaded and
+// stored through memcpy because they need not be aligned.
+template <int W>
+struct Lanes {
+  typedef double Vd __attribute__((vector_size(8 * W)));
+  typedef std::int64_t Vl __attribute__((vector_size(8 * W)));
+  static constexpr int C = L / W;
 
-// Inline into each clone, so that the vectors stay in registers of its width.
-[[gnu::always_inline]] inline Vd load(const double* p) {
-  Vd v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-[[gnu::always_inline]] inline void store(double* p, Vd v) { std::memcpy(p, &v, sizeof v); }
-[[gnu::always_inline]] inline Vd splat(double d) { return Vd{} + d; }
-// 0/1 words to all-zero/all-one lanes, and back.
-[[gnu::always_inline]] inline Vl mask_of(const std::int64_t* p) {
-  Vl v;
-  std::memcpy(&v, p, sizeof v);
-  return v != 0;
-}
-[[gnu::always_inline]] inline void store_bits(std::int64_t* p, Vl mask) {
-  const Vl b = mask & 1;
-  std::memcpy(p, &b, sizeof b);
-}
+  [[gnu::always_inline]] static Vd load(const double* p) {
+    Vd v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
+  [[gnu::always_inline]] static void store(double* p, Vd v) { std::memcpy(p, &v, sizeof v); }
+  [[gnu::always_inline]] static Vd splat(double d) { return Vd{} + d; }
+  // 0/1 words to all-zero/all-one lanes, and back.
+  [[gnu::always_inline]] static Vl mask_of(const std::int64_t* p) {
+    Vl v;
+    std::memcpy(&v, p, sizeof v);
+    return v != 0;
+  }
+  [[gnu::always_inline]] static void store_bits(std::int64_t* p, Vl mask) {
+    const Vl b = mask & 1;
+    std::memcpy(p, &b, sizeof b);
+  }
 
-CRAWLERLAB_LANE_CLONES void lane_step(const LaneStep& s) {
-  const int ns = s.ns;
-  const double* rest = s.rest;
-  const Vd kappa = splat(s.kappa), dt = splat(s.dt);
-  const Vd m0 = splat(s.mobility[0]), m1 = splat(s.mobility[1]);
-  const Vd d0 = splat(s.decay[0]), d1 = splat(s.decay[1]), g0 = splat(s.gain[0]), g1 = splat(s.gain[1]);
-  Vd t_prev = load(s.e - L) - splat(rest[-1]);
-  Vd sum = splat(0.0), x_left = splat(0.0);
-  for (int i = 0; i < ns; ++i) {
-    const Vd ti = load(s.e + i * L) - splat(rest[i]);
-    const Vl adhere = mask_of(s.adhesion + i * L);
-    Vd xi;
-    if (s.damped) {
-      Vd v = load(s.v + i * L);
-      v = v * (adhere ? d1 : d0) + (adhere ? g1 : g0) * (kappa * (ti - t_prev));
-      store(s.v + i * L, v);
-      xi = load(s.x + i * L) + dt * v;
-    } else {
-      xi = load(s.x + i * L) + (adhere ? m1 : m0) * (kappa * (ti - t_prev));
-    }
-    store(s.x + i * L, xi);
-    sum += xi;
-    t_prev = ti;
-    if (i > 0) {
-      // Spring i - 1: both its ends have moved, and its old extension was read one sucker ago.
-      const Vd el = xi - x_left;
-      store(s.e + (i - 1) * L, el);
-      store_bits(s.bits + (i - 1) * L, (el - splat(rest[i - 1])) >= 0);
-    }
-    x_left = xi;
+  // One step of all lanes; the chunks of a sucker are interleaved, so their chains overlap.
+  [[gnu::always_inline]] static void step(const LaneStep& s) {
+    if (s.damped) pass<true>(s);
+    else pass<false>(s);
   }
-  if (s.periodic) {
-    const Vd el = load(s.x) + splat(s.ring_offset) - load(s.x + (ns - 1) * L);
-    store(s.e + (ns - 1) * L, el);
-    store_bits(s.bits + (ns - 1) * L, (el - splat(rest[ns - 1])) >= 0);
-    store(s.e - L, el);
+
+  // The arrays are locals, not reads of `s`: the stores below (memcpy, which may alias
+  // anything) would otherwise reload every pointer of `s` at every sucker.
+  template <bool kDamped>
+  [[gnu::always_inline]] static void pass(const LaneStep& s) {
+    const int ns = s.ns;
+    const double* __restrict rest = s.rest;
+    const std::int64_t* __restrict adhesion = s.adhesion;
+    double* __restrict x = s.x;
+    double* __restrict vel = s.v;
+    double* __restrict e = s.e;
+    std::int64_t* __restrict bits = s.bits;
+    const Vd kappa = splat(s.kappa), dt = splat(s.dt);
+    const Vd m0 = splat(s.mobility[0]), m1 = splat(s.mobility[1]);
+    const Vd d0 = splat(s.decay[0]), d1 = splat(s.decay[1]), g0 = splat(s.gain[0]), g1 = splat(s.gain[1]);
+    Vd t_prev[C], sum[C], x_left[C];
+    for (int c = 0; c < C; ++c) {
+      t_prev[c] = load(e - L + c * W) - splat(rest[-1]);
+      sum[c] = x_left[c] = splat(0.0);
+    }
+    for (int i = 0; i < ns; ++i) {
+      const Vd rest_i = splat(rest[i]);
+      for (int c = 0; c < C; ++c) {
+        const int o = i * L + c * W;
+        const Vd ti = load(e + o) - rest_i;
+        const Vl adhere = mask_of(adhesion + o);
+        Vd xi;
+        if constexpr (kDamped) {
+          Vd v = load(vel + o);
+          v = v * (adhere ? d1 : d0) + (adhere ? g1 : g0) * (kappa * (ti - t_prev[c]));
+          store(vel + o, v);
+          xi = load(x + o) + dt * v;
+        } else {
+          xi = load(x + o) + (adhere ? m1 : m0) * (kappa * (ti - t_prev[c]));
+        }
+        store(x + o, xi);
+        sum[c] += xi;
+        t_prev[c] = ti;
+        if (i > 0) {
+          // Spring i - 1: both its ends have moved, and its old extension was read one sucker ago.
+          const Vd el = xi - x_left[c];
+          store(e + o - L, el);
+          store_bits(bits + o - L, (el - splat(rest[i - 1])) >= 0);
+        }
+        x_left[c] = xi;
+      }
+    }
+    for (int c = 0; c < C; ++c) {
+      if (s.periodic) {
+        const int last = (ns - 1) * L + c * W;
+        const Vd el = load(x + c * W) + splat(s.ring_offset) - load(x + last);
+        store(e + last, el);
+        store_bits(bits + last, (el - splat(rest[ns - 1])) >= 0);
+        store(e - L + c * W, el);
+      }
+      store(s.sum + c * W, sum[c]);
+    }
   }
-  store(s.sum, sum);
+};
+
+using LaneStepFn = void (*)(const LaneStep&);
+struct LaneWidth {
+  int width;
+  LaneStepFn step;
+};
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+// Each target's own width (target_clones would compile one body, so one width, for every target).
+__attribute__((target("avx512f"))) void lane_step_avx512(const LaneStep& s) { Lanes<8>::step(s); }
+__attribute__((target("avx2"))) void lane_step_avx2(const LaneStep& s) { Lanes<4>::step(s); }
+void lane_step_sse2(const LaneStep& s) { Lanes<2>::step(s); }
+// The widths this CPU runs, widest first.
+std::vector<LaneWidth> runnable_widths() {
+  __builtin_cpu_init();
+  std::vector<LaneWidth> w;
+  if (__builtin_cpu_supports("avx512f")) w.push_back({8, lane_step_avx512});
+  if (__builtin_cpu_supports("avx2")) w.push_back({4, lane_step_avx2});
+  w.push_back({2, lane_step_sse2});
+  return w;
+}
+#else
+void lane_step_portable(const LaneStep& s) { Lanes<2>::step(s); }
+std::vector<LaneWidth> runnable_widths() { return {{2, lane_step_portable}}; }
+#endif
+const std::vector<LaneWidth>& widths() {
+  static const std::vector<LaneWidth> w = runnable_widths();
+  return w;
+}
+// A function's static, so that it is set before any other file's static initialiser steps lanes.
+LaneWidth& chosen() {
+  static LaneWidth w = widths().front();
+  return w;
 }
 
 }  // namespace
@@ -146,13 +208,30 @@ void CrawlerLanes::step(const std::int64_t* adhesion) {
   prev_sum_ = sum_;
   const LaneStep s{p_.suckers, p_.periodic, p_.mass > 0, p_.kappa, p_.dt, ring_offset_, f_.mobility, f_.decay, f_.gain,
                    cpg_.rest_lengths(), adhesion, x_.data(), v_.data(), ext_.data() + L, bits_.data(), sum_.data()};
-  lane_step(s);
+  chosen().step(s);
   t_ += p_.dt;
   ++steps_;
   cpg_.advance(t_);
   bool finite = true;
   for (int l = 0; l < L; ++l) finite = finite && std::isfinite(sum_[l]);
   if (steps_ % kFiniteCheckEvery == 0 || !finite) check_finite();
+}
+
+std::vector<int> CrawlerLanes::simd_widths() {
+  std::vector<int> out;
+  for (const LaneWidth& w : widths()) out.push_back(w.width);
+  return out;
+}
+
+int CrawlerLanes::simd_width() { return chosen().width; }
+
+void CrawlerLanes::use_simd_width(int width) {
+  for (const LaneWidth& w : widths())
+    if (w.width == width) {
+      chosen() = w;
+      return;
+    }
+  throw std::invalid_argument("CrawlerLanes: this CPU does not run " + std::to_string(width) + " doubles a register");
 }
 
 void CrawlerLanes::idle_steps(int n) {

@@ -15,10 +15,10 @@
 #include "engine/crawler.h"
 #include "engine/params.h"
 
-// Loops over lanes are compiled for AVX-512, AVX2 and the baseline x86-64, and the loader picks
-// the widest the CPU has (GCC's function multiversioning): the default build stays portable.
-// None of them contracts a multiply and an add (-ffp-contract=off), so all give the same bits.
-// For the .cpp files that define such loops (this one's step, lane evaluation).
+// Loops over lanes are compiled for AVX-512, AVX2 and the baseline x86-64, and the widest the CPU
+// has is used: the default build stays portable. None of them contracts a multiply and an add
+// (-ffp-contract=off), so all give the same bits. The step picks its own width at load time
+// (simd_widths()); other loops over lanes (lane evaluation) use GCC's function multiversioning.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define CRAWLERLAB_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
@@ -41,6 +41,16 @@ class CrawlerLanes {
   void step(const std::int64_t* adhesion);
   // Advances `n` steps with no sucker adhering (equilibration).
   void idle_steps(int n);
+
+  // The vector widths (doubles a register: 8 AVX-512, 4 AVX2, 2 SSE2) this CPU can step the
+  // lanes with, widest first; step() uses the widest unless told otherwise. Every width gives
+  // the same bits.
+  static std::vector<int> simd_widths();
+  // The width step() uses now.
+  static int simd_width();
+  // Makes step() use `width`, one of simd_widths() (for tests and benchmarks of each width; not
+  // while lanes step on another thread); throws std::invalid_argument for another.
+  static void use_simd_width(int width);
 
   const CrawlerParams& params() const { return p_; }
   int suckers() const { return p_.suckers; }

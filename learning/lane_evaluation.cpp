@@ -19,14 +19,20 @@ constexpr int L = CrawlerLanes::kLanes;
 CRAWLERLAB_LANE_CLONES void act_sucker_agents(const std::int64_t* __restrict rows, std::int64_t tail_row,
                                               std::int64_t head_row, int ns, const std::int64_t* __restrict bits,
                                               std::int64_t* __restrict adhesion) {
-  for (int l = 0; l < L; ++l) adhesion[l] = (rows[l] >> (tail_row + bits[l])) & 1;
+  // Unsigned words: AVX2 shifts 64-bit lanes logically only, so a signed shift costs three
+  // instructions more.
+  using U = std::uint64_t;
+  auto row = [rows](int j) { return static_cast<U>(rows[j]); };
+  auto bit = [bits](int j) { return static_cast<U>(bits[j]); };
+  for (int l = 0; l < L; ++l) adhesion[l] = static_cast<std::int64_t>((row(l) >> (static_cast<U>(tail_row) + bit(l))) & 1);
   for (int i = 1; i < ns - 1; ++i)
     for (int l = 0; l < L; ++l) {
-      const std::int64_t s = (bits[(i - 1) * L + l] << 1) | bits[i * L + l];
-      adhesion[i * L + l] = (rows[i * L + l] >> s) & 1;
+      const U s = (bit((i - 1) * L + l) << 1) | bit(i * L + l);
+      adhesion[i * L + l] = static_cast<std::int64_t>((row(i * L + l) >> s) & 1);
     }
   const int h = ns - 1;
-  for (int l = 0; l < L; ++l) adhesion[h * L + l] = (rows[h * L + l] >> (head_row + bits[(h - 1) * L + l])) & 1;
+  for (int l = 0; l < L; ++l)
+    adhesion[h * L + l] = static_cast<std::int64_t>((row(h * L + l) >> (static_cast<U>(head_row) + bit((h - 1) * L + l))) & 1);
 }
 
 // The greedy actions of up to eight policies, laid out for the lanes. It observes and actuates

@@ -1,6 +1,7 @@
 // CrawlerLanes: every lane is, bit for bit, the Crawler it stands for, in every variant.
 #include <gtest/gtest.h>
 
+#include <string>
 #include <vector>
 
 #include "engine/crawler.h"
@@ -14,7 +15,7 @@ constexpr int L = CrawlerLanes::kLanes;
 
 // Steps eight Crawlers and one CrawlerLanes with the same random adhesion (a different
 // stream per lane) and compares positions, bits, CM and velocity exactly after every step.
-void expect_lanes_match_crawlers(const CrawlerParams& p, int steps) {
+void expect_width_matches_crawlers(const CrawlerParams& p, int steps) {
   std::vector<Crawler> one;
   for (int l = 0; l < L; ++l) one.emplace_back(p);
   CrawlerLanes lanes(p);
@@ -42,6 +43,19 @@ void expect_lanes_match_crawlers(const CrawlerParams& p, int steps) {
   }
   EXPECT_EQ(lanes.time(), one[0].time());
   EXPECT_EQ(lanes.step_count(), one[0].step_count());
+}
+
+// The same with every vector width this CPU runs (each its own code), then the widest again.
+void expect_lanes_match_crawlers(const CrawlerParams& p, int steps) {
+  const std::vector<int> widths = CrawlerLanes::simd_widths();
+  ASSERT_FALSE(widths.empty());
+  EXPECT_EQ(CrawlerLanes::simd_width(), widths.front()) << "the lanes do not step with the widest registers";
+  for (int w : widths) {
+    SCOPED_TRACE("vector width " + std::to_string(w));
+    CrawlerLanes::use_simd_width(w);
+    expect_width_matches_crawlers(p, steps);
+  }
+  CrawlerLanes::use_simd_width(widths.front());
 }
 
 TEST(CrawlerLanes, OverdampedLanesAreTheCrawlers) {
@@ -102,6 +116,13 @@ TEST(CrawlerLanes, InstabilityIsReportedAsByTheCrawler) {
   p.dt = 10;
   CrawlerLanes lanes(p);
   EXPECT_THROW(lanes.idle_steps(2000), NumericalInstability);
+}
+
+TEST(CrawlerLanes, OnlyARunnableWidthCanBeChosen) {
+  const std::vector<int> widths = CrawlerLanes::simd_widths();
+  EXPECT_EQ(widths.back(), 2) << "SSE2, the x86-64 baseline, runs everywhere";
+  EXPECT_THROW(CrawlerLanes::use_simd_width(3), std::invalid_argument);
+  EXPECT_EQ(CrawlerLanes::simd_width(), widths.front());
 }
 
 TEST(CrawlerLanes, BadParametersAreRefused) {
