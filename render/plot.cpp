@@ -286,7 +286,12 @@ PlotFrame draw_line_plot(Draw2D& d, const Rect& bounds, const LinePlot& plot, co
         const float x = box.x + 8;
         if (s.style == SeriesStyle::bars) d.rect({x + 4, y - 5, 14, 10}, s.color.with_alpha(200));
         else if (s.style == SeriesStyle::faint_markers) d.disc(x + 12, y, 3.f, s.color.with_alpha(90));
-        else if (dashed_style(s.style)) dashed_line(d, x, y, x + 24, y, 2, s.color);
+        else if (s.style == SeriesStyle::dashed_markers) {
+          // Two short dashes either side of the marker: the plot's 8 px dashes would put their
+          // only gap under the marker and read as the solid lines_markers swatch.
+          d.line(x, y, x + 4, y, 2, s.color);
+          d.line(x + 20, y, x + 24, y, 2, s.color);
+        } else if (dashed_style(s.style)) dashed_line(d, x, y, x + 24, y, 2, s.color);
         else if (s.style != SeriesStyle::markers) d.line(x, y, x + 24, y, 2, s.color);
         if (marker_style(s.style)) d.disc(x + 12, y, 4.5f, s.color);
         d.text_centered_y(x + 32, y, s.label, kTickSize, pal.text);

@@ -89,6 +89,45 @@ TEST(LinePlot, TheLegendMovesOffTheDataItWouldHide) {
   EXPECT_LT(top_right.y, f.area.y + f.area.h / 2);
 }
 
+// A dashed series through markers shows gaps in its legend swatch, so it can be told from the
+// solid series of the same colour beside it (Fig. 3b's cc and cc-hive).
+TEST(LinePlot, TheLegendTellsDashedMarkersFromSolid) {
+  auto& g = test::gl();
+  LinePlot plot;
+  Series solid;
+  solid.label = "solid";
+  solid.x = {0, 1};
+  solid.y = {0, 0};
+  Series dashed = solid;
+  dashed.label = "dashed";
+  dashed.style = SeriesStyle::dashed_markers;
+  plot.series = {solid, dashed};
+  RenderTarget rt(600, 400);
+  rt.bind();
+  g.draw.begin(600, 400, Palette{}.background);
+  const PlotFrame f = draw_line_plot(g.draw, {0, 0, 600, 400}, plot);
+  g.draw.end();
+  const Image img = rt.read_top_down();
+  ASSERT_GT(f.legend.w, 0);
+  // The swatches' rows: entries are spaced a line and 4 px apart from 4 px below the box's top.
+  const float lh = (f.legend.h - 8) / 2;
+  // Columns of a swatch's half (0: left of the marker, 1: right) where the line leaves a gap.
+  auto gaps = [&](int entry, int half) {
+    const int y = static_cast<int>(std::floor(f.legend.y + 4 + lh / 2 + entry * lh));
+    const int x0 = static_cast<int>(f.legend.x + 8) + 12 * half;
+    int n = 0;
+    for (int x = x0; x < x0 + 12; ++x) {
+      bool inked = false;
+      for (int dy = -2; dy <= 2; ++dy) inked = inked || pixel(img, x, y + dy) == solid.color.packed();
+      n += inked ? 0 : 1;
+    }
+    return n;
+  };
+  EXPECT_EQ(gaps(0, 0) + gaps(0, 1), 0) << "the solid swatch has a gap";
+  EXPECT_GE(gaps(1, 0), 2) << "no gap left of the dashed swatch's marker";
+  EXPECT_GE(gaps(1, 1), 2) << "no gap right of the dashed swatch's marker";
+}
+
 // Category plots name their categories on the x axis (no numbered ticks and key in the label);
 // a legend is left only where groups need naming.
 TEST(CategoryPlots, TheAxisNamesTheCategories) {
