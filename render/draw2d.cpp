@@ -212,7 +212,13 @@ Image& Draw2D::scratch_image(int w, int h, std::uint32_t rgba) {
   scratch_.rgba.resize(static_cast<size_t>(w) * h * 4);
   const std::uint8_t c[4] = {static_cast<std::uint8_t>(rgba >> 24), static_cast<std::uint8_t>(rgba >> 16),
                              static_cast<std::uint8_t>(rgba >> 8), static_cast<std::uint8_t>(rgba)};
-  for (std::size_t i = 0; i < scratch_.rgba.size(); i += 4) std::memcpy(&scratch_.rgba[i], c, 4);
+  // One row pixel by pixel, the others copied from it: a 4-byte copy per pixel over the whole
+  // image does not vectorise and cost 1% of a video's CPU time.
+  if (w <= 0 || h <= 0) return scratch_;
+  std::uint8_t* first = scratch_.rgba.data();
+  const std::size_t row = static_cast<std::size_t>(w) * 4;
+  for (std::size_t i = 0; i < row; i += 4) std::memcpy(first + i, c, 4);
+  for (int r = 1; r < h; ++r) std::memcpy(first + r * row, first, row);
   return scratch_;
 }
 
