@@ -7,7 +7,11 @@ moment), and prints a Markdown table: the median of each figure, its range, and 
 ratio to BM_StraightforwardStep/12 of the same round, the baseline the speed targets are set
 against. The machine is shared: read the ratios, not the absolute figures.
 
-    python3 scripts/speed-table.py [--exe build/ui/crawlerlab] [--rounds 5] [--min-time 0.3]
+With --paired, each benchmark of a round is instead run in a call of its own together with its
+baseline (one call, the two adjacent in time): where the machine's speed swings within the
+seconds a round takes, a ratio of two figures measured far apart in the round swings with it.
+
+    python3 scripts/speed-table.py [--exe build/ui/crawlerlab] [--rounds 5] [--min-time 0.3] [--paired]
 """
 import argparse
 import json
@@ -35,34 +39,64 @@ def main():
     ap.add_argument("--min-time", default="0.3", help="seconds per benchmark per round (default 0.3)")
     ap.add_argument("--filter", default=FILTER, help="benchmarks to run (a regular expression)")
     ap.add_argument("--json", action="store_true", help="print the rounds' figures as JSON instead")
+    ap.add_argument("--paired", action="store_true",
+                    help="run each benchmark in a call of its own beside its baseline (slower, steadier ratios)")
     a = ap.parse_args()
     if a.rounds < 1:
         ap.error("--rounds: must be >= 1")
+
+    def bench(flt):
+        out = subprocess.run([a.exe, "bench", "--json", "--min-time", a.min_time, "--filter", flt],
+                             capture_output=True, text=True, check=True).stdout
+        return {b["name"]: b for b in json.loads(out)["benchmarks"]}
+
+    def base_of(b):
+        # Policies per second against one by one; steps per second against the plain kernel.
+        return "BM_EvalPoliciesOneByOne/12" if figure(b)[0] == "policies_per_second" else BASE
+
+    # rounds[r][name] = (benchmark, its baseline measured in the same call)
     rounds = []
+    listing = None  # with --paired, the benchmarks the filter selects (a first whole call names them)
     for r in range(a.rounds):
         print(f"round {r + 1}/{a.rounds}", file=sys.stderr)
-        out = subprocess.run([a.exe, "bench", "--json", "--min-time", a.min_time, "--filter", a.filter],
-                             capture_output=True, text=True, check=True).stdout
-        rounds.append({b["name"]: b for b in json.loads(out)["benchmarks"]})
+        if not a.paired:
+            whole = bench(a.filter)
+            rounds.append({n: (b, whole.get(base_of(b))) for n, b in whole.items()})
+            continue
+        listing = listing or bench(a.filter)
+        paired, bases = {}, {}
+        for n, b in listing.items():
+            base = base_of(b)
+            if n == base:
+                continue
+            pair = bench(f"^({base}|{n})$")  # names hold no regular-expression characters
+            paired[n] = (pair[n], pair.get(base))
+            bases.setdefault(base, pair.get(base))
+        # A baseline's own figure: its first measurement of the round, or one call of its own.
+        for n, b in listing.items():
+            if n == base_of(b):
+                own = bases.get(n) or bench(f"^{n}$")[n]
+                paired[n] = (own, own)
+        rounds.append({n: paired[n] for n in listing})
     if a.json:
-        json.dump([{n: figure(b)[1] for n, b in r.items()} for r in rounds], sys.stdout, indent=1)
+        json.dump([{n: {"rate": figure(b)[1], "baseline": figure(base)[1] if base else None}
+                    for n, (b, base) in r.items()} for r in rounds], sys.stdout, indent=1)
         print()
         return
     names = list(rounds[0])
     print(f"| benchmark | median | range | / `{BASE}` (evaluation: / one by one) |")
     print("|---|---|---|---|")
     for n in names:
-        key, _ = figure(rounds[0][n])
-        values = [figure(r[n])[1] for r in rounds if n in r]
-        # Policies per second against one by one; steps per second against the plain kernel.
-        base = "BM_EvalPoliciesOneByOne/12" if key == "policies_per_second" else BASE
-        ratios = [figure(r[n])[1] / figure(r[base])[1] for r in rounds if n in r and base in r]
+        key, _ = figure(rounds[0][n][0])
+        values = [figure(r[n][0])[1] for r in rounds if n in r]
+        ratios = [figure(r[n][0])[1] / figure(r[n][1])[1] for r in rounds if n in r and r[n][1]]
         unit = "policies/s" if key == "policies_per_second" else "steps/s"
         scale, prefix = (1e3, "k") if key == "policies_per_second" else (1e6, "M")
         ratio = f"{statistics.median(ratios):.2f}" if ratios else "-"
         print(f"| `{n}` | {statistics.median(values) / scale:.3g} {prefix} {unit} | "
               f"{min(values) / scale:.3g}-{max(values) / scale:.3g} | {ratio} |")
-    print(f"\n{a.rounds} rounds of `{a.exe} bench --json --min-time {a.min_time}`", file=sys.stderr)
+    how = ", each benchmark beside its baseline" if a.paired else ""
+    print(f"\n{a.rounds} rounds of `{a.exe} bench --json --min-time {a.min_time}`{how}", file=sys.stderr)
 
 
 if __name__ == "__main__":
