@@ -14,6 +14,17 @@
 namespace crawlerlab::render {
 namespace {
 
+// Draws `plot` over the whole of a w x h target; returns the image (top-down) and the frame.
+Image render_plot(const LinePlot& plot, int w, int h, PlotFrame* frame) {
+  auto& g = test::gl();
+  RenderTarget rt(w, h);
+  rt.bind();
+  g.draw.begin(w, h, Palette{}.background);
+  *frame = draw_line_plot(g.draw, {0, 0, static_cast<float>(w), static_cast<float>(h)}, plot);
+  g.draw.end();
+  return rt.read_top_down();
+}
+
 TEST(NiceTicks, CoverTheRangeWithRoundSteps) {
   EXPECT_EQ(nice_ticks(0, 1, 5), (std::vector<double>{0, 0.2, 0.4, 0.6000000000000001, 0.8, 1}));
   const auto t = nice_ticks(3.3, 28.7, 6);
@@ -26,7 +37,6 @@ TEST(NiceTicks, CoverTheRangeWithRoundSteps) {
 }
 
 TEST(LinePlot, MarkersLandWhereTheFrameMapsTheData) {
-  auto& g = test::gl();
   LinePlot plot;
   // std::string(...) rather than a bare literal: a literal assignment here trips a false
   // GCC 12 -Wrestrict warning.
@@ -40,12 +50,8 @@ TEST(LinePlot, MarkersLandWhereTheFrameMapsTheData) {
   s.err = {0.001, 0.001, 0.0005, 0.002};
   s.style = SeriesStyle::markers;
   plot.series.push_back(s);
-  RenderTarget rt(800, 500);
-  rt.bind();
-  g.draw.begin(800, 500, Palette{}.background);
-  const PlotFrame f = draw_line_plot(g.draw, {0, 0, 800, 500}, plot);
-  g.draw.end();
-  const Image img = rt.read_top_down();
+  PlotFrame f;
+  const Image img = render_plot(plot, 800, 500, &f);
   for (size_t i = 0; i < s.x.size(); ++i) {
     const int x = static_cast<int>(std::floor(f.px(s.x[i]))), y = static_cast<int>(std::floor(f.py(s.y[i])));
     EXPECT_EQ(pixel(img, x, y), s.color.packed()) << "point " << i;
@@ -60,15 +66,10 @@ TEST(LinePlot, MarkersLandWhereTheFrameMapsTheData) {
 // The legend takes the corner where it hides the fewest points: top right when that corner is
 // empty, elsewhere when the data fill it, and then over none of the markers.
 TEST(LinePlot, TheLegendMovesOffTheDataItWouldHide) {
-  auto& g = test::gl();
-  auto legend_of = [&](const Series& s, PlotFrame* frame) {
+  auto legend_of = [](const Series& s, PlotFrame* frame) {
     LinePlot plot;
     plot.series.push_back(s);
-    RenderTarget rt(600, 400);
-    rt.bind();
-    g.draw.begin(600, 400, Palette{}.background);
-    *frame = draw_line_plot(g.draw, {0, 0, 600, 400}, plot);
-    g.draw.end();
+    render_plot(plot, 600, 400, frame);
     return frame->legend;
   };
   auto inside = [](const Rect& r, float x, float y) { return x >= r.x && x <= r.right() && y >= r.y && y <= r.bottom(); };
@@ -92,7 +93,6 @@ TEST(LinePlot, TheLegendMovesOffTheDataItWouldHide) {
 // A dashed series through markers shows gaps in its legend swatch, so it can be told from the
 // solid series of the same colour beside it (Fig. 3b's cc and cc-hive).
 TEST(LinePlot, TheLegendTellsDashedMarkersFromSolid) {
-  auto& g = test::gl();
   LinePlot plot;
   Series solid;
   solid.label = "solid";
@@ -102,12 +102,8 @@ TEST(LinePlot, TheLegendTellsDashedMarkersFromSolid) {
   dashed.label = "dashed";
   dashed.style = SeriesStyle::dashed_markers;
   plot.series = {solid, dashed};
-  RenderTarget rt(600, 400);
-  rt.bind();
-  g.draw.begin(600, 400, Palette{}.background);
-  const PlotFrame f = draw_line_plot(g.draw, {0, 0, 600, 400}, plot);
-  g.draw.end();
-  const Image img = rt.read_top_down();
+  PlotFrame f;
+  const Image img = render_plot(plot, 600, 400, &f);
   ASSERT_GT(f.legend.w, 0);
   // The swatches' rows: entries are spaced a line and 4 px apart from 4 px below the box's top.
   const float lh = (f.legend.h - 8) / 2;
@@ -146,16 +142,12 @@ TEST(CategoryPlots, TheAxisNamesTheCategories) {
   EXPECT_EQ(strips.x_categories, names);
   for (const auto& s : strips.series) EXPECT_TRUE(s.label.empty());
 
-  auto& g = test::gl();
-  RenderTarget rt(600, 400);
-  rt.bind();
-  g.draw.begin(600, 400, Palette{}.background);
-  const PlotFrame f = draw_line_plot(g.draw, {0, 0, 600, 400}, single);
-  g.draw.end();
+  PlotFrame f;
+  const Image img = render_plot(single, 600, 400, &f);
   EXPECT_EQ(f.legend.w, 0) << "a legend was drawn with nothing to name";
   // Each name sits centred under its category: the columns of text pixels (darker than the
   // background) below x = c span about the name's width, far more than a tick's digit.
-  const Image img = rt.read_top_down();
+  auto& g = test::gl();
   for (size_t c = 0; c < names.size(); ++c) {
     const int x = static_cast<int>(std::round(f.px(static_cast<double>(c))));
     int left = 1 << 20, right = -1;
