@@ -91,6 +91,9 @@ void Draw2D::begin(int width, int height, Color bg) {
   height_ = height;
   batch_.clear();
   clipped_ = false;
+  base_ = bg;
+  drawn_.clear();
+  fills_skipped_ = 0;
   glViewport(0, 0, width, height);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
@@ -145,6 +148,12 @@ bool Draw2D::fill_by_clear(const Rect& r, Color c) {
     bx1 = std::min(bx1, clip_[0] + clip_[2]), by1 = std::min(by1, clip_[1] + clip_[3]);
   }
   if (bx1 <= bx0 || by1 <= by0) return true;
+  const Box box{bx0, by0, bx1, by1};
+  const bool base_colour = c.packed() == base_.packed();
+  if (base_colour && untouched(box)) {  // those pixels still hold begin()'s clear
+    ++fills_skipped_;
+    return true;
+  }
   flush();  // keep the painter's order
   glEnable(GL_SCISSOR_TEST);
   glScissor(bx0, by0, bx1 - bx0, by1 - by0);
@@ -152,6 +161,22 @@ bool Draw2D::fill_by_clear(const Rect& r, Color c) {
   glClear(GL_COLOR_BUFFER_BIT);
   if (clipped_) glScissor(clip_[0], clip_[1], clip_[2], clip_[3]);
   else glDisable(GL_SCISSOR_TEST);
+  if (!base_colour) mark_drawn(box);
+  return true;
+}
+
+void Draw2D::mark_drawn(Box b) {
+  b.x0 = std::max(b.x0, 0), b.y0 = std::max(b.y0, 0), b.x1 = std::min(b.x1, width_), b.y1 = std::min(b.y1, height_);
+  if (clipped_) {
+    b.x0 = std::max(b.x0, clip_[0]), b.y0 = std::max(b.y0, clip_[1]);
+    b.x1 = std::min(b.x1, clip_[0] + clip_[2]), b.y1 = std::min(b.y1, clip_[1] + clip_[3]);
+  }
+  if (b.x1 > b.x0 && b.y1 > b.y0) drawn_.push_back(b);
+}
+
+bool Draw2D::untouched(const Box& b) const {
+  for (const Box& d : drawn_)
+    if (d.x0 < b.x1 && b.x0 < d.x1 && d.y0 < b.y1 && b.y0 < d.y1) return false;
   return true;
 }
 
@@ -165,6 +190,7 @@ void Draw2D::blit(int x, int y, const Image& img) {
   }
   if (x1 <= x0 || y1 <= y0) return;
   flush();
+  mark_drawn({x0, height_ - y1, x1, height_ - y0});
   const int w = x1 - x0, h = y1 - y0;
   const std::uint8_t* pixels = img.rgba.data();
   if (!img.bottom_up || w != img.width || h != img.height) {
@@ -231,8 +257,18 @@ void Draw2D::flush() {
 
 void Draw2D::push(const Vertex& v) { batch_.push_back(v); }
 
+void Draw2D::mark_drawn(float x0, float y0, float x1, float y1) {
+  // Every pixel a triangle covers has its centre inside the triangle's bounds. Clamped to the
+  // frame before the conversion, which a coordinate far off screen would overflow.
+  const auto w = static_cast<float>(width_), h = static_cast<float>(height_);
+  auto clamp = [](float v, float hi) { return std::max(0.0f, std::min(hi, v)); };  // NaN gives hi
+  mark_drawn(Box{static_cast<int>(std::floor(clamp(x0, w))), height_ - static_cast<int>(std::ceil(clamp(y1, h))),
+                 static_cast<int>(std::ceil(clamp(x1, w))), height_ - static_cast<int>(std::floor(clamp(y0, h)))});
+}
+
 void Draw2D::quad(float x0, float y0, float x1, float y1, float u0, float v0, float u1, float v1, Color c, float radius) {
   if (batch_.size() + 6 > kBatchVertices) flush();
+  mark_drawn(std::min(x0, x1), std::min(y0, y1), std::max(x0, x1), std::max(y0, y1));
   const Vertex a{x0, y0, u0, v0, c.r, c.g, c.b, c.a, radius}, b{x1, y0, u1, v0, c.r, c.g, c.b, c.a, radius};
   const Vertex d{x0, y1, u0, v1, c.r, c.g, c.b, c.a, radius}, e{x1, y1, u1, v1, c.r, c.g, c.b, c.a, radius};
   push(a), push(b), push(e), push(a), push(e), push(d);
@@ -257,6 +293,8 @@ void Draw2D::line(float x0, float y0, float x1, float y1, float width, Color c) 
   const float nx = -dy / len * width * 0.5f, ny = dx / len * width * 0.5f;
   const float u = font_.white_u(), v = font_.white_v();
   if (batch_.size() + 6 > kBatchVertices) flush();
+  mark_drawn(std::min(x0, x1) - std::abs(nx), std::min(y0, y1) - std::abs(ny), std::max(x0, x1) + std::abs(nx),
+             std::max(y0, y1) + std::abs(ny));
   const Vertex a{x0 + nx, y0 + ny, u, v, c.r, c.g, c.b, c.a, -1}, b{x1 + nx, y1 + ny, u, v, c.r, c.g, c.b, c.a, -1};
   const Vertex d{x0 - nx, y0 - ny, u, v, c.r, c.g, c.b, c.a, -1}, e{x1 - nx, y1 - ny, u, v, c.r, c.g, c.b, c.a, -1};
   push(a), push(b), push(e), push(a), push(e), push(d);
@@ -270,6 +308,7 @@ void Draw2D::disc(float cx, float cy, float radius, Color c) {
 
 void Draw2D::triangle(float x0, float y0, float x1, float y1, float x2, float y2, Color c) {
   if (batch_.size() + 3 > kBatchVertices) flush();
+  mark_drawn(std::min({x0, x1, x2}), std::min({y0, y1, y2}), std::max({x0, x1, x2}), std::max({y0, y1, y2}));
   const float u = font_.white_u(), v = font_.white_v();
   push({x0, y0, u, v, c.r, c.g, c.b, c.a, -1});
   push({x1, y1, u, v, c.r, c.g, c.b, c.a, -1});

@@ -36,6 +36,9 @@ class Draw2D {
   Draw2D& operator=(const Draw2D&) = delete;
 
   // Starts a frame on the bound framebuffer of width x height pixels, cleared to `background`.
+  // Until something is drawn over them, pixels are known to hold `background`: an opaque fill of
+  // that colour over such pixels only (a panel's own fill on a frame cleared to the panel's
+  // colour) is skipped, as it would change nothing.
   void begin(int width, int height, Color background);
   // Draws what is batched; call before reading pixels.
   void end();
@@ -73,6 +76,8 @@ class Draw2D {
   float line_height(float size) const;
 
   const Font& font() const { return font_; }
+  // Returns how many fills since begin() were skipped because their pixels still held its colour.
+  int fills_skipped() const { return fills_skipped_; }
 
  private:
   struct Vertex {
@@ -84,6 +89,15 @@ class Draw2D {
   void push(const Vertex& v);
   void flush();
   bool fill_by_clear(const Rect& r, Color c);
+  // A box of whole pixels, GL rows from the bottom, half-open.
+  struct Box {
+    int x0, y0, x1, y1;
+  };
+  // Records `b` (clipped to the frame and the clip) as drawn over since begin().
+  void mark_drawn(Box b);
+  // Records the pixels of a primitive with bounds x0..x1, y0..y1 (y down) as drawn.
+  void mark_drawn(float x0, float y0, float x1, float y1);
+  bool untouched(const Box& b) const;
 
   const Font& font_;
   GLuint program_ = 0, vao_ = 0, vbo_ = 0, atlas_ = 0;
@@ -96,6 +110,9 @@ class Draw2D {
   bool clipped_ = false;
   GLint clip_[4] = {0, 0, 0, 0};  // the scissor box of set_clip(), GL rows from the bottom
   std::vector<Vertex> batch_;
+  Color base_;               // begin()'s colour
+  int fills_skipped_ = 0;
+  std::vector<Box> drawn_;   // bounds of each thing drawn since begin() (a superset of the pixels changed)
 };
 
 }  // namespace crawlerlab::render

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace crawlerlab::render {
 
@@ -25,6 +26,45 @@ std::vector<Rect> grid_cells(int width, int height, int n, const GridParams& g) 
     cells.push_back({std::floor(g.margin + c * (w + g.gap)), std::floor(g.header + g.margin + r * (h + g.gap)), w, h});
   }
   return cells;
+}
+
+std::vector<Rect> uncovered(int width, int height, const std::vector<Rect>& covered) {
+  // Cut the frame into bands at every rectangle's top and bottom; in each band the gaps between
+  // the covering rectangles are the uncovered part. A band whose gaps repeat the band above
+  // extends that band's rectangles instead of adding new ones.
+  std::vector<float> edges = {0, static_cast<float>(height)};
+  for (const Rect& r : covered) edges.push_back(r.y), edges.push_back(r.bottom());
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<Rect> out, previous;
+  for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
+    const float y0 = std::max(edges[i], 0.0f), y1 = std::min(edges[i + 1], static_cast<float>(height));
+    if (y1 <= y0) continue;
+    std::vector<std::pair<float, float>> spans;
+    for (const Rect& r : covered)
+      if (r.y <= y0 && r.bottom() >= y1 && r.w > 0) spans.emplace_back(r.x, r.right());
+    std::sort(spans.begin(), spans.end());
+    std::vector<Rect> gaps;
+    float x = 0;
+    for (const auto& [a, b] : spans) {
+      if (a > x) gaps.push_back({x, y0, std::min(a, static_cast<float>(width)) - x, y1 - y0});
+      x = std::max(x, b);
+      if (x >= width) break;
+    }
+    if (x < width) gaps.push_back({x, y0, width - x, y1 - y0});
+    const bool same = gaps.size() == previous.size() &&
+                      std::equal(gaps.begin(), gaps.end(), previous.begin(), [&](const Rect& g, const Rect& p) {
+                        return g.x == p.x && g.w == p.w && p.bottom() == y0;
+                      });
+    if (same) {
+      for (std::size_t k = out.size() - gaps.size(); k < out.size(); ++k) out[k].h += y1 - y0;
+      for (Rect& p : previous) p.h += y1 - y0;
+    } else {
+      out.insert(out.end(), gaps.begin(), gaps.end());
+      previous = gaps;
+    }
+  }
+  return out;
 }
 
 double nice_tick(double span, int count) {

@@ -19,6 +19,10 @@ struct GridParams {
 // row by row; coordinates are whole pixels.
 std::vector<Rect> grid_cells(int width, int height, int n, const GridParams& g);
 
+// Returns rectangles of whole pixels that tile the part of the width x height frame no rectangle
+// of `covered` covers (bands top to bottom; `covered` in whole pixels).
+std::vector<Rect> uncovered(int width, int height, const std::vector<Rect>& covered);
+
 // Returns `v` formatted with the printf format `fmt` (one double), for labels and read-outs.
 std::string format_number(const char* fmt, double v);
 

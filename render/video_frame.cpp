@@ -14,14 +14,26 @@ void draw_video_frame(Draw2D& d, const std::vector<VideoPanel>& panels, const Vi
   g.columns = vp.columns;
   g.header = vp.title.empty() ? 0 : std::round(ts * 2.0f);
   g.footer = std::round(ts * 1.9f);
-  d.begin(vp.width, vp.height, pal.background);
-  if (!vp.title.empty()) d.text_centered_y(14, g.margin + g.header * 0.5f, vp.title, ts * 1.1f, pal.text);
   const std::vector<Rect> cells = grid_cells(vp.width, vp.height, static_cast<int>(panels.size()), g);
+  std::vector<Rect> tops, bottoms, filled;
   for (std::size_t i = 0; i < panels.size(); ++i) {
-    const VideoPanel& p = panels[i];
     const Rect& cell = cells[i];
     const float strip_h = std::round(cell.h * vp.strip_fraction);
-    const Rect top{cell.x, cell.y, cell.w, cell.h - strip_h - 2}, bottom{cell.x, cell.y + cell.h - strip_h, cell.w, strip_h};
+    tops.push_back({cell.x, cell.y, cell.w, cell.h - strip_h - 2});
+    bottoms.push_back({cell.x, cell.y + cell.h - strip_h, cell.w, strip_h});
+    filled.push_back(tops.back());
+    if (panels[i].history) filled.push_back(bottoms.back());
+  }
+  // The panels cover nine tenths of the frame. On llvmpipe a clear of the whole frame is nearly
+  // free, while a scissored clear shades every pixel (about 3 ms a frame for the panels at
+  // 1280x720): so the frame is cleared to the panels' colour and the background painted around
+  // them; the panels' own fills then find their colour already there and are skipped. Same bytes.
+  d.begin(vp.width, vp.height, pal.panel);
+  for (const Rect& r : uncovered(vp.width, vp.height, filled)) d.rect(r, pal.background);
+  if (!vp.title.empty()) d.text_centered_y(14, g.margin + g.header * 0.5f, vp.title, ts * 1.1f, pal.text);
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    const VideoPanel& p = panels[i];
+    const Rect &top = tops[i], &bottom = bottoms[i];
     // The camera follows the centre of mass; the strip's columns sit under the same view.
     const CrawlerView view = fit_view(p.crawler->params(), top, p.crawler->center_of_mass());
     CrawlerSceneParams cp;

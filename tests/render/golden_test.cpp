@@ -25,6 +25,8 @@ TEST(Golden, CrawlerFrame) {
   RenderTarget target(vp.width, vp.height);
   target.bind();
   draw_video_frame(g.draw, {{&run.crawler, &run.recorder, "reference-hive"}}, vp);
+  // The frame is cleared to the panels' colour, so their two fills (crawler, strip) are skipped.
+  EXPECT_EQ(g.draw.fills_skipped(), 2);
   const std::string err = check_golden("crawler_frame", target.read_top_down());
   EXPECT_TRUE(err.empty()) << err;
 }
