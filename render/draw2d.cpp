@@ -87,11 +87,28 @@ Draw2D::~Draw2D() {
 }
 
 void Draw2D::begin(int width, int height, Color bg) {
+  start(width, height, bg);
+  glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, bg.a / 255.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+}
+
+void Draw2D::begin_copy(const RenderTarget& first, Color base, const std::vector<Rect>& not_base) {
+  const int w = first.width(), h = first.height();
+  start(w, h, base);
+  GLint read_fb = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_fb);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, first.framebuffer());
+  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_fb));
+  for (const Rect& r : not_base) mark_drawn(r.x, r.y, r.right(), r.bottom());
+}
+
+void Draw2D::start(int width, int height, Color base) {
   width_ = width;
   height_ = height;
   batch_.clear();
   clipped_ = false;
-  base_ = bg;
+  base_ = base;
   drawn_.clear();
   fills_skipped_ = 0;
   glViewport(0, 0, width, height);
@@ -100,8 +117,6 @@ void Draw2D::begin(int width, int height, Color bg) {
   glDisable(GL_SCISSOR_TEST);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, bg.a / 255.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
   glUseProgram(program_);
   glUniform2f(viewport_loc_, static_cast<float>(width), static_cast<float>(height));
   glActiveTexture(GL_TEXTURE0);

@@ -14,6 +14,7 @@
 #include "render/colors.h"
 #include "render/font.h"
 #include "render/image.h"
+#include "render/render_target.h"
 
 namespace crawlerlab::render {
 
@@ -40,6 +41,10 @@ class Draw2D {
   // that colour over such pixels only (a panel's own fill on a frame cleared to the panel's
   // colour) is skipped, as it would change nothing.
   void begin(int width, int height, Color background);
+  // Starts a frame on the bound framebuffer (of first's size) as a copy of `first`, where every
+  // pixel outside the rectangles `not_base` holds `base`: fills of `base` there are skipped as
+  // after begin(). A copy of a whole frame costs llvmpipe less than clearing it.
+  void begin_copy(const RenderTarget& first, Color base, const std::vector<Rect>& not_base);
   // Draws what is batched; call before reading pixels.
   void end();
 
@@ -85,6 +90,8 @@ class Draw2D {
     std::uint8_t r, g, b, a;
     float radius;
   };
+  // Sets the size, the state and the base colour of a new frame.
+  void start(int width, int height, Color base);
   void quad(float x0, float y0, float x1, float y1, float u0, float v0, float u1, float v1, Color c, float radius = 0);
   void push(const Vertex& v);
   void flush();

@@ -26,6 +26,8 @@ class RenderTarget {
   Image read_top_down();
 
   int width() const { return width_; }
+  // The GL framebuffer object (to copy from).
+  GLuint framebuffer() const { return fbo_; }
   int height() const { return height_; }
 
  private:

@@ -39,6 +39,7 @@ std::string write_video(const VideoSpec& s, std::vector<std::unique_ptr<Playback
   fp.strip_time = s.strip_time;
   for (const auto& p : plays) fp.show_failing_key |= p->has_failures();
   render::RenderTarget target(s.width, s.height);
+  render::VideoFrameDrawer drawer(draw, fp);
   render::VideoSink sink(s.out, vp);
 
   const long long frames = std::max(1LL, std::llround(s.seconds * s.fps));
@@ -49,7 +50,7 @@ std::string write_video(const VideoSpec& s, std::vector<std::unique_ptr<Playback
         for (int k = 0; k < s.steps_per_frame; ++k) p->step();
     for (std::size_t i = 0; i < plays.size(); ++i) panels[i] = {&plays[i]->crawler(), &plays[i]->recorder(), plays[i]->caption()};
     target.bind();
-    draw_video_frame(draw, panels, fp);
+    drawer.draw(panels);
     render::Image img = sink.acquire();
     target.read(img);
     sink.push(std::move(img));

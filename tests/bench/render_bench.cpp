@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 #include "engine/crawler.h"
@@ -32,10 +33,12 @@ struct BenchScene {
   render::Draw2D draw{font};
   render::RenderTarget target{1280, 720};
   render::VideoFrameParams frame;
+  std::unique_ptr<render::VideoFrameDrawer> drawer;  // as the video command draws its frames
 
   BenchScene() {
     crawler.idle_steps(p.equilibration_steps);
     frame.title = "benchmark: pulse, Ns = 12";
+    drawer = std::make_unique<render::VideoFrameDrawer>(draw, frame);
     for (int i = 0; i < 600; ++i) advance();
   }
   void advance() {
@@ -46,7 +49,7 @@ struct BenchScene {
   void render_frame() {
     for (int k = 0; k < 5; ++k) advance();
     target.bind();
-    render::draw_video_frame(draw, {{&crawler, &recorder, "pulse, Ns = 12"}}, frame);
+    drawer->draw({{&crawler, &recorder, "pulse, Ns = 12"}});
   }
 };
 

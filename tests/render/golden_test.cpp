@@ -31,6 +31,42 @@ TEST(Golden, CrawlerFrame) {
   EXPECT_TRUE(err.empty()) << err;
 }
 
+TEST(Golden, VideoFramesFromTheLayerAreTheFramesDrawnWhole) {
+  // Two crawlers, one without a history (so no strip), a title and the failing key: every part
+  // of the layout. The drawer's frames start from its layer; each must equal the whole drawing.
+  Played a = play("reference-hive", 12, 300, {5}), b = play("pulse", 8, 200);
+  Gl& g = gl();
+  VideoFrameParams vp;
+  vp.width = 640;
+  vp.height = 360;
+  vp.columns = 2;
+  vp.title = "two crawlers";
+  vp.show_failing_key = true;
+  RenderTarget whole(vp.width, vp.height), layered(vp.width, vp.height);
+  VideoFrameDrawer drawer(g.draw, vp);
+  std::vector<std::uint8_t> adhesion(12, 0);
+  for (int frame = 0; frame < 4; ++frame) {
+    // From the third frame on the second crawler has a strip too: the layer is made anew.
+    const Recorder* b_history = frame >= 2 ? &b.recorder : nullptr;
+    const std::vector<VideoPanel> panels = {{&a.crawler, &a.recorder, "a"}, {&b.crawler, b_history, "b"}};
+    whole.bind();
+    draw_video_frame(g.draw, panels, vp);
+    layered.bind();
+    drawer.draw(panels);
+    const Image expected = whole.read_top_down(), got = layered.read_top_down();
+    ASSERT_EQ(expected.rgba.size(), got.rgba.size());
+    EXPECT_TRUE(expected.rgba == got.rgba) << "frame " << frame;
+    EXPECT_GE(g.draw.fills_skipped(), 2) << "frame " << frame;
+    for (int k = 0; k < 20; ++k) {
+      for (int i = 0; i < 12; ++i) adhesion[i] = static_cast<std::uint8_t>(((frame * 20 + k + i) / 7) % 2);
+      a.crawler.step(adhesion);
+      a.recorder.record(a.crawler);
+      b.crawler.step(std::span<const std::uint8_t>(adhesion).first(8));
+      b.recorder.record(b.crawler);
+    }
+  }
+}
+
 TEST(Golden, Kymograph) {
   Played run = play("reference-hive", 12, 400);
   Gl& g = gl();
