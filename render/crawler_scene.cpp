@@ -218,7 +218,11 @@ void draw_space_time(Draw2D& d, const Recorder& h, const CrawlerParams& p, const
   // The cells as one opaque image of the strip's pixels, copied in one blit: a quad per cell
   // costs llvmpipe a few microseconds, and shading the strip's pixels about 2 ms a frame.
   if (n > 0 && rows > 0) {
-    const int bx = static_cast<int>(std::lround(area.x)), bw = static_cast<int>(std::lround(area.w));
+    // The image spans the columns only: beside them the panel's own fill shows, as it would
+    // through the image.
+    const int ax = static_cast<int>(std::lround(area.x)), aw = static_cast<int>(std::lround(area.w));
+    const int bx = std::clamp(static_cast<int>(std::round(sucker_x(0) - m.block_w * 0.5f)), ax, ax + aw);
+    const int bw = std::clamp(static_cast<int>(std::round(sucker_x(ns - 1) + m.block_w * 0.5f)), bx, ax + aw) - bx;
     Image& img = d.scratch_image(bw, rows, pal.panel.packed());  // bottom-up: row 0 is the oldest
     auto column = [&](float x0c, float x1c, const std::uint8_t* data, int stride, int index, Color one, Color zero) {
       const int l = std::max(0, static_cast<int>(std::round(x0c)) - bx), r = std::min(bw, static_cast<int>(std::round(x1c)) - bx);
