@@ -3,6 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
+
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include "ui/cli.h"
 #include "ui/field_options.h"
@@ -15,6 +20,9 @@
 namespace crawlerlab::cli {
 
 namespace {
+
+// The renderer's nice value (Linux: per thread) while the encoder works.
+constexpr int kRendererNice = 5;
 
 struct VideoOptions {
   std::string spec_file;
@@ -62,11 +70,20 @@ int run_video(const VideoOptions& o) {
         s.crawlers[i], o.spec_file.empty() ? "--" : o.spec_file + ": crawler[" + std::to_string(i) + "]."));
   prepare_output_file(s.out, "--out", ".mp4");
 
-  RenderSession session;
+  std::optional<RenderSession> session;
+  auto renderer = [&]() -> render::Draw2D& {
+    // x264's threads do most of the work and the frames queue up ahead of them, so the renderer
+    // (this thread, and llvmpipe's threads, which inherit its priority when the context starts
+    // them) yields the cores to the encoder: on two cores the video took 5% less wall time (the
+    // same bytes). Lowering a priority cannot be undone, but the process ends with the video.
+    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kRendererNice);
+    session.emplace();
+    return session->draw;
+  };
   Progress progress;
   const auto t0 = std::chrono::steady_clock::now();
   long long frames = 0;
-  const std::string codec = write_video(s, plays, session.draw, [&](long long done, long long total) {
+  const std::string codec = write_video(s, plays, renderer, [&](long long done, long long total) {
     frames = total;
     progress.update("video: frame " + std::to_string(done) + "/" + std::to_string(total));
   });

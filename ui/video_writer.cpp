@@ -26,6 +26,12 @@ void validate_video_spec(const VideoSpec& s, const std::string& prefix) {
 
 std::string write_video(const VideoSpec& s, std::vector<std::unique_ptr<Playback>>& plays, render::Draw2D& draw,
                         const std::function<void(long long, long long)>& on_frame) {
+  return write_video(s, plays, [&]() -> render::Draw2D& { return draw; }, on_frame);
+}
+
+std::string write_video(const VideoSpec& s, std::vector<std::unique_ptr<Playback>>& plays,
+                        const std::function<render::Draw2D&()>& renderer,
+                        const std::function<void(long long, long long)>& on_frame) {
   render::VideoParams vp;
   vp.width = s.width;
   vp.height = s.height;
@@ -38,9 +44,10 @@ std::string write_video(const VideoSpec& s, std::vector<std::unique_ptr<Playback
   fp.columns = s.columns;
   fp.strip_time = s.strip_time;
   for (const auto& p : plays) fp.show_failing_key |= p->has_failures();
+  render::VideoSink sink(s.out, vp);
+  render::Draw2D& draw = renderer();
   render::RenderTarget target(s.width, s.height);
   render::VideoFrameDrawer drawer(draw, fp);
-  render::VideoSink sink(s.out, vp);
 
   const long long frames = std::max(1LL, std::llround(s.seconds * s.fps));
   std::vector<render::VideoPanel> panels(plays.size());
