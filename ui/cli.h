@@ -2,8 +2,6 @@
 // output folders, progress lines. Commands register themselves with add_*_command.
 #pragma once
 
-#include <CLI/CLI.hpp>
-
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -11,6 +9,12 @@
 #include <string>
 
 #include "io/atomic_file.h"
+
+// Only the files that build commands include <CLI/CLI.hpp>: its validators are objects that every
+// file including it constructs and compiles anew, about 5 s a file (11 s under ASan).
+namespace CLI {
+class App;
+}
 
 namespace crawlerlab::cli {
 

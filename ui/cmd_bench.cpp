@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "ui/cli.h"
 
 namespace crawlerlab::cli {

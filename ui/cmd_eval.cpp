@@ -5,6 +5,8 @@
 #include <memory>
 #include <sstream>
 
+#include <CLI/CLI.hpp>
+
 #include "learning/evaluation.h"
 #include "learning/policy_set.h"
 #include "store/policy_file.h"

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "io/csv.h"
 #include "io/atomic_file.h"
 

@@ -6,6 +6,8 @@
 #include <memory>
 #include <optional>
 
+#include <CLI/CLI.hpp>
+
 #include "io/atomic_file.h"
 #include "store/sweep.h"
 #include "store/sweep_grid.h"

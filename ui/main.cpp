@@ -5,6 +5,8 @@
 #include <iostream>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "engine/crawler.h"
 #include "io/atomic_file.h"
 #include "ui/cli.h"
