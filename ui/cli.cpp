@@ -1,3 +1,5 @@
+#include <nlohmann/json.hpp>
+
 #include "ui/cli.h"
 
 #include <fcntl.h>

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <memory>
 
+#include <nlohmann/json.hpp>
+
 #include "io/atomic_file.h"
 #include "store/recording.h"
 #include "engine/recorder.h"
