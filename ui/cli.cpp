@@ -1,5 +1,3 @@
-#include <nlohmann/json.hpp>
-
 #include "ui/cli.h"
 
 #include <fcntl.h>
@@ -10,6 +8,8 @@
 #include <cstdio>
 #include <iostream>
 #include <unistd.h>
+
+#include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
 
