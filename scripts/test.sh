@@ -22,12 +22,17 @@ FUZZ_SECONDS="${FUZZ_SECONDS:-15}" bash scripts/fuzz.sh
 # window under Xvfb: GLX's driver leaks and is dlclose()d before LeakSanitizer reports, so no
 # suppression can name it (the same window headless, through OSMesa, runs here). The MPI cases
 # of the sweep and reproduce tests skip here for the same reason (Open MPI's plugins).
+# intercept_tls_get_addr=0: LeakSanitizer's tracking of dynamic TLS (the dlopen()ed OSMesa and
+# LLVM use it) can take a heap address for an old glibc's TLS header and record a bogus range;
+# the leak check at exit then crashes its tracer ("Tracer caught signal 11", DTLS at 0x1c48),
+# depending only on where allocations land (google/sanitizers issue 1322). Leaks are still
+# checked in every other memory.
 ASAN_LONG='^(Trainer\.HiveLearnsPiHAsItsMostFrequentPolicyForMostSeeds|Trainer\.TwoControlCentresBeatReferenceHive|ReproduceQuick\..*|KillTest\.ReproduceRerunsToTheSameFiles|LabWindow\.ScreenshotUnderXvfbShowsPanelAndCrawler)$'
 echo "sanitizers: every test but those matching $ASAN_LONG (run in the Release suite)"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCRAWLERLAB_SANITIZE=ON
 cmake --build build-asan -j"$(nproc)"
 (cd build-asan &&
-  ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:strict_string_checks=1 \
+  ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:strict_string_checks=1:intercept_tls_get_addr=0 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   LSAN_OPTIONS="suppressions=$PWD/../tests/sanitizers/lsan.supp:print_suppressions=0" \
   xvfb-run -a ctest --output-on-failure --no-label-summary -j"$(nproc)" -E "$ASAN_LONG")
