@@ -104,6 +104,7 @@ class Draw2D {
   void mark_drawn(Box b);
   // Records the pixels of a primitive with bounds x0..x1, y0..y1 (y down) as drawn.
   void mark_drawn(float x0, float y0, float x1, float y1);
+  // Whether nothing drawn since begin() reaches into `b`.
   bool untouched(const Box& b) const;
 
   const Font& font_;

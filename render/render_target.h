@@ -26,9 +26,9 @@ class RenderTarget {
   Image read_top_down();
 
   int width() const { return width_; }
+  int height() const { return height_; }
   // The GL framebuffer object (to copy from).
   GLuint framebuffer() const { return fbo_; }
-  int height() const { return height_; }
 
  private:
   int width_, height_;
