@@ -3,6 +3,7 @@ add_library(crawlerlab_engine STATIC
   cpg.cpp
   crawler.cpp
   crawler_lanes.cpp
+  crawler_simd.cpp
   failures.cpp
   params.cpp
   recorder.cpp

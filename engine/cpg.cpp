@@ -9,7 +9,8 @@ Cpg::Cpg(const CrawlerParams& p, int springs)
     : x0_(length_scale(p)), a_(amplitude(p)), omega_(p.omega),
       kw_(2 * std::numbers::pi / wavelength_of(p)),
       cos_step_(std::cos(p.omega * p.dt)), sin_step_(std::sin(p.omega * p.dt)),
-      ring_(p.periodic), cos_phi_(springs), sin_phi_(springs), rest_(springs + 2, 0.0) {
+      springs_(springs), ring_(p.periodic), cos_phi_(static_cast<size_t>(padded_lanes(springs + 1)), 0.0),
+      sin_phi_(static_cast<size_t>(padded_lanes(springs + 1)), 0.0), rest_(static_cast<size_t>(padded_lanes(springs + 1) + 2), 0.0) {
   for (int k = 0; k < springs; ++k) {
     cos_phi_[k] = std::cos(kw_ * (k + 1));  // the k+1 of MODEL.md section 2
     sin_phi_[k] = std::sin(kw_ * (k + 1));

@@ -36,6 +36,15 @@ class Cpg {
   // Rest length of every spring at the current time. Padded for the crawler's force loop:
   // index -1 holds the last spring's (the ring's wrap) or 0, index `springs` holds 0.
   const double* rest_lengths() const { return rest_.data() + 1; }
+  // The terms of the rest lengths, l_k = x0 + a (sin_wt cos_phi[k] - cos_wt sin_phi[k]): a
+  // vector step recomputes them in registers rather than load what fill() stored one by one.
+  // cos_phi and sin_phi are padded with zeros to padded_lanes(springs + 1) entries.
+  struct Terms {
+    double x0, a, sin_wt, cos_wt;
+    const double* cos_phi;
+    const double* sin_phi;
+  };
+  Terms terms() const { return {x0_, a_, sin_wt_, cos_wt_, cos_phi_.data(), sin_phi_.data()}; }
   // Rest length of spring k computed directly with sin (reference for tests).
   double direct_rest_length(int k, double t) const;
 
@@ -43,7 +52,7 @@ class Cpg {
   void fill() {
     // sin(wt - phi) = sin(wt) cos(phi) - cos(wt) sin(phi). Locals, so that the stores to rest_
     // cannot alias the coefficients and the loop vectorises.
-    const int n = static_cast<int>(cos_phi_.size());
+    const int n = springs_;
     const double x0 = x0_, a = a_, sw = sin_wt_, cw = cos_wt_;
     const double* cp = cos_phi_.data();
     const double* sp = sin_phi_.data();
@@ -54,6 +63,7 @@ class Cpg {
   double x0_, a_, omega_, kw_;
   double cos_wt_ = 1, sin_wt_ = 0, cos_step_, sin_step_;
   int since_sync_ = 0;
+  int springs_;
   bool ring_;
   std::vector<double> cos_phi_, sin_phi_, rest_;  // rest_: springs + 2, see rest_lengths()
 };

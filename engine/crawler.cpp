@@ -31,12 +31,14 @@ const CrawlerParams& validated(const CrawlerParams& p) {
 Crawler::Crawler(const CrawlerParams& p)
     : p_(validated(p)), springs_(spring_count(p)), cpg_(p, spring_count(p)), f_(friction_of(p)) {
   ring_offset_ = p.suckers * length_scale(p);
-  x_.resize(p.suckers);
-  v_.assign(p.suckers, 0.0);
-  ext_.assign(springs_ + 2, 0.0);
-  bits_.resize(springs_);
-  adhesion_.assign(p.suckers, 0);
+  const size_t padded = static_cast<size_t>(padded_lanes(p.suckers));
+  x_.assign(padded, 0.0);
+  v_.assign(padded, 0.0);
+  ext_.assign(padded + 1, 0.0);
+  bits_.assign(padded, 0);
+  adhesion_.assign(padded, 0);
   idle_.assign(p.suckers, 0);
+  if (!p.periodic) kernel_ = vector_kernel();
   reset();
 }
 
@@ -50,12 +52,12 @@ void Crawler::reset() {
   std::fill(v_.begin(), v_.end(), 0.0);
   std::fill(adhesion_.begin(), adhesion_.end(), 0);
   double sum = 0;
-  for (double xi : x_) sum += xi;
+  for (int i = 0; i < p_.suckers; ++i) sum += x_[i];
   sum_ = prev_sum_ = sum;  // velocity 0
   update_extensions();
   // Every spring starts exactly at its rest length, elongated by the >= 0 convention. Set the
   // bits from that fact rather than from the rounded cumulative positions.
-  std::fill(bits_.begin(), bits_.end(), 1);
+  std::fill_n(bits_.begin(), springs_, 1);
 }
 
 double Crawler::tension(int k) const { return ext()[k] - cpg_.rest_lengths()[k]; }
@@ -95,7 +97,7 @@ void Crawler::restore(std::span<const double> x, std::span<const double> v, std:
   cpg_.set_time(t);
   update_extensions();
   double sum = 0;
-  for (double xi : x_) sum += xi;
+  for (int i = 0; i < p_.suckers; ++i) sum += x_[i];
   sum_ = prev_sum_ = sum;  // velocity 0
 }
 

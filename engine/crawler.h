@@ -60,13 +60,16 @@ class Crawler {
   long long step_count() const { return steps_; }
 
   // Positions of the suckers (unbounded reals; translate for display).
-  std::span<const double> positions() const { return x_; }
+  std::span<const double> positions() const { return {x_.data(), static_cast<size_t>(p_.suckers)}; }
   // Velocities (zero for the overdamped crawler, whose state has none).
-  std::span<const double> velocities() const { return v_; }
+  std::span<const double> velocities() const { return {v_.data(), static_cast<size_t>(p_.suckers)}; }
   // Spring bits observed after the last step: 1 = elongated, 0 = compressed.
-  std::span<const std::uint8_t> spring_bits() const { return bits_; }
+  std::span<const std::uint8_t> spring_bits() const { return {bits_.data(), static_cast<size_t>(springs_)}; }
+  // spring_bits() followed by zeros up to padded_lanes(suckers()) bytes, for reading as words
+  // (engine/byte_words.h); the open crawler's byte suckers() - 1 is always 0.
+  const std::uint8_t* spring_bit_words() const { return bits_.data(); }
   // Adhesion applied during the last step.
-  std::span<const std::uint8_t> adhesion() const { return adhesion_; }
+  std::span<const std::uint8_t> adhesion() const { return {adhesion_.data(), static_cast<size_t>(p_.suckers)}; }
   // Rest lengths at the current time.
   std::span<const double> rest_lengths() const { return {cpg_.rest_lengths(), static_cast<size_t>(springs_)}; }
   // Current extension minus rest length of spring k (positive = elongated).
@@ -83,6 +86,14 @@ class Crawler {
     return v > 0 ? v : -1.0;
   }
 
+  // True when step() runs the AVX-512 kernel (the CPU has it, the crawler is open and the
+  // kernel is enabled); the same bits as the scalar pass either way.
+  bool vector_step() const { return kernel_ != nullptr; }
+  // Enables or disables the AVX-512 step for crawlers built from now on (tests compare both).
+  static void enable_vector_step(bool enabled);
+  // True when this CPU can run the AVX-512 step.
+  static bool vector_step_available();
+
   // Restores a state saved from positions(), velocities(), spring_bits(), time() and step_count().
   void restore(std::span<const double> x, std::span<const double> v, std::span<const std::uint8_t> bits,
                double t, long long steps);
@@ -93,6 +104,14 @@ class Crawler {
   // a CPG period of a blow-up, rare enough to cost nothing in the hot loop.
   static constexpr long long kFiniteCheckEvery = 64;
   void update_extensions();
+  // The step's bookkeeping after the pass over the suckers: sums, time, CPG, finiteness.
+  void finish_step(double sum);
+  // The AVX-512 pass for the open crawler (crawler_simd.cpp): the scalar pass's operations, lane
+  // by lane, eight suckers a register.
+  static void step_avx512(Crawler& c, const std::uint8_t* adhesion);
+  using Kernel = void (*)(Crawler&, const std::uint8_t*);
+  // The vector pass this CPU runs, or nullptr (no AVX-512, or disabled).
+  static Kernel vector_kernel();
 
   CrawlerParams p_;
   int springs_;
@@ -101,17 +120,25 @@ class Crawler {
   double ring_offset_;    // the replica of sucker 0 sits this far right (periodic)
   // x_{k+1} - x_k from the last observation, padded like Cpg::rest_lengths(): ext_[0] is
   // spring -1 (the ring's last spring, or 0), ext_[k + 1] spring k, then a 0.
+  // Every array is padded with zeros to whole registers of eight (and one more) for the
+  // vector pass; the accessors show the first suckers() (or springs()) entries.
   std::vector<double> x_, v_, ext_;
   double* ext() { return ext_.data() + 1; }
   const double* ext() const { return ext_.data() + 1; }
   std::vector<std::uint8_t> bits_, adhesion_, idle_;
+  // No two of t_, sum_ and prev_sum_ are neighbours: GCC's SLP pass would write two of them
+  // with one 16-byte store, and the next step's 8-byte load of one (t_ feeds t_ += dt) would
+  // miss store-to-load forwarding, about 20 cycles a step on Zen 5.
   double t_ = 0;
-  double sum_ = 0, prev_sum_ = 0;  // sums of the positions after and before the last step
   long long steps_ = 0;
+  double sum_ = 0;  // sum of the positions after the last step
+  Kernel kernel_ = nullptr;
+  double prev_sum_ = 0;  // and before it
 };
 
 inline void Crawler::step(std::span<const std::uint8_t> adhesion) {
   const std::uint8_t* a = adhesion.data();
+  if (kernel_) return kernel_(*this, a);
   step_choosing([a](int i) { return static_cast<std::uint32_t>(a[i] != 0); });
 }
 
@@ -176,6 +203,10 @@ inline void Crawler::step_choosing(Choose&& choose) {
     bits[ns - 1] = (e[ns - 1] - rest[ns - 1]) >= 0;
     e[-1] = e[ns - 1];
   }
+  finish_step(sum);
+}
+
+inline void Crawler::finish_step(double sum) {
   prev_sum_ = sum_;
   sum_ = sum;
   t_ += p_.dt;

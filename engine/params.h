@@ -42,6 +42,10 @@ inline Dynamics dynamics_of(const CrawlerParams& p) { return p.mass > 0 ? Dynami
 // Returns the number of springs: Ns - 1, or Ns for the periodic ring.
 inline int spring_count(const CrawlerParams& p) { return p.periodic ? p.suckers : p.suckers - 1; }
 
+// Returns the entries of the engine's per-sucker arrays: whole registers of eight doubles and
+// one more, so that the vector step reads a sucker's right neighbour without a bounds check.
+inline int padded_lanes(int suckers) { return (suckers + 7) / 8 * 8 + 8; }
+
 // The fields of CrawlerParams, in configuration order ([crawler] in config.toml).
 std::span<const Field<CrawlerParams>> crawler_fields();
 

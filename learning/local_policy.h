@@ -36,8 +36,14 @@ class LocalPolicy : public Controller {
   bool shared() const;
 
  private:
+  // The open crawler's tables as words of eight suckers (engine/byte_words.h): word [c][s] has
+  // byte j = the action of sucker 8c + j in local state s = (left bit << 1) | right bit, where
+  // the tail's missing left bit reads 0 and the head's missing right bit reads 0.
+  void build_words();
+
   std::string name_;
   std::vector<StateActions> tables_;
+  std::vector<std::array<std::uint64_t, 4>> words_;
 };
 
 }  // namespace crawlerlab

@@ -1,0 +1,163 @@
+// The AVX-512 step of the open crawler: Crawler::step_choosing's pass, eight suckers a register.
+//
+// Every lane does the scalar pass's operations on the same operands in the same order, so the
+// positions, extensions and bits are the same bits; only the centre of mass is a sum in sucker
+// order, and stays a scalar chain. Compiled for AVX-512 alone (target attribute) and chosen at
+// run time, so the default build still runs on any x86-64.
+// GCC 12's _mm512_alignr_epi64 passes _mm512_undefined_epi32() as the ignored merge source,
+// which -Wmaybe-uninitialized reports at every use.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstring>
+#include <type_traits>
+
+#include "engine/byte_words.h"
+#include "engine/crawler.h"
+
+namespace crawlerlab {
+namespace {
+
+std::atomic<bool> g_vector_enabled{true};
+
+constexpr std::uint64_t kByteOnes = 0x0101010101010101ull;
+
+#define CRAWLERLAB_AVX512 __attribute__((target("avx512f,avx512dq,avx512bw,avx512vl,bmi2")))
+
+// Lanes [a[1..7], b[0]]: each sucker's right neighbour.
+CRAWLERLAB_AVX512 inline __m512d right_of(__m512d a, __m512d b) {
+  return _mm512_castsi512_pd(_mm512_alignr_epi64(_mm512_castpd_si512(b), _mm512_castpd_si512(a), 1));
+}
+// Lanes [a[7], b[0..6]]: each lane's left neighbour, a being the register before b.
+CRAWLERLAB_AVX512 inline __m512d left_of(__m512d a, __m512d b) {
+  return _mm512_castsi512_pd(_mm512_alignr_epi64(_mm512_castpd_si512(b), _mm512_castpd_si512(a), 7));
+}
+// The first n (0..8) lanes.
+inline __mmask8 first_lanes(int n) {
+  return n >= 8 ? __mmask8(0xff) : n <= 0 ? __mmask8(0) : static_cast<__mmask8>((1u << n) - 1);
+}
+
+// Damped is a template argument: the two integrators share the extensions and the observation.
+// kChunks > 0 fixes the number of registers (ns + 7) / 8, so that the loop unrolls and the lane
+// masks fold; 0 leaves it to ns.
+template <bool kDamped, int kChunks>
+CRAWLERLAB_AVX512 inline void step_open_avx512(double* x, double* v, double* e, std::uint8_t* bits,
+                                              std::uint8_t* adhesion_out, const std::uint8_t* adhesion,
+                                              const Cpg::Terms& wave, int ns, const Friction& f, double kappa_s,
+                                              double dt_s, double& sum_out) {
+  const int nc = kChunks > 0 ? kChunks : (ns + 7) / 8;
+  // The rest lengths as Cpg::fill() computes them, from its terms, in registers: a vector load
+  // of what fill() stored one by one would wait for those stores to reach the cache.
+  const __m512d x0 = _mm512_set1_pd(wave.x0), amp = _mm512_set1_pd(wave.a);
+  const __m512d sw = _mm512_set1_pd(wave.sin_wt), cw = _mm512_set1_pd(wave.cos_wt);
+  auto rest_at = [&](int base, __mmask8 springs) CRAWLERLAB_AVX512 {
+    const __m512d wave_part = _mm512_sub_pd(_mm512_mul_pd(sw, _mm512_loadu_pd(wave.cos_phi + base)),
+                                            _mm512_mul_pd(cw, _mm512_loadu_pd(wave.sin_phi + base)));
+    return _mm512_maskz_add_pd(springs, x0, _mm512_mul_pd(amp, wave_part));
+  };
+  const __m512d kappa = _mm512_set1_pd(kappa_s), dt = _mm512_set1_pd(dt_s);
+  const __m512d mob0 = _mm512_set1_pd(f.mobility[0]), mob1 = _mm512_set1_pd(f.mobility[1]);
+  const __m512d decay0 = _mm512_set1_pd(f.decay[0]), decay1 = _mm512_set1_pd(f.decay[1]);
+  const __m512d gain0 = _mm512_set1_pd(f.gain[0]), gain1 = _mm512_set1_pd(f.gain[1]);
+  // One pass over the registers. The move: T_k = e_k - l_k (the padding gives T_{-1} =
+  // T_{Ns-1} = 0 - 0) and sucker i moves by mobility * (kappa * (T_i - T_{i-1})), with the
+  // extensions of the old positions, x_{i+1} - x_i, the same subtraction that stored them. The
+  // observation of register c - 1 follows the move of register c, whose first lane it needs,
+  // from registers: a load of what was just stored as a whole register may miss the store buffer.
+  __m512d x_here = _mm512_loadu_pd(x), t_before = _mm512_setzero_pd(), moved_before = _mm512_setzero_pd();
+  double sum = 0;
+  // The new extensions of register c and each spring's bit against the rest length the step
+  // used (the CPG advances after).
+  auto observe = [&](int c, __m512d moved, __m512d moved_next) CRAWLERLAB_AVX512 {
+    const int base = 8 * c;
+    const __mmask8 springs = first_lanes(ns - 1 - base);
+    const __m512d ext = _mm512_maskz_sub_pd(springs, right_of(moved, moved_next), moved);
+    _mm512_storeu_pd(e + base, ext);
+    const __mmask8 elongated =
+        _mm512_mask_cmp_pd_mask(springs, _mm512_sub_pd(ext, rest_at(base, springs)), _mm512_setzero_pd(), _CMP_GE_OQ);
+    const std::uint64_t b = _pdep_u64(elongated, kByteOnes);
+    std::memcpy(bits + base, &b, 8);
+  };
+#pragma GCC unroll 4
+  for (int c = 0; c < nc; ++c) {
+    const int base = 8 * c;
+    const __m512d x_next = _mm512_loadu_pd(x + base + 8);
+    const __mmask8 springs = first_lanes(ns - 1 - base), suckers = first_lanes(ns - base);
+    const __m512d ext = _mm512_maskz_sub_pd(springs, right_of(x_here, x_next), x_here);
+    const __m512d t = _mm512_sub_pd(ext, rest_at(base, springs));
+    const __m512d force = _mm512_mul_pd(kappa, _mm512_sub_pd(t, left_of(t_before, t)));
+    const std::uint64_t a = load_bytes(adhesion + base, std::min(8, ns - base));
+    const __m128i av = _mm_cvtsi64_si128(static_cast<long long>(a));
+    const __mmask8 adhere = static_cast<__mmask8>(_mm_test_epi8_mask(av, av));  // a[i] != 0
+    __m512d moved;
+    if constexpr (kDamped) {
+      const __m512d decay = _mm512_mask_blend_pd(adhere, decay0, decay1);
+      const __m512d gain = _mm512_mask_blend_pd(adhere, gain0, gain1);
+      const __m512d v_new = _mm512_maskz_add_pd(suckers, _mm512_mul_pd(_mm512_loadu_pd(v + base), decay),
+                                                _mm512_mul_pd(gain, force));
+      _mm512_storeu_pd(v + base, v_new);
+      moved = _mm512_maskz_add_pd(suckers, x_here, _mm512_mul_pd(dt, v_new));
+    } else {
+      moved = _mm512_maskz_add_pd(suckers, x_here, _mm512_mul_pd(_mm512_mask_blend_pd(adhere, mob0, mob1), force));
+    }
+    _mm512_storeu_pd(x + base, moved);
+    const std::uint64_t out = _pdep_u64(adhere, kByteOnes);
+    std::memcpy(adhesion_out + base, &out, 8);
+    if (c > 0) observe(c - 1, moved_before, moved);
+    // The centre of mass in sucker order, lane by lane. The padding lanes add +0.0, which leaves
+    // every sum unchanged: a sum that starts at +0.0 is never -0.0 in round-to-nearest.
+    const __m256d lo = _mm512_castpd512_pd256(moved), hi = _mm512_extractf64x4_pd(moved, 1);
+    const __m128d q[4] = {_mm256_castpd256_pd128(lo), _mm256_extractf128_pd(lo, 1), _mm256_castpd256_pd128(hi),
+                          _mm256_extractf128_pd(hi, 1)};
+    for (const __m128d& pair : q) {
+      sum += _mm_cvtsd_f64(pair);
+      sum += _mm_cvtsd_f64(_mm_unpackhi_pd(pair, pair));
+    }
+    x_here = x_next;
+    t_before = t;
+    moved_before = moved;
+  }
+  observe(nc - 1, moved_before, _mm512_setzero_pd());
+  sum_out = sum;
+}
+
+}  // namespace
+
+CRAWLERLAB_AVX512 void Crawler::step_avx512(Crawler& c, const std::uint8_t* adhesion) {
+  double sum;
+  auto run = [&](auto damped, auto chunks) CRAWLERLAB_AVX512 {
+    step_open_avx512<decltype(damped)::value, decltype(chunks)::value>(
+        c.x_.data(), c.v_.data(), c.ext(), c.bits_.data(), c.adhesion_.data(), adhesion, c.cpg_.terms(),
+        c.p_.suckers, c.f_, c.p_.kappa, c.p_.dt, sum);
+  };
+  auto sized = [&](auto damped) CRAWLERLAB_AVX512 {
+    switch ((c.p_.suckers + 7) / 8) {
+      case 1: return run(damped, std::integral_constant<int, 1>{});
+      case 2: return run(damped, std::integral_constant<int, 2>{});
+      case 4: return run(damped, std::integral_constant<int, 4>{});
+      default: return run(damped, std::integral_constant<int, 0>{});
+    }
+  };
+  if (c.p_.mass > 0)
+    sized(std::true_type{});
+  else
+    sized(std::false_type{});
+  c.finish_step(sum);
+}
+
+Crawler::Kernel Crawler::vector_kernel() {
+  return g_vector_enabled.load(std::memory_order_relaxed) && vector_step_available() ? &Crawler::step_avx512
+                                                                                      : nullptr;
+}
+
+bool Crawler::vector_step_available() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+         __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("bmi2");
+}
+
+void Crawler::enable_vector_step(bool enabled) { g_vector_enabled.store(enabled, std::memory_order_relaxed); }
+
+}  // namespace crawlerlab
