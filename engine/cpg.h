@@ -22,22 +22,30 @@ class Cpg {
   // Advances the phase from t to t_new = t + dt (t_new is the caller's accumulated time).
   // Inline: it runs once per crawler step, inside the training loop.
   void advance(double t_new) {
+    if (advance_phase(t_new)) fill();
+  }
+  // advance() without the rest lengths: returns true when the caller must fill them from
+  // terms() (false after a re-synchronisation, which fills them itself). The vector step fills
+  // them with whole registers, whose stores its next step's loads then match.
+  bool advance_phase(double t_new) {
     if (++since_sync_ >= kResync) {
       set_time(t_new);
-      return;
+      return false;
     }
     const double c = cos_wt_ * cos_step_ - sin_wt_ * sin_step_;
     const double s = sin_wt_ * cos_step_ + cos_wt_ * sin_step_;
     cos_wt_ = c;
     sin_wt_ = s;
-    fill();
+    return true;
   }
+  // The rest lengths' storage, rest_lengths() writable, for a fill after advance_phase().
+  double* rest_lengths_to_fill() { return rest_.data() + 1; }
 
   // Rest length of every spring at the current time. Padded for the crawler's force loop:
   // index -1 holds the last spring's (the ring's wrap) or 0, index `springs` holds 0.
   const double* rest_lengths() const { return rest_.data() + 1; }
-  // The terms of the rest lengths, l_k = x0 + a (sin_wt cos_phi[k] - cos_wt sin_phi[k]): a
-  // vector step recomputes them in registers rather than load what fill() stored one by one.
+  // The terms of the rest lengths, l_k = x0 + a (sin_wt cos_phi[k] - cos_wt sin_phi[k]), for a
+  // vector fill of the same bits.
   // cos_phi and sin_phi are padded with zeros to padded_lanes(springs + 1) entries.
   struct Terms {
     double x0, a, sin_wt, cos_wt;

@@ -38,7 +38,7 @@ Crawler::Crawler(const CrawlerParams& p)
   bits_.assign(padded, 0);
   adhesion_.assign(padded, 0);
   idle_.assign(p.suckers, 0);
-  if (!p.periodic) kernel_ = vector_kernel();
+  kernel_ = vector_kernel(p);
   reset();
 }
 

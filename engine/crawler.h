@@ -104,14 +104,18 @@ class Crawler {
   // a CPG period of a blow-up, rare enough to cost nothing in the hot loop.
   static constexpr long long kFiniteCheckEvery = 64;
   void update_extensions();
-  // The step's bookkeeping after the pass over the suckers: sums, time, CPG, finiteness.
+  // The step's bookkeeping after the pass over the suckers: count_step, the CPG, check_step.
   void finish_step(double sum);
+  // The new sum of the positions (the old one kept for the velocity), the time, the count.
+  void count_step(double sum);
+  // Checks the positions every kFiniteCheckEvery steps, or when their sum is not finite.
+  void check_step(double sum) const;
   // The AVX-512 pass for the open crawler (crawler_simd.cpp): the scalar pass's operations, lane
   // by lane, eight suckers a register.
   static void step_avx512(Crawler& c, const std::uint8_t* adhesion);
   using Kernel = void (*)(Crawler&, const std::uint8_t*);
-  // The vector pass this CPU runs, or nullptr (no AVX-512, or disabled).
-  static Kernel vector_kernel();
+  // The vector pass this CPU runs for crawler p, or nullptr (no AVX-512, disabled, or a ring).
+  static Kernel vector_kernel(const CrawlerParams& p);
 
   CrawlerParams p_;
   int springs_;
@@ -207,11 +211,19 @@ inline void Crawler::step_choosing(Choose&& choose) {
 }
 
 inline void Crawler::finish_step(double sum) {
+  count_step(sum);
+  cpg_.advance(t_);
+  check_step(sum);
+}
+
+inline void Crawler::count_step(double sum) {
   prev_sum_ = sum_;
   sum_ = sum;
   t_ += p_.dt;
   ++steps_;
-  cpg_.advance(t_);
+}
+
+inline void Crawler::check_step(double sum) const {
   if (steps_ % kFiniteCheckEvery == 0 || !std::isfinite(sum)) check_finite();
 }
 

@@ -2,8 +2,12 @@
 //
 // Every lane does the scalar pass's operations on the same operands in the same order, so the
 // positions, extensions and bits are the same bits; only the centre of mass is a sum in sucker
-// order, and stays a scalar chain. Compiled for AVX-512 alone (target attribute) and chosen at
-// run time, so the default build still runs on any x86-64.
+// order, and stays a scalar chain. It also fills the next step's rest lengths, a register at a
+// time (Cpg::advance_phase, then Cpg::fill's formula), so that the next step's loads match the
+// stores' sizes: a load of data written by narrower stores, or a narrow load of a wide store,
+// misses store-to-load forwarding (about 20 cycles on Zen 5). Compiled for AVX-512 alone
+// (target attribute) and chosen at run time, so the default build still runs on any x86-64.
+//
 // GCC 12's _mm512_alignr_epi64 passes _mm512_undefined_epi32() as the ignored merge source,
 // which -Wmaybe-uninitialized reports at every use.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
@@ -45,18 +49,9 @@ inline __mmask8 first_lanes(int n) {
 template <bool kDamped, int kChunks>
 CRAWLERLAB_AVX512 inline void step_open_avx512(double* x, double* v, double* e, std::uint8_t* bits,
                                               std::uint8_t* adhesion_out, const std::uint8_t* adhesion,
-                                              const Cpg::Terms& wave, int ns, const Friction& f, double kappa_s,
+                                              const double* rest, int ns, const Friction& f, double kappa_s,
                                               double dt_s, double& sum_out) {
   const int nc = kChunks > 0 ? kChunks : (ns + 7) / 8;
-  // The rest lengths as Cpg::fill() computes them, from its terms, in registers: a vector load
-  // of what fill() stored one by one would wait for those stores to reach the cache.
-  const __m512d x0 = _mm512_set1_pd(wave.x0), amp = _mm512_set1_pd(wave.a);
-  const __m512d sw = _mm512_set1_pd(wave.sin_wt), cw = _mm512_set1_pd(wave.cos_wt);
-  auto rest_at = [&](int base, __mmask8 springs) CRAWLERLAB_AVX512 {
-    const __m512d wave_part = _mm512_sub_pd(_mm512_mul_pd(sw, _mm512_loadu_pd(wave.cos_phi + base)),
-                                            _mm512_mul_pd(cw, _mm512_loadu_pd(wave.sin_phi + base)));
-    return _mm512_maskz_add_pd(springs, x0, _mm512_mul_pd(amp, wave_part));
-  };
   const __m512d kappa = _mm512_set1_pd(kappa_s), dt = _mm512_set1_pd(dt_s);
   const __m512d mob0 = _mm512_set1_pd(f.mobility[0]), mob1 = _mm512_set1_pd(f.mobility[1]);
   const __m512d decay0 = _mm512_set1_pd(f.decay[0]), decay1 = _mm512_set1_pd(f.decay[1]);
@@ -76,7 +71,7 @@ CRAWLERLAB_AVX512 inline void step_open_avx512(double* x, double* v, double* e, 
     const __m512d ext = _mm512_maskz_sub_pd(springs, right_of(moved, moved_next), moved);
     _mm512_storeu_pd(e + base, ext);
     const __mmask8 elongated =
-        _mm512_mask_cmp_pd_mask(springs, _mm512_sub_pd(ext, rest_at(base, springs)), _mm512_setzero_pd(), _CMP_GE_OQ);
+        _mm512_mask_cmp_pd_mask(springs, _mm512_sub_pd(ext, _mm512_loadu_pd(rest + base)), _mm512_setzero_pd(), _CMP_GE_OQ);
     const std::uint64_t b = _pdep_u64(elongated, kByteOnes);
     std::memcpy(bits + base, &b, 8);
   };
@@ -86,7 +81,7 @@ CRAWLERLAB_AVX512 inline void step_open_avx512(double* x, double* v, double* e, 
     const __m512d x_next = _mm512_loadu_pd(x + base + 8);
     const __mmask8 springs = first_lanes(ns - 1 - base), suckers = first_lanes(ns - base);
     const __m512d ext = _mm512_maskz_sub_pd(springs, right_of(x_here, x_next), x_here);
-    const __m512d t = _mm512_sub_pd(ext, rest_at(base, springs));
+    const __m512d t = _mm512_sub_pd(ext, _mm512_loadu_pd(rest + base));
     const __m512d force = _mm512_mul_pd(kappa, _mm512_sub_pd(t, left_of(t_before, t)));
     const std::uint64_t a = load_bytes(adhesion + base, std::min(8, ns - base));
     const __m128i av = _mm_cvtsi64_si128(static_cast<long long>(a));
@@ -106,14 +101,21 @@ CRAWLERLAB_AVX512 inline void step_open_avx512(double* x, double* v, double* e, 
     const std::uint64_t out = _pdep_u64(adhere, kByteOnes);
     std::memcpy(adhesion_out + base, &out, 8);
     if (c > 0) observe(c - 1, moved_before, moved);
-    // The centre of mass in sucker order, lane by lane. The padding lanes add +0.0, which leaves
-    // every sum unchanged: a sum that starts at +0.0 is never -0.0 in round-to-nearest.
-    const __m256d lo = _mm512_castpd512_pd256(moved), hi = _mm512_extractf64x4_pd(moved, 1);
-    const __m128d q[4] = {_mm256_castpd256_pd128(lo), _mm256_extractf128_pd(lo, 1), _mm256_castpd256_pd128(hi),
-                          _mm256_extractf128_pd(hi, 1)};
-    for (const __m128d& pair : q) {
-      sum += _mm_cvtsd_f64(pair);
-      sum += _mm_cvtsd_f64(_mm_unpackhi_pd(pair, pair));
+    // The centre of mass in sucker order, lane by lane, up to the last sucker.
+    const int lanes = std::min(8, ns - base);
+    const __m256d lo = _mm512_castpd512_pd256(moved);
+    const __m128d q0 = _mm256_castpd256_pd128(lo), q1 = _mm256_extractf128_pd(lo, 1);
+    sum += _mm_cvtsd_f64(q0);
+    if (lanes > 1) sum += _mm_cvtsd_f64(_mm_unpackhi_pd(q0, q0));
+    if (lanes > 2) sum += _mm_cvtsd_f64(q1);
+    if (lanes > 3) sum += _mm_cvtsd_f64(_mm_unpackhi_pd(q1, q1));
+    if (lanes > 4) {
+      const __m256d hi = _mm512_extractf64x4_pd(moved, 1);
+      const __m128d q2 = _mm256_castpd256_pd128(hi), q3 = _mm256_extractf128_pd(hi, 1);
+      sum += _mm_cvtsd_f64(q2);
+      if (lanes > 5) sum += _mm_cvtsd_f64(_mm_unpackhi_pd(q2, q2));
+      if (lanes > 6) sum += _mm_cvtsd_f64(q3);
+      if (lanes > 7) sum += _mm_cvtsd_f64(_mm_unpackhi_pd(q3, q3));
     }
     x_here = x_next;
     t_before = t;
@@ -123,14 +125,36 @@ CRAWLERLAB_AVX512 inline void step_open_avx512(double* x, double* v, double* e, 
   sum_out = sum;
 }
 
+// Cpg::fill()'s rest lengths, l_k = x0 + a (sin_wt cos_phi[k] - cos_wt sin_phi[k]), a register
+// at a time, zero beyond the last spring: the next step loads them with the same registers.
+template <int kChunks>
+CRAWLERLAB_AVX512 inline void fill_rest_avx512(const Cpg::Terms& w, double* rest, int springs_n) {
+  const int nc = kChunks > 0 ? kChunks : (springs_n + 8) / 8;
+  const __m512d x0 = _mm512_set1_pd(w.x0), amp = _mm512_set1_pd(w.a);
+  const __m512d sw = _mm512_set1_pd(w.sin_wt), cw = _mm512_set1_pd(w.cos_wt);
+#pragma GCC unroll 4
+  for (int c = 0; c < nc; ++c) {
+    const int base = 8 * c;
+    const __m512d wave = _mm512_sub_pd(_mm512_mul_pd(sw, _mm512_loadu_pd(w.cos_phi + base)),
+                                       _mm512_mul_pd(cw, _mm512_loadu_pd(w.sin_phi + base)));
+    _mm512_storeu_pd(rest + base, _mm512_maskz_add_pd(first_lanes(springs_n - base), x0, _mm512_mul_pd(amp, wave)));
+  }
+}
+
 }  // namespace
 
+// One function for every instantiation, the dynamics and registers picked at each step (two
+// predictable branches): faster than a pointer to each instantiation taken once, in three
+// alternated bench rounds (60 against 56 M steps/s at 12 suckers, Zen 5).
 CRAWLERLAB_AVX512 void Crawler::step_avx512(Crawler& c, const std::uint8_t* adhesion) {
   double sum;
   auto run = [&](auto damped, auto chunks) CRAWLERLAB_AVX512 {
     step_open_avx512<decltype(damped)::value, decltype(chunks)::value>(
-        c.x_.data(), c.v_.data(), c.ext(), c.bits_.data(), c.adhesion_.data(), adhesion, c.cpg_.terms(),
+        c.x_.data(), c.v_.data(), c.ext(), c.bits_.data(), c.adhesion_.data(), adhesion, c.cpg_.rest_lengths(),
         c.p_.suckers, c.f_, c.p_.kappa, c.p_.dt, sum);
+    c.count_step(sum);
+    if (c.cpg_.advance_phase(c.t_))
+      fill_rest_avx512<decltype(chunks)::value>(c.cpg_.terms(), c.cpg_.rest_lengths_to_fill(), c.springs_);
   };
   auto sized = [&](auto damped) CRAWLERLAB_AVX512 {
     switch ((c.p_.suckers + 7) / 8) {
@@ -144,12 +168,12 @@ CRAWLERLAB_AVX512 void Crawler::step_avx512(Crawler& c, const std::uint8_t* adhe
     sized(std::true_type{});
   else
     sized(std::false_type{});
-  c.finish_step(sum);
+  c.check_step(sum);
 }
 
-Crawler::Kernel Crawler::vector_kernel() {
-  return g_vector_enabled.load(std::memory_order_relaxed) && vector_step_available() ? &Crawler::step_avx512
-                                                                                      : nullptr;
+Crawler::Kernel Crawler::vector_kernel(const CrawlerParams& p) {
+  if (!g_vector_enabled.load(std::memory_order_relaxed) || !vector_step_available() || p.periodic) return nullptr;
+  return &Crawler::step_avx512;
 }
 
 bool Crawler::vector_step_available() {
