@@ -70,8 +70,10 @@ CRAWLERLAB_AVX512 inline void step_open_avx512(double* x, double* v, double* e, 
     const __mmask8 springs = first_lanes(ns - 1 - base);
     const __m512d ext = _mm512_maskz_sub_pd(springs, right_of(moved, moved_next), moved);
     _mm512_storeu_pd(e + base, ext);
-    const __mmask8 elongated =
-        _mm512_mask_cmp_pd_mask(springs, _mm512_sub_pd(ext, _mm512_loadu_pd(rest + base)), _mm512_setzero_pd(), _CMP_GE_OQ);
+    // e - l >= 0 exactly when e >= l: with gradual underflow a difference of finite doubles is 0
+    // only for equal ones, and rounding keeps its sign (l is finite; an infinite e ends the run
+    // at this step's check). One subtraction fewer on the chain to the policy.
+    const __mmask8 elongated = _mm512_mask_cmp_pd_mask(springs, ext, _mm512_loadu_pd(rest + base), _CMP_GE_OQ);
     const std::uint64_t b = _pdep_u64(elongated, kByteOnes);
     std::memcpy(bits + base, &b, 8);
   };
