@@ -9,8 +9,10 @@
 // (target attribute) and chosen at run time, so the default build still runs on any x86-64.
 //
 // GCC 12's _mm512_alignr_epi64 passes _mm512_undefined_epi32() as the ignored merge source,
-// which -Wmaybe-uninitialized reports at every use.
+// which -Wmaybe-uninitialized reports at every use (clang has no such warning).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <immintrin.h>
 
 #include <algorithm>
