@@ -62,7 +62,7 @@ CRAWLERLAB_AVX512 inline void step_open_avx512(double* x, double* v, double* e, 
   // T_{Ns-1} = 0 - 0) and sucker i moves by mobility * (kappa * (T_i - T_{i-1})), with the
   // extensions of the old positions, x_{i+1} - x_i, the same subtraction that stored them. The
   // observation of register c - 1 follows the move of register c, whose first lane it needs,
-  // from registers: a load of what was just stored as a whole register may miss the store buffer.
+  // from registers, without reading back what the move just stored.
   __m512d x_here = _mm512_loadu_pd(x), t_before = _mm512_setzero_pd(), moved_before = _mm512_setzero_pd();
   double sum = 0;
   // The new extensions of register c and each spring's bit against the rest length the step
