@@ -2,6 +2,10 @@
 
 #include <sys/mman.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <cstdlib>
 #include <new>
@@ -42,11 +46,49 @@ QTable::QTable(std::uint32_t states, std::uint32_t actions)
   if (states == 0 || actions == 0 || (actions & (actions - 1)) != 0 || actions > kQTableMaxActions)
     throw std::invalid_argument("QTable: actions must be a power of two in 1..65536 and states >= 1");
   q_.resize(static_cast<std::size_t>(states) * actions);
-  if (actions > 2) tree_.resize(static_cast<std::size_t>(states) * actions);
+  if (actions > kScanActions) tree_.resize(static_cast<std::size_t>(states) * actions);
+  else if (actions > 2) greedy_.resize(states);
+}
+
+std::uint32_t QTable::scan(std::size_t r) const {
+  const double* q = q_.data() + r;
+#if defined(__SSE2__)
+  if (actions_ >= 8) {
+    // The largest value by four independent chains of two lanes (a maximum of finite values
+    // does not depend on the order; +0 and -0, which it may pick either of, compare equal
+    // below); _mm_max_pd(x, y) is x > y ? x : y.
+    __m128d m0 = _mm_loadu_pd(q), m1 = _mm_loadu_pd(q + 2), m2 = _mm_loadu_pd(q + 4), m3 = _mm_loadu_pd(q + 6);
+    for (std::uint32_t a = 8; a < actions_; a += 8) {
+      m0 = _mm_max_pd(_mm_loadu_pd(q + a), m0);
+      m1 = _mm_max_pd(_mm_loadu_pd(q + a + 2), m1);
+      m2 = _mm_max_pd(_mm_loadu_pd(q + a + 4), m2);
+      m3 = _mm_max_pd(_mm_loadu_pd(q + a + 6), m3);
+    }
+    m0 = _mm_max_pd(_mm_max_pd(m1, m0), _mm_max_pd(m3, m2));
+    const __m128d top = _mm_max_pd(_mm_unpackhi_pd(m0, m0), _mm_unpacklo_pd(m0, m0));
+    // The first action holding it, eight at a time.
+    for (std::uint32_t a = 0; a < actions_; a += 8) {
+      const int hit = _mm_movemask_pd(_mm_cmpeq_pd(_mm_loadu_pd(q + a), top)) |
+                      _mm_movemask_pd(_mm_cmpeq_pd(_mm_loadu_pd(q + a + 2), top)) << 2 |
+                      _mm_movemask_pd(_mm_cmpeq_pd(_mm_loadu_pd(q + a + 4), top)) << 4 |
+                      _mm_movemask_pd(_mm_cmpeq_pd(_mm_loadu_pd(q + a + 6), top)) << 6;
+      if (hit) return a + static_cast<std::uint32_t>(__builtin_ctz(static_cast<unsigned>(hit)));
+    }
+    return 0;  // only were a value NaN
+  }
+#endif
+  std::uint32_t best = 0;
+  for (std::uint32_t a = 1; a < actions_; ++a)
+    if (q[a] > q[best]) best = a;
+  return best;
 }
 
 void QTable::build_row(std::size_t r) {
   if (actions_ <= 2) return;
+  if (actions_ <= kScanActions) {
+    greedy_[r / actions_] = static_cast<std::uint16_t>(scan(r));
+    return;
+  }
   const double* q = q_.data() + r;
   std::uint16_t* t = tree_.data() + r;
   for (std::uint32_t node = actions_ - 1; node >= 1; --node) {

@@ -1,6 +1,8 @@
 // A tabular action-value function Q(s, a) with a tournament tree over the actions of each row,
 // so that the greedy action and max_a Q(s, a) cost O(1) and a write costs O(log A) even for the
-// central architecture's 65536 actions per row (MODEL.md section 5).
+// central architecture's 65536 actions per row (MODEL.md section 5). Rows of at most
+// kScanActions actions (the control centres') keep their greedy action instead of a tree: a
+// write costs a comparison, and a scan of the row when the greedy action's value falls.
 //
 // Two kinds of table. A dense table (every table of two-action agents) holds all its rows,
 // drawn from the trainer's generator. A keyed table (every table of more than two actions:
@@ -21,9 +23,14 @@
 
 namespace crawlerlab {
 
-// Bytes per table entry: one double for Q and one uint16 tree node (the tree of a row of A
-// actions has A - 1 internal nodes, stored in A slots).
+// Bytes per table entry, a bound: one double for Q and one uint16 tree node (the tree of a row
+// of A actions has A - 1 internal nodes, stored in A slots); a row of at most kScanActions
+// actions holds one uint16 (its greedy action), a row of two nothing more.
 inline constexpr double kQTableBytesPerEntry = sizeof(double) + sizeof(std::uint16_t);
+// Rows of up to this many actions keep their greedy action and scan for it, rather than a tree:
+// the scan of 64 values, which few writes need, costs less than the tree's six levels, which
+// every write climbs (BM_TrainCc2).
+inline constexpr std::uint32_t kScanActions = 64;
 // Bytes per state a keyed table keeps for all its rows: the row's state, its initial max and
 // its initial greedy action.
 inline constexpr double kQTableBytesPerKeyedState = 1 + sizeof(double) + sizeof(std::uint16_t);
@@ -117,7 +124,8 @@ class QTable {
   std::uint32_t greedy_live(std::uint32_t s) const {
     // Two actions (every sucker agent) need no tree: one comparison, ties to action 0.
     if (actions_ == 2) return q_[row(s) + 1] > q_[row(s)] ? 1u : 0u;
-    return actions_ == 1 ? 0u : tree_[row(s) + 1];
+    if (actions_ == 1) return 0u;
+    return actions_ <= kScanActions ? greedy_[s] : tree_[row(s) + 1];
   }
   double max_live(std::uint32_t s) const { return q_[row(s) + greedy_live(s)]; }
 
@@ -125,16 +133,18 @@ class QTable {
   void set(std::uint32_t s, std::uint32_t a, double v) {
     touch(s);
     const std::size_t r = row(s);
+    const double old = q_[r + a];
     q_[r + a] = v;
-    repair(r, a);
+    rewrite(s, r, a, old);
   }
   // The Q-learning update Q(s,a) += alpha (target - Q(s,a)), target = R + gamma max Q(s', .),
   // of a live row.
   void update(std::uint32_t s, std::uint32_t a, double alpha, double target) {
     const std::size_t r = row(s);
     double& q = q_[r + a];
+    const double old = q;
     q += alpha * (target - q);
-    repair(r, a);
+    rewrite(s, r, a, old);
   }
 
   // G of MODEL.md section 6: the mean over states of max_a Q(s, a).
@@ -151,6 +161,26 @@ class QTable {
   std::size_t row(std::uint32_t s) const { return static_cast<std::size_t>(s) * actions_; }
   void build_row(std::size_t r);
   bool fill(std::uint32_t s);
+
+  // Keeps row s's greedy action after Q(s, a) changed from `old` (r = row(s)).
+  void rewrite(std::uint32_t s, std::size_t r, std::uint32_t a, double old) {
+    if (actions_ > kScanActions) return repair(r, a);
+    if (actions_ <= 2) return;
+    // The greedy action is the lowest of those with the largest value, as the tree's `>=` has
+    // it. A write to another action takes its place when it passes it or ties from below; the
+    // greedy action stays when its own value does not fall (every lower action was below it,
+    // no higher one above), and needs a scan when it does.
+    const std::uint32_t g = greedy_[s];
+    const double v = q_[r + a];
+    if (a != g) {
+      const double m = q_[r + g];
+      if (v > m || (v == m && a < g)) greedy_[s] = static_cast<std::uint16_t>(a);
+    } else if (v < old) {
+      greedy_[s] = static_cast<std::uint16_t>(scan(r));
+    }
+  }
+  // The lowest action of row r with the largest value.
+  std::uint32_t scan(std::size_t r) const;
 
   // Walks from the leaf of action a to the root, recomputing winners. Leaves are implicit
   // (node A + a); a node's left subtree holds the lower actions, so `>=` sends ties left. The
@@ -181,7 +211,8 @@ class QTable {
   std::uint32_t states_ = 0, actions_ = 0;
   std::vector<double, LazyZeroAllocator<double>> q_;
   std::vector<std::uint16_t, LazyZeroAllocator<std::uint16_t>> tree_;  // per row: slot 0 unused,
-                                     // slots 1..A-1 internal nodes; unused for A <= 2
+                                     // slots 1..A-1 internal nodes; for A > kScanActions
+  std::vector<std::uint16_t, LazyZeroAllocator<std::uint16_t>> greedy_;  // per row, for 2 < A <= kScanActions
   // Keyed tables only.
   bool keyed_ = false;
   std::uint64_t key_ = 0;

@@ -56,6 +56,33 @@ TEST(QTable, TreeAgreesWithBruteForceAfterRandomWrites) {
   }
 }
 
+// Rows of up to kScanActions actions keep their greedy action (a comparison per write, a scan
+// when it falls) and wider rows a tree: both agree with a brute-force scan after every write,
+// with values from a small set, so that ties (also between +0 and -0) are frequent, and with
+// the update rule as training applies it.
+TEST(QTable, GreedyAgreesWithBruteForceAfterEveryWriteWithFrequentTies) {
+  for (std::uint32_t actions : {4u, 8u, 16u, 32u, 64u, 128u}) {
+    Rng rng(11 + actions);
+    QTable q(2, actions);
+    q.randomize(rng);
+    constexpr double kValues[] = {-1.0, -0.0, 0.0, 0.25, 0.5, 0.5, 1.0};
+    for (int k = 0; k < 6000; ++k) {
+      const auto s = static_cast<std::uint32_t>(rng.below(2));
+      // Half the writes to the greedy action itself, so that its value often falls.
+      const auto a = rng.bit() ? q.greedy(s) : static_cast<std::uint32_t>(rng.below(actions));
+      if (rng.bit())
+        q.set(s, a, kValues[rng.below(7)]);
+      else
+        q.update(s, a, 0.5, rng.bit() ? -1.0 : 2.0 * rng.uniform());
+      std::uint32_t best = 0;
+      for (std::uint32_t b = 1; b < actions; ++b)
+        if (q.value(s, b) > q.value(s, best)) best = b;
+      ASSERT_EQ(q.greedy(s), best) << actions << " actions, write " << k;
+      ASSERT_EQ(q.max(s), q.value(s, best)) << actions << " actions, write " << k;
+    }
+  }
+}
+
 TEST(QTable, RandomizeIsUniformInUnitIntervalAndSeeded) {
   Rng a(3), b(3);
   QTable qa(8, 2), qb(8, 2);
