@@ -120,21 +120,10 @@ class ControlCentres : public Architecture {
       : Architecture(s, std::move(table_of), table_shapes(s)), n_(s.suckers / s.centers) {}
 
   void observe(std::span<const std::uint8_t> bits, std::span<std::uint32_t> states) const override {
-    const int k = spec().centers;
-    for (int c = 0; c < k; ++c) {
-      std::uint32_t w = 0;
-      const std::uint8_t* b = bits.data() + c * n_;
-      for (int j = 0; j < n_ - 1; ++j) w = (w << 1) | b[j];
-      states[c] = w;
-    }
+    centre_states(bits.data(), spec().centers, n_, states.data());
   }
   void actuate(std::span<const std::uint32_t> actions, std::span<std::uint8_t> adhesion) const override {
-    const int k = spec().centers;
-    for (int c = 0; c < k; ++c) {
-      const std::uint32_t w = actions[c];
-      std::uint8_t* a = adhesion.data() + c * n_;
-      for (int j = 0; j < n_; ++j) a[j] = static_cast<std::uint8_t>((w >> (n_ - 1 - j)) & 1u);
-    }
+    centre_adhesion(actions.data(), spec().centers, n_, adhesion.data());
   }
 
  private:

@@ -97,6 +97,27 @@ inline void sucker_states(const std::uint8_t* bits, int suckers, std::uint32_t t
   states[suckers - 1] = head_row + bits[suckers - 2];
 }
 
+// Control-centre architectures' observation (cc, cc-hive, central): centre c's state reads
+// the n - 1 springs inside it (n = suckers per centre), the first spring the most significant
+// bit. Inline: the training loop calls it every step.
+inline void centre_states(const std::uint8_t* bits, int centres, int n, std::uint32_t* states) {
+  for (int c = 0; c < centres; ++c) {
+    std::uint32_t w = 0;
+    const std::uint8_t* b = bits + c * n;
+    for (int j = 0; j < n - 1; ++j) w = (w << 1) | b[j];
+    states[c] = w;
+  }
+}
+// Control-centre architectures' actuation: sucker j of centre c adheres by bit n - 1 - j of
+// the centre's action (the first sucker the most significant bit).
+inline void centre_adhesion(const std::uint32_t* actions, int centres, int n, std::uint8_t* adhesion) {
+  for (int c = 0; c < centres; ++c) {
+    const std::uint32_t w = actions[c];
+    std::uint8_t* a = adhesion + c * n;
+    for (int j = 0; j < n; ++j) a[j] = static_cast<std::uint8_t>((w >> (n - 1 - j)) & 1u);
+  }
+}
+
 // Sucker architectures: the table row of sucker i in named state s (engine/local_state.h).
 // hive rows are the named states; distributed rows are local to the sucker's own table
 // (tail: base|<- 0, base|-> 1; inner: the 4 inner states; head: ->|tip 0, <-|tip 1).

@@ -134,10 +134,13 @@ void QLearner::train_loop(Crawler& c, Rng& rng_out, long long steps) {
     tail_row = sucker_row(arch_.spec().kind, ns, 0, kTailPush);
     head_row = sucker_row(arch_.spec().kind, ns, ns - 1, kHeadPush);
   }
+  // Every architecture that is not one of sucker agents has control centres (and central is
+  // one centre): both observations inline, not through the architecture's virtual functions.
+  const int per_centre = kSuckers ? 1 : ns / agents;
   // The states are a function of the crawler's bits, so a checkpoint needs no learner state.
   auto observe = [&](std::uint32_t* states) {
     if constexpr (kSuckers) sucker_states(c.spring_bits().data(), ns, tail_row, head_row, states);
-    else arch_.observe(c.spring_bits(), {states, static_cast<size_t>(agents)});
+    else centre_states(c.spring_bits().data(), agents, per_centre, states);
   };
   // Two-action agents: half a 64-bit draw each, agents 2j and 2j+1 sharing draw j.
   auto binary_action = [&](int g, std::uint64_t& r) {
@@ -179,7 +182,7 @@ void QLearner::train_loop(Crawler& c, Rng& rng_out, long long steps) {
             a[g] = (r >> (64 - kWideBits)) < thr[g] ? random : q.greedy_live(s[g]);
           }
         }
-        arch_.actuate({a, static_cast<size_t>(agents)}, adhesion_);
+        centre_adhesion(a, agents, per_centre, adhesion);
         c.step_choosing([adhesion](int i) { return static_cast<std::uint32_t>(adhesion[i]); });
       }
       const double reward = c.reward();
