@@ -11,6 +11,7 @@ add_library(crawlerlab_learning STATIC
   policy_controller.cpp
   policy_set.cpp
   q_learner.cpp
+  q_learner_avx512.cpp
   q_table.cpp
   redundancy.cpp
   robustness.cpp

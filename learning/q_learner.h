@@ -71,6 +71,10 @@ class QLearner {
   // of the two); kBinary: every table has two actions.
   template <bool kSuckers, bool kBinary>
   void train_loop(Crawler& c, Rng& rng, long long steps);
+  // The distributed architecture's loop on AVX-512, the same bits (q_learner_avx512.cpp): where
+  // the crawler runs the AVX-512 step (which implies the CPU has it).
+  bool distributed_vector_available(const Crawler& c) const;
+  void train_distributed_avx512(Crawler& c, Rng& rng, long long steps);
   void set_thresholds();
   void check_memory() const;
 
