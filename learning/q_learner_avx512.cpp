@@ -4,10 +4,11 @@
 // Distributed agents own their tables (the tail's and the head's 2 x 2, each inner sucker's
 // 4 x 2), so no update reads another's write and the updates of a step may run side by side;
 // each one is the scalar loop's operations on the same operands (-ffp-contract=off), so the
-// tables are the same bits. The tables live in registers for the call, transposed: register k
-// of a group holds entry k = 2 state + action of eight agents' tables, and a row or an entry is
-// picked per lane by masked moves. So an update reaches the next step's choice without a
-// round trip through memory. The random draws are the scalar loop's, in its order: half a
+// tables are the same bits. For the call the tables are held transposed: register k of a group
+// holds entry k = 2 state + action of eight agents' tables, a row is picked per lane by masked
+// moves, and an update is written back by masked stores. A step's choices are made at the end
+// of the step before, from the rows its update has just written, in registers, so that an
+// update reaches the next choice without a round trip through memory. The random draws are the scalar loop's, in its order: half a
 // draw per agent, agents 2j and 2j + 1 sharing draw j. The crawler steps through its vector
 // kernel, which the adhesion reaches as byte words (engine/byte_words.h).
 //
@@ -19,7 +20,9 @@
 #include <immintrin.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
+#include <new>
 #include <vector>
 
 #include "engine/byte_words.h"
@@ -32,6 +35,24 @@ namespace {
 #define CRAWLERLAB_AVX512 __attribute__((target("avx512f,avx512dq,avx512bw,avx512vl,bmi2")))
 
 constexpr std::uint64_t kByteOnes = 0x0101010101010101ull;
+
+// n zeroed values from the start of a 64-byte line, so that no register's lanes straddle two
+// lines (a load across two costs two, and forwards from a store less well).
+template <class T>
+class Lines {
+ public:
+  explicit Lines(std::size_t n) : p_(static_cast<T*>(::operator new[](bytes(n), std::align_val_t{64}))) {
+    std::memset(p_, 0, bytes(n));
+  }
+  ~Lines() { ::operator delete[](p_, std::align_val_t{64}); }
+  Lines(const Lines&) = delete;
+  Lines& operator=(const Lines&) = delete;
+  T* data() { return p_; }
+
+ private:
+  static std::size_t bytes(std::size_t n) { return (n * sizeof(T) + 63) / 64 * 64; }
+  T* p_;
+};
 constexpr int kEntries = 8;  // 4 states x 2 actions: the widest distributed table
 
 // Register k of a group's transposed tables: entry k of its eight agents' tables.
@@ -89,17 +110,20 @@ CRAWLERLAB_AVX512 void QLearner::train_distributed_avx512(Crawler& c, Rng& rng_o
   const std::uint32_t head_row = sucker_row(ArchKind::distributed, ns, ns - 1, kHeadPush);
   // The transposed tables (group grp's register k at q[64 grp + 8 k]), the learning rates and
   // the exploration thresholds, per lane; lanes past the last agent learn nothing (rate 0) and
-  // their actions go nowhere. Whole registers are stored and loaded, so each load finds its
-  // store.
-  std::vector<double> q(static_cast<size_t>(8 * kEntries * groups), 0.0), alpha(static_cast<size_t>(8 * groups), 0.0);
-  std::vector<std::uint32_t> thr(static_cast<size_t>(8 * groups), 0);
+  // their actions go nowhere. Line-aligned: in alternated rounds the loop ran at 25.8 against
+  // 24.0 M steps/s with the registers straddling cache lines.
+  Lines<double> q_lines(static_cast<size_t>(8 * kEntries * groups)), alpha_lines(static_cast<size_t>(8 * groups));
+  Lines<std::uint32_t> thr_lines(static_cast<size_t>(8 * groups));
+  double* q = q_lines.data();
+  double* alpha = alpha_lines.data();
+  std::uint32_t* thr = thr_lines.data();
   auto table_of = [&](int g) -> QTable& { return tables_[static_cast<size_t>(arch_.table_of(g))]; };
-  auto lane = [&](int g, int k) -> double& { return q[static_cast<size_t>(8 * kEntries * (g / 8) + 8 * k + g % 8)]; };
+  auto lane = [&](int g, int k) -> double& { return q[8 * kEntries * (g / 8) + 8 * k + g % 8]; };
   for (int g = 0; g < ns; ++g) {
     for (int k = 0; k < static_cast<int>(2 * table_of(g).states()); ++k) lane(g, k) = table_of(g).values()[static_cast<size_t>(k)];
-    alpha[static_cast<size_t>(g)] = alpha_[static_cast<size_t>(arch_.table_of(g))];
+    alpha[g] = alpha_[static_cast<size_t>(arch_.table_of(g))];
     // A threshold is at most 2^31 (epsilon 1): it fits the 32 bits it is compared in.
-    thr[static_cast<size_t>(g)] = static_cast<std::uint32_t>(threshold_[static_cast<size_t>(g)]);
+    thr[g] = static_cast<std::uint32_t>(threshold_[static_cast<size_t>(g)]);
   }
   auto write_back = [&] {
     for (int g = 0; g < ns; ++g)
@@ -113,8 +137,10 @@ CRAWLERLAB_AVX512 void QLearner::train_distributed_avx512(Crawler& c, Rng& rng_o
   // each choice updates with its present value. A step's choices are made at the end of the
   // step before, from the rows its update has just written, in registers.
   std::vector<std::uint64_t> state(static_cast<size_t>(groups));
-  std::vector<double> chosen(static_cast<size_t>(8 * groups));
-  std::vector<std::int64_t> entry(static_cast<size_t>(8 * groups));
+  Lines<double> chosen_lines(static_cast<size_t>(8 * groups));
+  Lines<std::int64_t> entry_lines(static_cast<size_t>(8 * groups));
+  double* chosen = chosen_lines.data();
+  std::int64_t* entry = entry_lines.data();
   std::vector<std::uint8_t> adhesion(static_cast<size_t>(8 * groups), 0);
   auto observe = [&] {
     const std::uint8_t* bits = c.spring_bit_words();
@@ -133,20 +159,20 @@ CRAWLERLAB_AVX512 void QLearner::train_distributed_avx512(Crawler& c, Rng& rng_o
     const __m256i half = _mm256_set_epi64x(static_cast<long long>(r[3]), static_cast<long long>(r[2]),
                                            static_cast<long long>(r[1]), static_cast<long long>(r[0]));
     const __mmask8 greedy = _mm512_cmp_pd_mask(q1, q0, _CMP_GT_OQ);  // ties to action 0
-    const __m256i threshold = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(thr.data() + 8 * grp));
+    const __m256i threshold = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(thr + 8 * grp));
     const __mmask8 explore = _mm256_cmplt_epu32_mask(_mm256_srli_epi32(half, 1), threshold);
     const __mmask8 random = _mm256_test_epi32_mask(half, _mm256_set1_epi32(1));
     const __mmask8 act = static_cast<__mmask8>((explore & random) | (~explore & greedy));
     store_bytes(adhesion.data() + 8 * grp, std::min(8, ns - 8 * grp), _pdep_u64(act, kByteOnes));
     const __m512i twice = _mm512_slli_epi64(lanes_of_bytes(state[static_cast<size_t>(grp)]), 1);
-    _mm512_storeu_si512(entry.data() + 8 * grp, _mm512_mask_add_epi64(twice, act, twice, one));
-    _mm512_storeu_pd(chosen.data() + 8 * grp, _mm512_mask_mov_pd(q0, act, q1));
+    _mm512_storeu_si512(entry + 8 * grp, _mm512_mask_add_epi64(twice, act, twice, one));
+    _mm512_storeu_pd(chosen + 8 * grp, _mm512_mask_mov_pd(q0, act, q1));
   };
   observe();
   if (steps > 0) {
     int drawn = 0;
     for (int grp = 0; grp < groups; ++grp) {
-      const double* qg = q.data() + 8 * kEntries * grp;
+      const double* qg = q + 8 * kEntries * grp;
       const __m512i s = lanes_of_bytes(state[static_cast<size_t>(grp)]);
       choose(grp, drawn, pick_row(qg, s, 0), pick_row(qg, s, 1));
     }
@@ -159,15 +185,15 @@ CRAWLERLAB_AVX512 void QLearner::train_distributed_avx512(Crawler& c, Rng& rng_o
       const bool more = step + 1 < steps;
       int drawn = 0;
       for (int grp = 0; grp < groups; ++grp) {
-        double* qg = q.data() + 8 * kEntries * grp;
+        double* qg = q + 8 * kEntries * grp;
         const __m512i s2 = lanes_of_bytes(state[static_cast<size_t>(grp)]);
-        const __m512i e = _mm512_loadu_si512(entry.data() + 8 * grp);
+        const __m512i e = _mm512_loadu_si512(entry + 8 * grp);
         // The next row before this step's update, as the scalar loop reads it; std::max(q0, q1)
         // is q1 only when q0 < q1, as _mm512_max_pd(q1, q0) is.
         const __m512d n0 = pick_row(qg, s2, 0), n1 = pick_row(qg, s2, 1);
-        const __m512d v = _mm512_loadu_pd(chosen.data() + 8 * grp);
+        const __m512d v = _mm512_loadu_pd(chosen + 8 * grp);
         const __m512d target = _mm512_add_pd(reward, _mm512_mul_pd(gamma, _mm512_max_pd(n1, n0)));
-        const __m512d v_new = _mm512_add_pd(v, _mm512_mul_pd(_mm512_loadu_pd(alpha.data() + 8 * grp), _mm512_sub_pd(target, v)));
+        const __m512d v_new = _mm512_add_pd(v, _mm512_mul_pd(_mm512_loadu_pd(alpha + 8 * grp), _mm512_sub_pd(target, v)));
         for (int k = 0; k < kEntries; ++k)
           _mm512_mask_storeu_pd(qg + 8 * k, _mm512_cmpeq_epi64_mask(e, _mm512_set1_epi64(k)), v_new);
         // The next step's choices, from its row with this update where it wrote that row.
