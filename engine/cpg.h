@@ -1,6 +1,8 @@
 // The central pattern generator: rest lengths l_k(t) = x0 + a sin(omega t - k_wave (k+1)).
 #pragma once
 
+#include "engine/aligned.h"
+
 #include <vector>
 
 #include "engine/params.h"
@@ -73,7 +75,8 @@ class Cpg {
   int since_sync_ = 0;
   int springs_;
   bool ring_;
-  std::vector<double> cos_phi_, sin_phi_, rest_;  // rest_: springs + 2, see rest_lengths()
+  std::vector<double, LineAllocator<double>> cos_phi_, sin_phi_;
+  std::vector<double, LineAllocator<double, 56>> rest_;  // springs + 2, see rest_lengths()
 };
 
 }  // namespace crawlerlab

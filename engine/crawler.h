@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/aligned.h"
 #include "engine/cpg.h"
 #include "engine/params.h"
 
@@ -126,7 +127,8 @@ class Crawler {
   // spring -1 (the ring's last spring, or 0), ext_[k + 1] spring k, then a 0.
   // Every array is padded with zeros to whole registers of eight (and one more) for the
   // vector pass; the accessors show the first suckers() (or springs()) entries.
-  std::vector<double> x_, v_, ext_;
+  std::vector<double, LineAllocator<double>> x_, v_;
+  std::vector<double, LineAllocator<double, 56>> ext_;
   double* ext() { return ext_.data() + 1; }
   const double* ext() const { return ext_.data() + 1; }
   std::vector<std::uint8_t> bits_, adhesion_, idle_;

@@ -2,6 +2,7 @@
 // variant and at every number of registers; and the byte words it meets the policy through.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -122,6 +123,22 @@ TEST(VectorStepChoice, OpenCrawlersTakeItWhereTheCpuHasItAndTheRingDoesNot) {
   EXPECT_FALSE(Crawler(p).vector_step());
   p.periodic = false;
   EXPECT_FALSE(built(p, false).vector_step());
+}
+
+// The vector step's registers start on 64-byte lines (engine/aligned.h): positions,
+// velocities and the rest lengths it loads and stores eight at a time.
+TEST(VectorStepStorage, RegistersStartOnCacheLines) {
+  for (int ns : {3, 12, 30}) {
+    CrawlerParams p;
+    p.suckers = ns;
+    const Crawler c(p);
+    const Crawler copy = c;
+    for (const Crawler* k : {&c, &copy}) {
+      EXPECT_EQ(reinterpret_cast<std::uintptr_t>(k->positions().data()) % 64, 0u) << ns;
+      EXPECT_EQ(reinterpret_cast<std::uintptr_t>(k->velocities().data()) % 64, 0u) << ns;
+      EXPECT_EQ(reinterpret_cast<std::uintptr_t>(k->rest_lengths().data()) % 64, 0u) << ns;
+    }
+  }
 }
 
 TEST(ByteWords, StoreThenLoadGivesTheBytesAndTouchesNoOther) {
