@@ -114,6 +114,9 @@ class Crawler {
   // The AVX-512 pass for the open crawler (crawler_simd.cpp): the scalar pass's operations, lane
   // by lane, eight suckers a register.
   static void step_avx512(Crawler& c, const std::uint8_t* adhesion);
+  // The same pass compiled for one number of suckers (up to 16) and one integrator.
+  template <bool kDamped, int kSuckers>
+  static void step_avx512_exact(Crawler& c, const std::uint8_t* adhesion);
   using Kernel = void (*)(Crawler&, const std::uint8_t*);
   // The vector pass this CPU runs for crawler p, or nullptr (no AVX-512, disabled, or a ring).
   static Kernel vector_kernel(const CrawlerParams& p);

@@ -46,13 +46,15 @@ inline __mmask8 first_lanes(int n) {
 }
 
 // Damped is a template argument: the two integrators share the extensions and the observation.
-// kChunks > 0 fixes the number of registers (ns + 7) / 8, so that the loop unrolls and the lane
-// masks fold; 0 leaves it to ns.
-template <bool kDamped, int kChunks>
+// kChunks > 0 fixes the number of registers (ns + 7) / 8, so that the loop unrolls; kSuckers > 0
+// fixes ns itself (ns_run is then ignored), so that the lane masks and the lanes of the centre
+// of mass's sum fold too; 0 leaves them to ns_run.
+template <bool kDamped, int kChunks, int kSuckers = 0>
 CRAWLERLAB_AVX512 inline void step_open_avx512(double* x, double* v, double* e, std::uint8_t* bits,
                                               std::uint8_t* adhesion_out, const std::uint8_t* adhesion,
-                                              const double* rest, int ns, const Friction& f, double kappa_s,
+                                              const double* rest, int ns_run, const Friction& f, double kappa_s,
                                               double dt_s, double& sum_out) {
+  const int ns = kSuckers > 0 ? kSuckers : ns_run;
   const int nc = kChunks > 0 ? kChunks : (ns + 7) / 8;
   const __m512d kappa = _mm512_set1_pd(kappa_s), dt = _mm512_set1_pd(dt_s);
   const __m512d mob0 = _mm512_set1_pd(f.mobility[0]), mob1 = _mm512_set1_pd(f.mobility[1]);
@@ -147,13 +149,13 @@ CRAWLERLAB_AVX512 inline void fill_rest_avx512(const Cpg::Terms& w, double* rest
 
 }  // namespace
 
-// One function for every instantiation, the dynamics and registers picked at each step (two
-// predictable branches): faster than a pointer to each instantiation taken once, in three
-// alternated bench rounds (60 against 56 M steps/s at 12 suckers, Zen 5).
+// Beyond 16 suckers: one function, the dynamics and registers picked at each step (predictable
+// branches), which was faster than a pointer to each of these instantiations taken once (60
+// against 56 M steps/s at 12 suckers, Zen 5, before the exact sizes below).
 CRAWLERLAB_AVX512 void Crawler::step_avx512(Crawler& c, const std::uint8_t* adhesion) {
   double sum;
-  auto run = [&](auto damped, auto chunks) CRAWLERLAB_AVX512 {
-    step_open_avx512<decltype(damped)::value, decltype(chunks)::value>(
+  auto run = [&](auto damped, auto chunks, auto exact) CRAWLERLAB_AVX512 {
+    step_open_avx512<decltype(damped)::value, decltype(chunks)::value, decltype(exact)::value>(
         c.x_.data(), c.v_.data(), c.ext(), c.bits_.data(), c.adhesion_.data(), adhesion, c.cpg_.rest_lengths(),
         c.p_.suckers, c.f_, c.p_.kappa, c.p_.dt, sum);
     c.count_step(sum);
@@ -161,11 +163,12 @@ CRAWLERLAB_AVX512 void Crawler::step_avx512(Crawler& c, const std::uint8_t* adhe
       fill_rest_avx512<decltype(chunks)::value>(c.cpg_.terms(), c.cpg_.rest_lengths_to_fill(), c.springs_);
   };
   auto sized = [&](auto damped) CRAWLERLAB_AVX512 {
+    using Z = std::integral_constant<int, 0>;
     switch ((c.p_.suckers + 7) / 8) {
-      case 1: return run(damped, std::integral_constant<int, 1>{});
-      case 2: return run(damped, std::integral_constant<int, 2>{});
-      case 4: return run(damped, std::integral_constant<int, 4>{});
-      default: return run(damped, std::integral_constant<int, 0>{});
+      case 1: return run(damped, std::integral_constant<int, 1>{}, Z{});
+      case 2: return run(damped, std::integral_constant<int, 2>{}, Z{});
+      case 4: return run(damped, std::integral_constant<int, 4>{}, Z{});
+      default: return run(damped, Z{}, Z{});
     }
   };
   if (c.p_.mass > 0)
@@ -175,9 +178,33 @@ CRAWLERLAB_AVX512 void Crawler::step_avx512(Crawler& c, const std::uint8_t* adhe
   c.check_step(sum);
 }
 
+template <bool kDamped, int kSuckers>
+CRAWLERLAB_AVX512 void Crawler::step_avx512_exact(Crawler& c, const std::uint8_t* adhesion) {
+  constexpr int kChunks = (kSuckers + 7) / 8;
+  double sum;
+  step_open_avx512<kDamped, kChunks, kSuckers>(c.x_.data(), c.v_.data(), c.ext(), c.bits_.data(), c.adhesion_.data(),
+                                               adhesion, c.cpg_.rest_lengths(), kSuckers, c.f_, c.p_.kappa, c.p_.dt,
+                                               sum);
+  c.count_step(sum);
+  if (c.cpg_.advance_phase(c.t_)) fill_rest_avx512<kChunks>(c.cpg_.terms(), c.cpg_.rest_lengths_to_fill(), c.springs_);
+  c.check_step(sum);
+}
+
 Crawler::Kernel Crawler::vector_kernel(const CrawlerParams& p) {
   if (!g_vector_enabled.load(std::memory_order_relaxed) || !vector_step_available() || p.periodic) return nullptr;
-  return &Crawler::step_avx512;
+  // Up to two registers, each number of suckers has its own code, taken once here: the lanes
+  // of the last register, and with them the masks and the centre of mass's adds, are then
+  // constants (speed-table.py --paired, alternated: BM_EngineStep/5 +3%, /12 the same,
+  // BM_TrainDistributed/12 +6%).
+#define CRAWLERLAB_EXACT(n) \
+  case n: return p.mass > 0 ? &Crawler::step_avx512_exact<true, n> : &Crawler::step_avx512_exact<false, n>;
+  switch (p.suckers) {
+    CRAWLERLAB_EXACT(2) CRAWLERLAB_EXACT(3) CRAWLERLAB_EXACT(4) CRAWLERLAB_EXACT(5) CRAWLERLAB_EXACT(6)
+    CRAWLERLAB_EXACT(7) CRAWLERLAB_EXACT(8) CRAWLERLAB_EXACT(9) CRAWLERLAB_EXACT(10) CRAWLERLAB_EXACT(11)
+    CRAWLERLAB_EXACT(12) CRAWLERLAB_EXACT(13) CRAWLERLAB_EXACT(14) CRAWLERLAB_EXACT(15) CRAWLERLAB_EXACT(16)
+    default: return &Crawler::step_avx512;
+  }
+#undef CRAWLERLAB_EXACT
 }
 
 bool Crawler::vector_step_available() {
