@@ -9,17 +9,10 @@
 #include "engine/byte_words.h"
 #include "engine/crawler.h"
 #include "engine/random.h"
+#include "tests/engine/built_crawler.h"
 
 namespace crawlerlab {
 namespace {
-
-// Builds a crawler with the vector step on or off (the choice is made at construction).
-Crawler built(const CrawlerParams& p, bool vector) {
-  Crawler::enable_vector_step(vector);
-  Crawler c(p);
-  Crawler::enable_vector_step(true);
-  return c;
-}
 
 // Compares everything a step leaves behind, exactly.
 void expect_same_state(const Crawler& a, const Crawler& b, int step) {
@@ -63,12 +56,7 @@ void expect_vector_matches_scalar(const CrawlerParams& p, int steps) {
   }
 }
 
-class VectorStep : public ::testing::TestWithParam<int> {
- protected:
-  void SetUp() override {
-    if (!Crawler::vector_step_available()) GTEST_SKIP() << "this CPU has no AVX-512";
-  }
-};
+class VectorStep : public VectorStepTest {};
 
 TEST_P(VectorStep, OverdampedIsTheScalarPass) {
   CrawlerParams p;
@@ -84,11 +72,7 @@ TEST_P(VectorStep, DampedIsTheScalarPass) {
 }
 
 TEST_P(VectorStep, FiniteAdhesionStiffnessAndWaveAreTheScalarPass) {
-  CrawlerParams p;
-  p.suckers = GetParam();
-  p.adhesion_eps = 3.0;
-  p.kappa = 1.3;
-  p.wavelength = 4;
+  CrawlerParams p = finite_adhesion_crawler(GetParam());
   p.dt = 0.05;
   expect_vector_matches_scalar(p, 600);
 }

@@ -13,17 +13,10 @@
 #include "engine/crawler.h"
 #include "learning/architecture.h"
 #include "learning/q_learner.h"
+#include "tests/engine/built_crawler.h"
 
 namespace crawlerlab {
 namespace {
-
-// Builds a crawler with the vector step on or off (the learner's loop follows the crawler).
-Crawler built(const CrawlerParams& p, bool vector) {
-  Crawler::enable_vector_step(vector);
-  Crawler c(p);
-  Crawler::enable_vector_step(true);
-  return c;
-}
 
 // One learner on one crawler, from seed 5.
 struct LearnerRun {
@@ -78,12 +71,7 @@ void expect_vector_loop_matches_scalar(const CrawlerParams& p, bool equal_start 
   }
 }
 
-class DistributedVectorLoop : public ::testing::TestWithParam<int> {
- protected:
-  void SetUp() override {
-    if (!Crawler::vector_step_available()) GTEST_SKIP() << "this CPU has no AVX-512";
-  }
-};
+class DistributedVectorLoop : public VectorStepTest {};
 
 TEST_P(DistributedVectorLoop, OverdampedIsTheScalarLoop) {
   CrawlerParams p;
@@ -106,12 +94,7 @@ TEST_P(DistributedVectorLoop, DampedIsTheScalarLoop) {
 }
 
 TEST_P(DistributedVectorLoop, FiniteAdhesionIsTheScalarLoop) {
-  CrawlerParams p;
-  p.suckers = GetParam();
-  p.adhesion_eps = 3.0;
-  p.kappa = 1.3;
-  p.wavelength = 4;
-  expect_vector_loop_matches_scalar(p);
+  expect_vector_loop_matches_scalar(finite_adhesion_crawler(GetParam()));
 }
 
 // One to five groups of eight agents, full and partial (3: a tail, one inner sucker, a head).
