@@ -66,14 +66,6 @@ CRAWLERLAB_AVX512 inline __m512d pick_row(const double* q, __m512i state, int a)
   return v;
 }
 
-// Per lane, entry `entry` (0..7) of the lane's table.
-CRAWLERLAB_AVX512 inline __m512d pick(const double* q, __m512i entry) {
-  __m512d v = entries(q, 0);
-  for (int k = 1; k < kEntries; ++k)
-    v = _mm512_mask_mov_pd(v, _mm512_cmpeq_epi64_mask(entry, _mm512_set1_epi64(k)), entries(q, k));
-  return v;
-}
-
 // The states of agents 8 grp .. 8 grp + 7 from the spring bits, as sucker_states gives them:
 // inner suckers (left bit << 1) | right bit, the tail tail_row + its right bit, the head
 // head_row + its left bit. `before` is the previous group's word of bits.
