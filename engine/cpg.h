@@ -1,10 +1,9 @@
 // The central pattern generator: rest lengths l_k(t) = x0 + a sin(omega t - k_wave (k+1)).
 #pragma once
 
-#include "engine/aligned.h"
-
 #include <vector>
 
+#include "engine/aligned.h"
 #include "engine/params.h"
 
 namespace crawlerlab {

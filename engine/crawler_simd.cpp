@@ -9,9 +9,11 @@
 // (target attribute) and chosen at run time, so the default build still runs on any x86-64.
 //
 // GCC 12's _mm512_alignr_epi64 passes _mm512_undefined_epi32() as the ignored merge source,
-// which -Wmaybe-uninitialized reports at every use (clang has no such warning).
+// which -Wmaybe-uninitialized reports at every use, and -Wuninitialized where the number of
+// suckers is a constant (clang has no such warnings).
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #endif
 #include <immintrin.h>
 
@@ -164,12 +166,9 @@ CRAWLERLAB_AVX512 void Crawler::step_avx512(Crawler& c, const std::uint8_t* adhe
   };
   auto sized = [&](auto damped) CRAWLERLAB_AVX512 {
     using Z = std::integral_constant<int, 0>;
-    switch ((c.p_.suckers + 7) / 8) {
-      case 1: return run(damped, std::integral_constant<int, 1>{}, Z{});
-      case 2: return run(damped, std::integral_constant<int, 2>{}, Z{});
-      case 4: return run(damped, std::integral_constant<int, 4>{}, Z{});
-      default: return run(damped, Z{}, Z{});
-    }
+    // One or two registers (up to 16 suckers) have their exact-size kernels (vector_kernel).
+    if ((c.p_.suckers + 7) / 8 == 4) return run(damped, std::integral_constant<int, 4>{}, Z{});
+    return run(damped, Z{}, Z{});
   };
   if (c.p_.mass > 0)
     sized(std::true_type{});
