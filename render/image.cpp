@@ -3,9 +3,31 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <new>
 #include <stdexcept>
 
+#include <sys/mman.h>
+
 namespace crawlerlab::render {
+
+namespace {
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+}  // namespace
+
+void* allocate_pixel_bytes(std::size_t bytes) {
+  if (bytes < kHugePage) return ::operator new(bytes);
+  const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+  void* p = std::aligned_alloc(kHugePage, rounded);
+  if (!p) throw std::bad_alloc();
+  // Advice only: where the kernel has no huge pages to give, the block works as it is.
+  madvise(p, rounded, MADV_HUGEPAGE);
+  return p;
+}
+
+void free_pixel_bytes(void* p, std::size_t bytes) {
+  if (bytes < kHugePage) return ::operator delete(p);
+  std::free(p);
+}
 
 Image make_image(int width, int height, std::uint32_t rgba) {
   Image img;

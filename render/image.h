@@ -1,18 +1,39 @@
 // An RGBA8 image in memory (rows top to bottom), and exact comparison for golden tests.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace crawlerlab::render {
 
+// Storage for pixels: a block of 2 MB or more is aligned to 2 MB and asks the kernel for huge
+// pages (madvise), so that a frame of 3.7 MB at 720p costs a few page faults instead of about
+// 900 (a video's frame buffers, each zero-filled when first sized); smaller blocks come from
+// operator new. Returns the block; throws std::bad_alloc.
+void* allocate_pixel_bytes(std::size_t bytes);
+// Releases a block of allocate_pixel_bytes(bytes).
+void free_pixel_bytes(void* p, std::size_t bytes);
+
+// The allocator of Image::rgba, through allocate_pixel_bytes.
+template <class T>
+struct PixelAllocator {
+  using value_type = T;
+  PixelAllocator() = default;
+  template <class U>
+  PixelAllocator(const PixelAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(allocate_pixel_bytes(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t n) { free_pixel_bytes(p, n * sizeof(T)); }
+  friend bool operator==(const PixelAllocator&, const PixelAllocator&) { return true; }
+};
+
 // RGBA8 pixels, row-major, `width * 4` bytes per row. GL reads rows bottom-up: `bottom_up`
 // records that, so sinks can flip for free (a negative stride) instead of copying.
 struct Image {
   int width = 0, height = 0;
   bool bottom_up = false;
-  std::vector<std::uint8_t> rgba;
+  std::vector<std::uint8_t, PixelAllocator<std::uint8_t>> rgba;
 
   // Returns the first byte of row y as stored (y counts from the first stored row).
   const std::uint8_t* row(int y) const { return rgba.data() + static_cast<std::size_t>(y) * width * 4; }
