@@ -1,6 +1,9 @@
 // The GL pieces every rendering command needs: an OSMesa context, the font and the 2D layer.
 #pragma once
 
+#include <future>
+#include <memory>
+
 #include "render/draw2d.h"
 #include "render/font.h"
 #include "render/gl_context.h"
@@ -8,9 +11,13 @@
 namespace crawlerlab::cli {
 
 struct RenderSession {
+  // The font is rasterised (CPU only) on a thread of its own while the GL context starts: both
+  // are a good part of a rendering command's start.
+  std::future<std::unique_ptr<render::Font>> font_pending =
+      std::async(std::launch::async, [] { return std::make_unique<render::Font>(); });
   render::GlContext context;
-  render::Font font;
-  render::Draw2D draw{font};
+  std::unique_ptr<render::Font> font = font_pending.get();
+  render::Draw2D draw{*font};
 };
 
 }  // namespace crawlerlab::cli
