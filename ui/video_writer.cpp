@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <future>
+#include <memory>
 
 #include "render/render_target.h"
 #include "render/video_frame.h"
@@ -9,6 +12,50 @@
 #include "io/atomic_file.h"
 
 namespace crawlerlab::cli {
+
+namespace {
+
+// The encoder, opened on a thread of its own once the renderer has started, so that loading
+// libav and opening x264 run beside the first frame's drawing instead of before the renderer.
+// Not before the renderer's start: the loader takes one library at a time, and OSMesa's
+// context, which loads one more, took 56 ms instead of 12 while libav was loading.
+class SinkOpening {
+ public:
+  SinkOpening(std::filesystem::path out, render::VideoParams vp) {
+    std::future<bool> go = go_.get_future();
+    opened_ = std::async(std::launch::async,
+                         [go = std::move(go), out = std::move(out), vp = std::move(vp)]() mutable
+                         -> std::unique_ptr<render::VideoSink> {
+                           if (!go.get()) return nullptr;
+                           return std::make_unique<render::VideoSink>(out, vp);
+                         });
+  }
+  // Without start(), the encoder is never opened (the renderer failed); the thread is joined.
+  ~SinkOpening() {
+    if (!started_) go_.set_value(false);
+  }
+  SinkOpening(const SinkOpening&) = delete;
+  SinkOpening& operator=(const SinkOpening&) = delete;
+
+  // Lets the thread open the encoder.
+  void start() {
+    go_.set_value(true);
+    started_ = true;
+  }
+  // The open sink (waits for it); rethrows the opening's error.
+  render::VideoSink& get() {
+    if (!sink_) sink_ = opened_.get();
+    return *sink_;
+  }
+
+ private:
+  std::promise<bool> go_;
+  bool started_ = false;
+  std::future<std::unique_ptr<render::VideoSink>> opened_;
+  std::unique_ptr<render::VideoSink> sink_;
+};
+
+}  // namespace
 
 void validate_video_spec(const VideoSpec& s, const std::string& prefix) {
   render::VideoParams vp;
@@ -44,10 +91,12 @@ std::string write_video(const VideoSpec& s, std::vector<std::unique_ptr<Playback
   fp.columns = s.columns;
   fp.strip_time = s.strip_time;
   for (const auto& p : plays) fp.show_failing_key |= p->has_failures();
-  render::VideoSink sink(s.out, vp);
+  SinkOpening opening(s.out, vp);
   render::Draw2D& draw = renderer();
+  opening.start();
   render::RenderTarget target(s.width, s.height);
   render::VideoFrameDrawer drawer(draw, fp);
+  render::VideoSink* sink = nullptr;  // from the first frame's push on
 
   const long long frames = std::max(1LL, std::llround(s.seconds * s.fps));
   std::vector<render::VideoPanel> panels(plays.size());
@@ -58,13 +107,14 @@ std::string write_video(const VideoSpec& s, std::vector<std::unique_ptr<Playback
     for (std::size_t i = 0; i < plays.size(); ++i) panels[i] = {&plays[i]->crawler(), &plays[i]->recorder(), plays[i]->caption()};
     target.bind();
     drawer.draw(panels);
-    render::Image img = sink.acquire();
+    render::Image img = sink ? sink->acquire() : render::Image{};
     target.read(img);
-    sink.push(std::move(img));
+    if (!sink) sink = &opening.get();
+    sink->push(std::move(img));
     if (on_frame) on_frame(f + 1, frames);
   }
-  sink.finish();
-  return sink.codec();
+  sink->finish();
+  return sink->codec();
 }
 
 }  // namespace crawlerlab::cli

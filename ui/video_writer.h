@@ -23,8 +23,10 @@ void validate_video_spec(const VideoSpec& s, const std::string& prefix);
 std::string write_video(const VideoSpec& s, std::vector<std::unique_ptr<Playback>>& plays, render::Draw2D& draw,
                         const std::function<void(long long, long long)>& on_frame = {});
 
-// As above, but the drawing layer comes from `renderer()`, called once the encoder and its
-// threads exist and before the first frame: a caller can start its renderer's threads only then.
+// As above, but the drawing layer comes from `renderer()`, called before the first frame. The
+// encoder opens on a thread started before renderer() is called, once renderer() has returned,
+// beside the first frame's drawing: its threads keep the priority the caller had, so a renderer
+// may lower its own thread's (and its threads') without slowing the encoder.
 std::string write_video(const VideoSpec& s, std::vector<std::unique_ptr<Playback>>& plays,
                         const std::function<render::Draw2D&()>& renderer,
                         const std::function<void(long long, long long)>& on_frame = {});

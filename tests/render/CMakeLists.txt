@@ -3,12 +3,23 @@
 # Regenerate the golden images with: CRAWLERLAB_UPDATE_GOLDEN=1 ctest -L render
 # (on mismatch, the actual image and a diff go to <build>/tests/render/output/).
 crawlerlab_test(render_tests
-  SOURCES golden_test.cpp draw2d_test.cpp kymograph_test.cpp video_test.cpp yuv_test.cpp shared_library_test.cpp render_fixture.cpp
+  SOURCES golden_test.cpp draw2d_test.cpp kymograph_test.cpp video_test.cpp yuv_test.cpp shared_library_test.cpp
+          pixel_storage_test.cpp render_fixture.cpp
   LIBS crawlerlab_render crawlerlab_learning PkgConfig::LIBAV
   LABELS render)
 target_compile_definitions(render_tests PRIVATE
   CRAWLERLAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   CRAWLERLAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+
+if(TARGET crawlerlab_cli_render)
+  crawlerlab_test(video_writer_tests
+    SOURCES video_writer_test.cpp render_fixture.cpp
+    LIBS crawlerlab_cli_render crawlerlab_learning PkgConfig::LIBAV
+    LABELS render)
+  target_compile_definitions(video_writer_tests PRIVATE
+    CRAWLERLAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+    CRAWLERLAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+endif()
 
 crawlerlab_test(plot_tests
   SOURCES plot_test.cpp render_fixture.cpp
