@@ -2,6 +2,9 @@
 // agent + one Q update per agent) of each architecture, at the start of training's schedule.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "engine/crawler.h"
@@ -40,6 +43,79 @@ BENCHMARK(BM_TrainDistributed)->Arg(12);
 BENCHMARK(BM_TrainCc2)->Arg(12);
 BENCHMARK(BM_TrainCcHive2)->Arg(12);
 BENCHMARK(BM_TrainCentral)->Arg(12)->Arg(15);
+
+// The hive's Q updates alone: a floor under BM_TrainHive. Its loop's twelve updates a step (in
+// agent order, on one shared 8 x 2 table, the same operations), replayed from the states,
+// actions and rewards of 4096 steps of hive training recorded beforehand, with nothing else
+// between them. An update reads what the agents before it wrote, so a step's updates form a
+// chain; `longest_chain` is its mean length in updates (the longest path through the step's
+// reads and writes).
+void BM_HiveUpdates(benchmark::State& state) {
+  CrawlerParams p;
+  const int ns = p.suckers = static_cast<int>(state.range(0));
+  auto arch = make_architecture({ArchKind::hive, ns, 0});
+  QLearner learner(*arch);
+  Rng rng(1);
+  learner.randomize(rng);
+  learner.set_rates(0.05, 0.1);  // BM_TrainHive's rates
+  Crawler c(p);
+  learner.train(c, rng, 100000);
+  // The record: the same choices as the loop's (greedy q[1] > q[0], exploring with 0.1).
+  constexpr int kSteps = 4096;
+  const double alpha = 0.05, gamma = learner.gamma();
+  std::vector<double> table(learner.tables()[0].values().begin(), learner.tables()[0].values().end());
+  std::vector<std::uint32_t> s(static_cast<size_t>(kSteps * ns)), a(s.size()), s2(s.size());
+  std::vector<double> reward(kSteps);
+  std::vector<std::uint32_t> now(static_cast<size_t>(ns)), next(now.size());
+  std::vector<std::uint8_t> adhesion(static_cast<size_t>(ns));
+  arch->observe(c.spring_bits(), now);
+  double chain_sum = 0;
+  for (int t = 0; t < kSteps; ++t) {
+    for (int g = 0; g < ns; ++g) {
+      const double* q = table.data() + 2 * now[g];
+      const bool explore = rng.uniform() < 0.1;
+      adhesion[g] = static_cast<std::uint8_t>(explore ? rng.next() & 1 : q[1] > q[0]);
+    }
+    c.step(adhesion);
+    reward[t] = c.reward();
+    arch->observe(c.spring_bits(), next);
+    std::vector<int> depth(static_cast<size_t>(ns));
+    int longest = 0;
+    for (int g = 0; g < ns; ++g) {
+      const size_t k = static_cast<size_t>(t * ns + g);
+      s[k] = now[g], a[k] = adhesion[g], s2[k] = next[g];
+      double& v = table[2 * now[g] + adhesion[g]];
+      v += alpha * (reward[t] + gamma * std::max(table[2 * next[g]], table[2 * next[g] + 1]) - v);
+      int d = 1;
+      for (int h = 0; h < g; ++h) {
+        const size_t j = static_cast<size_t>(t * ns + h);
+        if (s[j] == s2[k] || (s[j] == s[k] && a[j] == a[k])) d = std::max(d, depth[static_cast<size_t>(h)] + 1);
+      }
+      depth[static_cast<size_t>(g)] = d;
+      longest = std::max(longest, d);
+    }
+    chain_sum += longest;
+    std::swap(now, next);
+  }
+  for (auto _ : state) {
+    double* q = table.data();
+    for (int t = 0; t < kSteps; ++t) {
+      const std::uint32_t* st = s.data() + t * ns;
+      const std::uint32_t* at = a.data() + t * ns;
+      const std::uint32_t* nt = s2.data() + t * ns;
+      for (int g = 0; g < ns; ++g) {
+        const double next_max = std::max(q[2 * nt[g]], q[2 * nt[g] + 1]);
+        double& v = q[2 * st[g] + at[g]];
+        v += alpha * (reward[t] + gamma * next_max - v);
+      }
+    }
+    benchmark::DoNotOptimize(q[0]);
+  }
+  state.counters["steps_per_second"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kSteps, benchmark::Counter::kIsRate);
+  state.counters["longest_chain"] = chain_sum / kSteps;
+}
+BENCHMARK(BM_HiveUpdates)->Arg(12);
 
 // Evaluation of 64 hive policies (the greedy policies of randomised learners), MODEL.md's
 // protocol shortened to 200 + 2000 steps: one by one (a GreedyController on a Crawler each)
