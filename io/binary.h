@@ -20,8 +20,9 @@ class BinaryWriter {
  public:
   // Appends n raw bytes.
   void put_raw(const void* p, std::size_t n) {
-    const auto* c = static_cast<const char*>(p);
-    bytes_.insert(bytes_.end(), c, c + n);
+    // append, not insert(end, ...): GCC 12 reports a false overlap (-Wrestrict) in insert's
+    // path once it is inlined into a caller.
+    bytes_.append(static_cast<const char*>(p), n);
   }
   // Appends one trivially copyable value.
   template <class T>
