@@ -20,7 +20,7 @@ import subprocess
 import sys
 
 FILTER = ("BM_(EngineStep|SimulateStep|LanesStep|StraightforwardStep)/(5|12|30)$|BM_Train[A-Za-z0-9]+/(12|15)$"
-          "|BM_EvalPolicies[A-Za-z]+/12$")
+          "|BM_HiveUpdates/12$|BM_EvalPolicies[A-Za-z]+/12$")
 BASE = "BM_StraightforwardStep/12"
 
 
