@@ -1,5 +1,7 @@
 #include "render/render_target.h"
 
+#include <algorithm>
+#include <stdexcept>
 #include <string>
 
 #include "render/gl_context.h"
@@ -44,6 +46,27 @@ void RenderTarget::read(Image& out) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
+}
+
+void RenderTarget::read_yuv420p(Yuv420Image& out) {
+  if (width_ % 2 || height_ % 2)
+    throw std::invalid_argument("read_yuv420p: " + std::to_string(width_) + "x" + std::to_string(height_) +
+                                " must have an even width and height");
+  const Yuv420Planes p = out.resize(width_, height_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  for (int top = 0; top < height_; top += kStripRows) {
+    const int rows = std::min(kStripRows, height_ - top);  // even: the height and kStripRows are
+    strip_.width = width_;
+    strip_.height = rows;
+    strip_.bottom_up = true;
+    strip_.rgba.resize(static_cast<std::size_t>(width_) * rows * 4);
+    // GL counts rows from the bottom: these are the rows top .. top + rows - 1 from the top.
+    glReadPixels(0, height_ - top - rows, width_, rows, GL_RGBA, GL_UNSIGNED_BYTE, strip_.rgba.data());
+    rgba_to_yuv420p(strip_, {p.y + static_cast<std::size_t>(top) * p.y_stride,
+                             p.u + static_cast<std::size_t>(top / 2) * p.u_stride,
+                             p.v + static_cast<std::size_t>(top / 2) * p.v_stride, p.y_stride, p.u_stride, p.v_stride});
+  }
 }
 
 Image RenderTarget::read_top_down() {

@@ -5,6 +5,7 @@
 #include <glad/gl.h>
 
 #include "render/image.h"
+#include "render/yuv.h"
 
 namespace crawlerlab::render {
 
@@ -24,6 +25,12 @@ class RenderTarget {
   void read(Image& out);
   // Reads the pixels and returns them top-down (for PNGs and tests).
   Image read_top_down();
+  // Reads the pixels into `out` as yuv420p (even width and height, else std::invalid_argument):
+  // the bytes of read() then rgba_to_yuv420p(), read back and converted a strip of kStripRows
+  // rows at a time, each while it is in cache, so the frame's RGBA never goes to memory whole
+  // (a video frame's readback and conversion both waited on memory).
+  void read_yuv420p(Yuv420Image& out);
+  static constexpr int kStripRows = 64;
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -33,6 +40,7 @@ class RenderTarget {
  private:
   int width_, height_;
   GLuint fbo_ = 0, color_ = 0;
+  Image strip_;  // read_yuv420p's rows, bottom-up as GL reads them
 };
 
 }  // namespace crawlerlab::render

@@ -8,6 +8,8 @@ extern "C" {
 }
 
 #include <algorithm>
+#include <cstddef>
+#include <cstring>
 #include <stdexcept>
 
 #include "io/atomic_file.h"
@@ -181,6 +183,24 @@ struct VideoSink::Encoder {
     // Limited-range BT.709, as the stream is tagged; GL's bottom-up rows are read in reverse.
     rgba_to_yuv420p(img, {frame->data[0], frame->data[1], frame->data[2], frame->linesize[0], frame->linesize[1],
                           frame->linesize[2]});
+    send();
+  }
+
+  void encode(Yuv420Image& img) {
+    check(av.av_frame_make_writable(frame), "frame");
+    const Yuv420Planes p = img.planes();
+    auto copy = [](const std::uint8_t* from, int from_stride, std::uint8_t* to, int to_stride, int w, int h) {
+      for (int r = 0; r < h; ++r)
+        std::memcpy(to + static_cast<std::ptrdiff_t>(r) * to_stride, from + static_cast<std::ptrdiff_t>(r) * from_stride,
+                    static_cast<std::size_t>(w));
+    };
+    copy(p.y, p.y_stride, frame->data[0], frame->linesize[0], img.width, img.height);
+    copy(p.u, p.u_stride, frame->data[1], frame->linesize[1], img.width / 2, img.height / 2);
+    copy(p.v, p.v_stride, frame->data[2], frame->linesize[2], img.width / 2, img.height / 2);
+    send();
+  }
+
+  void send() {
     frame->pts = next_pts++;
     check(av.avcodec_send_frame(ctx, frame), "encode");
     drain();
@@ -235,10 +255,35 @@ Image VideoSink::acquire() {
   return img;
 }
 
-void VideoSink::push(Image frame) {
-  if (frame.width != params_.width || frame.height != params_.height)
-    throw std::invalid_argument("video: frame " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+Yuv420Image VideoSink::acquire_yuv() {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (free_yuv_.empty()) return {};
+  Yuv420Image img = std::move(free_yuv_.back());
+  free_yuv_.pop_back();
+  return img;
+}
+
+namespace {
+void check_size(int w, int h, const VideoParams& p) {
+  if (w != p.width || h != p.height)
+    throw std::invalid_argument("video: frame " + std::to_string(w) + "x" + std::to_string(h) +
                                 " does not match the video size");
+}
+}  // namespace
+
+void VideoSink::push(Image frame) {
+  check_size(frame.width, frame.height, params_);
+  enqueue(std::move(frame));
+}
+
+void VideoSink::push(Yuv420Image frame) {
+  check_size(frame.width, frame.height, params_);
+  if (frame.data.size() != static_cast<std::size_t>(frame.width) * frame.height * 3 / 2)
+    throw std::invalid_argument("video: a yuv420p frame's block does not match its size");
+  enqueue(std::move(frame));
+}
+
+void VideoSink::enqueue(Frame frame) {
   std::unique_lock<std::mutex> lock(mu_);
   cv_.wait(lock, [this] { return queue_.size() < static_cast<std::size_t>(params_.queue_frames) || error_; });
   if (error_) std::rethrow_exception(error_);
@@ -264,19 +309,20 @@ void VideoSink::finish() {
 void VideoSink::work() {
   try {
     for (;;) {
-      Image img;
+      Frame f;
       {
         std::unique_lock<std::mutex> lock(mu_);
         cv_.wait(lock, [this] { return !queue_.empty() || closing_; });
         if (aborting_) return;
         if (queue_.empty()) break;
-        img = std::move(queue_.front());
+        f = std::move(queue_.front());
         queue_.pop_front();
       }
       cv_.notify_all();
-      enc_->encode(img);
+      std::visit([this](auto& img) { enc_->encode(img); }, f);
       std::lock_guard<std::mutex> lock(mu_);
-      free_.push_back(std::move(img));
+      if (auto* img = std::get_if<Image>(&f)) free_.push_back(std::move(*img));
+      else free_yuv_.push_back(std::move(std::get<Yuv420Image>(f)));
     }
     enc_->close();
   } catch (...) {

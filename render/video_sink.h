@@ -12,10 +12,12 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <variant>
 #include <vector>
 
 #include "io/atomic_file.h"
 #include "render/image.h"
+#include "render/yuv.h"
 
 namespace crawlerlab::render {
 
@@ -46,8 +48,13 @@ class VideoSink {
 
   // Returns an image buffer to render into (recycled from encoded frames when possible).
   Image acquire();
-  // Queues one frame (width x height RGBA, either row order); blocks while the queue is full.
+  // Queues one frame (width x height RGBA, either row order), converted to yuv420p on the
+  // worker; blocks while the queue is full.
   void push(Image frame);
+  // Returns a yuv420p buffer to fill (recycled from encoded frames when possible).
+  Yuv420Image acquire_yuv();
+  // Queues one frame already in yuv420p (width x height); blocks while the queue is full.
+  void push(Yuv420Image frame);
   // Encodes what is queued, writes the trailer and renames the file into place.
   void finish();
 
@@ -56,7 +63,10 @@ class VideoSink {
 
  private:
   struct Encoder;
+  using Frame = std::variant<Image, Yuv420Image>;
   void work();
+  // Waits for room in the queue and queues `frame`.
+  void enqueue(Frame frame);
 
   std::filesystem::path path_;
   std::unique_ptr<AtomicFile> file_;  // the temporary the encoder writes, renamed on finish()
@@ -65,8 +75,9 @@ class VideoSink {
   std::unique_ptr<Encoder> enc_;
   std::mutex mu_;
   std::condition_variable cv_;
-  std::deque<Image> queue_;
+  std::deque<Frame> queue_;
   std::vector<Image> free_;
+  std::vector<Yuv420Image> free_yuv_;
   bool closing_ = false, aborting_ = false, finished_ = false;
   std::exception_ptr error_;
   long long pushed_ = 0;

@@ -59,6 +59,20 @@ CRAWLERLAB_YUV_CLONES void convert_row_pair(const std::uint8_t* __restrict top, 
 
 }  // namespace
 
+Yuv420Planes Yuv420Image::resize(int w, int h) {
+  width = w;
+  height = h;
+  data.resize(static_cast<std::size_t>(w) * h * 3 / 2);
+  return planes();
+}
+
+Yuv420Planes Yuv420Image::planes() {
+  std::uint8_t* y = data.data();
+  std::uint8_t* u = y + static_cast<std::size_t>(width) * height;
+  std::uint8_t* v = u + static_cast<std::size_t>(width / 2) * (height / 2);
+  return {y, u, v, width, width / 2, width / 2};
+}
+
 void rgba_to_yuv420p(const Image& img, const Yuv420Planes& out) {
   for (int y = 0; y < img.height; y += 2) {
     // Top row first whatever the storage order.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "render/image.h"
 
@@ -15,6 +16,18 @@ struct Yuv420Planes {
   std::uint8_t* u;
   std::uint8_t* v;
   int y_stride, u_stride, v_stride;
+};
+
+// A yuv420p frame in one block: the Y plane (width x height), then U and V (width/2 x
+// height/2 each), rows packed.
+struct Yuv420Image {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t, PixelAllocator<std::uint8_t>> data;
+
+  // Sizes the block for width x height (both even), reusing its memory, and returns its planes.
+  Yuv420Planes resize(int w, int h);
+  // The planes of the block as sized.
+  Yuv420Planes planes();
 };
 
 // Converts `img` (either row order; even width and height) into `out`, top row first. Y of each

@@ -107,8 +107,8 @@ std::string write_video(const VideoSpec& s, std::vector<std::unique_ptr<Playback
     for (std::size_t i = 0; i < plays.size(); ++i) panels[i] = {&plays[i]->crawler(), &plays[i]->recorder(), plays[i]->caption()};
     target.bind();
     drawer.draw(panels);
-    render::Image img = sink ? sink->acquire() : render::Image{};
-    target.read(img);
+    render::Yuv420Image img = sink ? sink->acquire_yuv() : render::Yuv420Image{};
+    target.read_yuv420p(img);
     if (!sink) sink = &opening.get();
     sink->push(std::move(img));
     if (on_frame) on_frame(f + 1, frames);

@@ -1,19 +1,22 @@
 // The MP4 sink: the file decodes back to the frames pushed (codec, size, count), the same
-// frames give the same bytes, and an abandoned video leaves no file.
+// frames give the same bytes (pushed as RGBA or as yuv420p), the yuv420p readback is the RGBA
+// readback converted, and an abandoned video leaves no file.
 #include <gtest/gtest.h>
 
 #include "io/atomic_file.h"
 #include "render/render_target.h"
 #include "render/video_frame.h"
 #include "render/video_sink.h"
+#include "render/yuv.h"
 #include "render_fixture.h"
 #include "video_probe.h"
 
 namespace crawlerlab::render::test {
 namespace {
 
-// Renders `frames` frames of a pulse crawler (2 steps per frame) into `path`.
-void render_video(const std::filesystem::path& path, int frames, const std::string& codec = "") {
+// Renders `frames` frames of a pulse crawler (2 steps per frame) into `path`; with `yuv`, the
+// frames are read back as yuv420p (RenderTarget::read_yuv420p) and pushed converted.
+void render_video(const std::filesystem::path& path, int frames, const std::string& codec = "", bool yuv = false) {
   Gl& g = gl();  // the context must exist before any GL object
   Played run = play("pulse", 8, 0);
   VideoParams vp;
@@ -35,9 +38,15 @@ void render_video(const std::filesystem::path& path, int frames, const std::stri
     }
     target.bind();
     draw_video_frame(g.draw, {{&run.crawler, &run.recorder, "test"}}, fp);
-    Image img = sink.acquire();
-    target.read(img);
-    sink.push(std::move(img));
+    if (yuv) {
+      Yuv420Image img = sink.acquire_yuv();
+      target.read_yuv420p(img);
+      sink.push(std::move(img));
+    } else {
+      Image img = sink.acquire();
+      target.read(img);
+      sink.push(std::move(img));
+    }
   }
   sink.finish();
 }
@@ -60,6 +69,56 @@ TEST(Video, SameFramesGiveSameBytes) {
   render_video(a, 12);
   render_video(b, 12);
   EXPECT_EQ(read_file(a), read_file(b));
+}
+
+// The frames read back as yuv420p and pushed converted give the bytes of RGBA frames.
+TEST(Video, ConvertedFramesGiveTheSameBytes) {
+  const auto a = output_dir() / "video_rgba.mp4", b = output_dir() / "video_yuv.mp4";
+  render_video(a, 12);
+  render_video(b, 12, "", true);
+  EXPECT_EQ(read_file(a), read_file(b));
+}
+
+// read_yuv420p is read() then rgba_to_yuv420p, byte for byte: heights of one strip, of whole
+// strips and of a shorter last strip (RenderTarget::kStripRows rows each).
+TEST(Video, YuvReadbackIsTheReadbackConverted) {
+  Gl& g = gl();
+  Played run = play("pulse", 8, 40);
+  for (const auto& [w, h] : {std::pair{32, 18}, {160, 128}, {320, 180}, {1280, 720}}) {
+    RenderTarget target(w, h);
+    VideoFrameParams fp;
+    fp.width = w;
+    fp.height = h;
+    target.bind();
+    draw_video_frame(g.draw, {{&run.crawler, &run.recorder, "test"}}, fp);
+    Image rgba;
+    target.read(rgba);
+    Yuv420Image want;
+    rgba_to_yuv420p(rgba, want.resize(w, h));
+    Yuv420Image got;
+    target.read_yuv420p(got);
+    EXPECT_EQ(got.width, w);
+    EXPECT_EQ(got.height, h);
+    EXPECT_TRUE(got.data == want.data) << w << "x" << h;
+  }
+  RenderTarget odd(33, 18);
+  Yuv420Image out;
+  EXPECT_THROW(odd.read_yuv420p(out), std::invalid_argument);
+}
+
+TEST(Video, RefusesFramesOfAnotherSize) {
+  VideoParams vp;
+  vp.width = 64;
+  vp.height = 64;
+  VideoSink sink(output_dir() / "video_sizes.mp4", vp);
+  Yuv420Image small;
+  small.resize(32, 32);
+  EXPECT_THROW(sink.push(std::move(small)), std::invalid_argument);
+  Yuv420Image torn;
+  torn.resize(64, 64);
+  torn.data.resize(10);
+  EXPECT_THROW(sink.push(std::move(torn)), std::invalid_argument);
+  EXPECT_THROW(sink.push(make_image(64, 32)), std::invalid_argument);
 }
 
 TEST(Video, Mpeg4Fallback) {
