@@ -247,20 +247,25 @@ VideoSink::~VideoSink() {
   }
 }
 
+namespace {
+// The last buffer of `pool` (taken out of it), or an empty one.
+template <class T>
+T take_last(std::vector<T>& pool) {
+  if (pool.empty()) return {};
+  T t = std::move(pool.back());
+  pool.pop_back();
+  return t;
+}
+}  // namespace
+
 Image VideoSink::acquire() {
   std::lock_guard<std::mutex> lock(mu_);
-  if (free_.empty()) return {};
-  Image img = std::move(free_.back());
-  free_.pop_back();
-  return img;
+  return take_last(free_);
 }
 
 Yuv420Image VideoSink::acquire_yuv() {
   std::lock_guard<std::mutex> lock(mu_);
-  if (free_yuv_.empty()) return {};
-  Yuv420Image img = std::move(free_yuv_.back());
-  free_yuv_.pop_back();
-  return img;
+  return take_last(free_yuv_);
 }
 
 namespace {
