@@ -56,7 +56,7 @@ void RenderTarget::read_yuv420p(Yuv420Image& out) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   for (int top = 0; top < height_; top += kStripRows) {
-    const int rows = std::min(kStripRows, height_ - top);  // even: the height and kStripRows are
+    const int rows = std::min(kStripRows, height_ - top);  // even, as the height and kStripRows are
     strip_.width = width_;
     strip_.height = rows;
     strip_.bottom_up = true;

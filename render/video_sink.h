@@ -1,8 +1,9 @@
 // MP4 video through libav: H.264 (libx264, yuv420p, CRF), or MPEG-4 part 2 where libx264 is
 // missing. Frames are encoded on a worker thread fed by a bounded queue, so encoding runs
 // beside rendering; RGBA frames are converted to yuv420p there, yuv420p frames (the video
-// command's, RenderTarget::read_yuv420p) come converted. The file appears (renamed from a temporary) only when
-// finish() succeeds; a sink destroyed without finish() removes its temporary.
+// command's, RenderTarget::read_yuv420p) come converted. The file appears (renamed from a
+// temporary) only when finish() succeeds; a sink destroyed without finish() removes its
+// temporary.
 #pragma once
 
 #include <condition_variable>

@@ -70,6 +70,7 @@ void BM_HiveUpdates(benchmark::State& state) {
   std::vector<std::uint8_t> adhesion(static_cast<size_t>(ns));
   arch->observe(c.spring_bits(), now);
   double chain_sum = 0;
+  std::vector<int> depth(static_cast<size_t>(ns));  // per agent: the longest chain ending at its update
   for (int t = 0; t < kSteps; ++t) {
     for (int g = 0; g < ns; ++g) {
       const double* q = table.data() + 2 * now[g];
@@ -79,7 +80,6 @@ void BM_HiveUpdates(benchmark::State& state) {
     c.step(adhesion);
     reward[t] = c.reward();
     arch->observe(c.spring_bits(), next);
-    std::vector<int> depth(static_cast<size_t>(ns));
     int longest = 0;
     for (int g = 0; g < ns; ++g) {
       const size_t k = static_cast<size_t>(t * ns + g);
