@@ -12,6 +12,7 @@ add_library(crawlerlab_learning STATIC
   policy_set.cpp
   q_learner.cpp
   q_learner_avx512.cpp
+  q_learner_hive_avx512.cpp
   q_table.cpp
   redundancy.cpp
   robustness.cpp

@@ -75,6 +75,10 @@ class QLearner {
   // the crawler runs the AVX-512 step (which implies the CPU has it).
   bool distributed_vector_available(const Crawler& c) const;
   void train_distributed_avx512(Crawler& c, Rng& rng, long long steps);
+  // The hive's loop on AVX-512, the same bits (q_learner_hive_avx512.cpp): where the crawler
+  // runs the AVX-512 step.
+  bool hive_vector_available(const Crawler& c) const;
+  void train_hive_avx512(Crawler& c, Rng& rng, long long steps);
   void set_thresholds();
   void check_memory() const;
 

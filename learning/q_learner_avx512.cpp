@@ -21,38 +21,20 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <cstring>
-#include <new>
 #include <vector>
 
 #include "engine/byte_words.h"
 #include "engine/local_state.h"
 #include "learning/q_learner.h"
+#include "learning/vector_loop.h"
 
 namespace crawlerlab {
 namespace {
 
-#define CRAWLERLAB_AVX512 __attribute__((target("avx512f,avx512dq,avx512bw,avx512vl,bmi2")))
+using vector_loop::kByteOnes;
+using vector_loop::Lines;
+using vector_loop::state_bytes;
 
-constexpr std::uint64_t kByteOnes = 0x0101010101010101ull;
-
-// n zeroed values from the start of a 64-byte line, so that no register's lanes straddle two
-// lines (a load across two costs two, and forwards from a store less well).
-template <class T>
-class Lines {
- public:
-  explicit Lines(std::size_t n) : p_(static_cast<T*>(::operator new[](bytes(n), std::align_val_t{64}))) {
-    std::memset(p_, 0, bytes(n));
-  }
-  ~Lines() { ::operator delete[](p_, std::align_val_t{64}); }
-  Lines(const Lines&) = delete;
-  Lines& operator=(const Lines&) = delete;
-  T* data() { return p_; }
-
- private:
-  static std::size_t bytes(std::size_t n) { return (n * sizeof(T) + 63) / 64 * 64; }
-  T* p_;
-};
 constexpr int kEntries = 8;  // 4 states x 2 actions: the widest distributed table
 
 // Register k of a group's transposed tables: entry k of its eight agents' tables.
@@ -64,25 +46,6 @@ CRAWLERLAB_AVX512 inline __m512d pick_row(const double* q, __m512i state, int a)
   for (int s = 1; s < kEntries / 2; ++s)
     v = _mm512_mask_mov_pd(v, _mm512_cmpeq_epi64_mask(state, _mm512_set1_epi64(s)), entries(q, 2 * s + a));
   return v;
-}
-
-// The states of agents 8 grp .. 8 grp + 7 from the spring bits, as sucker_states gives them:
-// inner suckers (left bit << 1) | right bit, the tail tail_row + its right bit, the head
-// head_row + its left bit. `before` is the previous group's word of bits.
-inline std::uint64_t state_bytes(const std::uint8_t* bits, int grp, int ns, std::uint32_t tail_row,
-                                 std::uint32_t head_row, std::uint64_t& before) {
-  std::uint64_t right;
-  std::memcpy(&right, bits + 8 * grp, 8);
-  const std::uint64_t left = right << 8 | before >> 56;
-  before = right;
-  std::uint64_t w = (left << 1) | right;  // bytes are 0 or 1: no carries between them
-  auto set_byte = [&w](int i, std::uint64_t v) {
-    w = (w & ~(0xffull << (8 * i))) | (v & 0xff) << (8 * i);
-  };
-  if (grp == 0) set_byte(0, tail_row + (right & 0xff));
-  const int head = ns - 1 - 8 * grp;
-  if (head >= 0 && head < 8) set_byte(head, head_row + ((left >> (8 * head)) & 0xff));
-  return w;
 }
 
 CRAWLERLAB_AVX512 inline __m512i lanes_of_bytes(std::uint64_t w) {
