@@ -94,16 +94,22 @@ CRAWLERLAB_AVX512 inline void step_open_avx512(double* x, double* v, double* e, 
     const std::uint64_t a = load_bytes(adhesion + base, std::min(8, ns - base));
     const __m128i av = _mm_cvtsi64_si128(static_cast<long long>(a));
     const __mmask8 adhere = static_cast<__mmask8>(_mm_test_epi8_mask(av, av));  // a[i] != 0
+    // Both outcomes, free and adhering, are computed before the adhesion is known, and the
+    // adhesion picks between them: the policy's choice then reaches the positions through
+    // one blend instead of a blend, a multiply and an add (the same operations per lane).
     __m512d moved;
     if constexpr (kDamped) {
-      const __m512d decay = _mm512_mask_blend_pd(adhere, decay0, decay1);
-      const __m512d gain = _mm512_mask_blend_pd(adhere, gain0, gain1);
-      const __m512d v_new = _mm512_maskz_add_pd(suckers, _mm512_mul_pd(_mm512_loadu_pd(v + base), decay),
-                                                _mm512_mul_pd(gain, force));
-      _mm512_storeu_pd(v + base, v_new);
-      moved = _mm512_maskz_add_pd(suckers, x_here, _mm512_mul_pd(dt, v_new));
+      const __m512d v_old = _mm512_loadu_pd(v + base);
+      const __m512d v_free = _mm512_maskz_add_pd(suckers, _mm512_mul_pd(v_old, decay0), _mm512_mul_pd(gain0, force));
+      const __m512d v_held = _mm512_maskz_add_pd(suckers, _mm512_mul_pd(v_old, decay1), _mm512_mul_pd(gain1, force));
+      const __m512d free = _mm512_maskz_add_pd(suckers, x_here, _mm512_mul_pd(dt, v_free));
+      const __m512d held = _mm512_maskz_add_pd(suckers, x_here, _mm512_mul_pd(dt, v_held));
+      _mm512_storeu_pd(v + base, _mm512_mask_blend_pd(adhere, v_free, v_held));
+      moved = _mm512_mask_blend_pd(adhere, free, held);
     } else {
-      moved = _mm512_maskz_add_pd(suckers, x_here, _mm512_mul_pd(_mm512_mask_blend_pd(adhere, mob0, mob1), force));
+      const __m512d free = _mm512_maskz_add_pd(suckers, x_here, _mm512_mul_pd(mob0, force));
+      const __m512d held = _mm512_maskz_add_pd(suckers, x_here, _mm512_mul_pd(mob1, force));
+      moved = _mm512_mask_blend_pd(adhere, free, held);
     }
     _mm512_storeu_pd(x + base, moved);
     const std::uint64_t out = _pdep_u64(adhere, kByteOnes);
@@ -135,8 +141,10 @@ CRAWLERLAB_AVX512 inline void step_open_avx512(double* x, double* v, double* e, 
 
 // Cpg::fill()'s rest lengths, l_k = x0 + a (sin_wt cos_phi[k] - cos_wt sin_phi[k]), a register
 // at a time, zero beyond the last spring: the next step loads them with the same registers.
-template <int kChunks>
-CRAWLERLAB_AVX512 inline void fill_rest_avx512(const Cpg::Terms& w, double* rest, int springs_n) {
+// kSprings > 0 fixes the number of springs (springs_run is then ignored), and with it the masks.
+template <int kChunks, int kSprings = 0>
+CRAWLERLAB_AVX512 inline void fill_rest_avx512(const Cpg::Terms& w, double* rest, int springs_run) {
+  const int springs_n = kSprings > 0 ? kSprings : springs_run;
   const int nc = kChunks > 0 ? kChunks : (springs_n + 8) / 8;
   const __m512d x0 = _mm512_set1_pd(w.x0), amp = _mm512_set1_pd(w.a);
   const __m512d sw = _mm512_set1_pd(w.sin_wt), cw = _mm512_set1_pd(w.cos_wt);
@@ -185,8 +193,11 @@ CRAWLERLAB_AVX512 void Crawler::step_avx512_exact(Crawler& c, const std::uint8_t
                                                adhesion, c.cpg_.rest_lengths(), kSuckers, c.f_, c.p_.kappa, c.p_.dt,
                                                sum);
   c.count_step(sum);
-  if (c.cpg_.advance_phase(c.t_)) fill_rest_avx512<kChunks>(c.cpg_.terms(), c.cpg_.rest_lengths_to_fill(), c.springs_);
-  c.check_step(sum);
+  // The open crawler has kSuckers - 1 springs.
+  if (c.cpg_.advance_phase(c.t_))
+    fill_rest_avx512<kChunks, kSuckers - 1>(c.cpg_.terms(), c.cpg_.rest_lengths_to_fill(), kSuckers - 1);
+  // The sum as count_step stored it, not a register kept across advance_phase's rare call.
+  c.check_step(c.sum_);
 }
 
 Crawler::Kernel Crawler::vector_kernel(const CrawlerParams& p) {
