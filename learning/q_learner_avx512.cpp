@@ -106,18 +106,10 @@ CRAWLERLAB_AVX512 void QLearner::train_distributed_avx512(Crawler& c, Rng& rng_o
   const int draws = (ns + 1) / 2;
   // Group grp's choices from its current row (q0, q1): half a draw per agent, in the scalar
   // loop's order (so a step's draws are made before it, as there).
-  auto choose = [&](int grp, int& drawn, __m512d q0, __m512d q1) CRAWLERLAB_AVX512 {
-    std::uint64_t r[4];
-    const int here = std::min(4, draws - drawn);
-    for (int j = 0; j < 4; ++j) r[j] = j < here ? rng.next() : 0;
-    drawn += here;
-    const __m256i half = _mm256_set_epi64x(static_cast<long long>(r[3]), static_cast<long long>(r[2]),
-                                           static_cast<long long>(r[1]), static_cast<long long>(r[0]));
+  auto choose = [&](int grp, __m512d q0, __m512d q1) CRAWLERLAB_AVX512 {
+    const vector_loop::GroupDraws d = vector_loop::draw_group(rng, grp, draws, thr);
     const __mmask8 greedy = _mm512_cmp_pd_mask(q1, q0, _CMP_GT_OQ);  // ties to action 0
-    const __m256i threshold = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(thr + 8 * grp));
-    const __mmask8 explore = _mm256_cmplt_epu32_mask(_mm256_srli_epi32(half, 1), threshold);
-    const __mmask8 random = _mm256_test_epi32_mask(half, _mm256_set1_epi32(1));
-    const __mmask8 act = static_cast<__mmask8>((explore & random) | (~explore & greedy));
+    const __mmask8 act = static_cast<__mmask8>((d.explore & d.random) | (~d.explore & greedy));
     store_bytes(adhesion.data() + 8 * grp, std::min(8, ns - 8 * grp), _pdep_u64(act, kByteOnes));
     const __m512i twice = _mm512_slli_epi64(lanes_of_bytes(state[static_cast<size_t>(grp)]), 1);
     _mm512_storeu_si512(entry + 8 * grp, _mm512_mask_add_epi64(twice, act, twice, one));
@@ -125,11 +117,10 @@ CRAWLERLAB_AVX512 void QLearner::train_distributed_avx512(Crawler& c, Rng& rng_o
   };
   observe();
   if (steps > 0) {
-    int drawn = 0;
     for (int grp = 0; grp < groups; ++grp) {
       const double* qg = q + 8 * kEntries * grp;
       const __m512i s = lanes_of_bytes(state[static_cast<size_t>(grp)]);
-      choose(grp, drawn, pick_row(qg, s, 0), pick_row(qg, s, 1));
+      choose(grp, pick_row(qg, s, 0), pick_row(qg, s, 1));
     }
   }
   try {
@@ -138,7 +129,6 @@ CRAWLERLAB_AVX512 void QLearner::train_distributed_avx512(Crawler& c, Rng& rng_o
       const __m512d reward = _mm512_set1_pd(c.reward());
       observe();  // now the next states
       const bool more = step + 1 < steps;
-      int drawn = 0;
       for (int grp = 0; grp < groups; ++grp) {
         double* qg = q + 8 * kEntries * grp;
         const __m512i s2 = lanes_of_bytes(state[static_cast<size_t>(grp)]);
@@ -154,7 +144,7 @@ CRAWLERLAB_AVX512 void QLearner::train_distributed_avx512(Crawler& c, Rng& rng_o
         // The next step's choices, from its row with this update where it wrote that row.
         if (more) {
           const __m512i twice = _mm512_slli_epi64(s2, 1);
-          choose(grp, drawn, _mm512_mask_mov_pd(n0, _mm512_cmpeq_epi64_mask(e, twice), v_new),
+          choose(grp, _mm512_mask_mov_pd(n0, _mm512_cmpeq_epi64_mask(e, twice), v_new),
                  _mm512_mask_mov_pd(n1, _mm512_cmpeq_epi64_mask(e, _mm512_add_epi64(twice, one)), v_new));
         }
       }

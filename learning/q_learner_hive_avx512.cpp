@@ -76,10 +76,10 @@ CRAWLERLAB_AVX512 void hive_steps(Crawler& c, Rng& rng_out, double* q, double al
   const std::uint32_t head_row = sucker_row(ArchKind::hive, ns, ns - 1, kHeadPush);
   Rng rng = rng_out;  // a local, in registers (train_loop says why)
   // Per group, as byte words: the states (one step's, then the next's), the entry
-  // 2 state + action each agent updates, and the adhesion the crawler reads. As masks: the
-  // next step's exploring agents and their random actions.
+  // 2 state + action each agent updates, and the adhesion the crawler reads. And the next
+  // step's draws.
   auto state = per_group<std::uint64_t, kN>(groups), entry = per_group<std::uint64_t, kN>(groups);
-  auto explore = per_group<std::uint8_t, kN>(groups), random = per_group<std::uint8_t, kN>(groups);
+  auto drawn = per_group<vector_loop::GroupDraws, kN>(groups);
   auto adhesion = per_group<std::uint64_t, kN>(groups);
   std::uint8_t* adhesion_bytes = reinterpret_cast<std::uint8_t*>(adhesion.data());
   auto observe = [&] {
@@ -90,16 +90,7 @@ CRAWLERLAB_AVX512 void hive_steps(Crawler& c, Rng& rng_out, double* q, double al
   // One step's draws, before it as in the scalar loop: the exploration decisions and random
   // actions of every agent, which do not depend on the table.
   auto draw = [&]() CRAWLERLAB_AVX512 {
-    for (int grp = 0; grp < groups; ++grp) {
-      std::uint64_t r[4];
-      const int here = std::min(4, draws - 4 * grp);
-      for (int j = 0; j < 4; ++j) r[j] = j < here ? rng.next() : 0;
-      const __m256i half = _mm256_set_epi64x(static_cast<long long>(r[3]), static_cast<long long>(r[2]),
-                                             static_cast<long long>(r[1]), static_cast<long long>(r[0]));
-      const __m256i threshold = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(thr + 8 * grp));
-      explore[grp] = _mm256_cmplt_epu32_mask(_mm256_srli_epi32(half, 1), threshold);
-      random[grp] = _mm256_test_epi32_mask(half, _mm256_set1_epi32(1));
-    }
+    for (int grp = 0; grp < groups; ++grp) drawn[grp] = vector_loop::draw_group(rng, grp, draws, thr);
   };
   // The choices from the states and the drawn masks, with `greedy` (greedy_mask's bits): the
   // adhesion words and the entries the updates will write.
@@ -108,8 +99,8 @@ CRAWLERLAB_AVX512 void hive_steps(Crawler& c, Rng& rng_out, double* q, double al
     for (int grp = 0; grp < groups; ++grp) {
       const std::uint64_t s = state[grp];
       const __m128i g = _mm_shuffle_epi8(by_state, _mm_cvtsi64_si128(static_cast<long long>(s)));
-      const std::uint32_t x = explore[grp];
-      const std::uint32_t act = (x & random[grp]) | (~x & _mm_test_epi8_mask(g, g));
+      const std::uint32_t x = drawn[grp].explore;
+      const std::uint32_t act = (x & drawn[grp].random) | (~x & _mm_test_epi8_mask(g, g));
       const std::uint64_t words = _pdep_u64(act & 0xff, kByteOnes);
       store_bytes(adhesion_bytes + 8 * grp, std::min(8, ns - 8 * grp), words);
       entry[grp] = (s << 1) + words;  // bytes 2 s + a <= 15: no carries

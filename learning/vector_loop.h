@@ -1,11 +1,17 @@
 // What the AVX-512 training loops share (q_learner_avx512.cpp, q_learner_hive_avx512.cpp): the
-// target attribute, line-aligned scratch arrays and the agents' states as byte words.
+// target attribute, line-aligned scratch arrays, the agents' states as byte words and their
+// exploration draws.
 #pragma once
 
+#include <immintrin.h>
+
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <new>
+
+#include "engine/random.h"
 
 namespace crawlerlab::vector_loop {
 
@@ -50,6 +56,27 @@ inline std::uint64_t state_bytes(const std::uint8_t* bits, int grp, int ns, std:
   const int head = ns - 1 - 8 * grp;
   if (head >= 0 && head < 8) set_byte(head, head_row + ((left >> (8 * head)) & 0xff));
   return w;
+}
+
+// One group's exploration draws, as masks of its eight agents: which explore, and the random
+// action of each (its bit set: 1).
+struct GroupDraws {
+  __mmask8 explore, random;
+};
+
+// The draws of agents 8 grp .. 8 grp + 7 of a step that makes `draws` in all, in the scalar
+// loop's order: half a 64-bit draw per agent, agents 2j and 2j + 1 sharing draw j; an agent
+// explores when its half's top 31 bits are below its threshold (thr[8 grp ..], at most 2^31),
+// and the half's lowest bit is its random action. Call it for grp = 0, 1, ... in turn.
+CRAWLERLAB_AVX512 inline GroupDraws draw_group(Rng& rng, int grp, int draws, const std::uint32_t* thr) {
+  std::uint64_t r[4];
+  const int here = std::min(4, draws - 4 * grp);
+  for (int j = 0; j < 4; ++j) r[j] = j < here ? rng.next() : 0;
+  const __m256i half = _mm256_set_epi64x(static_cast<long long>(r[3]), static_cast<long long>(r[2]),
+                                         static_cast<long long>(r[1]), static_cast<long long>(r[0]));
+  const __m256i threshold = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(thr + 8 * grp));
+  return {_mm256_cmplt_epu32_mask(_mm256_srli_epi32(half, 1), threshold),
+          _mm256_test_epi32_mask(half, _mm256_set1_epi32(1))};
 }
 
 }  // namespace crawlerlab::vector_loop
