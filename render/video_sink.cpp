@@ -9,7 +9,6 @@ extern "C" {
 
 #include <algorithm>
 #include <cstddef>
-#include <cstring>
 #include <stdexcept>
 
 #include "io/atomic_file.h"
@@ -34,6 +33,7 @@ struct LibAv {
   CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_frame_free)
   CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_frame_get_buffer)
   CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_frame_make_writable)
+  CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_image_copy_plane)
   CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_log_set_level)
   CRAWLERLAB_LIBRARY_FUNCTION(avcodec, avcodec_find_encoder_by_name)
   CRAWLERLAB_LIBRARY_FUNCTION(avcodec, avcodec_alloc_context3)
@@ -189,14 +189,9 @@ struct VideoSink::Encoder {
   void encode(Yuv420Image& img) {
     check(av.av_frame_make_writable(frame), "frame");
     const Yuv420Planes p = img.planes();
-    auto copy = [](const std::uint8_t* from, int from_stride, std::uint8_t* to, int to_stride, int w, int h) {
-      for (int r = 0; r < h; ++r)
-        std::memcpy(to + static_cast<std::ptrdiff_t>(r) * to_stride, from + static_cast<std::ptrdiff_t>(r) * from_stride,
-                    static_cast<std::size_t>(w));
-    };
-    copy(p.y, p.y_stride, frame->data[0], frame->linesize[0], img.width, img.height);
-    copy(p.u, p.u_stride, frame->data[1], frame->linesize[1], img.width / 2, img.height / 2);
-    copy(p.v, p.v_stride, frame->data[2], frame->linesize[2], img.width / 2, img.height / 2);
+    av.av_image_copy_plane(frame->data[0], frame->linesize[0], p.y, p.y_stride, img.width, img.height);
+    av.av_image_copy_plane(frame->data[1], frame->linesize[1], p.u, p.u_stride, img.width / 2, img.height / 2);
+    av.av_image_copy_plane(frame->data[2], frame->linesize[2], p.v, p.v_stride, img.width / 2, img.height / 2);
     send();
   }
 
