@@ -71,13 +71,13 @@ int run_video(const VideoOptions& o) {
   prepare_output_file(s.out, "--out", ".mp4");
 
   std::optional<RenderSession> session;
-  auto renderer = [&]() -> render::Draw2D& {
+  auto renderer = [&](const std::function<void()>& context_started) -> render::Draw2D& {
     // x264's threads do most of the work and the frames queue up ahead of them, so the renderer
     // (this thread, and llvmpipe's threads, which inherit its priority when the context starts
     // them) yields the cores to the encoder: on two cores the video took 5% less wall time (the
     // same bytes). Lowering a priority cannot be undone, but the process ends with the video.
     setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kRendererNice);
-    session.emplace();
+    session.emplace(context_started);
     return session->draw;
   };
   Progress progress;

@@ -1,6 +1,7 @@
 // The GL pieces every rendering command needs: an OSMesa context, the font and the 2D layer.
 #pragma once
 
+#include <functional>
 #include <future>
 #include <memory>
 
@@ -11,11 +12,28 @@
 namespace crawlerlab::cli {
 
 struct RenderSession {
+  // `context_started`, if given, runs once the GL context has started, before the shaders
+  // compile: the video command starts loading libav there (see ui/video_writer.cpp).
+  explicit RenderSession(const std::function<void()>& context_started = {}) : started_(context_started) {}
+
+ private:
+  struct Notify {
+    explicit Notify(const std::function<void()>& f) {
+      if (f) f();
+    }
+  };
+
+ public:
   // The font is rasterised (CPU only) on a thread of its own while the GL context starts: both
   // are a good part of a rendering command's start.
   std::future<std::unique_ptr<render::Font>> font_pending =
       std::async(std::launch::async, [] { return std::make_unique<render::Font>(); });
   render::GlContext context;
+
+ private:
+  Notify started_;  // members start in this order: the context, then this, then the rest
+
+ public:
   std::unique_ptr<render::Font> font = font_pending.get();
   render::Draw2D draw{*font};
 };

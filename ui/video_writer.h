@@ -23,12 +23,13 @@ void validate_video_spec(const VideoSpec& s, const std::string& prefix);
 std::string write_video(const VideoSpec& s, std::vector<std::unique_ptr<Playback>>& plays, render::Draw2D& draw,
                         const std::function<void(long long, long long)>& on_frame = {});
 
-// As above, but the drawing layer comes from `renderer()`, called before the first frame. The
-// encoder opens on a thread started before renderer() is called, once renderer() has returned,
-// beside the first frame's drawing: its threads keep the priority the caller had, so a renderer
-// may lower its own thread's (and its threads') without slowing the encoder.
-std::string write_video(const VideoSpec& s, std::vector<std::unique_ptr<Playback>>& plays,
-                        const std::function<render::Draw2D&()>& renderer,
+// As above, but the drawing layer comes from `renderer(context_started)`, called before the
+// first frame. The encoder opens on a thread started before the renderer is called, once the
+// renderer calls `context_started` (or has returned without calling it): beside the shaders'
+// compiling and the first frame's drawing. Its threads keep the priority the caller had, so a
+// renderer may lower its own thread's (and its threads') without slowing the encoder.
+using Renderer = std::function<render::Draw2D&(const std::function<void()>& context_started)>;
+std::string write_video(const VideoSpec& s, std::vector<std::unique_ptr<Playback>>& plays, const Renderer& renderer,
                         const std::function<void(long long, long long)>& on_frame = {});
 
 }  // namespace crawlerlab::cli

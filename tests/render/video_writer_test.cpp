@@ -1,10 +1,14 @@
-// The video frame loop (ui/video_writer.h): the encoder opens only once the renderer has
-// started (the loader takes one library at a time, and the renderer's start waited on libav's
-// load), and a renderer that fails leaves no file and no temporary behind.
+// The video frame loop (ui/video_writer.h): the encoder opens only once the renderer's
+// context has started, or the renderer has returned (the loader takes one library at a time,
+// and the context's start waited on libav's load), and a renderer that fails leaves no file and
+// no temporary behind.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <thread>
 #include <vector>
 
 #include "render/gl_context.h"
@@ -49,7 +53,7 @@ TEST(VideoWriter, TheEncoderOpensAfterTheRendererHasStarted) {
   const VideoSpec s = small_spec(dir / "v.mp4");
   auto plays = plays_of(s);
   bool asked = false;
-  const std::string codec = write_video(s, plays, [&]() -> render::Draw2D& {
+  const std::string codec = write_video(s, plays, [&](const std::function<void()>&) -> render::Draw2D& {
     asked = true;
     // The encoder's temporary is made when it opens: not yet.
     EXPECT_TRUE(fs::is_empty(dir));
@@ -62,11 +66,32 @@ TEST(VideoWriter, TheEncoderOpensAfterTheRendererHasStarted) {
   EXPECT_EQ(p.width, 160);
 }
 
+TEST(VideoWriter, TheEncoderOpensOnceTheRendererSaysItsContextHasStarted) {
+  const fs::path dir = empty_dir("writer_context_started");
+  const VideoSpec s = small_spec(dir / "v.mp4");
+  auto plays = plays_of(s);
+  bool opened_inside = false;
+  write_video(s, plays, [&](const std::function<void()>& context_started) -> render::Draw2D& {
+    EXPECT_TRUE(fs::is_empty(dir));
+    context_started();
+    context_started();  // a second call does nothing
+    // The encoder's temporary appears while the renderer is still starting.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (!(opened_inside = !fs::is_empty(dir)) && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    return render::test::gl().draw;
+  });
+  EXPECT_TRUE(opened_inside);
+  const render::test::Probe p = render::test::probe_video(dir / "v.mp4");
+  ASSERT_TRUE(p.ok);
+  EXPECT_EQ(p.frames, 5);
+}
+
 TEST(VideoWriter, ARendererThatFailsLeavesNoFile) {
   const fs::path dir = empty_dir("writer_fail");
   const VideoSpec s = small_spec(dir / "v.mp4");
   auto plays = plays_of(s);
-  EXPECT_THROW(write_video(s, plays, []() -> render::Draw2D& { throw render::GlError("no renderer here"); }),
+  EXPECT_THROW(write_video(s, plays, [](const std::function<void()>&) -> render::Draw2D& { throw render::GlError("no renderer here"); }),
                render::GlError);
   EXPECT_TRUE(fs::is_empty(dir));
 }
