@@ -150,9 +150,11 @@ void Draw2D::clear_clip() {
 
 bool Draw2D::fill_by_clear(const Rect& r, Color c) {
   // On llvmpipe a blended full-screen quad costs about 10 ms at 1280x720, a scissored clear
-  // about 0.3 ms. Large opaque rectangles on whole pixels cover exactly the pixels a clear of the
-  // same box covers, so they take the clear path; the result is byte-identical.
-  if (c.a != 255 || r.w * r.h < 4096.0f) return false;
+  // about 0.3 ms. Opaque rectangles on whole pixels cover exactly the pixels a clear of the same
+  // box covers, so they take the clear path; the result is byte-identical. From 32x32 pixels
+  // on: the video's ground stripes (about 95x26) as clears took 0.1 ms less a frame, and
+  // smaller boxes gained nothing more.
+  if (c.a != 255 || r.w * r.h < 1024.0f) return false;
   const float x0 = std::round(r.x), y0 = std::round(r.y), x1 = std::round(r.right()), y1 = std::round(r.bottom());
   if (x0 != r.x || y0 != r.y || x1 != r.right() || y1 != r.bottom()) return false;
   GLint bx0 = static_cast<GLint>(x0), bx1 = static_cast<GLint>(x1);

@@ -83,6 +83,34 @@ TEST(Draw2D, DrawingOutsideTheClipDoesNotStopTheSkip) {
   EXPECT_EQ(skipped, 1);
 }
 
+TEST(Draw2D, AnOpaqueRectOnWholePixelsPaintsWhatItsTwoTrianglesPaint) {
+  // Opaque rects of 32x32 pixels or more on whole pixels are drawn as scissored clears; the two
+  // triangles of the same box are drawn as geometry. The pixels must be the same, clipped or not.
+  const std::vector<Rect> boxes = {{10, 20, 32, 32}, {3, 7, 95, 26}, {0, 0, kSide, 64}, {40, 50, 100, 90}, {5, 5, 31, 31}};
+  for (const bool clipped : {false, true})
+    for (const Rect& b : boxes) {
+      auto draw = [&](bool as_rect) {
+        auto& g = test::gl();
+        RenderTarget rt(kSide, kSide);
+        rt.bind();
+        g.draw.begin(kSide, kSide, kBase);
+        if (clipped) g.draw.set_clip({0, 0, kSide, kSide / 2});
+        if (as_rect) {
+          g.draw.rect(b, kInk);
+        } else {
+          g.draw.triangle(b.x, b.y, b.right(), b.y, b.right(), b.bottom(), kInk);
+          g.draw.triangle(b.x, b.y, b.right(), b.bottom(), b.x, b.bottom(), kInk);
+        }
+        if (clipped) g.draw.clear_clip();
+        g.draw.end();
+        return rt.read_top_down();
+      };
+      const Image rect = draw(true), triangles = draw(false);
+      EXPECT_GT(pixels_other_than(rect, kBase), 0);
+      EXPECT_EQ(rect.rgba, triangles.rgba) << b.x << "," << b.y << " " << b.w << "x" << b.h << (clipped ? " clipped" : "");
+    }
+}
+
 TEST(Uncovered, TilesExactlyWhatTheRectanglesLeave) {
   std::mt19937 rng(3);
   for (int trial = 0; trial < 200; ++trial) {
