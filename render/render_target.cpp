@@ -55,12 +55,14 @@ void RenderTarget::read_yuv420p(Yuv420Image& out) {
   const Yuv420Planes p = out.resize(width_, height_);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  // Sized for a whole strip once: a shorter last strip uses its first rows. Resized to each
+  // strip's rows, the block grew back every frame, and its new bytes were zeroed each time.
+  strip_.width = width_;
+  strip_.bottom_up = true;
+  strip_.rgba.resize(static_cast<std::size_t>(width_) * std::min(kStripRows, height_) * 4);
   for (int top = 0; top < height_; top += kStripRows) {
     const int rows = std::min(kStripRows, height_ - top);  // even, as the height and kStripRows are
-    strip_.width = width_;
     strip_.height = rows;
-    strip_.bottom_up = true;
-    strip_.rgba.resize(static_cast<std::size_t>(width_) * rows * 4);
     // GL counts rows from the bottom: these are the rows top .. top + rows - 1 from the top.
     glReadPixels(0, height_ - top - rows, width_, rows, GL_RGBA, GL_UNSIGNED_BYTE, strip_.rgba.data());
     rgba_to_yuv420p(strip_, {p.y + static_cast<std::size_t>(top) * p.y_stride,

@@ -40,7 +40,7 @@ class RenderTarget {
  private:
   int width_, height_;
   GLuint fbo_ = 0, color_ = 0;
-  Image strip_;  // read_yuv420p's rows, bottom-up as GL reads them
+  Image strip_;  // read_yuv420p's rows, bottom-up as GL reads them; its block may hold more rows than height
 };
 
 }  // namespace crawlerlab::render
