@@ -3,12 +3,14 @@
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
-#include <libavutil/imgutils.h>
 #include <libavutil/opt.h>
 }
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
 #include <stdexcept>
 
 #include "io/atomic_file.h"
@@ -33,7 +35,8 @@ struct LibAv {
   CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_frame_free)
   CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_frame_get_buffer)
   CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_frame_make_writable)
-  CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_image_copy_plane)
+  CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_frame_unref)
+  CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_buffer_create)
   CRAWLERLAB_LIBRARY_FUNCTION(avutil, av_log_set_level)
   CRAWLERLAB_LIBRARY_FUNCTION(avcodec, avcodec_find_encoder_by_name)
   CRAWLERLAB_LIBRARY_FUNCTION(avcodec, avcodec_alloc_context3)
@@ -96,7 +99,8 @@ struct VideoSink::Encoder {
   AVFormatContext* fmt = nullptr;
   AVCodecContext* ctx = nullptr;
   AVStream* stream = nullptr;
-  AVFrame* frame = nullptr;
+  AVFrame* frame = nullptr;       // RGBA frames are converted into it
+  AVFrame* lent_frame = nullptr;  // refers to a yuv420p frame's own block while it is sent
   AVPacket* packet = nullptr;
   long long next_pts = 0;
   bool header_written = false;
@@ -104,6 +108,7 @@ struct VideoSink::Encoder {
   ~Encoder() {
     av.av_packet_free(&packet);
     av.av_frame_free(&frame);
+    av.av_frame_free(&lent_frame);
     av.avcodec_free_context(&ctx);
     if (fmt) {
       if (fmt->pb) av.avio_closep(&fmt->pb);
@@ -163,6 +168,8 @@ struct VideoSink::Encoder {
     frame->width = p.width;
     frame->height = p.height;
     check(av.av_frame_get_buffer(frame, 0), "frame buffer");
+    lent_frame = av.av_frame_alloc();
+    if (!lent_frame) throw std::runtime_error("video: out of memory");
   }
 
   void drain() {
@@ -186,13 +193,36 @@ struct VideoSink::Encoder {
     send();
   }
 
-  void encode(Yuv420Image& img) {
-    check(av.av_frame_make_writable(frame), "frame");
-    const Yuv420Planes p = img.planes();
-    av.av_image_copy_plane(frame->data[0], frame->linesize[0], p.y, p.y_stride, img.width, img.height);
-    av.av_image_copy_plane(frame->data[1], frame->linesize[1], p.u, p.u_stride, img.width / 2, img.height / 2);
-    av.av_image_copy_plane(frame->data[2], frame->linesize[2], p.v, p.v_stride, img.width / 2, img.height / 2);
-    send();
+  // A yuv420p frame lent to the encoder without a copy: libav holds its block for as long as
+  // it needs it (x264 copies it in at once), and its release hands the block to `recycle`.
+  struct Lent {
+    Yuv420Image img;
+    std::function<void(Yuv420Image)> recycle;
+    static void release(void* opaque, std::uint8_t*) {
+      std::unique_ptr<Lent> l(static_cast<Lent*>(opaque));
+      l->recycle(std::move(l->img));
+    }
+  };
+
+  void encode(Yuv420Image img, std::function<void(Yuv420Image)> recycle) {
+    auto lent = std::make_unique<Lent>(Lent{std::move(img), std::move(recycle)});
+    const Yuv420Image& i = lent->img;
+    const Yuv420Planes p = lent->img.planes();
+    AVBufferRef* buf = av.av_buffer_create(lent->img.data.data(), lent->img.data.size(), &Lent::release, lent.get(),
+                                           AV_BUFFER_FLAG_READONLY);
+    if (!buf) throw std::runtime_error("video: out of memory");
+    lent.release();  // the buffer owns it now
+    lent_frame->format = ctx->pix_fmt;
+    lent_frame->width = i.width;
+    lent_frame->height = i.height;
+    lent_frame->buf[0] = buf;
+    lent_frame->data[0] = p.y, lent_frame->data[1] = p.u, lent_frame->data[2] = p.v;
+    lent_frame->linesize[0] = p.y_stride, lent_frame->linesize[1] = p.u_stride, lent_frame->linesize[2] = p.v_stride;
+    lent_frame->pts = next_pts++;
+    const int err = av.avcodec_send_frame(ctx, lent_frame);
+    av.av_frame_unref(lent_frame);  // our reference; the encoder took its own
+    check(err, "encode");
+    drain();
   }
 
   void send() {
@@ -319,10 +349,17 @@ void VideoSink::work() {
         queue_.pop_front();
       }
       cv_.notify_all();
-      std::visit([this](auto& img) { enc_->encode(img); }, f);
-      std::lock_guard<std::mutex> lock(mu_);
-      if (auto* img = std::get_if<Image>(&f)) free_.push_back(std::move(*img));
-      else free_yuv_.push_back(std::move(std::get<Yuv420Image>(f)));
+      if (auto* img = std::get_if<Image>(&f)) {
+        enc_->encode(*img);
+        std::lock_guard<std::mutex> lock(mu_);
+        free_.push_back(std::move(*img));
+      } else {
+        // Back to the pool when the encoder lets go of it (at once for x264, which copies it in).
+        enc_->encode(std::move(std::get<Yuv420Image>(f)), [this](Yuv420Image done) {
+          std::lock_guard<std::mutex> lock(mu_);
+          free_yuv_.push_back(std::move(done));
+        });
+      }
     }
     enc_->close();
   } catch (...) {

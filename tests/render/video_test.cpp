@@ -1,7 +1,13 @@
 // The MP4 sink: the file decodes back to the frames pushed (codec, size, count), the same
 // frames give the same bytes (pushed as RGBA or as yuv420p), the yuv420p readback is the RGBA
-// readback converted, and an abandoned video leaves no file.
+// readback converted, a frame lent to the encoder comes back, and an abandoned video leaves no
+// file.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+#include <thread>
 
 #include "io/atomic_file.h"
 #include "render/render_target.h"
@@ -77,6 +83,39 @@ TEST(Video, ConvertedFramesGiveTheSameBytes) {
   render_video(a, 12);
   render_video(b, 12, "", true);
   EXPECT_EQ(read_file(a), read_file(b));
+}
+
+// The same for MPEG-4, whose encoder may hold on to a frame it was lent: the bytes still match.
+TEST(Video, ConvertedFramesGiveTheSameBytesInMpeg4) {
+  const auto a = output_dir() / "video_rgba_mpeg4.mp4", b = output_dir() / "video_yuv_mpeg4.mp4";
+  render_video(a, 12, "mpeg4");
+  render_video(b, 12, "mpeg4", true);
+  EXPECT_EQ(read_file(a), read_file(b));
+}
+
+// A yuv420p frame is lent to the encoder without a copy; once encoded, its block comes back
+// through acquire_yuv().
+TEST(Video, ALentFrameComesBackToThePool) {
+  for (const std::string codec : {"", "mpeg4"}) {
+    VideoParams vp;
+    vp.width = 64;
+    vp.height = 32;
+    vp.codec = codec;
+    VideoSink sink(output_dir() / ("video_pool" + codec + ".mp4"), vp);
+    bool back = false;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    for (int f = 0; f < 200 && !back && std::chrono::steady_clock::now() < deadline; ++f) {
+      Yuv420Image img = sink.acquire_yuv();
+      back = !img.data.empty();
+      const Yuv420Planes p = img.resize(vp.width, vp.height);
+      std::fill(img.data.begin(), img.data.end(), static_cast<std::uint8_t>(16 + f % 200));
+      (void)p;
+      sink.push(std::move(img));
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    sink.finish();
+    EXPECT_TRUE(back) << (codec.empty() ? "default codec" : codec);
+  }
 }
 
 // read_yuv420p is read() then rgba_to_yuv420p, byte for byte: heights of one strip, of whole
