@@ -16,6 +16,7 @@
 #include "render/render_target.h"
 #include "render/video_frame.h"
 #include "render/video_sink.h"
+#include "render/yuv.h"
 
 namespace crawlerlab {
 namespace {
@@ -90,6 +91,28 @@ void BM_ClearReadback720p(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ClearReadback720p)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// RGBA to yuv420p on one strip of a video frame (1280 x RenderTarget::kStripRows, in cache, as
+// read_yuv420p converts it); frames per second count 720 / kStripRows strips a frame.
+void BM_YuvStrip720p(benchmark::State& state) {
+  BenchScene s;
+  s.render_frame();
+  render::Image frame;
+  s.target.read(frame);
+  render::Image strip = frame;
+  strip.height = render::RenderTarget::kStripRows;
+  strip.rgba.resize(static_cast<std::size_t>(strip.width) * strip.height * 4);
+  render::Yuv420Image out;
+  const render::Yuv420Planes p = out.resize(strip.width, strip.height);
+  for (auto _ : state) {
+    render::rgba_to_yuv420p(strip, p);
+    benchmark::DoNotOptimize(out.data.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()) * strip.height / 720,
+                                             benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_YuvStrip720p)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // The ceiling: encoding alone (one pre-rendered frame pushed again and again).
 void BM_EncodeOnly720p(benchmark::State& state) {

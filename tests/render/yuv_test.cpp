@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "engine/random.h"
@@ -58,25 +59,33 @@ TEST(Yuv, MatchesTheBt709FormulaWithinRounding) {
     }
 }
 
-// The fixed-point arithmetic that yuv.cpp documents, written out plainly: every clone of the
+// The fixed-point arithmetic that yuv.cpp documents, written out plainly: every version of the
 // converter (AVX-512, AVX2, baseline; the loader picks one) must give exactly these bytes.
 TEST(Yuv, EveryValueIsTheFixedPointFormulaExactly) {
-  const Image img = random_image(1286, 4, 3);  // wide rows through the vector loop, and a tail
-  const Planes p = convert(img);
   auto y_of = [](const std::uint8_t* px) { return 16 + ((5983 * px[0] + 20127 * px[1] + 2032 * px[2] + (1 << 14)) >> 15); };
-  for (int yy = 0; yy < img.height; ++yy)
-    for (int x = 0; x < img.width; ++x)
-      ASSERT_EQ(p.y[yy * img.width + x], y_of(img.row(yy) + 4 * x)) << x << "," << yy;
-  for (int by = 0; by < img.height / 2; ++by)
-    for (int bx = 0; bx < img.width / 2; ++bx) {
-      int sum[3] = {0, 0, 0};
-      for (int dy = 0; dy < 2; ++dy)
-        for (int dx = 0; dx < 2; ++dx)
-          for (int c = 0; c < 3; ++c) sum[c] += img.row(2 * by + dy)[4 * (2 * bx + dx) + c];
-      const int u = 128 + ((-3298 * sum[0] - 11094 * sum[1] + 14392 * sum[2] + (1 << 16)) >> 17);
-      const int v = 128 + ((14392 * sum[0] - 13072 * sum[1] - 1320 * sum[2] + (1 << 16)) >> 17);
-      ASSERT_EQ(p.u[by * img.width / 2 + bx], u) << bx << "," << by;
-      ASSERT_EQ(p.v[by * img.width / 2 + bx], v) << bx << "," << by;
+  // Wide rows through the vector loop and its tails (every remainder of a 16-pixel step),
+  // random and with runs of 0 and 255 in each channel (the extremes of every sum).
+  for (const int width : {1286, 2, 6, 14, 16, 18, 30, 32, 34, 1280})
+    for (const bool extremes : {false, true}) {
+      SCOPED_TRACE("width " + std::to_string(width) + (extremes ? ", 0 and 255" : ", random"));
+      Image img = random_image(width, 4, 3 + width);
+      if (extremes)
+        for (std::size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = (i / 4 + i % 4 + i / 28) % 3 == 0 ? 0 : 255;
+      const Planes p = convert(img);
+      for (int yy = 0; yy < img.height; ++yy)
+        for (int x = 0; x < img.width; ++x)
+          ASSERT_EQ(p.y[yy * img.width + x], y_of(img.row(yy) + 4 * x)) << x << "," << yy;
+      for (int by = 0; by < img.height / 2; ++by)
+        for (int bx = 0; bx < img.width / 2; ++bx) {
+          int sum[3] = {0, 0, 0};
+          for (int dy = 0; dy < 2; ++dy)
+            for (int dx = 0; dx < 2; ++dx)
+              for (int c = 0; c < 3; ++c) sum[c] += img.row(2 * by + dy)[4 * (2 * bx + dx) + c];
+          const int u = 128 + ((-3298 * sum[0] - 11094 * sum[1] + 14392 * sum[2] + (1 << 16)) >> 17);
+          const int v = 128 + ((14392 * sum[0] - 13072 * sum[1] - 1320 * sum[2] + (1 << 16)) >> 17);
+          ASSERT_EQ(p.u[by * img.width / 2 + bx], u) << bx << "," << by;
+          ASSERT_EQ(p.v[by * img.width / 2 + bx], v) << bx << "," << by;
+        }
     }
 }
 
