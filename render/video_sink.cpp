@@ -9,7 +9,6 @@ extern "C" {
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <stdexcept>
 
@@ -194,27 +193,26 @@ struct VideoSink::Encoder {
   }
 
   // A yuv420p frame lent to the encoder without a copy: libav holds its block for as long as
-  // it needs it (x264 copies it in at once), and its release hands the block to `recycle`.
+  // it needs it (x264 copies it in at once), and its release gives the block back to `sink`.
   struct Lent {
+    VideoSink* sink;
     Yuv420Image img;
-    std::function<void(Yuv420Image)> recycle;
     static void release(void* opaque, std::uint8_t*) {
       std::unique_ptr<Lent> l(static_cast<Lent*>(opaque));
-      l->recycle(std::move(l->img));
+      l->sink->recycle(std::move(l->img));
     }
   };
 
-  void encode(Yuv420Image img, std::function<void(Yuv420Image)> recycle) {
-    auto lent = std::make_unique<Lent>(Lent{std::move(img), std::move(recycle)});
-    const Yuv420Image& i = lent->img;
+  void encode(Yuv420Image img, VideoSink& sink) {
+    auto lent = std::make_unique<Lent>(Lent{&sink, std::move(img)});
     const Yuv420Planes p = lent->img.planes();
     AVBufferRef* buf = av.av_buffer_create(lent->img.data.data(), lent->img.data.size(), &Lent::release, lent.get(),
                                            AV_BUFFER_FLAG_READONLY);
     if (!buf) throw std::runtime_error("video: out of memory");
-    lent.release();  // the buffer owns it now
     lent_frame->format = ctx->pix_fmt;
-    lent_frame->width = i.width;
-    lent_frame->height = i.height;
+    lent_frame->width = lent->img.width;
+    lent_frame->height = lent->img.height;
+    lent.release();  // the buffer owns it now
     lent_frame->buf[0] = buf;
     lent_frame->data[0] = p.y, lent_frame->data[1] = p.u, lent_frame->data[2] = p.v;
     lent_frame->linesize[0] = p.y_stride, lent_frame->linesize[1] = p.u_stride, lent_frame->linesize[2] = p.v_stride;
@@ -282,6 +280,11 @@ T take_last(std::vector<T>& pool) {
   return t;
 }
 }  // namespace
+
+void VideoSink::recycle(Yuv420Image frame) {
+  std::lock_guard<std::mutex> lock(mu_);
+  free_yuv_.push_back(std::move(frame));
+}
 
 Image VideoSink::acquire() {
   std::lock_guard<std::mutex> lock(mu_);
@@ -354,11 +357,7 @@ void VideoSink::work() {
         std::lock_guard<std::mutex> lock(mu_);
         free_.push_back(std::move(*img));
       } else {
-        // Back to the pool when the encoder lets go of it (at once for x264, which copies it in).
-        enc_->encode(std::move(std::get<Yuv420Image>(f)), [this](Yuv420Image done) {
-          std::lock_guard<std::mutex> lock(mu_);
-          free_yuv_.push_back(std::move(done));
-        });
+        enc_->encode(std::move(std::get<Yuv420Image>(f)), *this);  // back through recycle()
       }
     }
     enc_->close();

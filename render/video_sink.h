@@ -67,6 +67,9 @@ class VideoSink {
   struct Encoder;
   using Frame = std::variant<Image, Yuv420Image>;
   void work();
+  // Returns a yuv420p block the encoder has let go of to the pool (at once for x264, which
+  // copies a frame in; later for an encoder that keeps it).
+  void recycle(Yuv420Image frame);
   // Waits for room in the queue and queues `frame`.
   void enqueue(Frame frame);
 
