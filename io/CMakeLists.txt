@@ -3,6 +3,7 @@
 add_library(crawlerlab_io STATIC
   atomic_file.cpp
   binary.cpp
+  file_lock.cpp
   csv.cpp
   npy.cpp
 )

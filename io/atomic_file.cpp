@@ -8,7 +8,9 @@
 #include <limits>
 #include <signal.h>
 #include <sstream>
+#include <sys/stat.h>
 #include <unistd.h>
+#include <vector>
 
 namespace crawlerlab {
 
@@ -99,7 +101,47 @@ long temp_owner(const std::string& entry, const std::string& name) {
   return pid;
 }
 
+// Makes the folders of `dir` below `existing` one at a time; returns why it could not, or "".
+// `keep_len` grows past a folder that another process made meanwhile: not ours to remove.
+std::string make_folders(const fs::path& existing, const fs::path& dir, std::size_t& keep_len) {
+  std::vector<fs::path> missing;
+  for (fs::path p = dir; p != existing && !p.empty(); p = p.parent_path()) missing.push_back(p);
+  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+    if (::mkdir(it->c_str(), 0777) == 0) continue;
+    const int err = errno;
+    std::error_code ec;
+    if (err == EEXIST && fs::is_directory(*it, ec) && !fs::is_symlink(fs::symlink_status(*it, ec))) {
+      keep_len = it->string().size();
+      continue;
+    }
+    if (err == EEXIST) {
+      const std::string why = broken_link(*it);
+      if (!why.empty()) return why;
+    }
+    return "cannot create folder " + dir.string() + ": " + std::strerror(err);
+  }
+  return "";
+}
+
 }  // namespace
+
+fs::path deepest_present(const fs::path& path) {
+  std::error_code ec;
+  fs::path p = path;
+  while (!p.empty() && !fs::exists(fs::symlink_status(p, ec))) p = p.parent_path();
+  return p;
+}
+
+std::string broken_link(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_symlink(fs::symlink_status(path, ec))) return "";
+  const fs::path to = fs::read_symlink(path, ec);
+  std::error_code follow;
+  const fs::file_status st = fs::status(path, follow);
+  if (fs::exists(st)) return "";
+  const bool loops = follow.value() == ELOOP;
+  return path.string() + " is a symbolic link to " + to.string() + (loops ? ", which loops" : ", which leads nowhere");
+}
 
 void remove_temporaries_on_signals() {
   for (int sig : kCleanupSignals) {
@@ -129,16 +171,27 @@ int remove_stale_temporaries(const fs::path& target) {
       continue;  // alive, or someone else's: not ours to judge
     }
     std::error_code rm;
+    if (!fs::is_regular_file(fs::symlink_status(temp, rm))) continue;  // a temporary is a plain file
     if (fs::remove(temp, rm)) ++removed;
   }
   return removed;
 }
 
 AtomicFile::AtomicFile(fs::path target, bool open_stream) : target_(std::move(target)) {
-  const fs::path dir = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
+  // A symbolic link at the target is written through: the rename replaces the file it leads
+  // to, beside which the temporary goes, and the link stays.
+  dest_ = target_;
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(target_, ec);
+  fresh_ = !fs::exists(st);
+  if (fs::is_symlink(st)) {
+    const fs::path resolved = fs::canonical(target_, ec);
+    if (!ec) dest_ = resolved;
+  }
+  const fs::path dir = dest_.has_parent_path() ? dest_.parent_path() : fs::path(".");
   // Built piecewise: GCC 12 warns falsely (-Wrestrict) on a chain of string operator+.
   std::string name = ".";
-  name += target_.filename().string();
+  name += dest_.filename().string();
   name += ".tmp";
   name += std::to_string(::getpid());
   name += "-";
@@ -147,18 +200,18 @@ AtomicFile::AtomicFile(fs::path target, bool open_stream) : target_(std::move(ta
 
   // The deepest folder that exists already: the ones below it are made here, and removed again
   // when nothing is committed into them. Lexical parents keep it a prefix of temp_'s text.
-  std::error_code ec;
-  fs::path existing = dir;
-  while (!existing.empty() && !fs::exists(existing, ec)) existing = existing.parent_path();
+  const fs::path existing = deepest_present(dir);
   keep_len_ = existing.empty() ? 0 : existing.string().size();
   slot_ = register_temp(temp_.string(), keep_len_);
   if (slot_ < 0) ++g_unregistered;
+  if (const std::string why = broken_link(existing.empty() ? fs::path(".") : existing); !why.empty()) fail(why);
+  if (const std::string why = broken_link(target_); !why.empty()) fail(why);
   if (existing != dir) {
-    fs::create_directories(dir, ec);
     created_dirs_ = true;
-    if (ec) fail("cannot create folder " + dir.string() + ": " + ec.message());
+    if (const std::string why = make_folders(existing, dir, keep_len_); !why.empty()) fail(why);
+    if (slot_ >= 0) g_slots[slot_].keep_len = keep_len_;
   }
-  remove_stale_temporaries(target_);
+  remove_stale_temporaries(dest_);
   if (open_stream) {
     f_ = std::fopen(temp_.c_str(), "wb");
     if (!f_) fail(std::strerror(errno));
@@ -207,9 +260,37 @@ void AtomicFile::commit() {
     if (!closed) fail(std::strerror(errno));
   }
   std::error_code ec;
-  fs::rename(temp_, target_, ec);
+  fs::rename(temp_, dest_, ec);
   if (ec) fail(ec.message());
   release();
+  if (fresh_) NewFiles::note(dest_, keep_len_);
+}
+
+namespace {
+thread_local NewFiles* t_new_files = nullptr;
+}  // namespace
+
+NewFiles::NewFiles() : outer_(t_new_files) { t_new_files = this; }
+
+NewFiles::~NewFiles() {
+  t_new_files = outer_;
+  if (kept_) return;
+  for (auto it = made_.rbegin(); it != made_.rend(); ++it) {
+    std::error_code ec;
+    // Only the plain file committed here: whatever replaced it since is someone else's.
+    if (fs::is_regular_file(fs::symlink_status(it->file, ec))) fs::remove(it->file, ec);
+    remove_created_dirs(it->file.c_str(), it->keep_len);
+  }
+}
+
+void NewFiles::keep() {
+  kept_ = true;
+  if (outer_)
+    for (const Made& m : made_) outer_->made_.push_back(m);
+}
+
+void NewFiles::note(const fs::path& file, std::size_t keep_len) {
+  if (t_new_files) t_new_files->made_.push_back({file, keep_len});
 }
 
 void write_file_atomic(const fs::path& path, std::string_view bytes) { write_file_atomic(path, {bytes}); }
@@ -223,11 +304,22 @@ void write_file_atomic(const fs::path& path, std::initializer_list<std::string_v
 std::string read_file(const fs::path& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw FileError("cannot read " + path.string() + ": it is a folder");
+  // A FIFO or a device would block the read, or never end it.
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    throw FileError("cannot read " + path.string() + ": not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError("cannot read " + path.string() + (fs::exists(path, ec) ? "" : ": no such file"));
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+std::string read_input_file(const fs::path& path, const std::string& option) {
+  try {
+    return read_file(path);
+  } catch (const FileError& e) {
+    throw InputError(option + ": " + e.what());
+  }
 }
 
 }  // namespace crawlerlab

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace crawlerlab {
 
@@ -28,9 +29,11 @@ class InputError : public std::runtime_error {
 };
 
 // A file being written atomically: bytes go to temp_path() until commit() renames it onto the
-// target. Destroyed uncommitted (an exception, an abandoned render), it removes the temporary
-// and the folders it created. Missing folders of the target are created here, when something
-// is about to be written into them, so input refused earlier leaves no empty folder.
+// target (onto the file it leads to, when the target is a symbolic link). A folder or target
+// that is a symbolic link leading nowhere is refused (FileError), never replaced. Destroyed
+// uncommitted (an exception, an abandoned render), it removes the temporary and the folders it
+// created. Missing folders of the target are created here, when something is about to be
+// written into them, so input refused earlier leaves no empty folder.
 class AtomicFile {
  public:
   // Prepares a temporary for `target` (".NAME.tmp<pid>-<n>" in the same folder, created with
@@ -58,11 +61,40 @@ class AtomicFile {
   // Takes the temporary out of the registry of live ones; the object is done.
   void release();
   std::filesystem::path target_, temp_;
+  std::filesystem::path dest_;  // the file the rename replaces: target_, or where its link leads
   std::FILE* f_ = nullptr;
   bool done_ = false;         // committed, or discarded after a failure
   int slot_ = -1;             // index in the registry of live temporaries; -1: not registered
   std::size_t keep_len_ = 0;  // folders of temp_ longer than this prefix were created here
   bool created_dirs_ = false;
+  bool fresh_ = false;  // nothing was at dest_ when this was made: a NewFiles scope may undo it
+};
+
+// A command's outputs as one result. While one lives, each file that an AtomicFile commits on
+// this thread where nothing was before is noted, with the folders made for it; destroyed before
+// keep() (an exception, a full disk half-way), it removes them again, so a command that fails
+// leaves nothing it made. Files that were there before keep the bytes written into them.
+class NewFiles {
+ public:
+  // Becomes this thread's scope until destroyed (an outer one resumes then).
+  NewFiles();
+  ~NewFiles();
+  NewFiles(const NewFiles&) = delete;
+  NewFiles& operator=(const NewFiles&) = delete;
+
+  // The result is complete: nothing is removed, and an outer scope takes the files over.
+  void keep();
+  // Notes a file just committed (AtomicFile's business): removed again unless kept.
+  static void note(const std::filesystem::path& file, std::size_t keep_len);
+
+ private:
+  struct Made {
+    std::filesystem::path file;
+    std::size_t keep_len;  // folders of `file` longer than this prefix were made for it
+  };
+  std::vector<Made> made_;
+  NewFiles* outer_;
+  bool kept_ = false;
 };
 
 // Installs handlers for SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGABRT, SIGSEGV and SIGBUS that
@@ -75,12 +107,23 @@ void remove_temporaries_on_signals();
 // longer runs: what a SIGKILL leaves. Returns how many it removed.
 int remove_stale_temporaries(const std::filesystem::path& target);
 
+// The deepest of `path` and its lexical parents that is there, a symbolic link counting as
+// there even when it leads nowhere; empty when none is (a relative path in a fresh folder).
+std::filesystem::path deepest_present(const std::filesystem::path& path);
+
+// Why `path` cannot be written through, when it is a symbolic link that leads nowhere
+// (dangling, or looping): "P is a symbolic link to T, which ..."; empty otherwise.
+std::string broken_link(const std::filesystem::path& path);
+
 // Writes `bytes` to `path` atomically.
 void write_file_atomic(const std::filesystem::path& path, std::string_view bytes);
 // Writes the concatenation of `parts` atomically, without joining them in memory first (a
 // central Q table is gigabytes).
 void write_file_atomic(const std::filesystem::path& path, std::initializer_list<std::string_view> parts);
-// Reads a whole file; throws FileError naming the path when it cannot.
+// Reads a whole file; throws FileError naming the path when it cannot, and for what is not a
+// regular file (a FIFO or a device would block the read, or never end it).
 std::string read_file(const std::filesystem::path& path);
+// Reads a file a user named with `option`: read_file, with its errors as InputError naming `option`.
+std::string read_input_file(const std::filesystem::path& path, const std::string& option);
 
 }  // namespace crawlerlab

@@ -1,5 +1,6 @@
 // NPY files round-trip and atomic writes leave no temporary behind: not on success, not on an
-// abandoned write, not on a signal, and not after a SIGKILL once the target is written again.
+// abandoned write, not on a signal, and not after a SIGKILL once the target is written again;
+// they keep the user's symbolic links, and a NewFiles scope takes back what a failure left.
 #include "io/npy.h"
 
 #include <gtest/gtest.h>
@@ -159,6 +160,60 @@ void expect_signal_removes_temporary(int sig) {
 TEST(AtomicWrite, SigintRemovesTheTemporary) { expect_signal_removes_temporary(SIGINT); }
 TEST(AtomicWrite, SigtermRemovesTheTemporary) { expect_signal_removes_temporary(SIGTERM); }
 TEST(AtomicWrite, SighupRemovesTheTemporary) { expect_signal_removes_temporary(SIGHUP); }
+
+// A symbolic link is the user's: written through when it leads to a file, refused when it
+// leads nowhere, and never removed or replaced by a file.
+TEST(AtomicWrite, WritesThroughALinkToAFileAndKeepsTheLink) {
+  const fs::path d = temp_dir();
+  std::ofstream(d / "real.txt") << "old";
+  fs::create_symlink("real.txt", d / "link.txt");
+  write_file_atomic(d / "link.txt", "new");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(d / "link.txt")));
+  EXPECT_EQ(read_file(d / "real.txt"), "new");
+  fs::remove_all(d);
+}
+
+TEST(AtomicWrite, RefusesLinksThatLeadNowhereAndKeepsThem) {
+  const fs::path d = temp_dir();
+  fs::create_symlink("nowhere", d / "dang");
+  fs::create_symlink("loop", d / "loop");
+  for (const char* target : {"dang", "loop", "dang/x", "loop/x", "dang/a/b/x"}) {
+    try {
+      write_file_atomic(d / target, "bytes");
+      ADD_FAILURE() << target << " was written";
+    } catch (const FileError& e) {
+      EXPECT_NE(std::string(e.what()).find("is a symbolic link to"), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(fs::is_symlink(fs::symlink_status(d / "dang"))) << target;
+    EXPECT_TRUE(fs::is_symlink(fs::symlink_status(d / "loop"))) << target;
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 2);
+  EXPECT_EQ(broken_link(d / "dang"), (d / "dang").string() + " is a symbolic link to nowhere, which leads nowhere");
+  EXPECT_EQ(broken_link(d / "loop"), (d / "loop").string() + " is a symbolic link to loop, which loops");
+  EXPECT_EQ(broken_link(d), "");
+  EXPECT_EQ(deepest_present(d / "dang" / "a" / "b"), d / "dang");
+  fs::remove_all(d);
+}
+
+TEST(NewFiles, RemovesWhatItsScopeMadeUnlessKept) {
+  const fs::path d = temp_dir();
+  std::ofstream(d / "there.txt") << "the user's";
+  {
+    NewFiles made;
+    write_file_atomic(d / "out" / "sub" / "a.txt", "a");
+    write_file_atomic(d / "out" / "sub" / "b.txt", "b");
+    write_file_atomic(d / "there.txt", "overwritten");
+  }
+  EXPECT_FALSE(fs::exists(d / "out")) << "a file or folder the scope made is left";
+  EXPECT_EQ(read_file(d / "there.txt"), "overwritten");  // there before: not the scope's to remove
+  {
+    NewFiles made;
+    write_file_atomic(d / "out" / "kept.txt", "k");
+    made.keep();
+  }
+  EXPECT_EQ(read_file(d / "out" / "kept.txt"), "k");
+  fs::remove_all(d);
+}
 
 TEST(Npy, RejectsGarbage) {
   const fs::path d = temp_dir();
