@@ -94,7 +94,8 @@ const char* phase_name(TrainPhase ph) {
 // Trains into run folder `dir` (which must not hold a run); `progress(dict)` after each
 // episode. Ctrl-C checkpoints the run and raises KeyboardInterrupt.
 void train_into(const TrainParams& p, const std::string& dir, const py::object& progress) {
-  const RunFolder folder = RunFolder::create(dir, p, "out");
+  const HeldRun held = HeldRun::hold(dir, &p, RunUse::start, "out");
+  const RunFolder& folder = held.folder();
   Trainer t(p);
   TrainHooks hooks;
   std::optional<py::error_already_set> error;

@@ -3,6 +3,7 @@
 # learning and io; the commands and the figures read and write runs only through it.
 add_library(crawlerlab_store STATIC
   config_toml.cpp
+  folder_kind.cpp
   policy_file.cpp
   recording.cpp
   run_folder.cpp

@@ -9,12 +9,15 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 #include "io/atomic_file.h"
 #include "io/binary.h"
 #include "io/csv.h"
+#include "io/file_lock.h"
 #include "io/npy.h"
 #include "store/config_toml.h"
+#include "store/folder_kind.h"
 #include "store/policy_file.h"
 
 namespace crawlerlab {
@@ -35,6 +38,12 @@ constexpr std::size_t kChecksumBytes = sizeof(std::uint32_t);
 // full, is known within seconds; later ones every checkpoint_seconds.
 constexpr double kFirstCheckpointSeconds = 2;
 constexpr const char* kIncompleteMarker = "INCOMPLETE";
+
+// Whether anything is at `p`, a dangling link too.
+bool present(const fs::path& p) {
+  std::error_code ec;
+  return fs::symlink_status(p, ec).type() != fs::file_type::not_found && !ec;
+}
 
 // zlib's crc32 over any length (its length argument is 32-bit).
 std::uint32_t crc_update(std::uint32_t crc, const void* data, std::size_t n) {
@@ -94,6 +103,7 @@ RunFolder RunFolder::create(const fs::path& dir, const TrainParams& p, const std
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) throw InputError(option + ": cannot create folder " + dir.string() + (ec ? ": " + ec.message() : ""));
   // Before anything else, so that a folder killed at any point says what it is.
+  write_marker(dir, FolderKind::run);
   write_file_atomic(dir / kIncompleteMarker,
                     "This run is not finished. Continue it with: crawlerlab train --resume " + dir.string() +
                         "\n(without checkpoint.bin, nothing was saved yet: train it again)\n");
@@ -101,12 +111,240 @@ RunFolder RunFolder::create(const fs::path& dir, const TrainParams& p, const std
   return RunFolder(dir, p);
 }
 
+// Lifecycle ------------------------------------------------------------------------------------
+
+namespace {
+
+// The entries a run writes into its folder: what discard() may remove and nothing else.
+bool is_run_entry(const std::string& name) {
+  static const char* const kFiles[] = {kRunMarker,      kLockFile,       kIncompleteMarker, "config.toml",
+                                       "learning_curve.csv", "checkpoint.bin", "policies.csv", "policies.npy",
+                                       "best_policy.json", "summary.json"};
+  for (const char* f : kFiles)
+    if (name == f) return true;
+  if (name.rfind("q_table_", 0) == 0 && name.size() > 4 && name.compare(name.size() - 4, 4, ".npy") == 0) return true;
+  // An AtomicFile temporary of one of them (".NAME.tmp<pid>-<n>").
+  if (name.size() > 1 && name[0] == '.') {
+    const auto at = name.find(".tmp", 1);
+    if (at != std::string::npos) return is_run_entry(name.substr(1, at - 1));
+  }
+  return false;
+}
+
+// One node's text in a TOML document: how a value reads in a message.
+std::string node_text(const toml::node& n) {
+  std::ostringstream ss;
+  n.visit([&](const auto& v) { ss << v; });
+  return ss.str();
+}
+
+}  // namespace
+
+std::string config_difference(const fs::path& config, const TrainParams& p) {
+  const toml::table want = train_config_document(p);
+  toml::table have;
+  try {
+    have = parse_toml_file(config, config.string());
+  } catch (const std::exception& e) {
+    return "its " + config.filename().string() + " cannot be read (" + e.what() + ")";
+  }
+  for (const auto& [section, wnode] : want) {
+    const toml::table* wt = wnode.as_table();
+    const toml::table* ht = have[section].as_table();
+    if (!wt) continue;
+    for (const auto& [key, wv] : *wt) {
+      const std::string field = std::string(section.str()) + "." + std::string(key.str());
+      const toml::node* hv = ht ? ht->get(key.str()) : nullptr;
+      if (!hv) return field + " is missing there, " + node_text(wv) + " here";
+      if (node_text(*hv) != node_text(wv)) return field + " is " + node_text(*hv) + " there, " + node_text(wv) + " here";
+    }
+    if (ht)
+      for (const auto& [key, hv] : *ht)
+        if (!wt->contains(key.str()))
+          return std::string(section.str()) + "." + std::string(key.str()) + " is " + node_text(hv) + " there, not set here";
+  }
+  if (read_file(config) != toml_text(want)) return "its " + config.filename().string() + " is written differently";
+  return "";
+}
+
+namespace {
+
+// inspect_run, for a caller that holds the folder's lock itself when `held_here`.
+RunInspection inspect(const fs::path& dir, const TrainParams* p, bool held_here) {
+  const FolderInfo kind = folder_kind(dir);
+  RunInspection r;
+  if (kind.kind == FolderKind::missing) return r;
+  if (kind.kind != FolderKind::run && kind.kind != FolderKind::empty) {
+    r.state = RunState::other_kind;
+    r.detail = describe(kind);
+    return r;
+  }
+  if (!held_here && lock_held_elsewhere(dir / kLockFile, &r.holder)) {
+    r.state = RunState::busy;
+    return r;
+  }
+  if (kind.kind == FolderKind::empty) return r;
+  const bool done = present(dir / "summary.json"), saved = present(dir / "checkpoint.bin");
+  if (p && present(dir / "config.toml")) {
+    r.detail = config_difference(dir / "config.toml", *p);
+    if (!r.detail.empty()) {
+      r.state = RunState::other_config;
+      return r;
+    }
+  }
+  r.state = done ? RunState::complete : saved ? RunState::resumable : RunState::unstarted;
+  return r;
+}
+
+}  // namespace
+
+RunInspection inspect_run(const fs::path& dir, const TrainParams* p) { return inspect(dir, p, false); }
+
+namespace {
+
+// Why `use` does not take a folder in state `r`, as a message naming `option`; "" when it does.
+std::string refusal(const fs::path& dir, const RunInspection& r, RunUse use, const std::string& option) {
+  const std::string d = dir.string();
+  switch (r.state) {
+    case RunState::fresh:
+      if (use != RunUse::resume) return "";
+      return option + ": " + (present(dir) ? d + " holds no run (no config.toml)" : "no such folder " + d);
+    case RunState::unstarted:
+      return use == RunUse::resume ? option + ": " + d + " holds an unfinished run (" + kIncompleteMarker +
+                                         ") stopped before its first checkpoint: nothing to continue, train it again"
+                                   : "";
+    case RunState::resumable:
+      return use == RunUse::start ? option + ": " + d + " already holds a run (continue it with --resume, or choose another " +
+                                        option + ")"
+                                  : "";
+    case RunState::complete:
+      if (use == RunUse::carry_on) return "";
+      return use == RunUse::resume ? option + ": " + d + " holds a completed run"
+                                   : option + ": " + d + " already holds a run (it is complete; choose another " + option + ")";
+    case RunState::other_config:
+      return option + ": " + d + " already holds a run of another configuration: " + r.detail +
+             " (choose another " + option + ", or remove it)";
+    case RunState::other_kind:
+      return option + ": " + d + " is " + r.detail + ", not a run folder (choose another " + option + ")";
+    case RunState::busy:
+      return option + ": " + d + " is busy: process " + (r.holder > 0 ? std::to_string(r.holder) : std::string("?")) +
+             " writes it";
+  }
+  return "";
+}
+
+[[noreturn]] void refuse(const std::string& why, const RunInspection& r) {
+  if (r.state == RunState::busy) throw RunBusy(why, r.holder);
+  throw InputError(why);
+}
+
+// The deepest path on the way to `dir` that exists (links not followed); "" when none does.
+fs::path deepest_existing(const fs::path& dir) {
+  fs::path p = dir;
+  while (!p.empty() && !present(p)) p = p.parent_path();
+  return p;
+}
+
+}  // namespace
+
+HeldRun HeldRun::hold(const fs::path& dir, const TrainParams* p, RunUse use, const std::string& option, bool wait) {
+  if (dir.empty()) throw InputError(option + ": must not be empty");
+  // Decided once before anything is written, so that a refused folder stays as it was.
+  RunInspection r = inspect_run(dir, p);
+  if (!(wait && r.state == RunState::busy))
+    if (const std::string why = refusal(dir, r, use, option); !why.empty()) refuse(why, r);
+  HeldRun h;
+  h.dir_ = dir;
+  if (r.state == RunState::fresh && !present(dir)) {
+    const fs::path top = deepest_existing(dir);
+    std::error_code ec, st;
+    // A link on the way is followed when it leads to a folder; one that leads nowhere is refused.
+    if (!top.empty() && !fs::is_directory(top, st))
+      throw InputError(option + ": cannot create folder " + dir.string() + ": " + top.string() + " is " +
+                       describe(folder_kind(top)));
+    fs::create_directories(dir, ec);
+    if (ec) throw InputError(option + ": cannot create folder " + dir.string() + ": " + ec.message());
+    // The topmost folder made here: discard() removes it and nothing above.
+    for (fs::path q = dir; !q.empty() && q != top; q = q.parent_path()) h.made_ = q;
+  }
+  try {
+    h.lock_ = std::make_shared<FileLock>(dir / kLockFile, wait);
+  } catch (const FileError& e) {
+    h.discard();
+    throw InputError(option + ": " + e.what());
+  }
+  if (!h.lock_->locked()) {
+    // Another writer took it between the look and the lock: its folder now, not ours to remove.
+    RunInspection busy;
+    busy.state = RunState::busy;
+    busy.holder = h.lock_->holder();
+    refuse(refusal(dir, busy, use, option), busy);
+  }
+  // Under the lock, the state that counts: another writer may have finished or started it.
+  r = inspect(dir, p, true);
+  if (const std::string why = refusal(dir, r, use, option); !why.empty()) {
+    refuse(why, r);  // whatever is there now is another writer's: nothing is removed
+  }
+  h.state_ = r.state;
+  // Only the holder writes here: a temporary of anyone else's is what a killed writer left.
+  {
+    std::error_code ec;
+    std::vector<fs::path> targets;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      const auto at = name.find(".tmp", 1);
+      if (name.size() > 1 && name[0] == '.' && at != std::string::npos && is_run_entry(name))
+        targets.push_back(dir / name.substr(1, at - 1));
+    }
+    for (const auto& t : targets) remove_stale_temporaries(t);
+  }
+  if (r.state == RunState::fresh || r.state == RunState::unstarted) {
+    // Nothing of an unstarted run is worth keeping: its files go, the folder and others stay.
+    if (r.state == RunState::unstarted) h.remove_run_files(false);
+    try {
+      h.folder_ = RunFolder::create(dir, *p, option);
+    } catch (...) {
+      h.discard();
+      throw;
+    }
+  } else {
+    h.folder_ = RunFolder::open(dir, option);
+  }
+  return h;
+}
+
+std::unique_ptr<Trainer> HeldRun::trainer() const {
+  if (state_ == RunState::resumable) return folder_->resume();
+  return std::make_unique<Trainer>(folder_->params());
+}
+
+void HeldRun::remove_run_files(bool lock_too) const {
+  std::error_code ec;
+  std::vector<fs::path> mine;
+  for (fs::directory_iterator it(dir_, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (is_run_entry(name) && (lock_too || name != kLockFile)) mine.push_back(it->path());
+  }
+  for (const auto& f : mine) fs::remove(f, ec);
+}
+
+void HeldRun::discard() const {
+  remove_run_files(true);
+  // The folders hold() made, deepest first; rmdir leaves one that someone else wrote into.
+  if (made_.empty()) return;
+  for (fs::path p = dir_;; p = p.parent_path()) {
+    if (::rmdir(p.c_str()) != 0 || p == made_ || p.empty()) break;
+  }
+}
+
 RunFolder RunFolder::open(const fs::path& dir, const std::string& option) {
   std::error_code ec;
   if (!fs::exists(dir, ec)) throw InputError(option + ": no such folder " + dir.string());
   if (!fs::is_directory(dir, ec)) throw InputError(option + ": " + dir.string() + " is not a folder");
   if (!fs::is_regular_file(dir / "config.toml", ec))
-    throw InputError(option + ": " + dir.string() + " holds no run (no config.toml)");
+    throw InputError(option + ": " + dir.string() +
+                     (present(dir / "config.toml") ? " holds a config.toml that is not a regular file"
+                                                   : " holds no run (no config.toml)"));
   TrainParams p;
   const fs::path cfg = dir / "config.toml";
   apply_train_document(parse_toml_file(cfg, option), p, option + " " + cfg.string(), true);
@@ -126,11 +364,18 @@ bool RunFolder::has_checkpoint() const {
 }
 
 std::string RunFolder::incomplete_message() const {
-  if (has_checkpoint())
-    return "holds an unfinished run (" + std::string(kIncompleteMarker) + "): continue it with crawlerlab train --resume " +
-           dir_.string();
-  return "holds an unfinished run (" + std::string(kIncompleteMarker) +
-         ") stopped before its first checkpoint: nothing to continue, train it again";
+  // What the folder holds, not what a folder of this program would: one changed by hand may lack
+  // the INCOMPLETE marker or hold a folder where a file belongs.
+  const fs::path summary = dir_ / "summary.json", checkpoint = dir_ / "checkpoint.bin";
+  if (present(summary)) return "holds a summary.json that is not a regular file";
+  if (present(checkpoint) && !has_checkpoint())
+    return "holds no summary.json (not a completed run), and its checkpoint.bin is not a regular file";
+  const bool marked = present(dir_ / kIncompleteMarker);
+  const std::string what = marked ? "holds an unfinished run (" + std::string(kIncompleteMarker) + ")"
+                                  : "holds no summary.json (not a completed run)";
+  if (has_checkpoint()) return what + ": continue it with crawlerlab train --resume " + dir_.string();
+  return what + (marked ? " stopped before its first checkpoint" : " and no checkpoint.bin") +
+         ": nothing to continue, train it again";
 }
 
 // Checkpoint -----------------------------------------------------------------------------------

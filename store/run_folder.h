@@ -1,7 +1,12 @@
 // A training run on disk. Every command that writes or reads a run goes through here: `train`,
-// `eval`, `reproduce`, `--policy DIR` / `--run DIR`; the lab trains in memory instead.
+// `eval`, `sweep`, `reproduce`, `--policy DIR` / `--run DIR`, the Python module; the lab trains
+// in memory instead. Writers take the folder with HeldRun::hold, which decides its state (the
+// one lifecycle: fresh, unstarted, resumable, complete, another configuration, another kind of
+// folder, busy) and holds its lock while they write.
 //
-//   INCOMPLETE          written first, removed last: says how to continue a run not finished
+//   .crawlerlab-run     the marker of a run folder (store/folder_kind.h), written first
+//   .lock               flock()ed by the one process that writes the run; holds its pid
+//   INCOMPLETE          written next, removed last: says how to continue a run not finished
 //   config.toml         the resolved configuration ([crawler], [training])
 //   learning_curve.csv  phase, attempt, episode, steps, epsilon, alpha, G_0 .. G_{T-1}; written
 //                       with every checkpoint
@@ -26,6 +31,7 @@
 
 #include "learning/policy_set.h"
 #include "learning/train_params.h"
+#include "io/file_lock.h"
 #include "learning/trainer.h"
 
 namespace crawlerlab {
@@ -95,6 +101,8 @@ class RunFolder {
   // (INCOMPLETE): continue it with ...").
   std::string incomplete_message() const;
   std::filesystem::path best_policy_path() const { return dir_ / "best_policy.json"; }
+  // summary.json, as the command line prints it with --json.
+  std::filesystem::path summary_path() const { return dir_ / "summary.json"; }
 
   // Trains `t` (fresh, or resumed from this folder) to its end, checkpointing every
   // checkpoint_seconds and when hooks.should_stop() says so (within an episode too: it is polled
@@ -117,6 +125,78 @@ class RunFolder {
 
   std::filesystem::path dir_;
   TrainParams params_;
+};
+
+// What a path is to a command that writes a run of a configuration.
+enum class RunState {
+  fresh,         // nothing there, or an empty folder: a new run starts there
+  unstarted,     // a run of this configuration stopped before its first checkpoint: nothing saved
+  resumable,     // a run of this configuration with a checkpoint
+  complete,      // a run of this configuration with every result
+  other_config,  // a run of another configuration
+  other_kind,    // no run folder: a sweep's or reproduce's folder, a file, a link, other files
+  busy,          // another process writes it
+};
+
+struct RunInspection {
+  RunState state = RunState::fresh;
+  std::string detail;  // other_config: the first field that differs; other_kind: what it is
+  long holder = 0;     // busy: the process id of the writer, 0 when unknown
+};
+
+// What `dir` holds for a run of `p` (null: whatever configuration the folder has). Reads only;
+// follows no link.
+RunInspection inspect_run(const std::filesystem::path& dir, const TrainParams* p);
+// The first field in which the configuration file `config` differs from `p`, as
+// "training.steps_per_episode is 3000 there, 5000 here"; "" when they are the same.
+std::string config_difference(const std::filesystem::path& config, const TrainParams& p);
+
+// How a command means to write a run folder.
+enum class RunUse {
+  start,      // `train`: a new run (fresh or unstarted)
+  resume,     // `train --resume`: a run with a checkpoint
+  carry_on,   // `sweep`, `reproduce`: start, resume, or nothing to do when complete
+};
+
+// Thrown when another process holds the folder: "--out: DIR is busy: process N writes it".
+class RunBusy : public InputError {
+ public:
+  RunBusy(const std::string& message, long holder) : InputError(message), holder_(holder) {}
+  long holder() const { return holder_; }
+
+ private:
+  long holder_;
+};
+
+// A run folder held for writing: its lock is held while this object (or a copy) lives.
+class HeldRun {
+ public:
+  // Takes `dir` for `use`: decides its state under its lock (making the folder and the lock file
+  // when it is fresh) and refuses, with InputError naming `option`, every state that `use` does
+  // not take, before it writes anything. A folder another process holds throws RunBusy, or with
+  // `wait` is waited for. A fresh or unstarted folder is given its marker, INCOMPLETE and
+  // config.toml; `p` is the configuration (null for resume: the folder's own).
+  static HeldRun hold(const std::filesystem::path& dir, const TrainParams* p, RunUse use, const std::string& option,
+                      bool wait = false);
+
+  // The state the folder was in when it was taken: fresh, unstarted, resumable or complete.
+  RunState state() const { return state_; }
+  const RunFolder& folder() const { return *folder_; }
+  // A new trainer, or for a resumable run the one of its checkpoint (FileError when damaged).
+  std::unique_ptr<Trainer> trainer() const;
+  // Removes what this command wrote into a run it started: the folders hold() made, else the
+  // run's own files. Never anything else.
+  void discard() const;
+
+ private:
+  HeldRun() = default;
+  // Removes the run's own entries of the folder (is_run_entry), the lock file with `lock_too`.
+  void remove_run_files(bool lock_too) const;
+  std::filesystem::path dir_;
+  RunState state_ = RunState::fresh;
+  std::optional<RunFolder> folder_;
+  std::shared_ptr<FileLock> lock_;
+  std::filesystem::path made_;  // the topmost folder hold() made, empty when none
 };
 
 // The folder name of a run: "cc-ns12-k2-seed7" ("-wavelengthN" before the seed for N != Ns).

@@ -17,7 +17,9 @@
 
 #include "io/atomic_file.h"
 #include "io/csv.h"
+#include "io/file_lock.h"
 #include "store/config_toml.h"
+#include "store/folder_kind.h"
 #include "store/run_folder.h"
 
 namespace crawlerlab {
@@ -32,35 +34,8 @@ double now_seconds() {
 
 fs::path run_dir(const fs::path& dir, const SweepRun& r) { return dir / "runs" / r.name; }
 fs::path status_path(const fs::path& dir, const SweepRun& r) { return dir / "status" / (r.name + ".json"); }
-fs::path lock_path(const fs::path& dir, const std::string& name) { return dir / "locks" / (name + ".lock"); }
-
-// An exclusive flock() on a lock file, released when destroyed (or when the process dies, so a
-// killed process never leaves a run locked).
-class FileLock {
- public:
-  FileLock(const fs::path& path, bool wait) {
-    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw FileError("cannot open lock " + path.string() + ": " + std::strerror(errno));
-    int rc;
-    do rc = ::flock(fd_, LOCK_EX | (wait ? 0 : LOCK_NB));
-    while (rc != 0 && errno == EINTR);
-    if (rc != 0) {
-      const int e = errno;
-      ::close(fd_);
-      fd_ = -1;
-      if (e != EWOULDBLOCK) throw FileError("cannot lock " + path.string() + ": " + std::strerror(e));
-    }
-  }
-  ~FileLock() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  FileLock(const FileLock&) = delete;
-  FileLock& operator=(const FileLock&) = delete;
-  bool locked() const { return fd_ >= 0; }
-
- private:
-  int fd_ = -1;
-};
+// The lock of the sweep's own files (grid.toml, the summaries); each run has its own inside it.
+fs::path sweep_lock_path(const fs::path& dir) { return dir / kLockFile; }
 
 // Removes what killed writers left in `dir`: AtomicFile temporaries ".NAME.tmp<pid>-<n>" whose
 // NAME starts with `prefix`. Only called under the lock of whatever writes there.
@@ -115,13 +90,6 @@ std::string recorded_error(const fs::path& dir, const std::string& name) {
 
 namespace {
 
-std::string config_text(const TrainParams& p) { return toml_text(train_config_document(p)); }
-
-bool has_file(const fs::path& p) {
-  std::error_code ec;
-  return fs::is_regular_file(p, ec);
-}
-
 // Exit codes of a child process that trained one run.
 constexpr int kChildTrained = 0, kChildComplete = 10, kChildFailed = 11, kChildBusy = 12, kChildInterrupted = 13;
 
@@ -144,66 +112,114 @@ bool launched_by_mpi_with_peers() {
   return false;
 }
 
-void make_sweep_folders(const fs::path& dir, const std::string& option) {
-  std::error_code ec;
-  for (const char* sub : {"runs", "locks", "status"}) {
-    fs::create_directories(dir / sub, ec);
-    if (ec || !fs::is_directory(dir / sub))
-      throw InputError(option + ": cannot create folder " + (dir / sub).string() + (ec ? ": " + ec.message() : ""));
+void check_sweep_folder(const fs::path& dir, const SweepGrid& g, FolderKind kind, const std::string& option) {
+  if (dir.empty()) throw InputError(option + ": must not be empty");
+  const FolderInfo f = folder_kind(dir);
+  const char* what = kind == FolderKind::sweep ? "sweep" : "reproduce";
+  // A folder of the user's other files (notes, a batch system's logs) takes a sweep beside
+  // them: a sweep writes only runs/, status/ and its named files.
+  if (f.kind != FolderKind::missing && f.kind != FolderKind::empty && f.kind != FolderKind::foreign && f.kind != kind)
+    throw InputError(option + ": " + dir.string() + " is " + describe(f) + ", not a " + what + " folder (choose another " +
+                     option + ")");
+  for (const auto& r : g.runs) {
+    const RunInspection in = inspect_run(run_dir(dir, r), &r.params);
+    if (in.state == RunState::other_config || in.state == RunState::other_kind)
+      throw InputError(option + ": " + run_dir(dir, r).string() + (in.state == RunState::other_config
+                                                                         ? " holds a run of another configuration: " + in.detail
+                                                                         : " is " + in.detail) +
+                       " (" + what + " into another " + option + ", or remove it)");
+  }
+}
+
+std::vector<fs::path> make_sweep_folders(const fs::path& dir, FolderKind kind, const std::string& option) {
+  const fs::path marker = dir / (kind == FolderKind::sweep ? kSweepMarker : kReproduceMarker);
+  const auto missing = [](const fs::path& p) {
+    std::error_code ec;
+    return fs::symlink_status(p, ec).type() == fs::file_type::not_found;
+  };
+  // What this makes, so that a failure (a full disk) takes it away again and leaves the rest.
+  std::vector<fs::path> made;
+  fs::path top;
+  for (fs::path p = dir; !p.empty() && missing(p); p = p.parent_path()) top = p;
+  if (!top.empty()) made.push_back(top);
+  else
+    for (const fs::path& p : {dir / "runs", dir / "status", marker})
+      if (missing(p)) made.push_back(p);
+  try {
+    for (const char* sub : {"runs", "status"}) {
+      std::error_code ec;
+      fs::create_directories(dir / sub, ec);
+      if (ec || !fs::is_directory(dir / sub))
+        throw InputError(option + ": cannot create folder " + (dir / sub).string() + (ec ? ": " + ec.message() : ""));
+    }
+    if (missing(marker)) write_marker(dir, kind);
+  } catch (const FileError& e) {
+    undo_made(made);
+    throw InputError(option + ": " + e.what());
+  } catch (...) {
+    undo_made(made);
+    throw;
+  }
+  return made;
+}
+
+void undo_made(const std::vector<fs::path>& made) {
+  for (const auto& p : made) {
+    std::error_code ec;
+    fs::remove_all(p, ec);
   }
 }
 
 void prepare_sweep_dir(const fs::path& dir, std::string_view grid_text, const std::string& option) {
-  make_sweep_folders(dir, option);
-  FileLock lock(lock_path(dir, "summary"), true);
-  remove_temporaries(dir, "grid.toml");
-  write_file_atomic(dir / "grid.toml", grid_text);
+  std::vector<fs::path> made = make_sweep_folders(dir, FolderKind::sweep, option);
+  std::error_code ec;
+  if (fs::symlink_status(sweep_lock_path(dir), ec).type() == fs::file_type::not_found) made.push_back(sweep_lock_path(dir));
+  try {
+    FileLock lock(sweep_lock_path(dir), true);
+    remove_temporaries(dir, "grid.toml");
+    write_file_atomic(dir / "grid.toml", grid_text);
+  } catch (const std::exception& e) {
+    // A sweep that could not even write its grid leaves no skeleton it made.
+    undo_made(made);
+    throw InputError(option + ": " + e.what());
+  }
 }
 
 RunOutcome execute_sweep_run(const fs::path& dir, const SweepRun& r, bool wait_for_lock,
                              const std::function<bool()>& should_stop) {
   try {
-    FileLock lock(lock_path(dir, r.name), wait_for_lock);
-    if (!lock.locked()) return {RunResult::busy, ""};
-    const fs::path d = run_dir(dir, r);
-    remove_temporaries(dir / "status", r.name);
-    remove_temporaries(d);
     if (!r.error.empty()) {
       write_status(dir, r, {{"status", "failed"}, {"error", r.error}});
       return {RunResult::failed, r.error};
     }
-    std::optional<RunFolder> folder;
-    std::unique_ptr<Trainer> trainer;
-    if (has_file(d / "summary.json") || has_file(d / "checkpoint.bin")) {
-      // A folder of another configuration is someone's data: refuse it rather than skip or erase it.
-      if (!has_file(d / "config.toml") || read_file(d / "config.toml") != config_text(r.params)) {
-        const std::string why = d.string() + " holds a run of another configuration (remove it, or sweep into another --out)";
-        write_status(dir, r, {{"status", "failed"}, {"error", why}});
-        return {RunResult::failed, why};
-      }
-      folder = RunFolder::open(d, "sweep");
-      if (folder->complete()) {
-        // No status, or an unreadable one: killed between the run's summary and its status.
-        const nlohmann::json status = read_status(dir, r);
-        if (!status.is_object() || status.value("status", "") != "done")
-          write_status(dir, r, {{"status", "done"}, {"peak_memory_bytes", nullptr}});
-        return {RunResult::complete, ""};
-      }
-      // A damaged checkpoint (checkpoints are renamed into place whole, so not a kill) fails
-      // the run and is kept for its owner to look at; it is never deleted here.
-      trainer = folder->resume();
+    const fs::path d = run_dir(dir, r);
+    std::optional<HeldRun> held;
+    try {
+      held = HeldRun::hold(d, &r.params, RunUse::carry_on, "sweep", wait_for_lock);
+    } catch (const RunBusy&) {
+      return {RunResult::busy, ""};
     }
-    if (!trainer) {
-      // No checkpoint (killed before the first one): start from scratch.
-      std::error_code ec;
-      fs::remove_all(d, ec);
-      folder = RunFolder::create(d, r.params, "sweep");
-      trainer = std::make_unique<Trainer>(r.params);
+    remove_temporaries(dir / "status", r.name);
+    if (held->state() == RunState::complete) {
+      // No status, or an unreadable one: killed between the run's summary and its status.
+      const nlohmann::json status = read_status(dir, r);
+      if (!status.is_object() || status.value("status", "") != "done")
+        write_status(dir, r, {{"status", "done"}, {"peak_memory_bytes", nullptr}});
+      return {RunResult::complete, ""};
     }
+    // A damaged checkpoint (checkpoints are renamed into place whole, so not a kill) fails
+    // the run and is kept for its owner to look at; it is never deleted here.
+    std::unique_ptr<Trainer> trainer = held->trainer();
     reset_peak_memory();
     TrainHooks hooks;
     hooks.should_stop = should_stop;
-    if (folder->train(*trainer, hooks) == TrainStatus::interrupted) return {RunResult::interrupted, ""};
+    try {
+      if (held->folder().train(*trainer, hooks) == TrainStatus::interrupted) return {RunResult::interrupted, ""};
+    } catch (...) {
+      // A run that saved nothing (a full disk, an unstable crawler) leaves nothing behind.
+      if (held->state() != RunState::resumable && !held->folder().has_checkpoint()) held->discard();
+      throw;
+    }
     char host[256] = "";
     ::gethostname(host, sizeof host - 1);
     // Who trained it, for the curious and for tests: not part of any result.
@@ -283,8 +299,9 @@ bool run_sweep_local(const fs::path& dir, const SweepGrid& g, const std::vector<
     } else {
       o.result = RunResult::failed;
       o.error = std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
-      FileLock lock(lock_path(dir, r.name), false);
-      if (lock.locked()) write_status(dir, r, {{"status", "failed"}, {"error", o.error}});
+      const fs::path run_lock = run_dir(dir, r) / kLockFile;
+      if (fs::is_directory(run_dir(dir, r)) && !lock_held_elsewhere(run_lock))
+        write_status(dir, r, {{"status", "failed"}, {"error", o.error}});
     }
     if (o.result == RunResult::busy) {
       // Another invocation trains it: do the rest first, then wait for it to finish there.
@@ -300,10 +317,10 @@ bool run_sweep_local(const fs::path& dir, const SweepGrid& g, const std::vector<
 
 namespace {
 
-enum class RunState { done, failed, missing };
+enum class RecordState { done, failed, missing };
 
 struct RunRecord {
-  RunState state = RunState::missing;
+  RecordState state = RecordState::missing;
   RunSummary summary;
   std::string error;
   nlohmann::json peak_memory;  // bytes, or null
@@ -313,26 +330,33 @@ RunRecord read_record(const fs::path& dir, const SweepRun& r) {
   RunRecord rec;
   const fs::path d = run_dir(dir, r);
   const nlohmann::json status = read_status(dir, r);
-  if (has_file(d / "summary.json")) {
+  const RunInspection in = inspect_run(d, &r.params);
+  if (in.state == RunState::other_config || in.state == RunState::other_kind) {
+    // Never counted as done: its results are not this grid's.
+    rec.state = RecordState::failed;
+    rec.error = d.string() + (in.state == RunState::other_config ? " holds a run of another configuration: " : " is ") + in.detail;
+    return rec;
+  }
+  if (in.state == RunState::complete) {
     try {
       rec.summary = RunFolder::open(d, "sweep").read_summary();
-      rec.state = RunState::done;
+      rec.state = RecordState::done;
       if (status.is_object() && status.contains("peak_memory_bytes")) rec.peak_memory = status["peak_memory_bytes"];
       return rec;
     } catch (const std::exception& e) {
-      rec.state = RunState::failed;
+      rec.state = RecordState::failed;
       rec.error = e.what();
       return rec;
     }
   }
   if (status.is_object() && status.value("status", "") == "failed") {
-    rec.state = RunState::failed;
+    rec.state = RecordState::failed;
     rec.error = status.value("error", "");
   }
   return rec;
 }
 
-const char* state_name(RunState s) { return s == RunState::done ? "done" : s == RunState::failed ? "failed" : "missing"; }
+const char* state_name(RecordState s) { return s == RecordState::done ? "done" : s == RecordState::failed ? "failed" : "missing"; }
 
 // A grid value as JSON: a number where it is one (JSON has no inf), else its text.
 nlohmann::json value_json(const TrainParams& p, const std::string& field) {
@@ -354,12 +378,12 @@ SweepCounts count_sweep(const fs::path& dir, const SweepGrid& g) {
     ++c.total;
     const RunRecord rec = read_record(dir, r);
     switch (rec.state) {
-      case RunState::done: ++c.done; break;
-      case RunState::failed:
+      case RecordState::done: ++c.done; break;
+      case RecordState::failed:
         ++c.failed;
         c.failed_memory += is_memory_failure(rec.error);
         break;
-      case RunState::missing: ++c.missing; break;
+      case RecordState::missing: ++c.missing; break;
     }
   }
   return c;
@@ -379,10 +403,10 @@ nlohmann::json sweep_summary_json(const fs::path& dir, const SweepGrid& g) {
     j["values"] = values;
     j["seed_index"] = r.seed_index;
     j["seed"] = r.params.seed;
-    j["run"] = rec.state == RunState::done ? to_json(rec.summary) : nlohmann::json(nullptr);
+    j["run"] = rec.state == RecordState::done ? to_json(rec.summary) : nlohmann::json(nullptr);
     j["error"] = rec.error.empty() ? nlohmann::json(nullptr) : nlohmann::json(rec.error);
     j["peak_memory_bytes"] = rec.peak_memory;
-    (rec.state == RunState::done ? c.done : rec.state == RunState::failed ? c.failed : c.missing) += 1;
+    (rec.state == RecordState::done ? c.done : rec.state == RecordState::failed ? c.failed : c.missing) += 1;
     runs.push_back(std::move(j));
   }
   nlohmann::json s;
@@ -425,7 +449,7 @@ SweepCounts write_sweep_summary(const fs::path& dir, const SweepGrid& g) {
     else csv.field("");
     csv.end_row();
   }
-  FileLock lock(lock_path(dir, "summary"), true);
+  FileLock lock(sweep_lock_path(dir), true);
   remove_temporaries(dir, "summary.");
   write_file_atomic(dir / "summary.csv", csv.text());
   write_file_atomic(dir / "summary.json", doc.dump(2) + "\n");

@@ -2,9 +2,11 @@
 // ordinary run folder; what the sweep adds beside them is bookkeeping that any number of
 // processes, on any number of machines sharing the folder, can use at once:
 //
+//   DIR/.crawlerlab-sweep    the marker of a sweep folder (store/folder_kind.h)
+//   DIR/.lock                flock()ed while a process writes grid.toml or the summaries
 //   DIR/grid.toml            the grid as last given (what `sweep merge DIR` reads)
-//   DIR/runs/<name>/         one run folder per run (store/run_folder.h)
-//   DIR/locks/<name>.lock    flock()ed while a process trains <name>: no run is trained twice
+//   DIR/runs/<name>/         one run folder per run (store/run_folder.h), whose own lock is
+//                            held while a process trains it: no run is trained twice
 //   DIR/status/<name>.json   how the run last ended: done (with its peak memory) or failed (why)
 //   DIR/summary.csv, .json   one row per run, written at the end (or by `sweep merge`)
 //
@@ -20,12 +22,21 @@
 #include <string_view>
 #include <vector>
 
+#include "store/folder_kind.h"
 #include "store/sweep_grid.h"
 
 namespace crawlerlab {
 
-// Creates DIR and its folders runs/, locks/ and status/; throws InputError naming `option`.
-void make_sweep_folders(const std::filesystem::path& dir, const std::string& option);
+// Refuses, with InputError naming `option`, a `dir` that is neither missing, empty, nor a
+// folder of `kind` (sweep or reproduce), and one that holds a run of `g` with another
+// configuration (naming the first field that differs). Writes nothing.
+void check_sweep_folder(const std::filesystem::path& dir, const SweepGrid& g, FolderKind kind, const std::string& option);
+// Creates DIR, its folders runs/ and status/ and the marker of `kind`, and returns what it
+// made (for undo_made); on failure removes it again and throws InputError naming `option`.
+std::vector<std::filesystem::path> make_sweep_folders(const std::filesystem::path& dir, FolderKind kind,
+                                                      const std::string& option);
+// Removes the paths make_sweep_folders made.
+void undo_made(const std::vector<std::filesystem::path>& made);
 // Creates DIR, its folders and DIR/grid.toml (`grid_text`); throws InputError naming `option`.
 void prepare_sweep_dir(const std::filesystem::path& dir, std::string_view grid_text, const std::string& option = "--out");
 

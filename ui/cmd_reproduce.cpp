@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <memory>
 #include <thread>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -19,6 +20,7 @@
 
 #include "store/sweep.h"
 #include "ui/cli.h"
+#include "ui/field_options.h"
 #include "ui/reproduce/plan.h"
 #include "ui/reproduce/reproduce.h"
 #include "ui/reproduce/runs.h"
@@ -36,6 +38,7 @@ struct ReproduceArgs {
   std::string out;
   std::string shard;
   bool quick = false, merge = false, jobs_given = false;
+  bool seeds_rest_given = false, seeds_big_given = false, max_table_gb_given = false;
   int jobs = 0, seeds = 1, seeds_rest = -1, seeds_big = -1;  // -1: as many as the tier above
   std::uint64_t seed = 1;
   double max_table_gb = 0;  // 0: reproduce_memory_gb()
@@ -90,12 +93,12 @@ int reproduce_ranks(const ReproduceArgs& a, const ReproduceOptions& o, const std
                             (a.seeds_big > 0 ? " --seeds-big " + std::to_string(a.seeds_big) : "") +
                             (a.max_table_gb > 0 ? " --max-table-gb " + format_num("%g", a.max_table_gb) : "");
   if (!a.merge) {
-    if (root) make_sweep_folders(o.out, "--out");
+    if (root) make_sweep_folders(o.out, FolderKind::reproduce, "--out");
 #ifdef CRAWLERLAB_WITH_MPI
     if (mpi) mpi->barrier();  // the folders exist before any rank trains
 #endif
     const SweepTraining t = train_sweep_runs(o.out, g, mine, o.jobs, mpi, root, false);
-    if (!t.completed) return 130;  // the shell's code for a run stopped by a signal
+    if (!t.completed) return t.stopped_exit_code();
     if (!root) return kExitOk;     // rank 0 alone makes the figures
   }
   const SweepCounts c = count_sweep(o.out, g);
@@ -129,7 +132,8 @@ int run_reproduce(const ReproduceArgs& a) {
   for (auto& [name, fn] : figures()) known |= name == a.figure;
   if (!all && !known)
     throw UsageError("FIGURE: '" + a.figure + "' is not available (available: " + names + ", all)");
-  if (a.jobs < 0) throw UsageError("--jobs: must be >= 1 (0 = the number of cores)");
+  if (a.jobs < 0 || a.jobs > kMaxJobs)
+    throw UsageError("--jobs: must be in 1.." + std::to_string(kMaxJobs) + " (0 = the number of cores)");
   if (a.seeds < 1 || a.seeds > kMaxSeeds)
     throw UsageError("--seeds: must be in 1.." + std::to_string(kMaxSeeds) + " (got " + std::to_string(a.seeds) + ")");
   if (a.merge && !a.shard.empty()) throw UsageError("--merge: not with --shard (merge once every shard is done)");
@@ -140,14 +144,15 @@ int run_reproduce(const ReproduceArgs& a) {
   o.quick = a.quick;
   o.seed = a.seed;
   o.seeds = a.seeds;
-  for (auto [value, name] : {std::pair{a.seeds_rest, "--seeds-rest"}, std::pair{a.seeds_big, "--seeds-big"}})
-    if (value != -1 && (value < 1 || value > a.seeds))
+  for (auto [value, name, given] : {std::tuple{a.seeds_rest, "--seeds-rest", a.seeds_rest_given},
+                                    std::tuple{a.seeds_big, "--seeds-big", a.seeds_big_given}})
+    if (given && (value < 1 || value > a.seeds))
       throw UsageError(std::string(name) + ": must be in 1..--seeds (" + std::to_string(a.seeds) + "), got " +
                        std::to_string(value));
   o.seeds_rest = a.seeds_rest > 0 ? a.seeds_rest : o.seeds;
   o.seeds_big = a.seeds_big > 0 ? a.seeds_big : o.seeds_rest;
-  if (a.max_table_gb < 0 || !std::isfinite(a.max_table_gb))
-    throw UsageError("--max-table-gb: must be > 0 (got " + std::to_string(a.max_table_gb) + ")");
+  if (a.max_table_gb_given && !(a.max_table_gb > 0 && std::isfinite(a.max_table_gb)))
+    throw UsageError("--max-table-gb: must be a finite number > 0 (got " + format_num("%g", a.max_table_gb) + ")");
   o.max_table_gb = a.max_table_gb > 0 ? a.max_table_gb : reproduce_memory_gb();
   o.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   check_output_dir(o.out);
@@ -156,6 +161,9 @@ int run_reproduce(const ReproduceArgs& a) {
     if (all || name == a.figure) chosen.push_back(name);
   // Every run is resolved and validated before anything is written.
   const SweepGrid g = reproduce_grid(chosen, o);
+  // A folder of another kind, or runs of another configuration (a --quick folder given to a full
+  // reproduce), are refused before anything is written.
+  check_sweep_folder(o.out, g, FolderKind::reproduce, "--out");
   const std::vector<int> mine = shard_runs(g, shard.first, shard.second);
   const std::unique_ptr<Mpi> mpi = a.merge ? nullptr : start_mpi_if_launched(a.jobs_given, "reproduce");
   const bool root = !mpi || mpi->rank() == 0;
@@ -169,23 +177,28 @@ void add_reproduce_command(CLI::App& app, Action& action) {
   auto a = std::make_shared<ReproduceArgs>();
   auto* sub = app.add_subcommand("reproduce", "Re-make a figure of the paper: data, plots and report.md");
   sub->add_option("figure", a->figure, "Figure to re-make (fig2, fig3, fig4, fig5, fig6, appendix, all)")->required();
-  sub->add_option("--out,-o", a->out, "Output folder (one subfolder per figure)")->required();
+  sub->add_option("--out,-o", a->out, "Output folder (one subfolder per figure)")->required()->check(non_empty_path());
   sub->add_flag("--quick", a->quick, "Reduced version (fewer points and seeds) that finishes in minutes");
   sub->add_option_function<int>("--jobs,-j", [a](int j) { a->jobs = j; a->jobs_given = true; },
-                                "Runs trained at once, and threads for evaluations (default: the core count)");
+                                "Runs trained at once, and threads for evaluations (default: the core count) [1.." +
+                                    std::to_string(kMaxJobs) + "]");
   sub->add_option("--shard", a->shard, "Train only shard I of N (0-based) of the runs, e.g. $SLURM_ARRAY_TASK_ID/N; no figure")
       ->type_name("I/N");
   sub->add_flag("--merge", a->merge, "Make the figures from the runs the shards trained (trains nothing)");
-  sub->add_option("--seed", a->seed, "Base seed; each run derives its own")->check(CLI::NonNegativeNumber)->capture_default_str();
+  sub->add_option("--seed", a->seed, "Base seed; each run derives its own [0..2^64-1]")
+      ->check(seed_text())
+      ->capture_default_str();
   sub->add_option("--seeds", a->seeds,
                   "Independent trainings of each Fig. 3 point that the paper's claims compare (hive, distributed, "
                   "cc K=2, central at Ns <= 12; distributed at 15): medians, IQR and bootstrap intervals over them, "
-                  "in Figs. 3, 4 and 5")
+                  "in Figs. 3, 4 and 5 [1.." + std::to_string(kMaxSeeds) + "]")
       ->capture_default_str();
-  sub->add_option("--seeds-rest", a->seeds_rest, "Seeds of the other Fig. 3 points (default: --seeds)");
-  sub->add_option("--seeds-big", a->seeds_big,
-                  "Seeds of the largest tables: central beyond Ns = 12, centres of 15 suckers (default: --seeds-rest)");
-  sub->add_option("--max-table-gb", a->max_table_gb,
+  sub->add_option_function<int>("--seeds-rest", [a](int n) { a->seeds_rest = n; a->seeds_rest_given = true; },
+                                "Seeds of the other Fig. 3 points (default: --seeds) [1..--seeds]");
+  sub->add_option_function<int>("--seeds-big", [a](int n) { a->seeds_big = n; a->seeds_big_given = true; },
+                                "Seeds of the largest tables: central beyond Ns = 12, centres of 15 suckers (default: "
+                                "--seeds-rest) [1..--seeds]");
+  sub->add_option_function<double>("--max-table-gb", [a](double gb) { a->max_table_gb = gb; a->max_table_gb_given = true; },
                   "Memory each run's Q tables may hold, in GB (default: 8, or half of this machine's memory when "
                   "less); a Fig. 3 point whose tables outgrow it is skipped, and the report says so")
       ->type_name("GB");

@@ -29,7 +29,7 @@ namespace {
 struct TrainOptions {
   std::string arch;
   std::string out, config, resume;
-  bool json = false;
+  bool json = false, out_given = false;
   GivenFields crawler, training;  // field -> command-line text, from the field tables
 };
 
@@ -42,12 +42,15 @@ extern "C" void on_sigint(int sig) { g_interrupted = sig; }
 TrainParams params_from_options(const TrainOptions& o) {
   TrainParams p;
   bool arch_given = false, centers_given = o.training.count("centers") > 0;
+  bool config_centers = false, config_best_count = false;
   if (!o.config.empty()) {
     const toml::table doc = parse_toml_file(o.config, "--config");
     apply_train_document(doc, p, "--config " + o.config);
     if (const toml::table* t = doc["training"].as_table()) {
       arch_given = t->contains("arch");
-      centers_given = centers_given || t->contains("centers");
+      config_centers = t->contains("centers");
+      centers_given = centers_given || config_centers;
+      config_best_count = t->contains("best_count");
     }
   }
   if (!o.arch.empty()) {
@@ -64,9 +67,22 @@ TrainParams params_from_options(const TrainOptions& o) {
     throw UsageError("--centers: required for " + std::string(arch_name(p.arch)));
   if (p.arch == ArchKind::central && p.centers != 1 && o.training.count("centers"))
     throw UsageError("--centers: central has one centre (use cc --centers K)");
+  // A run's own config.toml holds centers = 0 (sucker agents) or 1 (central): those mean what
+  // the architecture implies; any other value would be dropped, so it is refused.
+  if (config_centers && !o.training.count("centers") && p.centers != (p.arch == ArchKind::central ? 1 : 0) &&
+      !(p.arch == ArchKind::cc || p.arch == ArchKind::cc_hive))
+    throw UsageError("--config " + o.config + ": training.centers: " + std::to_string(p.centers) + " is not for " +
+                     std::string(arch_name(p.arch)) + (p.arch == ArchKind::central ? " (one centre)" : " (no control centres)") +
+                     (o.arch.empty() ? "" : ", the architecture --arch gives"));
   require_valid(validate(p.crawler));
   p = resolve(p);
   require_valid(validate(p));
+  // The statistics take the best of exploration_episodes + 1 policies: a larger count given on
+  // purpose would silently shrink to that.
+  if ((o.training.count("best_count") || config_best_count) && p.best_count > p.exploration_episodes + 1)
+    throw UsageError((o.training.count("best_count") ? "--best-count" : "--config " + o.config + ": training.best_count") +
+                     ": " + std::to_string(p.best_count) + " is more than the " + std::to_string(p.exploration_episodes + 1) +
+                     " policies training stores (exploration_episodes + 1)");
   return p;
 }
 
@@ -78,67 +94,27 @@ std::string format_duration(double s) {
   return buf;
 }
 
-// What a new run adds to its folder, so that a run that fails (a numerical instability, a
-// full disk before the first checkpoint) can take it away again: a folder this command made
-// goes entirely, an existing one keeps the entries it had.
-class FreshRunFiles {
- public:
-  explicit FreshRunFiles(const fs::path& dir) : dir_(dir) {
-    std::error_code ec;
-    top_ = dir;
-    while (!top_.empty() && !fs::exists(top_, ec)) top_ = top_.parent_path();
-    if (top_ != dir) return;  // made by this run
-    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) before_.push_back(it->path().filename());
-  }
-  // Removes what this run wrote; the folders it made too.
-  void discard() const {
-    std::error_code ec;
-    if (top_ != dir_) {
-      fs::remove_all(dir_, ec);
-      for (fs::path p = dir_.parent_path(); !p.empty() && p != top_; p = p.parent_path()) fs::remove(p, ec);
-      return;
-    }
-    std::vector<fs::path> added;
-    for (fs::directory_iterator it(dir_, ec), end; !ec && it != end; it.increment(ec))
-      if (std::find(before_.begin(), before_.end(), it->path().filename()) == before_.end()) added.push_back(it->path());
-    for (const auto& p : added) fs::remove_all(p, ec);
-  }
-
- private:
-  fs::path dir_, top_;
-  std::vector<fs::path> before_;
-};
-
 int run_train(const TrainOptions& o) {
-  std::optional<RunFolder> folder;
-  std::optional<FreshRunFiles> fresh;  // a new run, not a resumed one
-  std::unique_ptr<Trainer> trainer;
+  std::optional<HeldRun> held;
   if (!o.resume.empty()) {
     // Everything comes from the run folder; only --json may accompany --resume.
     if (!o.arch.empty() || !o.out.empty() || !o.config.empty() || !o.crawler.empty() || !o.training.empty())
       throw UsageError("--resume: takes the run's parameters from its config.toml; give no other option but --json");
-    folder = RunFolder::open(o.resume, "--resume");
-    if (!folder->has_checkpoint()) {
-      if (folder->complete()) throw UsageError("--resume: " + o.resume + " holds a completed run");
-      throw UsageError("--resume: " + o.resume + " " + folder->incomplete_message());
-    }
-    try {
-      trainer = folder->resume();
-    } catch (const FileError& e) {
-      throw UsageError(std::string("--resume: ") + e.what());
-    }
+    held = HeldRun::hold(o.resume, nullptr, RunUse::resume, "--resume");
   } else {
     const TrainParams p = params_from_options(o);
-    // Everything is validated before the folder is made: bad input leaves nothing behind.
+    // Everything is validated before the folder is taken: bad input leaves nothing behind.
+    if (o.out_given && o.out.empty()) throw UsageError("--out: must not be empty");
     const fs::path dir = o.out.empty() ? fs::path("runs") / run_name(p) : fs::path(o.out);
-    fresh.emplace(dir);
-    try {
-      folder = RunFolder::create(dir, p);
-    } catch (...) {
-      fresh->discard();  // a folder made but config.toml not written (a full disk)
-      throw;
-    }
-    trainer = std::make_unique<Trainer>(p);
+    held = HeldRun::hold(dir, &p, RunUse::start, "--out");
+  }
+  const bool fresh = held->state() != RunState::resumable;
+  const RunFolder* folder = &held->folder();
+  std::unique_ptr<Trainer> trainer;
+  try {
+    trainer = held->trainer();
+  } catch (const FileError& e) {
+    throw UsageError(std::string("--resume: ") + e.what());
   }
   const TrainParams& p = folder->params();
 
@@ -178,13 +154,13 @@ int run_train(const TrainOptions& o) {
       status = folder->train(*trainer, hooks);
     } catch (const NumericalInstability&) {
       // The same configuration fails the same way on every resume: nothing worth keeping.
-      if (fresh) fresh->discard();
+      if (fresh) held->discard();
       throw;
     } catch (const TableMemoryError&) {
-      if (fresh) fresh->discard();  // likewise: the limit is part of the configuration
+      if (fresh) held->discard();  // likewise: the limit is part of the configuration
       throw;
     } catch (...) {
-      if (fresh && !folder->has_checkpoint()) fresh->discard();  // nothing to resume
+      if (fresh && !folder->has_checkpoint()) held->discard();  // nothing to resume
       throw;
     }
   }
@@ -195,7 +171,7 @@ int run_train(const TrainOptions& o) {
   const RunSummary s = folder->read_summary();
   progress.done("done: " + std::to_string(s.unique_policies) + " unique policies, best velocity " + std::to_string(s.best_velocity));
   if (o.json) {
-    print_json(nlohmann::json::parse(read_file(folder->dir() / "summary.json")));  // what the folder says, exactly
+    print_json(nlohmann::json::parse(read_file(folder->summary_path())));  // what the folder says, exactly
   } else {
     std::printf("%s on %d suckers: converged at episode %s after %d attempt(s); best velocity %.10g, best-%d mean %.6g +- %.3g; "
                 "%d unique policies; %.3g steps/s; %s\n",
@@ -212,9 +188,11 @@ void add_train_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<TrainOptions>();
   auto* sub = app.add_subcommand("train", "Learn a crawling policy (MODEL.md sections 5-6) and store the run in a folder");
   sub->add_option("--arch,-a", o->arch, "Architecture: distributed, hive, cc, cc-hive, central");
-  sub->add_option("--out,-o", o->out, "Run folder (default runs/ARCH-nsN[-kK]-seedS)");
+  sub->add_option_function<std::string>("--out,-o", [o](const std::string& v) { o->out = v; o->out_given = true; },
+                                        "Run folder (default runs/ARCH-nsN[-kK]-seedS); refused when it holds anything "
+                                        "but a run stopped before its first checkpoint, or another process writes it");
   sub->add_option("--config", o->config, "TOML file with [crawler] and [training] tables (options override it)");
-  sub->add_option("--resume", o->resume, "Continue the interrupted run in this folder");
+  sub->add_option("--resume", o->resume, "Continue the interrupted run in this folder (refused while another process writes it)");
   sub->add_flag("--json", o->json, "Print one JSON summary on stdout");
   // Every [crawler] and [training] field is an option too (_ as -), from the field tables.
   add_field_options(sub, crawler_fields(), o->crawler);

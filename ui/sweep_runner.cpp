@@ -13,7 +13,7 @@ namespace {
 
 // Set by SIGINT and SIGTERM (a batch system's time limit): every run checkpoints and stops.
 volatile std::sig_atomic_t g_stop = 0;
-extern "C" void on_stop_signal(int) { g_stop = 1; }
+extern "C" void on_stop_signal(int sig) { g_stop = sig; }
 
 // Catches SIGINT and SIGTERM for its lifetime and restores the handlers before it.
 class StopSignals {
@@ -106,6 +106,7 @@ SweepTraining train_sweep_runs(const fs::path& dir, const SweepGrid& g, const st
   }
 #endif
   if (root) progress.done(t.completed ? tally.line() : "interrupted: checkpoints written; the same command continues");
+  t.signal = g_stop != 0 ? static_cast<int>(g_stop) : SIGINT;
   t.trained = tally.trained();
   t.failed = tally.failed();
   return t;

@@ -28,6 +28,9 @@ struct Mpi {  // no MPI in this build: every command is one process (and its chi
 };
 #endif
 
+// The most runs `--jobs` trains at once on one machine: each is a process of its own.
+inline constexpr int kMaxJobs = 1024;
+
 // "--shard I/N" => {I, N}; throws UsageError naming --shard unless 0 <= I < N.
 std::pair<int, int> parse_shard(const std::string& s);
 
@@ -43,7 +46,10 @@ int on_this_rank(Mpi* mpi, const std::function<int()>& body);
 // How the training of a grid's runs ended.
 struct SweepTraining {
   bool completed = false;  // false: stopped by SIGINT/SIGTERM, checkpoints written
+  int signal = 0;          // when stopped: the signal that stopped it (under MPI, SIGINT on other ranks)
   int trained = 0, failed = 0;
+  // The exit code of a stopped command: the shell's 128 + the signal (130 SIGINT, 143 SIGTERM).
+  int stopped_exit_code() const { return 128 + signal; }
 };
 
 // Trains the runs `mine` of `g` into `dir` (which prepare_sweep_dir made), longest first:

@@ -43,18 +43,24 @@ TEST(NothingLeft, SimulateThatBecomesUnstableLeavesNoFolder) {
   fs::remove_all(d);
 }
 
-TEST(NothingLeft, TrainThatBecomesUnstableLeavesNoFolderAndKeepsAnExistingOnesFiles) {
+TEST(NothingLeft, TrainThatBecomesUnstableLeavesNoFolderAndKeepsAnExistingOne) {
   const fs::path d = fresh_temp_dir("left_train_dt");
   const std::string train = "train --arch hive --suckers 5 --dt 10" + tiny_training() + " --out ";
   CliResult r = run_cli(train + (d / "t").string());
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_FALSE(fs::exists(d / "t")) << "a config-only run folder was left";
-  // A folder that was there keeps what it held, and only that.
+  // An empty folder that was there stays, empty.
+  fs::create_directories(d / "empty");
+  r = run_cli(train + (d / "empty").string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_TRUE(fs::is_directory(d / "empty"));
+  EXPECT_EQ(entries(d / "empty"), 0);
+  // A folder of somebody's files is no run folder: refused before anything is written.
   fs::create_directories(d / "mine");
   std::ofstream(d / "mine" / "notes.txt") << "mine\n";
   r = run_cli(train + (d / "mine").string());
-  EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_TRUE(fs::exists(d / "mine" / "notes.txt"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("notes.txt"), std::string::npos) << r.err;
   EXPECT_EQ(entries(d / "mine"), 1);
   fs::remove_all(d);
 }
@@ -130,7 +136,13 @@ TEST(NothingLeft, SigintDuringTrainStillCheckpoints) {
   ::kill(pid, SIGINT);
   ASSERT_EQ(wait_cli(pid), 130) << "train did not stop with a checkpoint (too short a run?)";
   EXPECT_TRUE(fs::exists(d / "run" / "checkpoint.bin"));
-  for (const auto& e : fs::directory_iterator(d / "run")) EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
+  // No temporary: the only hidden entries are the folder's marker and its lock.
+  for (const auto& e : fs::directory_iterator(d / "run")) {
+    const std::string name = e.path().filename().string();
+    if (name != ".crawlerlab-run" && name != ".lock") {
+      EXPECT_NE(name[0], '.') << e.path();
+    }
+  }
   const CliResult r = run_cli("train --resume " + (d / "run").string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(d / "run" / "summary.json"));

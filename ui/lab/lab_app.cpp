@@ -15,6 +15,7 @@
 #include "render/video_sink.h"
 #include "render/window_context.h"
 #include "ui/cli.h"
+#include "store/folder_kind.h"
 #include "store/policy_file.h"
 #include "ui/lab/lab_style.h"
 #include "ui/lab/lab_views.h"
@@ -64,6 +65,11 @@ class Exporter {
     ui.requests = {};
     try {
       const fs::path dir = ui.out_dir;
+      // Exports are plain files beside others, never inside a run's, sweep's or reproduce's
+      // folder (whose files their commands own) nor through a link.
+      if (const FolderInfo kind = folder_kind(dir); kind.kind != FolderKind::missing && kind.kind != FolderKind::empty &&
+                                                    kind.kind != FolderKind::foreign)
+        throw InputError(dir.string() + " is " + describe(kind) + ": export into another folder");
       // No folder made here: the atomic writer makes it with the first file it writes.
       if (req.view_png) done(ui, state, "view", write(next_path(dir, "lab-view", "png"), views.crawler_image()));
       if (req.kymograph_png) {

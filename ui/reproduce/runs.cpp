@@ -48,38 +48,27 @@ RunResult result_of(const RunFolder& run, bool reused) {
 }
 
 RunResult train_one(const TrainParams& p, const fs::path& dir) {
-  const std::string config = toml_text(train_config_document(p));
-  std::error_code ec;
-  const bool same = fs::is_regular_file(dir / "config.toml", ec) && read_file(dir / "config.toml") == config;
-  if (same && fs::is_regular_file(dir / "summary.json", ec)) return result_of(RunFolder::open(dir, "reproduce"), true);
+  // A damaged checkpoint of the same configuration is refused and kept (it may be the only copy
+  // of hours of training), never deleted here.
+  const HeldRun held = HeldRun::hold(dir, &p, RunUse::carry_on, "reproduce");
+  if (held.state() == RunState::complete) return result_of(held.folder(), true);
   std::unique_ptr<Trainer> t;
-  std::optional<RunFolder> run;
-  if (same && fs::is_regular_file(dir / "checkpoint.bin", ec)) {
-    // The same configuration wrote it, so a failure is a damaged file: refused and kept (it may
-    // be the only copy of hours of training), never deleted here.
-    run = RunFolder::open(dir, "reproduce");
-    try {
-      t = run->resume();
-    } catch (const FileError& e) {
-      throw FileError(std::string(e.what()) + "; remove " + dir.string() + " to train this run afresh");
-    }
-  }
-  if (!t) {
-    fs::remove_all(dir, ec);
-    run = RunFolder::create(dir, p, "reproduce");
-    t = std::make_unique<Trainer>(p);
+  try {
+    t = held.trainer();
+  } catch (const FileError& e) {
+    throw FileError(std::string(e.what()) + "; remove " + dir.string() + " to train this run afresh");
   }
   try {
-    run->train(*t);
+    held.folder().train(*t);
   } catch (const TableMemoryError& e) {
     // Deterministic: the same run would outgrow the limit again, so nothing is kept.
-    fs::remove_all(dir, ec);
+    if (held.state() != RunState::resumable) held.discard();
     RunResult skipped;
     skipped.params = p;
     skipped.skipped = e.what();
     return skipped;
   }
-  return result_of(*run, false);
+  return result_of(held.folder(), false);
 }
 
 }  // namespace
