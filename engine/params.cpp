@@ -8,12 +8,13 @@ namespace crawlerlab {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 using F = Field<CrawlerParams>;
-// Upper bounds keep trajectories and kymographs of a sane size; the paper goes to 30 suckers.
+// Upper bounds keep trajectories and kymographs of a sane size and any command's idle steps
+// to seconds; the paper goes to 30 suckers.
 const std::array<F, 11> kCrawlerFields = {{
     {"suckers", [](CrawlerParams& p) -> FieldRef { return &p.suckers; }, "Number of suckers Ns", 2, 4096,
      "must be an integer in 2..4096"},
     {"wavelength", [](CrawlerParams& p) -> FieldRef { return &p.wavelength; },
-     "CPG periodicity N in suckers (0 = Ns)", 0, 100000, "must be an integer >= 1 (0 = suckers)"},
+     "CPG periodicity N in suckers (0 = Ns)", 0, 100000, "must be in 0..100000 (0 = suckers)"},
     {"omega", [](CrawlerParams& p) -> FieldRef { return &p.omega; }, "CPG angular frequency", 0, kInf,
      "must be a finite number > 0", "", true, true},
     {"amplitude_fraction", [](CrawlerParams& p) -> FieldRef { return &p.amplitude_fraction; },
@@ -25,7 +26,7 @@ const std::array<F, 11> kCrawlerFields = {{
     {"dt", [](CrawlerParams& p) -> FieldRef { return &p.dt; }, "Time step", 0, kInf, "must be a finite number > 0", "",
      true, true},
     {"equilibration_steps", [](CrawlerParams& p) -> FieldRef { return &p.equilibration_steps; },
-     "Idle steps before any measurement", 0, 2147483647, "must be >= 0", "--equilibration"},
+     "Idle steps before any measurement", 0, 10000000, "must be in 0..10000000", "--equilibration"},
     {"mass", [](CrawlerParams& p) -> FieldRef { return &p.mass; }, "Sucker mass m (0 = overdamped)", 0, kInf,
      "must be a finite number >= 0", "", false, true},
     {"adhesion_eps", [](CrawlerParams& p) -> FieldRef { return &p.adhesion_eps; },

@@ -8,8 +8,10 @@ namespace crawlerlab {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Bounds beyond which step and episode counts would overflow the counters they feed.
-constexpr double kMaxSteps = 1e15, kMaxEpisodes = 1e7;
+// Bounds on step and episode counts: far above the paper's (10^6 steps an episode, a few
+// thousand episodes), low enough that no counter they feed overflows and that a typo is
+// refused rather than trained for years.
+constexpr double kMaxSteps = 1e9, kMaxEpisodes = 1e6;
 using F = Field<TrainParams>;
 #define REF(member) [](TrainParams& p) -> FieldRef { return &p.member; }
 const std::array<F, 26> kTrainFields = {{
@@ -24,36 +26,37 @@ const std::array<F, 26> kTrainFields = {{
     {"alpha_start", REF(schedule.alpha_start), "Learning rate at episode 1", 0, 1, "must be in [0, 1]"},
     {"alpha_end", REF(schedule.alpha_end), "Learning rate from schedule_episodes on", 0, 1, "must be in [0, 1]"},
     {"schedule_episodes", REF(schedule.episodes), "Episodes over which the rates decrease linearly", 1, kMaxEpisodes,
-     "must be in 1..10000000"},
-    {"max_episodes", REF(max_episodes), "Episodes per attempt", 1, kMaxEpisodes, "must be in 1..10000000"},
+     "must be in 1..1000000"},
+    {"max_episodes", REF(max_episodes), "Episodes per attempt", 1, kMaxEpisodes, "must be in 1..1000000"},
     {"max_attempts", REF(max_attempts), "Attempts (retries with longer episodes) before giving up", 1, 1000,
      "must be in 1..1000"},
     {"steps_per_episode", REF(steps_per_episode), "Steps per training episode (0: the architecture's default)", 1,
-     kMaxSteps, "must be >= 1"},
+     kMaxSteps, "must be in 1..1000000000"},
     {"retry_extra_steps", REF(retry_extra_steps), "Steps added to each episode on a retry (0: default)", 0, kMaxSteps,
-     "must be >= 0"},
+     "must be in 0..1000000000"},
     {"retry_keeps_tables", REF(retry_keeps_tables),
      "A retry keeps the learned Q values and restarts the schedule (a variant; the paper draws new tables)", 0, 0, "",
      "--retry-keeps-tables"},
-    {"plateau_start", REF(plateau.start), "First episode of the plateau test", 1, kMaxEpisodes, "must be >= 1"},
-    {"plateau_window", REF(plateau.window), "Episodes per mean of the plateau test", 1, kMaxEpisodes, "must be >= 1"},
+    {"plateau_start", REF(plateau.start), "First episode of the plateau test", 1, kMaxEpisodes, "must be in 1..1000000"},
+    {"plateau_window", REF(plateau.window), "Episodes per mean of the plateau test", 1, kMaxEpisodes, "must be in 1..1000000"},
     {"plateau_threshold", REF(plateau.threshold), "Plateau when the rounded distance is <= this (0: default)", 0,
      kInf, "must be > 0", "", true, true},
     {"plateau_decimals", REF(plateau.decimals),
      "Decimals the plateau distance is rounded to (< 0: the threshold's, 2 for 0.01, 3 for 0.005)", 0, 15,
      "must be in 0..15"},
     {"exploration_episodes", REF(exploration_episodes), "Episodes of the policy-exploration phase", 0, kMaxEpisodes,
-     "must be >= 0"},
+     "must be in 0..1000000"},
     {"exploration_steps", REF(exploration_steps), "Steps per exploration episode (0: default)", 1, kMaxSteps,
-     "must be >= 1"},
+     "must be in 1..1000000000"},
     {"exploration_alpha", REF(exploration_alpha), "Learning rate while exploring (< 0: default)", 0, 1,
      "must be in [0, 1]"},
     {"exploration_epsilon", REF(exploration_epsilon), "Exploration rate while exploring (< 0: default)", 0, 1,
      "must be in [0, 1]"},
-    {"eval_steps", REF(eval_steps), "Greedy steps of each policy's evaluation", 1, kMaxSteps, "must be >= 1"},
-    {"best_count", REF(best_count), "Policies in the best-half statistics", 1, 2147483647, "must be >= 1"},
+    {"eval_steps", REF(eval_steps), "Greedy steps of each policy's evaluation", 1, kMaxSteps, "must be in 1..1000000000"},
+    {"best_count", REF(best_count), "Policies in the best-half statistics (at most exploration_episodes + 1: the policies a run stores)", 1,
+     kMaxEpisodes + 1, "must be in 1..1000001"},
     {"max_table_gb", REF(max_table_gb), "Largest memory the Q tables may hold, in GB (checked as keyed tables write visited rows)", 0, kInf, "must be > 0", "", true},
-    {"checkpoint_seconds", REF(checkpoint_seconds), "Seconds between checkpoints", 0, kInf, "must be >= 0", "", false,
+    {"checkpoint_seconds", REF(checkpoint_seconds), "Seconds between checkpoints", 0, kInf, "must be a finite number >= 0", "", false,
      true},
 }};
 #undef REF

@@ -64,12 +64,7 @@ void insert_u64(toml::table& t, std::string_view key, std::uint64_t v) {
 }
 
 toml::table parse_toml_file(const std::filesystem::path& path, const std::string& option) {
-  std::string text;
-  try {
-    text = read_file(path);
-  } catch (const FileError& e) {
-    throw InputError(option + ": " + e.what());
-  }
+  const std::string text = read_input_file(path, option);
   return parse_toml_text(text, path.string(), option);
 }
 

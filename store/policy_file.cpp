@@ -90,6 +90,14 @@ json policy_json(const GreedyPolicy& p, std::optional<double> velocity, const Cr
 // Field paths follow the file name after a colon ("f.json: tables[0]"), never glued to it.
 PolicyFile parse_policy_json(const json& j, const std::string& where) {
   if (!j.is_object()) throw InputError(where + ": expected a JSON object");
+  // A field this format does not have is a mistake (a typo, another program's file), not noise.
+  for (const auto& [key, value] : j.items()) {
+    static const std::set<std::string> kKnown = {"format", "version", "arch",     "suckers",
+                                                 "centers", "velocity", "tables", "crawler"};
+    if (!kKnown.count(key))
+      throw InputError(where + ": " + key + ": unknown field (expected format, version, arch, suckers, centers, velocity, "
+                                            "tables, crawler)");
+  }
   auto field = [&](const char* name) -> const json& {
     if (!j.contains(name)) throw InputError(where + ": missing field '" + name + "'");
     return j.at(name);
@@ -115,6 +123,8 @@ PolicyFile parse_policy_json(const json& j, const std::string& where) {
   if (has_centers(*kind)) {
     p.spec.centers = int_field("centers");
   } else {
+    if (j.contains("centers"))
+      throw InputError(where + ": centers: not for " + std::string(arch_name(*kind)) + " (no control centres)");
     p.spec.centers = 0;
   }
   if (auto err = validate(p.spec); !err.empty()) throw InputError(where + ": " + err.field + ": " + err.message);
@@ -159,12 +169,7 @@ PolicyFile parse_policy_json(const json& j, const std::string& where) {
 }
 
 PolicyFile load_policy_file(const fs::path& path, const std::string& option) {
-  std::string text;
-  try {
-    text = read_file(path);
-  } catch (const FileError& e) {
-    throw InputError(option + ": " + e.what());
-  }
+  const std::string text = read_input_file(path, option);
   json j;
   try {
     j = json::parse(text);

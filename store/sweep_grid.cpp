@@ -178,8 +178,12 @@ SweepGrid parse_sweep_grid(std::string_view text, const std::string& name) {
     } else if (const toml::array* a = node.as_array()) {
       if (a->empty()) throw InputError(where + ": an empty list (the grid would have no runs)");
       std::vector<const toml::node*> values;
+      std::set<std::string> texts;
       for (const auto& v : *a) {
         if (!is_scalar(v)) throw InputError(where + ": expected a list of values");
+        // The same value twice would be one point trained once: a typo, never meant.
+        if (!texts.insert(point_text({k, where, &v})).second)
+          throw InputError(where + ": " + point_text({k, where, &v}) + " is given twice");
         values.push_back(&v);
       }
       axes.emplace_back(k, std::move(values));
@@ -193,6 +197,27 @@ SweepGrid parse_sweep_grid(std::string_view text, const std::string& name) {
     for (const auto& g : point)
       for (const auto& [axis, values] : axes)
         if (axis == g.field) throw InputError(g.where + ": also a list in [sweep] (give it in one place)");
+  // A [sweep] value would override the shared table's without a word: one place per field.
+  auto shared_at = [&](const std::string& field) {
+    const std::string at = (is_crawler_field(field) ? "crawler." : "training.") + field;
+    return shared.count(at) ? at : std::string();
+  };
+  for (const auto& [axis, values] : axes)
+    if (const std::string at = shared_at(axis); !at.empty())
+      throw InputError("sweep." + axis + ": also given as " + at + " (give it in one place)");
+  for (const auto& g : scalars)
+    if (const std::string at = shared_at(g.field); !at.empty())
+      throw InputError(g.where + ": also given as " + at + " (give it in one place)");
+  // Two equal entries of runs = [...] would be one point trained once.
+  std::set<std::string> entries;
+  for (size_t i = 0; i < explicit_points.size(); ++i) {
+    std::map<std::string, std::string> fields;
+    for (const auto& g : explicit_points[i]) fields[g.field] = point_text(g);
+    std::string text;
+    for (const auto& [f, v] : fields) text += (text.empty() ? "" : ", ") + f + " = " + v;
+    if (!entries.insert(text).second)
+      throw InputError("sweep.runs[" + std::to_string(i) + "]: {" + text + "} is given twice");
+  }
 
   // The grid's size, before anything is expanded.
   std::size_t total = have_runs ? explicit_points.size() : 1;
@@ -259,6 +284,13 @@ SweepGrid parse_sweep_grid(std::string_view text, const std::string& name) {
         if (!table_too_big) throw InputError(where(err.field) + ": " + err.message + at);
         error = err.message;  // a run that fails, recorded in the summary; the others go on
       }
+      // The statistics take the best of exploration_episodes + 1 policies: a larger count given
+      // on purpose would silently shrink to that.
+      if ((where_of.count("best_count") || shared.count("training.best_count")) &&
+          resolved.best_count > resolved.exploration_episodes + 1)
+        throw InputError(where("best_count") + ": " + std::to_string(resolved.best_count) + " is more than the " +
+                         std::to_string(resolved.exploration_episodes + 1) +
+                         " policies a run stores (exploration_episodes + 1)" + at);
       std::string key;
       for (const auto& f : keyed) key += f + "=" + sweep_value_text(p, f) + "\n";
       if (seen.insert(key).second) {
@@ -301,12 +333,7 @@ SweepGrid parse_sweep_grid(std::string_view text, const std::string& name) {
 }
 
 SweepGrid read_sweep_grid(const std::filesystem::path& path, const std::string& option) {
-  std::string text;
-  try {
-    text = read_file(path);
-  } catch (const FileError& e) {
-    throw InputError(option + ": " + e.what());
-  }
+  const std::string text = read_input_file(path, option);
   return parse_sweep_grid(text, path.string());
 }
 

@@ -13,6 +13,9 @@
 namespace crawlerlab::cli {
 
 namespace {
+// A minute per benchmark measures anything to a fraction of a percent; the suite has dozens.
+constexpr double kMaxMinTime = 60;
+
 struct BenchOptions {
   bool json = false;
   std::string filter = ".";
@@ -20,7 +23,8 @@ struct BenchOptions {
 };
 
 int run_bench(const BenchOptions& o) {
-  if (!(o.min_time > 0)) throw UsageError("--min-time: must be a number > 0");
+  if (!(o.min_time > 0 && o.min_time <= kMaxMinTime))
+    throw UsageError("--min-time: must be a number in (0, " + std::to_string(static_cast<int>(kMaxMinTime)) + "] seconds");
   std::vector<std::string> args = {"crawlerlab-bench", "--benchmark_filter=" + o.filter,
                                    "--benchmark_min_time=" + std::to_string(o.min_time),
                                    std::string("--benchmark_format=") + (o.json ? "json" : "console")};
@@ -40,7 +44,7 @@ void add_bench_command(CLI::App& app, Action& action) {
   auto* sub = app.add_subcommand("bench", "Measure engine, learning and rendering speed (Google Benchmark)");
   sub->add_flag("--json", o->json, "Print the figures as one JSON object (Google Benchmark's JSON format)");
   sub->add_option("--filter", o->filter, "Regular expression selecting benchmarks")->capture_default_str();
-  sub->add_option("--min-time", o->min_time, "Minimum seconds per benchmark")->capture_default_str();
+  sub->add_option("--min-time", o->min_time, "Minimum seconds per benchmark (0, " + std::to_string(static_cast<int>(kMaxMinTime)) + "]")->capture_default_str();
   sub->callback([o, &action] { action = [o] { return run_bench(*o); }; });
 }
 

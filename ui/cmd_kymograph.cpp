@@ -25,16 +25,29 @@ struct KymographOptions {
   std::string out;
 };
 
+// Bounds of the options: steps played, and a cell's side in pixels (the figure's size is
+// checked against the renderer's as well).
+constexpr long long kMaxSteps = 10000000;
+constexpr int kMaxCellSide = 1000;
+
 int run_kymograph(const KymographOptions& o) {
   require_valid(validate(o.crawler.params));
-  if (o.steps < 1 || o.steps > 10000000) throw UsageError("--steps: must be 1..10000000");
-  if (o.figure.cell_width < 1) throw UsageError("--cell-width: must be positive");
-  if (o.figure.cell_height < 1) throw UsageError("--cell-height: must be positive");
-  if (o.figure.stride < 1) throw UsageError("--stride: must be positive");
+  if (o.steps < 1 || o.steps > kMaxSteps) throw UsageError("--steps: must be 1.." + std::to_string(kMaxSteps));
+  if (o.figure.cell_width < 1 || o.figure.cell_width > kMaxCellSide)
+    throw UsageError("--cell-width: must be 1.." + std::to_string(kMaxCellSide));
+  if (o.figure.cell_height < 1 || o.figure.cell_height > kMaxCellSide)
+    throw UsageError("--cell-height: must be 1.." + std::to_string(kMaxCellSide));
+  if (o.figure.stride < 1 || o.figure.stride > o.steps)
+    throw UsageError("--stride: must be 1..--steps (" + std::to_string(o.steps) + ")");
   if (o.steps / o.figure.stride * o.figure.cell_width > 15000)
     throw UsageError("--steps: " + std::to_string(o.steps) + " steps make an image over 15000 pixels wide; raise --stride");
-  Playback play(o.crawler, "--");  // resolves and checks the policy and failures first
+  require_distinct(o.crawler.failures.persistent, "--fail-sucker");
+  // Every output place is checked before the crawler is played (its equilibration is work).
   prepare_output_file(o.out, "--out", ".png");
+  const std::filesystem::path png = o.out;
+  for (const char* what : {".spring_bits.npy", ".adhesion.npy"})
+    check_output_file(png.parent_path() / (png.stem().string() + what), "--out");
+  Playback play(o.crawler, "--");  // resolves and checks the policy and failures first
   for (long long s = 0; s < o.steps; ++s) play.step();
 
   const Recorder& r = play.recorder();
@@ -62,9 +75,11 @@ int run_kymograph(const KymographOptions& o) {
   const std::filesystem::path out = o.out;
   const auto stem = out.parent_path() / out.stem();
   const std::size_t n = r.size();
+  NewFiles made;  // the matrices go again when the PNG cannot be written (a full disk)
   write_npy<std::uint8_t>(stem.string() + ".spring_bits.npy", r.spring_bits(), {n, static_cast<std::size_t>(r.springs())});
   write_npy<std::uint8_t>(stem.string() + ".adhesion.npy", r.adhesion(), {n, static_cast<std::size_t>(r.suckers())});
   render::write_png(out, target.read_top_down());
+  made.keep();
   std::printf("wrote %s (%dx%d) and %s.{spring_bits,adhesion}.npy (%zu steps)\n", o.out.c_str(), layout.width,
               layout.height, stem.c_str(), n);
   return kExitOk;
@@ -77,15 +92,19 @@ void add_kymograph_command(CLI::App& app, Action& action) {
   auto* sub = app.add_subcommand("kymograph", "Draw spring bits (spring x time) and adhesion (sucker x time) as a PNG, "
                                               "with the matrices as NPY beside it");
   add_playback_options(sub, o->crawler);
-  sub->add_option("--steps", o->steps, "Steps drawn (after equilibration)")->capture_default_str();
+  sub->add_option("--steps", o->steps, "Steps drawn (after equilibration) [1.." + std::to_string(kMaxSteps) + "]")
+      ->capture_default_str();
   sub->add_option("--channel", o->channel, "springs, adhesion or both")
       ->check(CLI::IsMember({"springs", "adhesion", "both"}))
       ->capture_default_str();
-  sub->add_option("--cell-width", o->figure.cell_width, "Pixels per column")->capture_default_str();
-  sub->add_option("--cell-height", o->figure.cell_height, "Pixels per spring or sucker")->capture_default_str();
-  sub->add_option("--stride", o->figure.stride, "Steps per column")->capture_default_str();
+  const std::string cell = " [1.." + std::to_string(kMaxCellSide) + "]";
+  sub->add_option("--cell-width", o->figure.cell_width, "Pixels per column" + cell)->capture_default_str();
+  sub->add_option("--cell-height", o->figure.cell_height, "Pixels per spring or sucker" + cell)->capture_default_str();
+  sub->add_option("--stride", o->figure.stride, "Steps per column [1..--steps]")->capture_default_str();
   sub->add_option("--title", o->figure.title, "Title (default: policy and Ns)");
-  sub->add_option("--out,-o", o->out, "Output PNG; NAME.spring_bits.npy and NAME.adhesion.npy go beside it")->required();
+  sub->add_option("--out,-o", o->out, "Output PNG; NAME.spring_bits.npy and NAME.adhesion.npy go beside it")
+      ->required()
+      ->check(non_empty_path());
   sub->callback([o, &action] { action = [o] { return run_kymograph(*o); }; });
 }
 

@@ -51,6 +51,7 @@ int run_simulate(const SimulateOptions& o) {
                      " GB); record fewer steps, or leave out --out");
   FailureSpec failures;
   if (o.fail_given && o.fail < 0) throw UsageError("--fail: must be >= 0 (got " + std::to_string(o.fail) + ")");
+  require_distinct(o.fail_sucker, "--fail-sucker");
   if (o.fail_given) failures.random_count = o.fail;
   failures.persistent = o.fail_sucker;
   if (auto err = validate(failures, p.suckers); !err.empty())
@@ -84,6 +85,7 @@ int run_simulate(const SimulateOptions& o) {
       {"failing_suckers", failures.persistent},
   };
   if (!o.out.empty()) {
+    NewFiles made;  // a write that fails (a full disk) removes the files written before it
     const std::filesystem::path dir = o.out;
     toml::table cfg{{"command", "simulate"},
                     {"policy", o.policy},
@@ -97,6 +99,7 @@ int run_simulate(const SimulateOptions& o) {
     write_file_atomic(dir / "config.toml", toml_text(cfg));
     write_recording(dir, recorder);
     write_json(dir / "summary.json", j);
+    made.keep();
   }
   if (o.json) {
     print_json(j);
@@ -116,13 +119,19 @@ void add_simulate_command(CLI::App& app, Action& action) {
   sub->add_option("--policy,-p", o->policy,
                   "Fixed policy (reference-hive, reference-hive-hat, pulse, semi-random, random, idle) or a policy file")
       ->capture_default_str();
-  sub->add_option("--steps", o->steps, "Measured steps after equilibration")->capture_default_str();
-  sub->add_option("--seed", o->seed, "Random seed (random policies, failures)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  sub->add_option("--steps", o->steps, "Measured steps after equilibration [1.." + std::to_string(kMaxSteps) + "]")
+      ->capture_default_str();
+  sub->add_option("--seed", o->seed, "Random seed (random policies, failures) [0..2^64-1]")
+      ->check(seed_text())
+      ->capture_default_str();
   // Every [crawler] field is an option (--suckers, --wavelength, --periodic, --mass, ...).
   add_field_options(sub, crawler_fields(), o->crawler);
-  auto* fail = sub->add_option("--fail", o->fail, "Number of random failing suckers, redrawn every step");
-  sub->add_option("--fail-sucker", o->fail_sucker, "Index of a persistently failing sucker (repeatable)")->excludes(fail);
-  sub->add_option("--out,-o", o->out, "Folder for config.toml, summary.json, trajectory.csv and NPY matrices");
+  auto* fail = sub->add_option("--fail", o->fail, "Number of random failing suckers, redrawn every step [0..--suckers]");
+  sub->add_option("--fail-sucker", o->fail_sucker,
+                  "Index of a persistently failing sucker (repeatable, each once) [0..--suckers - 1]")
+      ->excludes(fail);
+  sub->add_option("--out,-o", o->out, "Folder for config.toml, summary.json, trajectory.csv and NPY matrices")
+      ->check(non_empty_path());
   sub->add_flag("--json", o->json, "Print one JSON object on stdout");
   sub->callback([o, sub, &action] {
     o->fail_given = sub->count("--fail") > 0;

@@ -26,8 +26,10 @@ struct StripOptions {
 int run_strip(const StripOptions& o) {
   require_valid(validate(o.crawler.params));
   validate_strip_spec(o.spec, o.crawler.params.dt, "--");
-  Playback play(o.crawler, "--");  // resolves and checks the policy and failures first
+  require_distinct(o.crawler.failures.persistent, "--fail-sucker");
+  // The output place is checked before the crawler is played (its equilibration is work).
   prepare_output_file(o.out, "--out", ".png");
+  Playback play(o.crawler, "--");  // resolves and checks the policy and failures first
   RenderSession session;
   const render::Image img = render_strip_of(play, o.spec, session.draw);
   render::write_png(o.out, img);
@@ -41,13 +43,15 @@ void add_strip_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<StripOptions>();
   auto* sub = app.add_subcommand("strip", "Stack K frames of a crawler with their times in one PNG (a filmstrip)");
   add_playback_options(sub, o->crawler);
-  sub->add_option("--frames,-k", o->spec.frames, "Number of frames K")->capture_default_str();
-  sub->add_option("--interval", o->spec.interval, "Time between frames (time units; first frame after equilibration)")
+  sub->add_option("--frames,-k", o->spec.frames, "Number of frames K [1..100]")->capture_default_str();
+  sub->add_option("--interval", o->spec.interval,
+                  "Time between frames (time units; first frame after equilibration; one step .. 10^7 steps)")
       ->capture_default_str();
-  sub->add_option("--width", o->spec.strip.width, "Image width in pixels")->capture_default_str();
-  sub->add_option("--panel-height", o->spec.strip.panel_height, "Height of one frame in pixels")->capture_default_str();
+  sub->add_option("--width", o->spec.strip.width, "Image width in pixels [200..8192]")->capture_default_str();
+  sub->add_option("--panel-height", o->spec.strip.panel_height, "Height of one frame in pixels [40..2000]")
+      ->capture_default_str();
   sub->add_option("--title", o->spec.strip.title, "Title line (default: policy, Ns and spacing)");
-  sub->add_option("--out,-o", o->out, "Output PNG")->required();
+  sub->add_option("--out,-o", o->out, "Output PNG")->required()->check(non_empty_path());
   sub->callback([o, &action] { action = [o] { return run_strip(*o); }; });
 }
 

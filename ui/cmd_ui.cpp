@@ -12,10 +12,17 @@
 #include "ui/field_options.h"
 #include "ui/lab/lab_app.h"
 #include "ui/lab/lab_state.h"
+#include "ui/playback.h"
+#include "ui/video_spec.h"
 
 namespace crawlerlab::cli {
 
 namespace {
+
+// Bounds of the options that count: frames of a run (an hour at 30 fps is 10^5), control
+// centres (the crawler's largest), and steps per training episode (train's).
+constexpr int kMaxFrames = 1000000, kMaxCenters = 4096;
+constexpr long long kMaxStepsPerEpisode = 1000000000;
 
 struct UiOptions {
   lab::LabRunOptions run;
@@ -74,19 +81,25 @@ lab::LabSettings settings_of(const UiOptions& o) {
 }
 
 int run_ui(UiOptions o) {
-  if (std::sscanf(o.size.c_str(), "%dx%d", &o.run.width, &o.run.height) != 2 || o.run.width < 640 ||
-      o.run.height < 480 || o.run.width > 8192 || o.run.height > 8192)
+  parse_size(o.size, "--size", o.run.width, o.run.height);
+  if (o.run.width < 640 || o.run.height < 480)
     throw UsageError("--size: expected WxH of at least 640x480, got '" + o.size + "'");
   // Refused, never clamped: a value the lab cannot honour is a mistake the user should hear of.
-  if (o.frames_given && o.run.frames < 1) throw UsageError("--frames: must be >= 1");
+  if (o.frames_given && (o.run.frames < 1 || o.run.frames > kMaxFrames))
+    throw UsageError("--frames: must be in 1.." + std::to_string(kMaxFrames));
   if (!o.frames_given && (o.run.headless || !o.run.screenshot.empty())) o.run.frames = 60;
   if (o.steps_per_frame < 1 || o.steps_per_frame > lab::LabState::kMaxStepsPerFrame)
     throw UsageError("--steps-per-frame: must be in 1.." + std::to_string(lab::LabState::kMaxStepsPerFrame));
   if (o.fail < 0 || o.fail > o.suckers)
     throw UsageError("--fail: must be in 0.." + std::to_string(o.suckers) + " (the number of suckers)");
   if (!(o.episode_rate >= 0) || !std::isfinite(o.episode_rate)) throw UsageError("--episode-rate: must be >= 0 (0: no limit)");
-  if (o.steps_per_episode < 0) throw UsageError("--steps-per-episode: must be >= 0 (0: the paper's)");
-  if (o.centers < 1) throw UsageError("--centers: must be >= 1");
+  if (o.steps_per_episode < 0 || o.steps_per_episode > kMaxStepsPerEpisode)
+    throw UsageError("--steps-per-episode: must be in 0.." + std::to_string(kMaxStepsPerEpisode) + " (0: the paper's)");
+  if (o.centers < 1 || o.centers > kMaxCenters) throw UsageError("--centers: must be in 1.." + std::to_string(kMaxCenters));
+  require_distinct(o.fail_sucker, "--fail-sucker");
+  // Output places before any frame is drawn: a screenshot is written only after rendering.
+  if (!o.run.screenshot.empty()) prepare_output_file(o.run.screenshot, "--screenshot", ".png");
+  if (o.run.export_at_end || o.run.record) check_output_dir(o.out);
   if (!o.run.headless) {
     if (auto why = render::WindowContext::display_problem(); !why.empty())
       throw UsageError("ui: " + why + "; the lab needs a display (or use --headless for screenshots)");
@@ -117,28 +130,36 @@ int run_ui(UiOptions o) {
 void add_ui_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<UiOptions>();
   auto* cmd = app.add_subcommand("ui", "The interactive lab: crawler view, kymograph, live training (needs a display, or --headless).");
-  cmd->add_option("--frames", o->run.frames, "Quit after this many frames (default: when the window closes)");
-  cmd->add_option("--screenshot", o->run.screenshot, "Write the last frame as a PNG");
+  cmd->add_option("--frames", o->run.frames,
+                  "Quit after this many frames (default: when the window closes) [1.." + std::to_string(kMaxFrames) + "]");
+  cmd->add_option("--screenshot", o->run.screenshot, "Write the last frame as a PNG (a .png file)")->check(non_empty_path());
   cmd->add_flag("--headless", o->run.headless, "Draw into an offscreen OSMesa frame instead of a window");
-  cmd->add_option("--size", o->size, "Window size WxH")->capture_default_str();
-  cmd->add_option("--suckers", o->suckers, "Ns")->capture_default_str();
-  cmd->add_option("--wavelength", o->wavelength, "N, in suckers (0: N = Ns)");
+  cmd->add_option("--size", o->size, "Window size WxH (640x480 .. 8192x8192)")->capture_default_str();
+  cmd->add_option("--suckers", o->suckers, "Ns [2..4096]")->capture_default_str();
+  cmd->add_option("--wavelength", o->wavelength, "N, in suckers (0: N = Ns) [0..100000]");
   cmd->add_option("--mass", o->mass, "Damped dynamics with this mass");
   cmd->add_option("--adhesion", o->adhesion, "Finite adhesion eps > 0 (default inf: infinite adhesion)");
   cmd->add_flag("--periodic", o->periodic, "The periodic ring crawler");
   cmd->add_option("--policy", o->policy, "Fixed policy name or policy file / run folder")->capture_default_str();
   cmd->add_option("--train", o->train, "Train this architecture live: distributed|hive|cc|cc-hive|central");
-  cmd->add_option("--centers", o->centers, "Control centres K for cc and cc-hive")->capture_default_str();
-  cmd->add_option("--steps-per-episode", o->steps_per_episode, "Training steps per episode (0: the paper's)");
+  cmd->add_option("--centers", o->centers, "Control centres K for cc and cc-hive [1.." + std::to_string(kMaxCenters) + "]")
+      ->capture_default_str();
+  cmd->add_option("--steps-per-episode", o->steps_per_episode,
+                  "Training steps per episode (0: the paper's) [0.." + std::to_string(kMaxStepsPerEpisode) + "]");
   cmd->add_option("--episode-rate", o->episode_rate, "At most this many training episodes per second (0: no limit)");
-  cmd->add_option("--seed", o->seed, "Seed of training and of random actions")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Seed of training and of random actions [0..2^64-1]")
+      ->check(seed_text())
+      ->capture_default_str();
   cmd->add_flag("--play", o->play, "Start playing at once");
-  cmd->add_option("--steps-per-frame", o->steps_per_frame, "Steps per frame while playing")->capture_default_str();
-  cmd->add_option("--fail", o->fail, "Random failing suckers, redrawn every step");
-  cmd->add_option("--fail-sucker", o->fail_sucker, "Mark this sucker failing (repeatable)");
+  cmd->add_option("--steps-per-frame", o->steps_per_frame,
+                  "Steps per frame while playing [1.." + std::to_string(lab::LabState::kMaxStepsPerFrame) + "]")
+      ->capture_default_str();
+  auto* fail = cmd->add_option("--fail", o->fail, "Random failing suckers, redrawn every step [0..--suckers]");
+  cmd->add_option("--fail-sucker", o->fail_sucker, "Mark this sucker failing (repeatable, each once) [0..--suckers - 1]")
+      ->excludes(fail);
   cmd->add_flag("--record", o->run.record, "Record every frame as an MP4 into --out");
   cmd->add_flag("--export", o->run.export_at_end, "On the last frame, export the view, the kymograph and a learned policy into --out");
-  cmd->add_option("--out", o->out, "Folder for exports (PNG, MP4, policies)")->capture_default_str();
+  cmd->add_option("--out", o->out, "Folder for exports (PNG, MP4, policies)")->capture_default_str()->check(non_empty_path());
   cmd->callback([o, cmd, &action] {
     o->frames_given = cmd->count("--frames") > 0;
     action = [o] { return run_ui(*o); };

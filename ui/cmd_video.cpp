@@ -57,18 +57,23 @@ VideoSpec resolve(const VideoOptions& o) {
     if (given(o, "--title")) s.title = o.title;
   }
   if (o.spec_file.empty() || given(o, "--size")) parse_size(o.size, "--size", s.width, s.height);
-  validate_video_spec(s, o.spec_file.empty() ? "--" : o.spec_file + ": ");
+  if (o.spec_file.empty()) require_distinct(o.crawler.failures.persistent, "--fail-sucker");
+  const std::string prefix = o.spec_file.empty() ? "--" : o.spec_file + ": ";
+  validate_video_spec(s, prefix);
+  check_video_bounds(s, prefix,
+                     o.spec_file.empty() || given(o, "--steps-per-frame") ? "--steps-per-frame" : prefix + "steps_per_frame");
   return s;
 }
 
 int run_video(const VideoOptions& o) {
   const VideoSpec s = resolve(o);
-  // Every crawler's policy and failures are resolved and checked before the output folder exists.
+  // The output place is checked before any crawler is played (their equilibration is work);
+  // every crawler's policy and failures before the output folder exists.
+  prepare_output_file(s.out, "--out", ".mp4");
   std::vector<std::unique_ptr<Playback>> plays;
   for (std::size_t i = 0; i < s.crawlers.size(); ++i)
     plays.push_back(std::make_unique<Playback>(
         s.crawlers[i], o.spec_file.empty() ? "--" : o.spec_file + ": crawler[" + std::to_string(i) + "]."));
-  prepare_output_file(s.out, "--out", ".mp4");
 
   std::optional<RenderSession> session;
   auto renderer = [&](const std::function<void()>& context_started) -> render::Draw2D& {
@@ -104,13 +109,15 @@ void add_video_command(CLI::App& app, Action& action) {
   o->sub = sub;
   sub->add_option("spec", o->spec_file, "Video spec (TOML; see videos/)")->check(CLI::ExistingFile);
   add_playback_options(sub, o->crawler);
-  sub->add_option("--seconds", o->video.seconds, "Length of the video in seconds")->capture_default_str();
-  sub->add_option("--fps", o->video.fps, "Frames per second")->capture_default_str();
-  sub->add_option("--size", o->size, "Frame size WIDTHxHEIGHT (even numbers)")->capture_default_str();
-  sub->add_option("--steps-per-frame", o->video.steps_per_frame, "Simulation steps between frames")->capture_default_str();
+  sub->add_option("--seconds", o->video.seconds, "Length of the video in seconds (0, 3600]")->capture_default_str();
+  sub->add_option("--fps", o->video.fps, "Frames per second [1..240]")->capture_default_str();
+  sub->add_option("--size", o->size, "Frame size WIDTHxHEIGHT (even numbers, 16..8192 each)")->capture_default_str();
+  sub->add_option("--steps-per-frame", o->video.steps_per_frame,
+                  "Simulation steps between frames [1.." + std::to_string(kMaxStepsPerFrame) + "]")
+      ->capture_default_str();
   sub->add_option("--crf", o->video.crf, "x264 quality: 0 (lossless) .. 51 (worst)")->capture_default_str();
   sub->add_option("--title", o->title, "Title line above the crawlers");
-  sub->add_option("--out,-o", o->video.out, "Output MP4 file (required without a spec)");
+  sub->add_option("--out,-o", o->video.out, "Output MP4 file (required without a spec)")->check(non_empty_path());
   sub->callback([o, &action] { action = [o] { return run_video(*o); }; });
 }
 

@@ -4,10 +4,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <charconv>
+#include <cstdint>
+#include <limits>
 #include <map>
 #include <set>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "engine/fields.h"
 #include "store/config_toml.h"
@@ -21,6 +26,21 @@ inline std::string field_type_name(const FieldRef& r) {
   if (std::holds_alternative<double*>(r)) return "NUMBER";
   if (std::holds_alternative<std::uint64_t*>(r)) return "UINT";
   return "INT";
+}
+
+// An integer bound as text: the largest std::uint64_t is not a double's round number.
+inline std::string bound_text(double v, bool unsigned_field) {
+  if (unsigned_field && v >= 18446744073709551615.0) return std::to_string(std::numeric_limits<std::uint64_t>::max());
+  return std::to_string(static_cast<long long>(v));
+}
+
+// A field's help with its range, for the integer fields (whose ranges are plain), from the
+// field's own bounds so that help and check cannot disagree.
+template <class S>
+std::string field_help(const Field<S>& f, const FieldRef& r) {
+  const bool is_unsigned = std::holds_alternative<std::uint64_t*>(r);
+  if (!is_unsigned && !std::holds_alternative<int*>(r) && !std::holds_alternative<long long*>(r)) return std::string(f.help);
+  return std::string(f.help) + " [" + bound_text(f.min, is_unsigned) + ".." + bound_text(f.max, is_unsigned) + "]";
 }
 
 // Option texts given on the command line, by field name.
@@ -40,7 +60,7 @@ void add_field_options(CLI::App* sub, std::span<const Field<S>> fields, GivenFie
       sub->add_flag_callback(opt, [&given, name] { given[name] = "true"; }, std::string(f.help));
     } else {
       sub->add_option_function<std::string>(opt, [&given, name](const std::string& v) { given[name] = v; },
-                                            std::string(f.help))
+                                            field_help(f, f.ref(probe)))
           ->type_name(field_type_name(f.ref(probe)));
     }
   }
@@ -55,7 +75,7 @@ void add_field_options_into(CLI::App* sub, std::span<const Field<S>> fields, S& 
     const Field<S>* field = &f;
     sub->add_option_function<std::string>(
            field_option(f), [&s, field](const std::string& v) { set_field_from_text(s, *field, v, field_option(*field)); },
-           std::string(f.help))
+           field_help(f, f.ref(s)))
         ->type_name(field_type_name(f.ref(s)));
   }
 }
@@ -70,6 +90,35 @@ void apply_given(const GivenFields& given, std::span<const Field<S>> fields, S& 
 // Throws UsageError naming the option that sets the offending field, when there is one.
 inline void require_valid(const FieldError& err) {
   if (!err.empty()) throw UsageError(option_for(err) + ": " + err.message);
+}
+
+// Checks option texts of a seed: a decimal integer of 0..2^64-1, never clamped into it.
+inline CLI::Validator seed_text() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t v = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (text.empty() || ec != std::errc() || end != text.data() + text.size())
+          return "must be an integer in 0.." + std::to_string(std::numeric_limits<std::uint64_t>::max()) + ", got '" +
+                 text + "'";
+        return {};
+      },
+      "");
+}
+
+// Checks option texts of a path to write: an empty one would mean the current folder, or no
+// output at all, which no one types on purpose.
+inline CLI::Validator non_empty_path() {
+  return CLI::Validator([](std::string& text) -> std::string { return text.empty() ? "must not be empty" : ""; }, "");
+}
+
+// Throws UsageError naming `option` when a value appears twice in `values` (a repeated sucker
+// index is a typo, never two failures).
+inline void require_distinct(const std::vector<int>& values, const std::string& option) {
+  std::vector<int> sorted = values;
+  std::sort(sorted.begin(), sorted.end());
+  if (auto it = std::adjacent_find(sorted.begin(), sorted.end()); it != sorted.end())
+    throw UsageError(option + ": " + std::to_string(*it) + " is given twice");
 }
 
 }  // namespace crawlerlab::cli

@@ -42,17 +42,18 @@ void add_playback_options(CLI::App* sub, PlaybackSpec& s) {
   sub->add_option("--policy,-p", s.policy,
                   "Fixed policy (reference-hive, reference-hive-hat, pulse, semi-random, random, idle) or a policy file")
       ->capture_default_str();
-  sub->add_option("--run", s.run, "Training run folder: play its best policy");
+  auto* policy = sub->get_option("--policy");
+  sub->add_option("--run", s.run, "Training run folder: play its best policy (not with --policy)")->excludes(policy);
   add_field_options_into(sub, crawler_fields(), s.params, {"suckers", "wavelength"});
-  sub->add_option("--seed", s.seed, "Random seed (random policies, failures)")->check(CLI::NonNegativeNumber)->capture_default_str();
-  sub->add_option("--fail-sucker", s.failures.persistent, "Index of a persistently failing sucker (repeatable)");
+  sub->add_option("--seed", s.seed, "Random seed (random policies, failures), 0..2^64-1")->check(seed_text())->capture_default_str();
+  sub->add_option("--fail-sucker", s.failures.persistent,
+                  "Index of a persistently failing sucker, 0..suckers-1 (repeatable, each index once)");
 }
 
 void prepare_output_file(const std::filesystem::path& out, const std::string& option, const std::string& extension) {
   if (out.empty()) throw UsageError(option + ": an output file is required");
   if (out.extension() != extension) throw UsageError(option + ": expected a " + extension + " file (got " + out.string() + ")");
-  if (std::filesystem::is_directory(out)) throw UsageError(option + ": " + out.string() + " is a folder");
-  check_output_dir(out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path(), option);
+  check_output_file(out, option);
 }
 
 }  // namespace crawlerlab::cli

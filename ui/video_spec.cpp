@@ -1,6 +1,8 @@
 #include "ui/video_spec.h"
 
-#include <cstdio>
+#include <algorithm>
+#include <charconv>
+#include <set>
 
 #include "ui/cli.h"
 #include "store/config_toml.h"
@@ -23,10 +25,18 @@ PlaybackSpec parse_crawler(const toml::table& t, const std::string& where) {
     else if (k == "fail_sucker") {
       const toml::array* a = node.as_array();
       if (!a) throw UsageError(name + ": expected an array of sucker indices");
-      for (std::size_t i = 0; i < a->size(); ++i) s.failures.persistent.push_back(toml_value<int>(*a->get(i), name));
+      std::set<int> seen;
+      for (std::size_t i = 0; i < a->size(); ++i) {
+        const int sucker = toml_value<int>(*a->get(i), name);
+        if (!seen.insert(sucker).second) throw UsageError(name + ": " + std::to_string(sucker) + " is given twice");
+        s.failures.persistent.push_back(sucker);
+      }
     } else params.insert(key, node);
   }
   if (t.contains("policy") && t.contains("run")) throw UsageError(where + ": give policy or run, not both");
+  // As simulate's --fail and --fail-sucker: random failures or chosen ones, not both.
+  if (t.contains("fail") && t.contains("fail_sucker"))
+    throw UsageError(where + ".fail: not with fail_sucker (random failing suckers or chosen ones)");
   apply_toml(params, s.params, where);
   if (auto err = validate(s.params); !err.empty()) throw UsageError(where + ": " + err.field + ": " + err.message);
   if (auto err = validate(s.failures, s.params.suckers); !err.empty()) throw UsageError(where + ": " + err);
@@ -36,12 +46,32 @@ PlaybackSpec parse_crawler(const toml::table& t, const std::string& where) {
 }  // namespace
 
 void parse_size(const std::string& text, const std::string& option, int& width, int& height) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w <= 0 || h <= 0)
-    throw UsageError(option + ": expected WIDTHxHEIGHT, e.g. 1280x720 (got '" + text + "')");
-  width = w;
-  height = h;
+  // Each side read whole (no wrap at 32 bits) and in 1..kMaxFrameSide.
+  auto side = [&](const char* from, const char* to, int& v) {
+    const auto [end, ec] = std::from_chars(from, to, v);
+    return ec == std::errc() && end == to && v >= 1 && v <= kMaxFrameSide;
+  };
+  const std::size_t x = text.find_first_of("xX");
+  if (x == std::string::npos || !side(text.data(), text.data() + x, width) ||
+      !side(text.data() + x + 1, text.data() + text.size(), height))
+    throw UsageError(option + ": expected WIDTHxHEIGHT of integers in 1.." + std::to_string(kMaxFrameSide) +
+                     ", e.g. 1280x720 (got '" + text + "')");
+}
+
+void check_video_bounds(const VideoSpec& s, const std::string& prefix, const std::string& steps_name) {
+  if (s.steps_per_frame > kMaxStepsPerFrame)
+    throw UsageError(steps_name + ": must be in 1.." + std::to_string(kMaxStepsPerFrame) + " (got " +
+                     std::to_string(s.steps_per_frame) + ")");
+  const int n = static_cast<int>(s.crawlers.size());
+  if (s.columns > n)
+    throw UsageError(prefix + "columns: " + std::to_string(s.columns) + " is more than the " + std::to_string(n) +
+                     " crawler(s) (columns must be in 1..crawlers)");
+  const int rows = (n + s.columns - 1) / s.columns;
+  if (s.width / s.columns < kMinCellSide || s.height / rows < kMinCellSide)
+    throw UsageError(prefix + "columns: " + std::to_string(n) + " crawler(s) in " + std::to_string(s.columns) +
+                     " column(s) leave cells of " + std::to_string(s.width / s.columns) + "x" +
+                     std::to_string(s.height / rows) + " pixels in " + std::to_string(s.width) + "x" +
+                     std::to_string(s.height) + " (at least " + std::to_string(kMinCellSide) + " each way)");
 }
 
 VideoSpec parse_video_spec(const std::filesystem::path& path) {

@@ -37,7 +37,17 @@ VideoSpec parse_video_spec(const std::filesystem::path& path);
 // The spec in a parsed TOML document read from `source` (named in messages); throws as above.
 VideoSpec video_spec_from_toml(const toml::table& t, const std::string& source);
 
-// Parses "WxH"; throws UsageError naming `option` when it is not two positive integers.
+// Bounds of a video: a frame side, the steps between frames (1..this: a frame is a glance,
+// and 3600 s at 240 fps is already 10^9 steps), a crawler's cell side in pixels.
+inline constexpr int kMaxFrameSide = 8192, kMaxStepsPerFrame = 1000, kMinCellSide = 40;
+
+// Parses "WxH"; throws UsageError naming `option` when it is not two integers in 1..kMaxFrameSide.
 void parse_size(const std::string& text, const std::string& option, int& width, int& height);
+
+// Checks what validate_video_spec (video_writer.h) leaves: steps_per_frame's upper bound, and
+// columns against the crawlers and the frame (1..crawlers columns, cells of kMinCellSide
+// pixels at least). Throws UsageError whose message starts with `prefix`, or for the steps
+// with `steps_name` (the option or the spec's field that set them).
+void check_video_bounds(const VideoSpec& s, const std::string& prefix, const std::string& steps_name);
 
 }  // namespace crawlerlab::cli
