@@ -7,7 +7,9 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <sys/stat.h>
 #include <unistd.h>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -22,10 +24,11 @@ void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << std::endl; 
 void check_output_dir(const fs::path& dir_given, const std::string& option) {
   const fs::path dir = dir_given.empty() ? fs::path(".") : dir_given;
   std::error_code ec;
-  // Lexical parents: "a/b/.." must not test a folder that is not on the way to `dir`.
-  fs::path existing = dir;
-  while (!existing.empty() && !fs::exists(existing, ec)) existing = existing.parent_path();
+  // Lexical parents: "a/b/.." must not test a folder that is not on the way to `dir`. A link
+  // counts as there: it is the user's, to be written through or refused, never made again.
+  fs::path existing = deepest_present(dir);
   if (existing.empty()) existing = ".";
+  if (const std::string why = broken_link(existing); !why.empty()) throw UsageError(option + ": " + why);
   if (!fs::is_directory(existing, ec)) {
     if (existing == dir) throw UsageError(option + ": " + dir.string() + " is not a folder");
     throw UsageError(option + ": cannot create folder " + dir.string() + ": " + existing.string() + " is not a folder");
@@ -48,14 +51,28 @@ void check_output_dir(const fs::path& dir_given, const std::string& option) {
     return;
   }
   // access() passes for root where mkdir fails (/proc): make the folders to be sure, then
-  // remove them again, deepest first, down to the one that was there.
-  fs::create_directories(dir, ec);
-  const std::string why = ec ? ec.message() : "";
-  for (fs::path p = dir; !p.empty() && p != existing; p = p.parent_path()) {
-    std::error_code rm;
-    fs::remove(p, rm);
+  // remove again, deepest first, only those this call made.
+  std::vector<fs::path> missing;
+  for (fs::path p = dir; !p.empty() && p != existing; p = p.parent_path()) missing.push_back(p);
+  std::vector<fs::path> made;
+  std::string why;
+  for (auto it = missing.rbegin(); it != missing.rend() && why.empty(); ++it) {
+    if (::mkdir(it->c_str(), 0777) == 0) {
+      made.push_back(*it);
+      continue;
+    }
+    const int err = errno;
+    if (err != EEXIST || !fs::is_directory(*it, ec)) why = std::strerror(err);
   }
+  for (auto it = made.rbegin(); it != made.rend(); ++it) ::rmdir(it->c_str());
   if (!why.empty()) throw UsageError(option + ": cannot create folder " + dir.string() + ": " + why);
+}
+
+void check_output_file(const fs::path& file, const std::string& option) {
+  if (const std::string why = broken_link(file); !why.empty()) throw UsageError(option + ": " + why);
+  check_output_dir(file.has_parent_path() ? file.parent_path() : fs::path("."), option);
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) throw UsageError(option + ": " + file.string() + " is a folder");
 }
 
 void write_json(const fs::path& path, const nlohmann::json& j) { write_file_atomic(path, j.dump(2) + "\n"); }

@@ -24,6 +24,15 @@ target_compile_definitions(bad_input_tests PRIVATE
   CRAWLERLAB_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad_inputs")
 add_dependencies(bad_input_tests crawlerlab)
 
+# Out of disk space half-way (a 2 MB tmpfs; skipped where mounting is not allowed): a failed
+# command leaves nothing it made. The commands that draw are covered where the build has them.
+crawlerlab_test(full_disk_tests
+  SOURCES full_disk_test.cpp run_cli.cpp
+  LIBS crawlerlab_io
+  LABELS cli)
+target_compile_definitions(full_disk_tests PRIVATE CRAWLERLAB_EXE="$<TARGET_FILE:crawlerlab>")
+add_dependencies(full_disk_tests crawlerlab)
+
 # SIGKILL at several points of train, video and reproduce --quick: complete files or none, and
 # the next run ends with the bytes of an uninterrupted one. Video and reproduce need the
 # renderer (and read PNG and MP4 back with it).
@@ -42,6 +51,7 @@ add_dependencies(kill_tests crawlerlab)
 if(CRAWLERLAB_BUILD_RENDER)
   target_compile_definitions(bad_input_tests PRIVATE CRAWLERLAB_TEST_WITH_RENDER=1)
   target_compile_definitions(kill_tests PRIVATE CRAWLERLAB_TEST_WITH_RENDER=1)
+  target_compile_definitions(full_disk_tests PRIVATE CRAWLERLAB_TEST_WITH_RENDER=1)
 endif()
 
 # reproduce trains as a sweep: one go, two shards then --merge, and mpirun -np 2 give the same
@@ -55,3 +65,10 @@ if(CRAWLERLAB_BUILD_RENDER)
                              CRAWLERLAB_TEST_MPI=$<BOOL:$<TARGET_EXISTS:crawlerlab_sweep_mpi>>)
   add_dependencies(reproduce_shard_tests crawlerlab)
 endif()
+
+# Two writers of one folder at once, and the folders sweep refuses (the run lifecycle).
+crawlerlab_test(run_lock_tests
+  SOURCES run_lock_test.cpp run_cli.cpp
+  LIBS crawlerlab_io nlohmann_json::nlohmann_json
+  LABELS cli)
+target_compile_definitions(run_lock_tests PRIVATE CRAWLERLAB_EXE="$<TARGET_FILE:crawlerlab>")

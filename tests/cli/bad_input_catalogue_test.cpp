@@ -1,7 +1,8 @@
 // The bad-input catalogue: every row of data/bad_inputs.tsv is one bad command line, run in a
 // scratch folder of its own. It must exit with the row's code (2 for bad input), say the row's
 // word on stderr (the option or field at fault), leave the row's output path absent and the
-// scratch folder exactly as it was: bad input writes nothing, not even an empty folder.
+// scratch folder exactly as it was: bad input writes nothing, not even an empty folder, and
+// removes nothing, not even a symbolic link that leads nowhere.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -86,22 +87,29 @@ void replace_all(std::string& s, const std::string& from, const std::string& to)
   for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
 }
 
-// Everything under `dir`: relative path -> contents ("<dir>" for a folder).
+// Everything under `dir`: relative path -> contents ("<dir>" for a folder, "<link to T>" for a
+// symbolic link, never followed: a dangling or looping one is recorded like any other).
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> m;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    const std::string rel = fs::relative(e.path(), dir).string();
-    m[rel] = e.is_directory() ? std::string("<dir>") : slurp(e.path());
+    // Lexically: fs::relative() resolves links, and a looping one throws.
+    const std::string rel = e.path().lexically_relative(dir).string();
+    const fs::file_status st = e.symlink_status();
+    if (fs::is_symlink(st)) m[rel] = "<link to " + fs::read_symlink(e.path()).string() + ">";
+    else m[rel] = fs::is_directory(st) ? std::string("<dir>") : slurp(e.path());
   }
   return m;
 }
 
-// The scratch folder of a row: a file, empty folders (two named like outputs) and a completed
-// run, the things bad command lines point at.
+// The scratch folder of a row: a file, empty folders (two named like outputs), a completed run,
+// and symbolic links (dangling, looping, and one to adir), the things bad command lines point at.
 fs::path make_scratch(const std::string& name) {
   const fs::path d = fresh_temp_dir("bad_input_" + name);
   std::ofstream(d / "afile") << "a file, not a folder\n";
   for (const char* sub : {"adir", "adir.mp4", "adir.png"}) fs::create_directory(d / sub);
+  for (const char* link : {"dang", "dang.png", "dang.mp4"}) fs::create_symlink("nowhere", d / link);
+  for (const char* link : {"loop", "loop.png", "loop.mp4"}) fs::create_symlink(link, d / link);
+  fs::create_directory_symlink("adir", d / "alink");
   fs::copy(fs::path(CRAWLERLAB_BAD_INPUTS_DIR) / "run_complete", d / "run_done", fs::copy_options::recursive);
   return d;
 }
@@ -143,7 +151,7 @@ TEST_P(BadInputCatalogue, ExitsWithItsCodeNamesTheCulpritAndWritesNothing) {
   EXPECT_EQ(code, r.exit_code) << "crawlerlab " << args << "\nstderr: " << err;
   EXPECT_NE(err.find(r.word), std::string::npos) << "stderr does not name '" << r.word << "': " << err;
   if (!r.absent.empty()) {
-    EXPECT_FALSE(fs::exists(scratch / r.absent)) << r.absent << " was left behind";
+    EXPECT_FALSE(fs::exists(fs::symlink_status(scratch / r.absent))) << r.absent << " was left behind";
   }
   const auto after = snapshot(scratch);
   for (const auto& [path, content] : after) {
