@@ -338,17 +338,22 @@ TEST_F(SweepCli, BadGridsExit2NamingTheFieldAndWriteNothing) {
 
 TEST_F(SweepCli, SlurmJobArrayOnALocalSlurmGivesTheSameBytes) {
   // A real single-node Slurm (munged, slurmctld, slurmd started by the script, as root) runs
-  // scripts/slurm/sweep.sbatch as a job array of two shards.
+  // scripts/slurm/sweep.sbatch as a job array of two shards. The script skips (exit 77) within
+  // 30 s where the daemons, the node or the job do not come up; 300 s bound the whole.
   const fs::path grid = write_grid(root_, std::string(kTinyGrid) + kTinyTraining);
-  const CliResult ref = run_cli("sweep " + grid.string() + " --out " + (root_ / "jobs1").string());
-  ASSERT_EQ(ref.exit_code, 0) << ref.err;
   const fs::path slurm = root_ / "slurm";
-  const CliResult r = run_shell(std::string("timeout 300 bash ") + CRAWLERLAB_SOURCE_DIR + "/scripts/slurm/local-slurm.sh " +
-                                CRAWLERLAB_EXE + " " + grid.string() + " " + slurm.string() + " 2");
-  if (r.exit_code == 77) GTEST_SKIP() << r.err.substr(r.err.rfind("SKIP:"));
+  const CliResult r = run_shell(std::string("timeout -k 5 300 bash ") + CRAWLERLAB_SOURCE_DIR +
+                                "/scripts/slurm/local-slurm.sh " + CRAWLERLAB_EXE + " " + grid.string() + " " +
+                                slurm.string() + " 2");
+  if (r.exit_code == 77) {
+    const std::size_t at = r.err.rfind("SKIP:");
+    GTEST_SKIP() << (at == std::string::npos ? r.err : r.err.substr(at));
+  }
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // The last array element to finish wrote the summary.
   ASSERT_TRUE(fs::exists(slurm / "summary.csv")) << r.err;
+  const CliResult ref = run_cli("sweep " + grid.string() + " --out " + (root_ / "jobs1").string());
+  ASSERT_EQ(ref.exit_code, 0) << ref.err;
   expect_same_results(root_ / "jobs1", slurm);
 }
 
