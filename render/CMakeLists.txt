@@ -7,10 +7,35 @@ pkg_check_modules(STB REQUIRED stb)
 pkg_check_modules(IMGUI REQUIRED imgui)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil)
 
-# glad2 loader generated offline (see glad/README.md); generated code gets no project warnings.
-add_library(crawlerlab_glad STATIC glad/src/gl.c)
-target_include_directories(crawlerlab_glad SYSTEM PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/glad/include)
-set_source_files_properties(glad/src/gl.c PROPERTIES COMPILE_OPTIONS "-w")
+# The glad2 GL loader, GL 3.3 core and no extensions, generated into the build folder when
+# configuring, by Debian's python3-glad (glad 2.0.2) from the specifications it ships
+# (--reproducible: nothing is fetched). Generated again only when the command changes or its
+# output is gone, so a reconfigure rebuilds nothing. The same loader serves the OSMesa context
+# (gladLoadGL with OSMesaGetProcAddress, gl_context.cpp) and a GLFW window. /usr/bin first: the
+# package's generator, over another glad (pip's) earlier on PATH.
+find_program(CRAWLERLAB_GLAD glad HINTS /usr/bin DOC "glad2, the GL loader generator (Debian's python3-glad)")
+if(NOT CRAWLERLAB_GLAD)
+  message(FATAL_ERROR "glad (the GL loader generator) not found: install Debian's python3-glad "
+          "(scripts/install-deps.sh), or configure with -DCRAWLERLAB_BUILD_RENDER=OFF")
+endif()
+set(glad_dir ${CMAKE_CURRENT_BINARY_DIR}/glad)
+set(glad_command ${CRAWLERLAB_GLAD} --api gl:core=3.3 --extensions= --out-path ${glad_dir} --reproducible --quiet c)
+set(glad_made "")
+if(EXISTS ${glad_dir}/command.txt)
+  file(READ ${glad_dir}/command.txt glad_made)
+endif()
+if(NOT glad_made STREQUAL "${glad_command}" OR NOT EXISTS ${glad_dir}/src/gl.c)
+  file(REMOVE_RECURSE ${glad_dir})
+  execute_process(COMMAND ${glad_command} RESULT_VARIABLE glad_result OUTPUT_VARIABLE glad_log ERROR_VARIABLE glad_log)
+  if(NOT glad_result EQUAL 0 OR NOT EXISTS ${glad_dir}/src/gl.c)
+    message(FATAL_ERROR "glad could not generate the GL loader (${glad_result}): ${glad_command}\n${glad_log}")
+  endif()
+  file(WRITE ${glad_dir}/command.txt "${glad_command}")
+endif()
+# Generated code gets no project warnings.
+add_library(crawlerlab_glad STATIC ${glad_dir}/src/gl.c)
+target_include_directories(crawlerlab_glad SYSTEM PUBLIC ${glad_dir}/include)
+set_source_files_properties(${glad_dir}/src/gl.c PROPERTIES COMPILE_OPTIONS "-w")
 
 # Shaders and the font are linked into the library (.incbin), so the binary runs from anywhere.
 set(CRAWLERLAB_ASSET_DIR ${PROJECT_SOURCE_DIR}/assets)
@@ -69,13 +94,16 @@ target_link_libraries(crawlerlab_render
 # library, so headless targets link neither GLFW nor the backend. GLFW opens libGL at run time
 # only when a window is created.
 find_package(glfw3 REQUIRED)
+include(${PROJECT_SOURCE_DIR}/cmake/imgui_backends.cmake)
+crawlerlab_imgui_backend_sources(imgui_backend_sources opengl3)
 add_library(crawlerlab_render_lab STATIC
   imgui_renderer.cpp
   window_context.cpp
-  imgui_backends/imgui_impl_opengl3.cpp
+  ${imgui_backend_sources}
 )
 target_compile_definitions(crawlerlab_render_lab PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
-# The unmodified backend source sees GL through glad's header; third-party code gets no warnings.
-set_source_files_properties(imgui_backends/imgui_impl_opengl3.cpp PROPERTIES COMPILE_OPTIONS "-include;glad/gl.h;-w")
-target_include_directories(crawlerlab_render_lab SYSTEM PUBLIC ${IMGUI_INCLUDE_DIRS})
+# The package's backend source, unmodified, sees GL through glad's header; third-party code gets
+# no warnings.
+set_source_files_properties(${imgui_backend_sources} PROPERTIES COMPILE_OPTIONS "-include;glad/gl.h;-w")
+target_include_directories(crawlerlab_render_lab SYSTEM PUBLIC ${IMGUI_INCLUDE_DIRS} ${CRAWLERLAB_IMGUI_BACKENDS_INCLUDE_DIR})
 target_link_libraries(crawlerlab_render_lab PUBLIC crawlerlab_render ${IMGUI_LIBRARIES} glfw)

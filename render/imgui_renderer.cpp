@@ -7,7 +7,7 @@
 #include <glad/gl.h>
 
 #include "render/gl_context.h"
-#include "render/imgui_backends/imgui_impl_opengl3.h"
+#include <imgui_impl_opengl3.h>
 
 namespace crawlerlab::render {
 

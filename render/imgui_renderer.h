@@ -1,9 +1,9 @@
 // Dear ImGui on the project's GL loader: the render pass that draws ImGui's frame into the
 // bound framebuffer, and textures that scenes draw into and ImGui shows as images.
 //
-// The renderer wraps imgui_impl_opengl3 compiled from render/imgui_backends/ against glad
+// The renderer wraps imgui_impl_opengl3, compiled from libimgui-dev's source against glad
 // (IMGUI_IMPL_OPENGL_LOADER_CUSTOM), so it starts in an OSMesa context as well as in a window;
-// the copy of the backend inside libimgui.a cannot (DESIGN.md).
+// the copy of the backend inside libimgui.a, built with its own gl3w loader, cannot.
 #pragma once
 
 #include <imgui.h>
