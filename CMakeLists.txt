@@ -26,6 +26,25 @@ if(CRAWLERLAB_NATIVE)
   add_compile_options(-march=native)
 endif()
 
+# SIMD kernels -----------------------------------------------------------------
+# The x86-64 vector code: the AVX-512 steps (engine/crawler_simd.cpp, learning/*_avx512.cpp)
+# and the AVX-512/AVX2 clones of the loops over lanes and of the yuv converter, each chosen at
+# run time by the CPU. OFF, or on another processor, none of it is compiled (no intrinsics
+# header is included) and the scalar paths run: the same bits either way.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(crawlerlab_x86_64 ON)
+else()
+  set(crawlerlab_x86_64 OFF)
+endif()
+option(CRAWLERLAB_SIMD "The x86-64 SIMD kernels, chosen at run time (x86-64 only)" ${crawlerlab_x86_64})
+if(CRAWLERLAB_SIMD AND NOT crawlerlab_x86_64)
+  message(STATUS "CRAWLERLAB_SIMD: off on ${CMAKE_SYSTEM_PROCESSOR} (x86-64 only)")
+  set(CRAWLERLAB_SIMD OFF)
+endif()
+if(CRAWLERLAB_SIMD)
+  add_compile_definitions(CRAWLERLAB_SIMD=1)
+endif()
+
 # Sanitizers -------------------------------------------------------------------
 # ASan + UBSan on every target; any UB is fatal so that a test fails on it. -O1 after the build
 # type's flags: the suite stays fast enough to run whole, and the stacks stay readable.

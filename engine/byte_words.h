@@ -11,6 +11,10 @@
 
 namespace crawlerlab {
 
+// Eight bytes of 1: a bit deposit (_pdep_u64(mask, kByteOnes)) spreads eight mask bits to the
+// eight bytes of a word.
+constexpr std::uint64_t kByteOnes = 0x0101010101010101ull;
+
 // Returns bytes p[0..n) (1 <= n <= 8) as a word, byte i in bits 8i..8i+7, the rest zero: one
 // access of 8 bytes, or of 4, 2 and 1 bytes as n has them, none overlapping another.
 inline std::uint64_t load_bytes(const std::uint8_t* p, int n) {

@@ -42,6 +42,12 @@ Crawler::Crawler(const CrawlerParams& p)
   reset();
 }
 
+#ifndef CRAWLERLAB_SIMD
+// A build without the x86-64 kernels (crawler_simd.cpp): every crawler takes the scalar pass.
+Crawler::Kernel Crawler::vector_kernel(const CrawlerParams&) { return nullptr; }
+bool Crawler::vector_step_available() { return false; }
+#endif
+
 void Crawler::reset() {
   t_ = 0;
   steps_ = 0;

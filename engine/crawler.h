@@ -1,7 +1,7 @@
 // The crawler: suckers on a line joined by CPG-driven springs, advanced one step at a time.
 //
 // (positions, velocities, t, adhesion) => (positions, velocities, t + dt, spring bits, CM, v, R)
-// in the order of MODEL.md section 2. Overdamped, damped, finite-adhesion and periodic variants
+// in the order of docs/model.md, "Overdamped dynamics". Overdamped, damped, finite-adhesion and periodic variants
 // share one state; only the integrator kernel differs.
 #pragma once
 
@@ -87,12 +87,13 @@ class Crawler {
     return v > 0 ? v : -1.0;
   }
 
-  // True when step() runs the AVX-512 kernel (the CPU has it, the crawler is open and the
-  // kernel is enabled); the same bits as the scalar pass either way.
+  // True when step() runs the AVX-512 kernel (the build and the CPU have it, the crawler is open
+  // and use_vector_step has not turned it off); the same bits as the scalar pass either way.
   bool vector_step() const { return kernel_ != nullptr; }
-  // Enables or disables the AVX-512 step for crawlers built from now on (tests compare both).
-  static void enable_vector_step(bool enabled);
-  // True when this CPU can run the AVX-512 step.
+  // Turns this crawler's AVX-512 step on (where it can run: it is on from construction) or off;
+  // the same bits either way (tests and benchmarks compare the two).
+  void use_vector_step(bool on) { kernel_ = on ? vector_kernel(p_) : nullptr; }
+  // True when this build has the AVX-512 step (CRAWLERLAB_SIMD) and this CPU can run it.
   static bool vector_step_available();
 
   // Restores a state saved from positions(), velocities(), spring_bits(), time() and step_count().
@@ -118,7 +119,7 @@ class Crawler {
   template <bool kDamped, int kSuckers>
   static void step_avx512_exact(Crawler& c, const std::uint8_t* adhesion);
   using Kernel = void (*)(Crawler&, const std::uint8_t*);
-  // The vector pass this CPU runs for crawler p, or nullptr (no AVX-512, disabled, or a ring).
+  // The vector pass this CPU runs for crawler p, or nullptr (none in this build, no AVX-512, or a ring).
   static Kernel vector_kernel(const CrawlerParams& p);
 
   CrawlerParams p_;

@@ -12,10 +12,23 @@ namespace crawlerlab {
 
 namespace {
 constexpr int L = CrawlerLanes::kLanes;
+
+// A width this CPU runs and the pass of all lanes compiled for it.
+struct LaneWidth {
+  int width;
+  void (*pass)(const LaneStep&);
+};
+// The widths this build and CPU run, widest first.
+const std::vector<LaneWidth>& widths();
 }  // namespace
 
 CrawlerLanes::CrawlerLanes(const CrawlerParams& p)
-    : p_(validated(p)), springs_(spring_count(p)), cpg_(p, spring_count(p)), f_(friction_of(p)) {
+    : p_(validated(p)),
+      springs_(spring_count(p)),
+      cpg_(p, spring_count(p)),
+      f_(friction_of(p)),
+      width_(widths().front().width),
+      pass_(widths().front().pass) {
   ring_offset_ = p.suckers * length_scale(p);
   x_.assign(static_cast<size_t>(p.suckers * L), 0.0);
   v_.assign(static_cast<size_t>(p.suckers * L), 0.0);
@@ -52,8 +65,6 @@ void CrawlerLanes::reset() {
   std::fill(bits_.begin(), bits_.end(), 1);  // every spring at rest: elongated, as Crawler
 }
 
-namespace {
-
 // One step of all lanes: Crawler::step_choosing's pass, each lane's operations in its order.
 // Arrays are [index][lane]; e points at spring 0's row of the padded extensions.
 struct LaneStep {
@@ -72,14 +83,16 @@ struct LaneStep {
   double* sum;
 };
 
+namespace {
+
 // The vectors never cross a call that is not inlined, so the warning that their ABI differs
 // between the targets does not apply.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 // The lanes as L / W chunks of W doubles, each chunk one native register: W = 8 for AVX-512, 4
-// for AVX2, 2 for SSE2. (One eight-lane GCC vector on AVX2 was lowered through the stack, lane
-// by lane where it indexed: no faster than the scalar step on Zen 3.) Rows are loaded and
-// stored through memcpy because they need not be aligned.
+// for AVX2, 2 for SSE2 (or the target's baseline). Not one eight-lane GCC vector: one wider than
+// the register is lowered through the stack, lane by lane where it is indexed. Rows are loaded
+// and stored through memcpy because they need not be aligned.
 template <int W>
 struct Lanes {
   typedef double Vd __attribute__((vector_size(8 * W)));
@@ -169,12 +182,7 @@ struct Lanes {
   }
 };
 
-using LaneStepFn = void (*)(const LaneStep&);
-struct LaneWidth {
-  int width;
-  LaneStepFn step;
-};
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#if defined(CRAWLERLAB_SIMD) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 // Each target's own width (target_clones would compile one body, so one width, for every target).
 __attribute__((target("avx512f"))) void lane_step_avx512(const LaneStep& s) { Lanes<8>::step(s); }
 __attribute__((target("avx2"))) void lane_step_avx2(const LaneStep& s) { Lanes<4>::step(s); }
@@ -193,12 +201,8 @@ void lane_step_portable(const LaneStep& s) { Lanes<2>::step(s); }
 std::vector<LaneWidth> runnable_widths() { return {{2, lane_step_portable}}; }
 #endif
 const std::vector<LaneWidth>& widths() {
+  // A function's static, so that it is set before any other file's static initialiser builds lanes.
   static const std::vector<LaneWidth> w = runnable_widths();
-  return w;
-}
-// A function's static, so that it is set before any other file's static initialiser steps lanes.
-LaneWidth& chosen() {
-  static LaneWidth w = widths().front();
   return w;
 }
 
@@ -208,7 +212,7 @@ void CrawlerLanes::step(const std::int64_t* adhesion) {
   prev_sum_ = sum_;
   const LaneStep s{p_.suckers, p_.periodic, p_.mass > 0, p_.kappa, p_.dt, ring_offset_, f_.mobility, f_.decay, f_.gain,
                    cpg_.rest_lengths(), adhesion, x_.data(), v_.data(), ext_.data() + L, bits_.data(), sum_.data()};
-  chosen().step(s);
+  pass_(s);
   t_ += p_.dt;
   ++steps_;
   cpg_.advance(t_);
@@ -223,12 +227,11 @@ std::vector<int> CrawlerLanes::simd_widths() {
   return out;
 }
 
-int CrawlerLanes::simd_width() { return chosen().width; }
-
 void CrawlerLanes::use_simd_width(int width) {
   for (const LaneWidth& w : widths())
     if (w.width == width) {
-      chosen() = w;
+      width_ = w.width;
+      pass_ = w.pass;
       return;
     }
   throw std::invalid_argument("CrawlerLanes: this CPU does not run " + std::to_string(width) + " doubles a register");

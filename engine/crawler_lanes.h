@@ -15,17 +15,21 @@
 #include "engine/crawler.h"
 #include "engine/params.h"
 
-// Loops over lanes are compiled for AVX-512, AVX2 and the baseline x86-64, and the widest the CPU
-// has is used: the default build stays portable. None of them contracts a multiply and an add
-// (-ffp-contract=off), so all give the same bits. The step picks its own width at load time
-// (simd_widths()); other loops over lanes (lane evaluation) use GCC's function multiversioning.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+// With CRAWLERLAB_SIMD (x86-64), loops over lanes are compiled for AVX-512, AVX2 and the baseline
+// x86-64, and the widest the CPU has is used: the default build stays portable. Without it they
+// are compiled for the baseline of the target alone. None of them contracts a multiply and an
+// add (-ffp-contract=off), so all give the same bits. The step picks its own width when the
+// lanes are built (simd_widths()); other loops over lanes (lane evaluation) use GCC's function
+// multiversioning.
+#if defined(CRAWLERLAB_SIMD) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define CRAWLERLAB_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define CRAWLERLAB_LANE_CLONES
 #endif
 
 namespace crawlerlab {
+
+struct LaneStep;  // one step's operands (crawler_lanes.cpp)
 
 class CrawlerLanes {
  public:
@@ -42,15 +46,15 @@ class CrawlerLanes {
   // Advances `n` steps with no sucker adhering (equilibration).
   void idle_steps(int n);
 
-  // The vector widths (doubles a register: 8 AVX-512, 4 AVX2, 2 SSE2) this CPU can step the
-  // lanes with, widest first; step() uses the widest unless told otherwise. Every width gives
-  // the same bits.
+  // The vector widths (doubles a register: 8 AVX-512, 4 AVX2, 2 SSE2 or the target's baseline)
+  // this build and CPU can step the lanes with, widest first; step() uses the widest unless
+  // told otherwise. Every width gives the same bits.
   static std::vector<int> simd_widths();
-  // The width step() uses now.
-  static int simd_width();
-  // Makes step() use `width`, one of simd_widths() (for tests and benchmarks of each width; not
-  // while lanes step on another thread); throws std::invalid_argument for another.
-  static void use_simd_width(int width);
+  // The width these lanes' step() uses.
+  int simd_width() const { return width_; }
+  // Makes these lanes' step() use `width`, one of simd_widths() (for tests and benchmarks of
+  // each width); throws std::invalid_argument for another.
+  void use_simd_width(int width);
 
   const CrawlerParams& params() const { return p_; }
   int suckers() const { return p_.suckers; }
@@ -85,6 +89,9 @@ class CrawlerLanes {
   std::array<double, kLanes> sum_{}, prev_sum_{};
   double t_ = 0;
   long long steps_ = 0;
+  // The pass of all lanes compiled for width_ doubles a register.
+  int width_;
+  void (*pass_)(const LaneStep&);
 };
 
 }  // namespace crawlerlab

@@ -5,8 +5,9 @@
 // order, and stays a scalar chain. It also fills the next step's rest lengths, a register at a
 // time (Cpg::advance_phase, then Cpg::fill's formula), so that the next step's loads match the
 // stores' sizes: a load of data written by narrower stores, or a narrow load of a wide store,
-// misses store-to-load forwarding (about 20 cycles on Zen 5). Compiled for AVX-512 alone
-// (target attribute) and chosen at run time, so the default build still runs on any x86-64.
+// misses store-to-load forwarding (about 20 cycles on Zen 5). Compiled only where
+// CRAWLERLAB_SIMD is on (x86-64), for AVX-512 alone (target attribute), and chosen at run time,
+// so the default build still runs on any x86-64.
 //
 // GCC 12's _mm512_alignr_epi64 passes _mm512_undefined_epi32() as the ignored merge source,
 // which -Wmaybe-uninitialized reports at every use, and -Wuninitialized where the number of
@@ -18,7 +19,6 @@
 #include <immintrin.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cstring>
 #include <type_traits>
 
@@ -27,10 +27,6 @@
 
 namespace crawlerlab {
 namespace {
-
-std::atomic<bool> g_vector_enabled{true};
-
-constexpr std::uint64_t kByteOnes = 0x0101010101010101ull;
 
 #define CRAWLERLAB_AVX512 __attribute__((target("avx512f,avx512dq,avx512bw,avx512vl,bmi2")))
 
@@ -159,9 +155,8 @@ CRAWLERLAB_AVX512 inline void fill_rest_avx512(const Cpg::Terms& w, double* rest
 
 }  // namespace
 
-// Beyond 16 suckers: one function, the dynamics and registers picked at each step (predictable
-// branches), which was faster than a pointer to each of these instantiations taken once (60
-// against 56 M steps/s at 12 suckers, Zen 5, before the exact sizes below).
+// Beyond 16 suckers: one function, the dynamics and registers picked at each step by branches
+// that are the same at every step, so predicted.
 CRAWLERLAB_AVX512 void Crawler::step_avx512(Crawler& c, const std::uint8_t* adhesion) {
   double sum;
   auto run = [&](auto damped, auto chunks, auto exact) CRAWLERLAB_AVX512 {
@@ -201,11 +196,10 @@ CRAWLERLAB_AVX512 void Crawler::step_avx512_exact(Crawler& c, const std::uint8_t
 }
 
 Crawler::Kernel Crawler::vector_kernel(const CrawlerParams& p) {
-  if (!g_vector_enabled.load(std::memory_order_relaxed) || !vector_step_available() || p.periodic) return nullptr;
+  if (!vector_step_available() || p.periodic) return nullptr;
   // Up to two registers, each number of suckers has its own code, taken once here: the lanes
   // of the last register, and with them the masks and the centre of mass's adds, are then
-  // constants (speed-table.py --paired, alternated: BM_EngineStep/5 +3%, /12 the same,
-  // BM_TrainDistributed/12 +6%).
+  // constants.
 #define CRAWLERLAB_EXACT(n) \
   case n: return p.mass > 0 ? &Crawler::step_avx512_exact<true, n> : &Crawler::step_avx512_exact<false, n>;
   switch (p.suckers) {
@@ -222,7 +216,5 @@ bool Crawler::vector_step_available() {
   return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
          __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("bmi2");
 }
-
-void Crawler::enable_vector_step(bool enabled) { g_vector_enabled.store(enabled, std::memory_order_relaxed); }
 
 }  // namespace crawlerlab

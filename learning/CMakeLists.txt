@@ -11,8 +11,6 @@ add_library(crawlerlab_learning STATIC
   policy_controller.cpp
   policy_set.cpp
   q_learner.cpp
-  q_learner_avx512.cpp
-  q_learner_hive_avx512.cpp
   q_table.cpp
   redundancy.cpp
   robustness.cpp
@@ -21,4 +19,8 @@ add_library(crawlerlab_learning STATIC
   trainer.cpp
   visits.cpp
 )
+# The AVX-512 training loops (CRAWLERLAB_SIMD; q_learner.cpp runs the scalar loop without them).
+if(CRAWLERLAB_SIMD)
+  target_sources(crawlerlab_learning PRIVATE q_learner_avx512.cpp q_learner_hive_avx512.cpp)
+endif()
 target_link_libraries(crawlerlab_learning PUBLIC crawlerlab_engine crawlerlab_io)

@@ -100,8 +100,11 @@ void QLearner::train(Crawler& c, Rng& rng, long long steps) {
   bool binary = true;
   for (const auto& t : tables_) binary = binary && t.actions() == 2;
   const ArchKind kind = arch_.spec().kind;
+#ifdef CRAWLERLAB_SIMD
+  // The AVX-512 loops, where the crawler runs the AVX-512 step (not compiled without CRAWLERLAB_SIMD).
   if (distributed_vector_available(c)) return train_distributed_avx512(c, rng, steps);
   if (hive_vector_available(c)) return train_hive_avx512(c, rng, steps);
+#endif
   if (kind == ArchKind::hive || kind == ArchKind::distributed) train_loop<true, true>(c, rng, steps);
   else if (binary) train_loop<false, true>(c, rng, steps);
   else train_loop<false, false>(c, rng, steps);

@@ -1,4 +1,4 @@
-// The one Q-learning core of every architecture (MODEL.md section 5): epsilon-greedy action
+// The one Q-learning core of every architecture (docs/model.md, "Q-learning"): epsilon-greedy action
 // selection drawn per agent, one update per agent per step in agent order (tail to head), all
 // agents rewarded with the crawler's global reward.
 //
@@ -19,7 +19,7 @@
 
 namespace crawlerlab {
 
-// How the initial Q values are drawn (MODEL.md 5): shared, one uniform [0, 1) draw per kind of
+// How the initial Q values are drawn (docs/model.md, "Q-learning"): shared, one uniform [0, 1) draw per kind of
 // agent, copied to every agent of that kind (the authors' code); independent, every table its
 // own draw.
 enum class QInit { shared, independent };
@@ -72,7 +72,8 @@ class QLearner {
   template <bool kSuckers, bool kBinary>
   void train_loop(Crawler& c, Rng& rng, long long steps);
   // The distributed architecture's loop on AVX-512, the same bits (q_learner_avx512.cpp): where
-  // the crawler runs the AVX-512 step (which implies the CPU has it).
+  // the crawler runs the AVX-512 step (which implies the CPU has it). These four are defined
+  // only in builds with CRAWLERLAB_SIMD.
   bool distributed_vector_available(const Crawler& c) const;
   void train_distributed_avx512(Crawler& c, Rng& rng, long long steps);
   // The hive's loop on AVX-512, the same bits (q_learner_hive_avx512.cpp): where the crawler

@@ -31,7 +31,6 @@
 namespace crawlerlab {
 namespace {
 
-using vector_loop::kByteOnes;
 using vector_loop::Lines;
 using vector_loop::state_bytes;
 
@@ -65,8 +64,7 @@ CRAWLERLAB_AVX512 void QLearner::train_distributed_avx512(Crawler& c, Rng& rng_o
   const std::uint32_t head_row = sucker_row(ArchKind::distributed, ns, ns - 1, kHeadPush);
   // The transposed tables (group grp's register k at q[64 grp + 8 k]), the learning rates and
   // the exploration thresholds, per lane; lanes past the last agent learn nothing (rate 0) and
-  // their actions go nowhere. Line-aligned: in alternated rounds the loop ran at 25.8 against
-  // 24.0 M steps/s with the registers straddling cache lines.
+  // their actions go nowhere. Line-aligned, so that no register's lanes straddle two cache lines.
   Lines<double> q_lines(static_cast<size_t>(8 * kEntries * groups)), alpha_lines(static_cast<size_t>(8 * groups));
   Lines<std::uint32_t> thr_lines(static_cast<size_t>(8 * groups));
   double* q = q_lines.data();

@@ -6,15 +6,14 @@
 // the same bits. What changes is the rest of the step: the physics is the crawler's AVX-512
 // kernel, the observation is byte words (vector_loop::state_bytes), the random draws are made
 // ahead (half a draw per agent, agents 2j and 2j + 1 sharing draw j, in the scalar loop's order)
-// and the choices are masks, eight agents at a time. callgrind counted the scalar loop at about
-// 1,200 instructions a step, which the core ran at about four a cycle; this loop has about 550.
+// and the choices are masks, eight agents at a time: fewer instructions a step than the scalar
+// loop's, whose throughput is bound by their number.
 //
 // The choices of a step wait on nothing from the updates before it: they are made with the
 // greedy actions the table had before those updates (one bit per state), and only when the
 // updated table's greedy actions differ (a branch, taken at about 5% of steps) are they made
 // again with the new ones. The branch is predicted, so the next step's physics overlaps this
-// step's chain of updates instead of following it (without it the loop ran at 13.3 M steps/s
-// against 15.9, before the exact sizes below). Either way a choice uses the greedy action of
+// step's chain of updates instead of following it. Either way a choice uses the greedy action of
 // the table as the scalar loop has it at that point.
 //
 // GCC 12's AVX-512 intrinsics pass undefined registers as ignored merge sources, which
@@ -38,7 +37,6 @@
 namespace crawlerlab {
 namespace {
 
-using vector_loop::kByteOnes;
 using vector_loop::Lines;
 using vector_loop::state_bytes;
 
@@ -46,8 +44,7 @@ constexpr int kRows = 8;  // the hive's table: 8 named states x 2 actions
 
 // Bit s: the greedy action of state s (q[2 s + 1] > q[2 s], ties to action 0). Two wide loads
 // of what the updates have just stored as scalars: they wait for the stores to reach the cache
-// (about 20 cycles), yet ran faster than sixteen scalar loads (17.1 against 15.9 M steps/s) or
-// a gather (18.9 against 20.0).
+// (about 20 cycles), and still cost less than sixteen scalar loads or a gather.
 CRAWLERLAB_AVX512 inline std::uint32_t greedy_mask(const double* q) {
   const __m512d lo = _mm512_load_pd(q), hi = _mm512_load_pd(q + 8);
   const __m512d a0 = _mm512_permutex2var_pd(lo, _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14), hi);
@@ -118,8 +115,8 @@ CRAWLERLAB_AVX512 void hive_steps(Crawler& c, Rng& rng_out, double* q, double al
       const double reward = c.reward();
       observe();  // now the next states
       // In agent order, on the one table, the scalar loop's update, of the entries chosen for
-      // this step (`entry` is the next step's only from the choices below). The groups' loop
-      // unrolled: 20.0 against 18.6 M steps/s at 12 suckers.
+      // this step (`entry` is the next step's only from the choices below). The groups' loop is
+      // unrolled, so that two groups' updates share one loop's overhead.
 #pragma GCC unroll 2
       for (int grp = 0; grp < groups; ++grp) {
         const std::uint64_t next2 = state[grp] << 1, e = entry[grp];

@@ -2,7 +2,8 @@
 
 #include <sys/mman.h>
 
-#if defined(__SSE2__)
+// SSE2 is the x86-64 baseline; builds without CRAWLERLAB_SIMD take the scalar scan (the same action).
+#if defined(CRAWLERLAB_SIMD) && defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
@@ -52,7 +53,7 @@ QTable::QTable(std::uint32_t states, std::uint32_t actions)
 
 std::uint32_t QTable::scan(std::size_t r) const {
   const double* q = q_.data() + r;
-#if defined(__SSE2__)
+#if defined(CRAWLERLAB_SIMD) && defined(__SSE2__)
   if (actions_ >= 8) {
     // The largest value by four independent chains of two lanes (a maximum of finite values
     // does not depend on the order; +0 and -0, which it may pick either of, compare equal

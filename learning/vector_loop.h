@@ -1,6 +1,7 @@
 // What the AVX-512 training loops share (q_learner_avx512.cpp, q_learner_hive_avx512.cpp): the
 // target attribute, line-aligned scratch arrays, the agents' states as byte words and their
-// exploration draws.
+// exploration draws. Included by those two files alone, which are compiled only where
+// CRAWLERLAB_SIMD is on (x86-64).
 #pragma once
 
 #include <immintrin.h>
@@ -17,9 +18,6 @@ namespace crawlerlab::vector_loop {
 
 // Compiles a function for AVX-512 (and BMI2) alone; callers check the CPU first.
 #define CRAWLERLAB_AVX512 __attribute__((target("avx512f,avx512dq,avx512bw,avx512vl,bmi2")))
-
-// Eight bytes of 1: _pdep_u64(mask, kByteOnes) spreads eight mask bits to eight bytes.
-constexpr std::uint64_t kByteOnes = 0x0101010101010101ull;
 
 // n zeroed values from the start of a 64-byte line, so that no register's lanes straddle two
 // lines (a load across two costs two, and forwards from a store less well).

@@ -6,8 +6,8 @@
 
 // One loop body compiled for AVX-512 (x86-64-v4: its byte and word packs), AVX2 and the
 // baseline, picked by the loader (GCC function multiversioning); integer arithmetic, so all
-// give the same bytes.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+// give the same bytes. Without CRAWLERLAB_SIMD, the baseline alone.
+#if defined(CRAWLERLAB_SIMD) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define CRAWLERLAB_YUV_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
 #define CRAWLERLAB_YUV_CLONES

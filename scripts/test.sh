@@ -2,8 +2,8 @@
 # Installs the dependencies, builds CrawlerLab and runs the whole test suite (CTest, under a
 # virtual X display for the window tests). This is the README's test command and CI's.
 # Stages: the build without the renderer, the fuzz targets (scripts/fuzz.sh), the whole suite
-# under ASan + UBSan, then the Release build with the Python tests (pytest) and, last, its CTest
-# suite, so the log ends with CTest's summary.
+# under ASan + UBSan and without the x86-64 SIMD kernels, then the Release build with the Python
+# tests (pytest) and, last, its CTest suite, so the log ends with CTest's summary.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh >/tmp/crawlerlab-install.log 2>&1 || { cat /tmp/crawlerlab-install.log; exit 1; }
@@ -27,9 +27,15 @@ FUZZ_SECONDS="${FUZZ_SECONDS:-15}" bash scripts/fuzz.sh
 # the leak check at exit then crashes its tracer ("Tracer caught signal 11", DTLS at 0x1c48),
 # depending only on where allocations land (google/sanitizers issue 1322). Leaks are still
 # checked in every other memory.
+# CRAWLERLAB_SIMD=OFF: this build is also the suite's run without the x86-64 SIMD kernels, as a
+# non-x86 machine builds it (the scalar steps and loops, the lanes and the yuv converter at the
+# baseline width; the vector-against-scalar tests skip), at no extra build. The AVX-512 kernels
+# and clones run in the Release suite below, against the scalar paths bit for bit and against
+# the same training hashes and golden images; what they no longer get is ASan's check of their
+# accesses.
 ASAN_LONG='^(Trainer\.HiveLearnsPiHAsItsMostFrequentPolicyForMostSeeds|Trainer\.TwoControlCentresBeatReferenceHive|ReproduceQuick\..*|KillTest\.ReproduceRerunsToTheSameFiles|LabWindow\.ScreenshotUnderXvfbShowsPanelAndCrawler)$'
 echo "sanitizers: every test but those matching $ASAN_LONG (run in the Release suite)"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCRAWLERLAB_SANITIZE=ON
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCRAWLERLAB_SANITIZE=ON -DCRAWLERLAB_SIMD=OFF
 cmake --build build-asan -j"$(nproc)"
 (cd build-asan &&
   ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:strict_string_checks=1:intercept_tls_get_addr=0 \

@@ -70,7 +70,8 @@ void BM_LanesStep(benchmark::State& state) {
 }
 BENCHMARK(BM_LanesStep)->Arg(5)->Arg(12)->Arg(30);
 
-// The straightforward kernel: what a first transcription of MODEL.md section 2 looks like.
+// The straightforward kernel: what a first transcription of docs/model.md, "Overdamped
+// dynamics", looks like.
 void BM_StraightforwardStep(benchmark::State& state) {
   const int ns = static_cast<int>(state.range(0));
   const double x0 = 10.0 / ns, a = 0.25 * x0, kw = 2 * std::numbers::pi / ns, dt = 0.1, omega = 0.1;

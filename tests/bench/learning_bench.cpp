@@ -117,8 +117,8 @@ void BM_HiveUpdates(benchmark::State& state) {
 }
 BENCHMARK(BM_HiveUpdates)->Arg(12);
 
-// Evaluation of 64 hive policies (the greedy policies of randomised learners), MODEL.md's
-// protocol shortened to 200 + 2000 steps: one by one (a GreedyController on a Crawler each)
+// Evaluation of 64 hive policies (the greedy policies of randomised learners), the
+// evaluation of docs/model.md ("Evaluation") shortened to 200 + 2000 steps: one by one (a GreedyController on a Crawler each)
 // against eight at a time in SIMD lanes. policies_per_second is the figure to compare.
 std::vector<GreedyPolicy> bench_policies(int suckers) {
   auto arch = make_architecture({ArchKind::hive, suckers, 0});

@@ -7,12 +7,10 @@
 
 namespace crawlerlab {
 
-// Builds a crawler with the vector step on or off (the choice is made at construction), and
-// leaves it on for crawlers built after.
+// Builds a crawler with the vector step on (where it can run) or off.
 inline Crawler built(const CrawlerParams& p, bool vector) {
-  Crawler::enable_vector_step(vector);
   Crawler c(p);
-  Crawler::enable_vector_step(true);
+  c.use_vector_step(vector);
   return c;
 }
 
@@ -27,11 +25,21 @@ inline CrawlerParams finite_adhesion_crawler(int suckers) {
   return p;
 }
 
-// A test parametrised by the number of suckers, skipped where the CPU has no AVX-512 step.
+// Why a test of the vector step cannot run here: this build has no AVX-512 step, or this CPU
+// cannot run it; "" where it can.
+inline const char* no_vector_step_reason() {
+#ifndef CRAWLERLAB_SIMD
+  return "this build has no AVX-512 step (CRAWLERLAB_SIMD off, or not x86-64)";
+#else
+  return Crawler::vector_step_available() ? "" : "this CPU has no AVX-512";
+#endif
+}
+
+// A test parametrised by the number of suckers, skipped where there is no AVX-512 step.
 class VectorStepTest : public ::testing::TestWithParam<int> {
  protected:
   void SetUp() override {
-    if (!Crawler::vector_step_available()) GTEST_SKIP() << "this CPU has no AVX-512";
+    if (!Crawler::vector_step_available()) GTEST_SKIP() << no_vector_step_reason();
   }
 };
 

@@ -14,11 +14,15 @@ namespace {
 constexpr int L = CrawlerLanes::kLanes;
 
 // Steps eight Crawlers and one CrawlerLanes with the same random adhesion (a different
-// stream per lane) and compares positions, bits, CM and velocity exactly after every step.
-void expect_width_matches_crawlers(const CrawlerParams& p, int steps) {
+// stream per lane) and compares positions, bits, CM and velocity exactly after every step, the
+// lanes stepping `width` doubles a register.
+void expect_width_matches_crawlers(const CrawlerParams& p, int steps, int width) {
   std::vector<Crawler> one;
   for (int l = 0; l < L; ++l) one.emplace_back(p);
   CrawlerLanes lanes(p);
+  ASSERT_EQ(lanes.simd_width(), CrawlerLanes::simd_widths().front()) << "the lanes do not step with the widest registers";
+  lanes.use_simd_width(width);
+  ASSERT_EQ(lanes.simd_width(), width);
   std::vector<Rng> rng;
   for (int l = 0; l < L; ++l) rng.emplace_back(100 + l);
   const int ns = p.suckers;
@@ -45,17 +49,14 @@ void expect_width_matches_crawlers(const CrawlerParams& p, int steps) {
   EXPECT_EQ(lanes.step_count(), one[0].step_count());
 }
 
-// The same with every vector width this CPU runs (each its own code), then the widest again.
+// The same with every vector width this build and CPU run (each its own code).
 void expect_lanes_match_crawlers(const CrawlerParams& p, int steps) {
   const std::vector<int> widths = CrawlerLanes::simd_widths();
   ASSERT_FALSE(widths.empty());
-  EXPECT_EQ(CrawlerLanes::simd_width(), widths.front()) << "the lanes do not step with the widest registers";
   for (int w : widths) {
     SCOPED_TRACE("vector width " + std::to_string(w));
-    CrawlerLanes::use_simd_width(w);
-    expect_width_matches_crawlers(p, steps);
+    expect_width_matches_crawlers(p, steps, w);
   }
-  CrawlerLanes::use_simd_width(widths.front());
 }
 
 TEST(CrawlerLanes, OverdampedLanesAreTheCrawlers) {
@@ -120,9 +121,17 @@ TEST(CrawlerLanes, InstabilityIsReportedAsByTheCrawler) {
 
 TEST(CrawlerLanes, OnlyARunnableWidthCanBeChosen) {
   const std::vector<int> widths = CrawlerLanes::simd_widths();
-  EXPECT_EQ(widths.back(), 2) << "SSE2, the x86-64 baseline, runs everywhere";
-  EXPECT_THROW(CrawlerLanes::use_simd_width(3), std::invalid_argument);
-  EXPECT_EQ(CrawlerLanes::simd_width(), widths.front());
+  EXPECT_EQ(widths.back(), 2) << "two doubles a register (SSE2, the x86-64 baseline) runs everywhere";
+#ifndef CRAWLERLAB_SIMD
+  EXPECT_EQ(widths.size(), 1u) << "a build without CRAWLERLAB_SIMD has only the baseline";
+#endif
+  CrawlerLanes lanes{CrawlerParams{}};
+  EXPECT_THROW(lanes.use_simd_width(3), std::invalid_argument);
+  EXPECT_EQ(lanes.simd_width(), widths.front());
+  // The width is the lanes' own: another's choice does not change it.
+  CrawlerLanes other{CrawlerParams{}};
+  other.use_simd_width(widths.back());
+  EXPECT_EQ(lanes.simd_width(), widths.front());
 }
 
 TEST(CrawlerLanes, BadParametersAreRefused) {

@@ -1,4 +1,4 @@
-// The overdamped crawler follows MODEL.md section 2 step by step.
+// The overdamped crawler follows docs/model.md, "Overdamped dynamics", step by step.
 #include "engine/crawler.h"
 
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@
 namespace crawlerlab {
 namespace {
 
-// A straightforward transcription of MODEL.md section 2, with direct sin calls.
+// A straightforward transcription of docs/model.md, "Overdamped dynamics", with direct sin calls.
 struct ReferenceCrawler {
   explicit ReferenceCrawler(int ns) : ns(ns), x(ns) {
     x0 = 10.0 / ns;

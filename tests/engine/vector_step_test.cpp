@@ -107,6 +107,12 @@ TEST(VectorStepChoice, OpenCrawlersTakeItWhereTheCpuHasItAndTheRingDoesNot) {
   EXPECT_FALSE(Crawler(p).vector_step());
   p.periodic = false;
   EXPECT_FALSE(built(p, false).vector_step());
+  // The choice is the crawler's own: turning it off and on again restores it.
+  Crawler c(p);
+  c.use_vector_step(false);
+  EXPECT_FALSE(c.vector_step());
+  c.use_vector_step(true);
+  EXPECT_EQ(c.vector_step(), Crawler::vector_step_available());
 }
 
 // The vector step's registers start on 64-byte lines (engine/aligned.h): positions,

@@ -128,12 +128,12 @@ void expect_blow_up_where_the_scalar_loop_blows_up(ArchKind kind) {
 }
 
 TEST(DistributedVectorLoopBlowUp, StopsWhereTheScalarLoopStopsWithTheSameTables) {
-  if (!Crawler::vector_step_available()) GTEST_SKIP() << "this CPU has no AVX-512";
+  if (!Crawler::vector_step_available()) GTEST_SKIP() << no_vector_step_reason();
   expect_blow_up_where_the_scalar_loop_blows_up(ArchKind::distributed);
 }
 
 TEST(HiveVectorLoopBlowUp, StopsWhereTheScalarLoopStopsWithTheSameTables) {
-  if (!Crawler::vector_step_available()) GTEST_SKIP() << "this CPU has no AVX-512";
+  if (!Crawler::vector_step_available()) GTEST_SKIP() << no_vector_step_reason();
   expect_blow_up_where_the_scalar_loop_blows_up(ArchKind::hive);
 }
 
