@@ -8,33 +8,34 @@ namespace crawlerlab {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 using F = Field<CrawlerParams>;
+// The member of a (const or mutable) CrawlerParams a row describes (FieldAccess).
+#define REF(member) [](auto& p) { return &p.member; }
 // Upper bounds keep trajectories and kymographs of a sane size and any command's idle steps
 // to seconds; the paper goes to 30 suckers.
 const std::array<F, 11> kCrawlerFields = {{
-    {"suckers", [](CrawlerParams& p) -> FieldRef { return &p.suckers; }, "Number of suckers Ns", 2, 4096,
-     "must be an integer in 2..4096"},
-    {"wavelength", [](CrawlerParams& p) -> FieldRef { return &p.wavelength; },
-     "CPG periodicity N in suckers (0 = Ns)", 0, 100000, "must be in 0..100000 (0 = suckers)"},
-    {"omega", [](CrawlerParams& p) -> FieldRef { return &p.omega; }, "CPG angular frequency", 0, kInf,
-     "must be a finite number > 0", "", true, true},
-    {"amplitude_fraction", [](CrawlerParams& p) -> FieldRef { return &p.amplitude_fraction; },
-     "CPG amplitude a / x0", 0, 1, "must be in [0, 1)", "", false, true},
-    {"kappa", [](CrawlerParams& p) -> FieldRef { return &p.kappa; }, "Spring constant", 0, kInf,
-     "must be a finite number > 0", "", true, true},
-    {"zeta0", [](CrawlerParams& p) -> FieldRef { return &p.zeta0; }, "Friction of a free sucker", 0, kInf,
-     "must be a finite number > 0", "", true, true},
-    {"dt", [](CrawlerParams& p) -> FieldRef { return &p.dt; }, "Time step", 0, kInf, "must be a finite number > 0", "",
-     true, true},
-    {"equilibration_steps", [](CrawlerParams& p) -> FieldRef { return &p.equilibration_steps; },
-     "Idle steps before any measurement", 0, 10000000, "must be in 0..10000000", "--equilibration"},
-    {"mass", [](CrawlerParams& p) -> FieldRef { return &p.mass; }, "Sucker mass m (0 = overdamped)", 0, kInf,
-     "must be a finite number >= 0", "", false, true},
-    {"adhesion_eps", [](CrawlerParams& p) -> FieldRef { return &p.adhesion_eps; },
-     "Finite adhesion eps > 0: zeta = zeta0 (1 + eps) (default inf: infinite adhesion)", 0, kInf,
-     "must be a number > 0 (inf = infinite adhesion, the default)", "--adhesion", true, false},
-    {"periodic", [](CrawlerParams& p) -> FieldRef { return &p.periodic; },
-     "Periodic (ring) crawler of the paper's Appendix A", 0, 0, "", "--periodic"},
+    {.name = "suckers", .ref = REF(suckers), .help = "Number of suckers Ns", .min = 2, .max = 4096},
+    {.name = "wavelength", .ref = REF(wavelength), .help = "CPG periodicity N in suckers (0 = Ns)", .min = 0,
+     .max = 100000, .note = "0 = suckers"},
+    {.name = "omega", .ref = REF(omega), .help = "CPG angular frequency", .min = 0, .max = kInf, .min_open = true,
+     .max_open = true},
+    {.name = "amplitude_fraction", .ref = REF(amplitude_fraction), .help = "CPG amplitude a / x0", .min = 0, .max = 1,
+     .max_open = true},
+    {.name = "kappa", .ref = REF(kappa), .help = "Spring constant", .min = 0, .max = kInf, .min_open = true,
+     .max_open = true},
+    {.name = "zeta0", .ref = REF(zeta0), .help = "Friction of a free sucker", .min = 0, .max = kInf, .min_open = true,
+     .max_open = true},
+    {.name = "dt", .ref = REF(dt), .help = "Time step", .min = 0, .max = kInf, .min_open = true, .max_open = true},
+    {.name = "equilibration_steps", .ref = REF(equilibration_steps), .help = "Idle steps before any measurement",
+     .min = 0, .max = 10000000, .option = "--equilibration"},
+    {.name = "mass", .ref = REF(mass), .help = "Sucker mass m (0 = overdamped)", .min = 0, .max = kInf,
+     .max_open = true, .note = "0 = overdamped"},
+    {.name = "adhesion_eps", .ref = REF(adhesion_eps),
+     .help = "Finite adhesion eps > 0: zeta = zeta0 (1 + eps) (default inf: infinite adhesion)", .min = 0, .max = kInf,
+     .min_open = true, .option = "--adhesion", .note = "inf = infinite adhesion, the default"},
+    {.name = "periodic", .ref = REF(periodic), .help = "Periodic (ring) crawler of the paper's Appendix A", .min = 0,
+     .max = 0, .option = "--periodic"},
 }};
+#undef REF
 }  // namespace
 
 std::span<const Field<CrawlerParams>> crawler_fields() { return kCrawlerFields; }

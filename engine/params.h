@@ -1,4 +1,5 @@
-// Crawler parameters: every constant of MODEL.md sections 1-2, with its value as default.
+// Crawler parameters: every constant of docs/model.md, "Constants and their fields" ([crawler]),
+// with its value there as default.
 #pragma once
 
 #include <limits>
@@ -12,7 +13,8 @@ namespace crawlerlab {
 // How the suckers move between steps.
 enum class Dynamics { overdamped, damped };
 
-// Physical and numerical parameters of one crawler (MODEL.md sections 1-2).
+// Physical and numerical parameters of one crawler (docs/model.md, "Geometry and units",
+// "Overdamped dynamics", "Variants").
 struct CrawlerParams {
   int suckers = 12;              // Ns
   int wavelength = 0;            // N, in suckers; 0 means N = Ns

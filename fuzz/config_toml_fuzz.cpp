@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "io/atomic_file.h"
+#include "io/errors.h"
 #include "store/config_toml.h"
 
 using namespace crawlerlab;

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "io/atomic_file.h"
+#include "io/errors.h"
 #include "store/sweep_grid.h"
 
 using namespace crawlerlab;

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "io/atomic_file.h"
+#include "io/errors.h"
 #include "store/config_toml.h"
 #include "ui/video_spec.h"
 

@@ -8,25 +8,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <initializer_list>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "io/errors.h"
+
 namespace crawlerlab {
-
-// Thrown for any file that cannot be written or read.
-class FileError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// Bad input from a user: a value, option or file field that fails its check. The message names
-// the option or field; the command line turns it into exit code 2.
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // A file being written atomically: bytes go to temp_path() until commit() renames it onto the
 // target (onto the file it leads to, when the target is a symbolic link). A folder or target

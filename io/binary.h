@@ -12,7 +12,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "io/atomic_file.h"
+#include "io/errors.h"
 
 namespace crawlerlab {
 

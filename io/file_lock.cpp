@@ -9,7 +9,7 @@
 #include <cstring>
 #include <string>
 
-#include "io/atomic_file.h"
+#include "io/errors.h"
 
 namespace crawlerlab {
 

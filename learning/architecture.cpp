@@ -12,6 +12,16 @@ const std::vector<std::string_view>& arch_names() {
   return names;
 }
 
+std::string joined_arch_names(std::string_view sep, std::string_view last) {
+  const auto& n = arch_names();
+  std::string s;
+  for (size_t i = 0; i < n.size(); ++i) {
+    if (i > 0) s += i + 1 == n.size() ? last : sep;
+    s += n[i];
+  }
+  return s;
+}
+
 std::string_view arch_name(ArchKind k) { return arch_names()[static_cast<size_t>(k)]; }
 
 std::optional<ArchKind> arch_from_name(std::string_view name) {

@@ -1,4 +1,4 @@
-// Learning architectures of MODEL.md section 5. An architecture only says how the crawler's
+// Learning architectures of docs/model.md, "Architectures". An architecture only says how the crawler's
 // spring bits become table states of its agents and how their table actions become adhesion
 // bits; the Q-learning itself (learning/q_learner.h) is the same for all of them.
 #pragma once
@@ -19,6 +19,9 @@ enum class ArchKind { distributed, hive, cc, cc_hive, central };
 
 // Names accepted by arch_from_name, in display order.
 const std::vector<std::string_view>& arch_names();
+// The names of arch_names() joined by `sep`, `last` before the last one, for messages and help:
+// ("|", "|") => "distributed|hive|cc|cc-hive|central", (", ", " or ") => "..., cc-hive or central".
+std::string joined_arch_names(std::string_view sep = ", ", std::string_view last = ", ");
 // Returns the display name, e.g. "cc-hive".
 std::string_view arch_name(ArchKind k);
 // Returns the architecture called `name`, if any.
@@ -51,7 +54,7 @@ double table_memory_bytes(const ArchSpec& spec);
 // its per-state bookkeeping and the rows a run visits, at least one; a dense one all its rows.
 double table_memory_floor_bytes(const ArchSpec& spec);
 // The table whose initial values table t copies when one draw is shared per kind of agent
-// (MODEL.md 5, the authors' code): distributed, every inner sucker copies the first inner one
+// (docs/model.md, "Q-learning"; the authors' code): distributed, every inner sucker copies the first inner one
 // (table 1) while the tail and the head draw their own; cc, every centre copies centre 0;
 // t itself for a table that draws (and for hive, cc-hive and central, which have one table).
 int shared_init_source(const ArchSpec& spec, int t);

@@ -1,7 +1,6 @@
 #include "learning/evaluation.h"
 
-#include <chrono>
-
+#include "io/clock.h"
 #include "learning/rollout.h"
 
 namespace crawlerlab {
@@ -13,9 +12,9 @@ EvalResult evaluate(const CrawlerParams& p, Controller& controller, const EvalOp
 
   EvalResult r;
   r.cm_start = rollout.crawler().center_of_mass();
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = now_seconds();
   rollout.run(opt.steps);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.seconds = now_seconds() - t0;
   r.cm_end = rollout.crawler().center_of_mass();
   r.steps = opt.steps;
   r.velocity = crawling_speed(p, r.cm_start, r.cm_end, opt.steps);

@@ -1,4 +1,5 @@
-// Playing a controller on a fresh crawler and measuring its crawling speed vbar (MODEL.md 2, 6).
+// Playing a controller on a fresh crawler and measuring its crawling speed vbar (docs/model.md,
+// "Crawling speed" and "Evaluation").
 #pragma once
 
 #include <cstdint>
@@ -11,7 +12,7 @@
 
 namespace crawlerlab {
 
-// How to play a controller: MODEL.md's evaluation defaults.
+// How to play a controller: the defaults of docs/model.md, "Evaluation".
 struct EvalOptions {
   long long steps = 20000;        // measured steps after equilibration
   int equilibration = -1;         // idle steps before; -1 = params.equilibration_steps

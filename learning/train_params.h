@@ -1,5 +1,5 @@
-// Every parameter of the training protocol (MODEL.md sections 5-6), with the paper's values as
-// defaults. Fields left at 0 (or negative, for rates) take the architecture's default in
+// Every parameter of the training protocol (docs/model.md, "Q-learning" and "Training
+// protocol"), with the paper's values as defaults. Fields left at 0 (or negative, for rates) take the architecture's default in
 // resolve(); the resolved values are what a run records. The number of suckers lives in one
 // place, crawler.suckers; spec() derives the architecture from it.
 #pragma once
@@ -17,7 +17,7 @@
 
 namespace crawlerlab {
 
-// The decreasing rates of the first episodes (MODEL.md 6).
+// The decreasing rates of the first episodes (docs/model.md, "Training protocol").
 struct ScheduleParams {
   double epsilon_start = 0.9, epsilon_end = 0.001;
   double alpha_start = 0.1, alpha_end = 0.001;

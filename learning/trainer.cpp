@@ -2,17 +2,15 @@
 
 #include <sys/resource.h>
 
-#include <chrono>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "io/clock.h"
+
 namespace crawlerlab {
 
 namespace {
-double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 // The run's only generator: Q initialisation and exploration, in the order they happen.
 constexpr std::uint64_t kTrainStream = 0;
 }  // namespace
@@ -41,7 +39,8 @@ void Trainer::start_exploration() {
   phase_ = TrainPhase::exploration;
   episode_ = 0;
   policies_.add(greedy_policy(*learner_), 0);
-  // Every agent explores again, frozen or not; the crawler restarts once (MODEL.md 6).
+  // Every agent explores again, frozen or not; the crawler restarts once (docs/model.md,
+  // "Training protocol").
   learner_->unfreeze_all();
   crawler_.reset();
 }
@@ -125,7 +124,7 @@ EpisodeReport Trainer::advance(const std::function<bool()>& pause) {
 
     bool converged = true;
     if (p_.arch == ArchKind::distributed) {
-      // Each agent alone (MODEL.md 6): a converged agent stops learning and plays the next
+      // Each agent alone (docs/model.md, "Training protocol"): a converged agent stops learning and plays the next
       // episode greedily, then the floor epsilon (an agent frozen before has had its greedy
       // episode); done when every agent's test passes in this episode, frozen ones included.
       for (int k = 0; k < tables; ++k) {

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "engine/random.h"
-#include "io/atomic_file.h"
+#include "io/errors.h"
 #include "learning/controller.h"
 #include "learning/evaluation.h"
 #include "learning/fixed_policies.h"

@@ -6,7 +6,7 @@
 #include <type_traits>
 #include <variant>
 
-#include "io/atomic_file.h"
+#include "io/errors.h"
 #include "store/config_toml.h"
 
 namespace py = pybind11;
@@ -79,7 +79,7 @@ CrawlerParams crawler_params(int suckers, const py::kwargs& kwargs) {
 TrainParams train_params(const std::string& arch, int suckers, std::uint64_t seed, const py::kwargs& kwargs) {
   TrainParams p;
   const auto kind = arch_from_name(arch);
-  if (!kind) throw py::value_error("arch: '" + arch + "' is not an architecture (distributed, hive, cc, cc-hive, central)");
+  if (!kind) throw py::value_error("arch: '" + arch + "' is not an architecture (" + joined_arch_names() + ")");
   p.arch = *kind;
   p.crawler.suckers = suckers;
   p.seed = seed;
@@ -96,14 +96,13 @@ TrainParams train_params(const std::string& arch, int suckers, std::uint64_t see
 
 py::dict crawler_dict(const CrawlerParams& p) {
   py::dict d;
-  CrawlerParams& q = const_cast<CrawlerParams&>(p);  // ref() takes a mutable struct; nothing is written
   for (const auto& f : crawler_fields())
     std::visit(
         [&](auto m) {
-          if constexpr (std::is_same_v<decltype(m), ChoiceRef>) d[py::str(std::string(f.name))] = std::string(m.name());
+          if constexpr (std::is_same_v<decltype(m), ChoiceView>) d[py::str(std::string(f.name))] = std::string(m.name());
           else d[py::str(std::string(f.name))] = *m;
         },
-        f.ref(q));
+        f.ref(p));
   return d;
 }
 

@@ -128,8 +128,8 @@ void insert_fields(toml::table& t, const S& s, std::span<const Field<S>> fields)
   for (const auto& f : fields) {
     std::visit(
         [&](auto m) {
-          using T = std::remove_pointer_t<decltype(m)>;
-          if constexpr (std::is_same_v<T, ChoiceRef>) {
+          using T = std::remove_const_t<std::remove_pointer_t<decltype(m)>>;
+          if constexpr (std::is_same_v<T, ChoiceView>) {
             t.insert(f.name, std::string(m.name()));
           } else if constexpr (std::is_same_v<T, std::uint64_t>) {
             insert_u64(t, f.name, *m);
@@ -139,7 +139,7 @@ void insert_fields(toml::table& t, const S& s, std::span<const Field<S>> fields)
             t.insert(f.name, *m);
           }
         },
-        f.ref(const_cast<S&>(s)));
+        f.ref(s));
   }
 }
 
@@ -185,7 +185,7 @@ void apply_toml(const toml::table& t, TrainParams& p, const std::string& where) 
   if (const toml::node* a = t.get("arch")) {
     const auto s = a->value_exact<std::string>();
     const auto kind = s ? arch_from_name(*s) : std::nullopt;
-    if (!kind) throw InputError(where + ".arch: expected one of distributed, hive, cc, cc-hive, central");
+    if (!kind) throw InputError(where + ".arch: expected one of " + joined_arch_names());
     p.arch = *kind;
     rest.erase("arch");
   }

@@ -106,7 +106,7 @@ PolicyFile parse_policy_json(const json& j, const std::string& where) {
   if (field("version") != 1) throw InputError(where + ": version: only version 1 is supported");
   const json& arch = field("arch");
   const auto kind = arch.is_string() ? arch_from_name(arch.get<std::string>()) : std::nullopt;
-  if (!kind) throw InputError(where + ": arch: expected one of distributed, hive, cc, cc-hive, central");
+  if (!kind) throw InputError(where + ": arch: expected one of " + joined_arch_names());
   PolicyFile f;
   GreedyPolicy& p = f.policy;
   p.spec.kind = *kind;

@@ -3,7 +3,6 @@
 #include <zlib.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdint>
 #include <cmath>
 #include <cstring>
@@ -13,6 +12,7 @@
 
 #include "io/atomic_file.h"
 #include "io/binary.h"
+#include "io/clock.h"
 #include "io/csv.h"
 #include "io/file_lock.h"
 #include "io/npy.h"
@@ -26,13 +26,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-// 03: the steps played of the episode in progress (checkpoints inside an episode) and a CRC-32
-// of everything before it as the file's last 4 bytes.
-constexpr char kMagic[8] = {'C', 'R', 'L', 'B', 'C', 'K', '0', '5'};  // 05: keyed tables' visited rows
+// A checkpoint file: this magic (its last two characters the format's version), the digest of
+// the run's configuration, the trainer's state (Trainer::save: counters, generator, the steps
+// played of the episode in progress, so that a checkpoint can be taken inside an episode, the
+// learning curve, and for keyed tables the visited rows), the Q tables' values, and a CRC-32 of
+// everything before it as the last 4 bytes. A file of another version is refused.
+constexpr char kMagic[8] = {'C', 'R', 'L', 'B', 'C', 'K', '0', '5'};
 constexpr std::size_t kChecksumBytes = sizeof(std::uint32_t);
 // The first checkpoint comes early, so that a run killed in its first minute, or a disk that is
 // full, is known within seconds; later ones every checkpoint_seconds.
@@ -286,17 +285,18 @@ HeldRun HeldRun::hold(const fs::path& dir, const TrainParams* p, RunUse use, con
     refuse(why, r);  // whatever is there now is another writer's: nothing is removed
   }
   h.state_ = r.state;
-  // Only the holder writes here: a temporary of anyone else's is what a killed writer left.
+  // Only the holder writes here, and this one has written nothing yet: every temporary is what
+  // a killed writer left (its process may not even be reaped yet, so its pid proves nothing).
   {
     std::error_code ec;
-    std::vector<fs::path> targets;
+    std::vector<fs::path> stale;
     for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
       const std::string name = it->path().filename().string();
-      const auto at = name.find(".tmp", 1);
-      if (name.size() > 1 && name[0] == '.' && at != std::string::npos && is_run_entry(name))
-        targets.push_back(dir / name.substr(1, at - 1));
+      if (name.size() > 1 && name[0] == '.' && name.find(".tmp", 1) != std::string::npos && is_run_entry(name) &&
+          fs::is_regular_file(it->symlink_status()))
+        stale.push_back(it->path());
     }
-    for (const auto& t : targets) remove_stale_temporaries(t);
+    for (const auto& f : stale) fs::remove(f, ec);
   }
   if (r.state == RunState::fresh || r.state == RunState::unstarted) {
     // Nothing of an unstarted run is worth keeping: its files go, the folder and others stay.
@@ -501,156 +501,6 @@ void RunFolder::write_results(const Trainer& t, double wall_seconds) const {
   nlohmann::json j = to_json(summarize(t, wall_seconds));
   j["best_policy"] = policy_json(best.policy, best.velocity);
   write_file_atomic(dir_ / "summary.json", j.dump(2) + "\n");  // last: its presence marks a complete run
-}
-
-RunSummary summarize(const Trainer& t, double wall_seconds) {
-  const TrainParams& p = t.params();
-  const PolicySet& set = t.policies();
-  const auto& ps = set.policies();
-  const int best = set.best(), frequent = set.most_frequent();
-  const BestStats stats = best_stats(set, p.best_count);
-  RunSummary s;
-  s.arch = std::string(arch_name(p.arch));
-  s.suckers = p.crawler.suckers;
-  s.centers = p.centers;
-  s.seed = p.seed;
-  s.converged_episode = t.converged_episode() > 0 ? t.converged_episode() : -1;
-  s.attempts = t.attempts();
-  s.steps_per_episode = t.curve().empty() ? 0 : t.curve().front().steps;
-  for (const auto& r : t.curve())
-    if (r.phase == TrainPhase::training) s.final_steps_per_episode = r.steps;
-  s.stored_policies = set.total();
-  s.unique_policies = static_cast<int>(ps.size());
-  s.best_policy_id = best;
-  s.best_velocity = ps[static_cast<size_t>(best)].velocity;
-  s.best_multiplicity = ps[static_cast<size_t>(best)].multiplicity;
-  s.most_frequent_policy_id = frequent;
-  s.most_frequent_multiplicity = ps[static_cast<size_t>(frequent)].multiplicity;
-  s.most_frequent_velocity = ps[static_cast<size_t>(frequent)].velocity;
-  s.best_half_count = stats.count;
-  s.best_half_mean = stats.mean;
-  s.best_half_std = stats.std;
-  s.learning_steps = t.learning_steps();
-  s.learning_seconds = t.learning_seconds();
-  s.eval_seconds = t.eval_seconds();
-  s.steps_per_second = s.learning_seconds > 0 ? static_cast<double>(s.learning_steps) / s.learning_seconds : 0.0;
-  s.wall_seconds = wall_seconds;
-  s.exploration_steps = t.exploration_steps();
-  s.exploration_seconds = t.exploration_seconds();
-  s.peak_rss_bytes = t.peak_rss_bytes();
-  for (const auto& q : t.learner().tables()) {
-    TableSummary ts;
-    ts.states = q.states();
-    ts.actions = q.actions();
-    ts.keyed = q.keyed();
-    if (q.keyed())
-      for (auto r : q.resident_rows()) ts.rows_visited += q.live(r) ? 1 : 0;
-    ts.rows_held = q.resident_row_count();
-    ts.bytes_held = q.bytes_held();
-    s.tables.push_back(ts);
-  }
-  return s;
-}
-
-nlohmann::json to_json(const RunSummary& s) {
-  nlohmann::json j;
-  j["arch"] = s.arch;
-  j["suckers"] = s.suckers;
-  j["centers"] = s.centers;
-  j["seed"] = s.seed;
-  j["converged"] = s.converged_episode > 0;
-  j["converged_episode"] = s.converged_episode > 0 ? nlohmann::json(s.converged_episode) : nlohmann::json(nullptr);
-  j["attempts"] = s.attempts;
-  j["steps_per_episode"] = s.steps_per_episode;
-  j["final_steps_per_episode"] = s.final_steps_per_episode;
-  j["stored_policies"] = s.stored_policies;
-  j["unique_policies"] = s.unique_policies;
-  j["best_policy_id"] = s.best_policy_id;
-  j["best_velocity"] = s.best_velocity;
-  j["best_multiplicity"] = s.best_multiplicity;
-  j["most_frequent_policy_id"] = s.most_frequent_policy_id;
-  j["most_frequent_multiplicity"] = s.most_frequent_multiplicity;
-  j["most_frequent_velocity"] = s.most_frequent_velocity;
-  j["best_half_count"] = s.best_half_count;
-  j["best_half_mean"] = s.best_half_mean;
-  j["best_half_std"] = s.best_half_std;
-  j["learning_steps"] = s.learning_steps;
-  j["learning_seconds"] = s.learning_seconds;
-  j["eval_seconds"] = s.eval_seconds;
-  j["steps_per_second"] = s.steps_per_second;
-  j["wall_seconds"] = s.wall_seconds;
-  // Speed of each phase: learning steps per second while training and while exploring, and
-  // the final evaluation of the unique policies (MODEL.md section 6's steps each).
-  const auto rate = [](double n, double seconds) { return seconds > 0 ? n / seconds : 0.0; };
-  const long long training_steps = s.learning_steps - s.exploration_steps;
-  const double training_seconds = std::max(0.0, s.learning_seconds - s.exploration_seconds);
-  j["phases"] = {
-      {"training", {{"steps", training_steps}, {"seconds", training_seconds},
-                    {"steps_per_second", rate(static_cast<double>(training_steps), training_seconds)}}},
-      {"exploration", {{"steps", s.exploration_steps}, {"seconds", s.exploration_seconds},
-                       {"steps_per_second", rate(static_cast<double>(s.exploration_steps), s.exploration_seconds)}}},
-      {"evaluation", {{"policies", s.unique_policies}, {"seconds", s.eval_seconds},
-                      {"policies_per_second", rate(s.unique_policies, s.eval_seconds)}}}};
-  j["peak_rss_bytes"] = s.peak_rss_bytes;
-  // Per Q table: its shape, and the rows it holds (a keyed table: those visited in any attempt;
-  // rows_visited: in the final one, null for a dense table, which holds every row).
-  nlohmann::json tables = nlohmann::json::array();
-  for (const auto& t : s.tables)
-    tables.push_back({{"states", t.states}, {"actions", t.actions}, {"keyed", t.keyed},
-                      {"rows_visited", t.keyed ? nlohmann::json(t.rows_visited) : nlohmann::json(nullptr)},
-                      {"rows_held", t.rows_held}, {"bytes_held", t.bytes_held}});
-  j["q_tables"] = tables;
-  return j;
-}
-
-RunSummary summary_from_json(const nlohmann::json& j, const std::string& where) {
-  RunSummary s;
-  try {
-    s.arch = j.at("arch").get<std::string>();
-    s.suckers = j.at("suckers").get<int>();
-    s.centers = j.at("centers").get<int>();
-    s.seed = j.at("seed").get<std::uint64_t>();
-    s.converged_episode = j.at("converged_episode").is_null() ? -1 : j.at("converged_episode").get<int>();
-    s.attempts = j.at("attempts").get<int>();
-    s.steps_per_episode = j.at("steps_per_episode").get<long long>();
-    s.final_steps_per_episode = j.at("final_steps_per_episode").get<long long>();
-    s.stored_policies = j.at("stored_policies").get<int>();
-    s.unique_policies = j.at("unique_policies").get<int>();
-    s.best_policy_id = j.at("best_policy_id").get<int>();
-    s.best_velocity = j.at("best_velocity").get<double>();
-    s.best_multiplicity = j.at("best_multiplicity").get<int>();
-    s.most_frequent_policy_id = j.at("most_frequent_policy_id").get<int>();
-    s.most_frequent_multiplicity = j.at("most_frequent_multiplicity").get<int>();
-    s.most_frequent_velocity = j.at("most_frequent_velocity").get<double>();
-    s.best_half_count = j.at("best_half_count").get<int>();
-    s.best_half_mean = j.at("best_half_mean").get<double>();
-    s.best_half_std = j.at("best_half_std").get<double>();
-    s.learning_steps = j.at("learning_steps").get<long long>();
-    s.learning_seconds = j.at("learning_seconds").get<double>();
-    s.eval_seconds = j.at("eval_seconds").get<double>();
-    s.steps_per_second = j.at("steps_per_second").get<double>();
-    s.wall_seconds = j.at("wall_seconds").get<double>();
-    // Absent from the summaries of older runs: read as 0.
-    if (j.contains("phases")) {
-      s.exploration_steps = j.at("phases").at("exploration").at("steps").get<long long>();
-      s.exploration_seconds = j.at("phases").at("exploration").at("seconds").get<double>();
-    }
-    s.peak_rss_bytes = j.value("peak_rss_bytes", 0LL);
-    if (j.contains("q_tables"))
-      for (const auto& t : j.at("q_tables")) {
-        TableSummary ts;
-        ts.states = t.at("states").get<std::uint32_t>();
-        ts.actions = t.at("actions").get<std::uint32_t>();
-        ts.keyed = t.at("keyed").get<bool>();
-        ts.rows_visited = t.at("rows_visited").is_null() ? 0 : t.at("rows_visited").get<std::uint32_t>();
-        ts.rows_held = t.at("rows_held").get<std::uint32_t>();
-        ts.bytes_held = t.at("bytes_held").get<double>();
-        s.tables.push_back(ts);
-      }
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(where + ": " + e.what());
-  }
-  return s;
 }
 
 RunSummary RunFolder::read_summary() const {

@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "io/atomic_file.h"
+#include "io/clock.h"
 #include "io/csv.h"
 #include "io/file_lock.h"
 #include "store/config_toml.h"
@@ -27,10 +28,6 @@ namespace crawlerlab {
 namespace fs = std::filesystem;
 
 namespace {
-
-double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 fs::path run_dir(const fs::path& dir, const SweepRun& r) { return dir / "runs" / r.name; }
 fs::path status_path(const fs::path& dir, const SweepRun& r) { return dir / "status" / (r.name + ".json"); }
@@ -93,13 +90,13 @@ namespace {
 // Exit codes of a child process that trained one run.
 constexpr int kChildTrained = 0, kChildComplete = 10, kChildFailed = 11, kChildBusy = 12, kChildInterrupted = 13;
 
-int child_code(RunResult r) {
+int child_code(RunOutcome::Result r) {
   switch (r) {
-    case RunResult::trained: return kChildTrained;
-    case RunResult::complete: return kChildComplete;
-    case RunResult::failed: return kChildFailed;
-    case RunResult::busy: return kChildBusy;
-    case RunResult::interrupted: return kChildInterrupted;
+    case RunOutcome::Result::trained: return kChildTrained;
+    case RunOutcome::Result::complete: return kChildComplete;
+    case RunOutcome::Result::failed: return kChildFailed;
+    case RunOutcome::Result::busy: return kChildBusy;
+    case RunOutcome::Result::interrupted: return kChildInterrupted;
   }
   return kChildFailed;
 }
@@ -190,14 +187,14 @@ RunOutcome execute_sweep_run(const fs::path& dir, const SweepRun& r, bool wait_f
   try {
     if (!r.error.empty()) {
       write_status(dir, r, {{"status", "failed"}, {"error", r.error}});
-      return {RunResult::failed, r.error};
+      return {RunOutcome::Result::failed, r.error};
     }
     const fs::path d = run_dir(dir, r);
     std::optional<HeldRun> held;
     try {
       held = HeldRun::hold(d, &r.params, RunUse::carry_on, "sweep", wait_for_lock);
     } catch (const RunBusy&) {
-      return {RunResult::busy, ""};
+      return {RunOutcome::Result::busy, ""};
     }
     remove_temporaries(dir / "status", r.name);
     if (held->state() == RunState::complete) {
@@ -205,7 +202,7 @@ RunOutcome execute_sweep_run(const fs::path& dir, const SweepRun& r, bool wait_f
       const nlohmann::json status = read_status(dir, r);
       if (!status.is_object() || status.value("status", "") != "done")
         write_status(dir, r, {{"status", "done"}, {"peak_memory_bytes", nullptr}});
-      return {RunResult::complete, ""};
+      return {RunOutcome::Result::complete, ""};
     }
     // A damaged checkpoint (checkpoints are renamed into place whole, so not a kill) fails
     // the run and is kept for its owner to look at; it is never deleted here.
@@ -214,7 +211,7 @@ RunOutcome execute_sweep_run(const fs::path& dir, const SweepRun& r, bool wait_f
     TrainHooks hooks;
     hooks.should_stop = should_stop;
     try {
-      if (held->folder().train(*trainer, hooks) == TrainStatus::interrupted) return {RunResult::interrupted, ""};
+      if (held->folder().train(*trainer, hooks) == TrainStatus::interrupted) return {RunOutcome::Result::interrupted, ""};
     } catch (...) {
       // A run that saved nothing (a full disk, an unstable crawler) leaves nothing behind.
       if (held->state() != RunState::resumable && !held->folder().has_checkpoint()) held->discard();
@@ -224,13 +221,13 @@ RunOutcome execute_sweep_run(const fs::path& dir, const SweepRun& r, bool wait_f
     ::gethostname(host, sizeof host - 1);
     // Who trained it, for the curious and for tests: not part of any result.
     write_status(dir, r, {{"status", "done"}, {"peak_memory_bytes", peak_memory_bytes()}, {"host", host}, {"pid", ::getpid()}});
-    return {RunResult::trained, ""};
+    return {RunOutcome::Result::trained, ""};
   } catch (const std::exception& e) {
     try {
       write_status(dir, r, {{"status", "failed"}, {"error", e.what()}});
     } catch (const std::exception&) {
     }
-    return {RunResult::failed, e.what()};
+    return {RunOutcome::Result::failed, e.what()};
   }
 }
 
@@ -286,24 +283,24 @@ bool run_sweep_local(const fs::path& dir, const SweepGrid& g, const std::vector<
     RunOutcome o;
     if (WIFEXITED(status)) {
       switch (WEXITSTATUS(status)) {
-        case kChildTrained: o.result = RunResult::trained; break;
-        case kChildComplete: o.result = RunResult::complete; break;
-        case kChildBusy: o.result = RunResult::busy; break;
-        case kChildInterrupted: o.result = RunResult::interrupted; break;
+        case kChildTrained: o.result = RunOutcome::Result::trained; break;
+        case kChildComplete: o.result = RunOutcome::Result::complete; break;
+        case kChildBusy: o.result = RunOutcome::Result::busy; break;
+        case kChildInterrupted: o.result = RunOutcome::Result::interrupted; break;
         default: {
-          o.result = RunResult::failed;
+          o.result = RunOutcome::Result::failed;
           o.error = recorded_error(dir, r.name);
           if (o.error.empty()) o.error = "exit code " + std::to_string(WEXITSTATUS(status));
         }
       }
     } else {
-      o.result = RunResult::failed;
+      o.result = RunOutcome::Result::failed;
       o.error = std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
       const fs::path run_lock = run_dir(dir, r) / kLockFile;
       if (fs::is_directory(run_dir(dir, r)) && !lock_held_elsewhere(run_lock))
         write_status(dir, r, {{"status", "failed"}, {"error", o.error}});
     }
-    if (o.result == RunResult::busy) {
+    if (o.result == RunOutcome::Result::busy) {
       // Another invocation trains it: do the rest first, then wait for it to finish there.
       queue.push_back({run, true});
       continue;
@@ -474,9 +471,9 @@ void SweepTally::finished(int run, const RunOutcome& o) {
   const double cost = g_.runs[static_cast<size_t>(run)].cost;
   cost_left_ -= cost;
   switch (o.result) {
-    case RunResult::trained: ++trained_; cost_trained_ += cost; break;
-    case RunResult::complete: ++complete_; break;
-    case RunResult::failed: ++failed_; break;
+    case RunOutcome::Result::trained: ++trained_; cost_trained_ += cost; break;
+    case RunOutcome::Result::complete: ++complete_; break;
+    case RunOutcome::Result::failed: ++failed_; break;
     default: break;
   }
 }

@@ -40,11 +40,12 @@ void undo_made(const std::vector<std::filesystem::path>& made);
 // Creates DIR, its folders and DIR/grid.toml (`grid_text`); throws InputError naming `option`.
 void prepare_sweep_dir(const std::filesystem::path& dir, std::string_view grid_text, const std::string& option = "--out");
 
-enum class RunResult { trained, complete, failed, busy, interrupted };
-
 // How one attempt at a run ended.
 struct RunOutcome {
-  RunResult result = RunResult::failed;
+  // trained here; complete already (nothing done); failed (see error); busy: another process
+  // holds the run; interrupted: stopped at a checkpoint.
+  enum class Result { trained, complete, failed, busy, interrupted };
+  Result result = Result::failed;
   std::string error;  // for failed
 };
 

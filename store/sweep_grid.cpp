@@ -41,7 +41,7 @@ void set_grid_field(TrainParams& p, const Given& g) {
   if (g.field == "arch") {
     const auto s = g.node->value_exact<std::string>();
     const auto kind = s ? arch_from_name(*s) : std::nullopt;
-    if (!kind) throw InputError(g.where + ": expected one of distributed, hive, cc, cc-hive, central");
+    if (!kind) throw InputError(g.where + ": expected one of " + joined_arch_names());
     p.arch = *kind;
   } else if (const auto* f = find_field(crawler_fields(), g.field)) {
     set_field(p.crawler, *f, *g.node, g.where);
@@ -70,17 +70,16 @@ double run_cost(const TrainParams& p) {
 
 std::string sweep_value_text(const TrainParams& p, std::string_view field) {
   if (field == "arch") return std::string(arch_name(p.arch));
-  FieldRef r;
-  TrainParams& q = const_cast<TrainParams&>(p);
-  if (const auto* f = find_field(crawler_fields(), field)) r = f->ref(q.crawler);
-  else if (const auto* t = find_field(train_fields(), field)) r = t->ref(q);
+  ConstFieldRef r;
+  if (const auto* f = find_field(crawler_fields(), field)) r = f->ref(p.crawler);
+  else if (const auto* t = find_field(train_fields(), field)) r = t->ref(p);
   else return "";
   return std::visit(
       [](auto m) -> std::string {
-        if constexpr (std::is_same_v<decltype(m), ChoiceRef>) {
+        if constexpr (std::is_same_v<decltype(m), ChoiceView>) {
           return std::string(m.name());
         } else {
-          using T = std::remove_pointer_t<decltype(m)>;
+          using T = std::remove_const_t<std::remove_pointer_t<decltype(m)>>;
           if constexpr (std::is_same_v<T, bool>) return *m ? "true" : "false";
           else if constexpr (std::is_same_v<T, double>) return number_text(*m);
           else return std::to_string(*m);

@@ -13,7 +13,7 @@ namespace crawlerlab {
 
 namespace {
 
-// Worker -> rank 0: {run just finished or -1, its RunResult}; rank 0 -> worker: {run or -1, wait for its lock}.
+// Worker -> rank 0: {run just finished or -1, its RunOutcome::Result}; rank 0 -> worker: {run or -1, wait for its lock}.
 constexpr int kTagRequest = 1, kTagAssign = 2;
 
 }  // namespace
@@ -69,7 +69,7 @@ bool run_sweep_mpi(const MpiSession& mpi, const std::filesystem::path& dir, cons
   RunOutcome local_outcome;
 
   auto finished = [&](int run, const RunOutcome& o) {
-    if (o.result == RunResult::busy) {
+    if (o.result == RunOutcome::Result::busy) {
       queue.push_back({run, true});  // another invocation trains it: wait for it at the end
       return;
     }
@@ -106,8 +106,8 @@ bool run_sweep_mpi(const MpiSession& mpi, const std::filesystem::path& dir, cons
       MPI_Recv(done, 2, MPI_INT, st.MPI_SOURCE, kTagRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       if (done[0] >= 0) {
         RunOutcome o;
-        o.result = static_cast<RunResult>(done[1]);
-        if (o.result == RunResult::failed) o.error = recorded_error(dir, g.runs[static_cast<size_t>(done[0])].name);
+        o.result = static_cast<RunOutcome::Result>(done[1]);
+        if (o.result == RunOutcome::Result::failed) o.error = recorded_error(dir, g.runs[static_cast<size_t>(done[0])].name);
         finished(done[0], o);
       }
       int job[2] = {-1, 0};

@@ -4,7 +4,6 @@
 #include <cerrno>
 #include <cstring>
 
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <sys/stat.h>
@@ -14,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
+#include "io/clock.h"
 
 namespace crawlerlab::cli {
 
@@ -76,12 +76,6 @@ void check_output_file(const fs::path& file, const std::string& option) {
 }
 
 void write_json(const fs::path& path, const nlohmann::json& j) { write_file_atomic(path, j.dump(2) + "\n"); }
-
-namespace {
-double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-}  // namespace
 
 Progress::Progress(bool quiet, bool sparse) : quiet_(quiet), tty_(!sparse && ::isatty(2) != 0) {}
 

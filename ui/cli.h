@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "io/atomic_file.h"
+#include "io/errors.h"
 
 // Only the files that build commands include <CLI/CLI.hpp>: its validators are objects that every
 // file including it constructs and compiles anew, about 5 s a file (11 s under ASan).
@@ -18,7 +18,7 @@ class App;
 
 namespace crawlerlab::cli {
 
-// Exit codes of DESIGN.md: 0 success, 2 bad usage or input, 1 anything else.
+// Exit codes (docs/robustness.md, "Exit codes"): 0 success, 2 bad usage or input, 1 anything else.
 inline constexpr int kExitOk = 0, kExitFailure = 1, kExitUsage = 2;
 
 // Bad usage or bad input: the message names the option or field; exits with code 2. The

@@ -1,5 +1,5 @@
-// `crawlerlab eval`: re-evaluate the policies of a run folder, or one policy file (MODEL.md
-// section 6: fresh crawler, equilibration, 20000 greedy steps).
+// `crawlerlab eval`: re-evaluate the policies of a run folder, or one policy file
+// (docs/model.md, "Evaluation": fresh crawler, equilibration, 20000 greedy steps).
 #include <cstdio>
 #include <fstream>
 #include <memory>

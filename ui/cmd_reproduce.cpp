@@ -5,7 +5,6 @@
 // `--merge` makes the figures from the runs every shard trained.
 #include <algorithm>
 #include <cmath>
-#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <thread>
@@ -17,6 +16,7 @@
 
 #include "io/csv.h"
 #include "io/atomic_file.h"
+#include "io/clock.h"
 
 #include "store/sweep.h"
 #include "ui/cli.h"
@@ -61,9 +61,9 @@ int make_figures(const ReproduceOptions& o, const std::vector<std::string>& chos
   CsvWriter timings({"figure", "seconds"});
   for (auto& [name, fn] : figures()) {
     if (std::find(chosen.begin(), chosen.end(), name) == chosen.end()) continue;
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = now_seconds();
     fn(o, gl);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double s = now_seconds() - t0;
     std::fprintf(stderr, "%s: %.1f s\n", name.c_str(), s);
     timings.row(name, s);
     // Image links stay valid from OUT/: prefix them with the figure's folder.

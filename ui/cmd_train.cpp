@@ -1,5 +1,5 @@
-// `crawlerlab train`: learn a policy with one architecture and the protocol of MODEL.md
-// section 6, writing a resumable run folder. Parsing and composition only; the protocol is
+// `crawlerlab train`: learn a policy with one architecture and the protocol of docs/model.md
+// ("Training protocol"), writing a resumable run folder. Parsing and composition only; the protocol is
 // learning/trainer.h.
 #include <algorithm>
 #include <csignal>
@@ -55,11 +55,13 @@ TrainParams params_from_options(const TrainOptions& o) {
   }
   if (!o.arch.empty()) {
     const auto kind = arch_from_name(o.arch);
-    if (!kind) throw UsageError("--arch: unknown architecture '" + o.arch + "' (expected distributed, hive, cc, cc-hive or central)");
+    if (!kind)
+      throw UsageError("--arch: unknown architecture '" + o.arch + "' (expected " + joined_arch_names(", ", " or ") + ")");
     p.arch = *kind;
     arch_given = true;
   }
-  if (!arch_given) throw UsageError("--arch: required, here or as training.arch in --config (distributed, hive, cc, cc-hive or central)");
+  if (!arch_given)
+    throw UsageError("--arch: required, here or as training.arch in --config (" + joined_arch_names(", ", " or ") + ")");
   apply_given(o.crawler, crawler_fields(), p.crawler);
   apply_given(o.training, train_fields(), p);
   if (o.training.count("centers") && !has_centers(p.arch)) throw UsageError("--centers: only for cc, cc-hive and central");
@@ -186,8 +188,8 @@ int run_train(const TrainOptions& o) {
 
 void add_train_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<TrainOptions>();
-  auto* sub = app.add_subcommand("train", "Learn a crawling policy (MODEL.md sections 5-6) and store the run in a folder");
-  sub->add_option("--arch,-a", o->arch, "Architecture: distributed, hive, cc, cc-hive, central");
+  auto* sub = app.add_subcommand("train", "Learn a crawling policy (docs/model.md) and store the run in a folder");
+  sub->add_option("--arch,-a", o->arch, "Architecture: " + joined_arch_names());
   sub->add_option_function<std::string>("--out,-o", [o](const std::string& v) { o->out = v; o->out_given = true; },
                                         "Run folder (default runs/ARCH-nsN[-kK]-seedS); refused when it holds anything "
                                         "but a run stopped before its first checkpoint, or another process writes it");

@@ -141,7 +141,7 @@ void add_ui_command(CLI::App& app, Action& action) {
   cmd->add_option("--adhesion", o->adhesion, "Finite adhesion eps > 0 (default inf: infinite adhesion)");
   cmd->add_flag("--periodic", o->periodic, "The periodic ring crawler");
   cmd->add_option("--policy", o->policy, "Fixed policy name or policy file / run folder")->capture_default_str();
-  cmd->add_option("--train", o->train, "Train this architecture live: distributed|hive|cc|cc-hive|central");
+  cmd->add_option("--train", o->train, "Train this architecture live: " + joined_arch_names("|", "|"));
   cmd->add_option("--centers", o->centers, "Control centres K for cc and cc-hive [1.." + std::to_string(kMaxCenters) + "]")
       ->capture_default_str();
   cmd->add_option("--steps-per-episode", o->steps_per_episode,

@@ -1,5 +1,4 @@
 // `crawlerlab video`: render crawlers to an MP4, from options or from a spec (videos/*.toml).
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -9,6 +8,7 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include "io/clock.h"
 #include "ui/cli.h"
 #include "ui/field_options.h"
 #include "store/config_toml.h"
@@ -79,20 +79,21 @@ int run_video(const VideoOptions& o) {
   auto renderer = [&](const std::function<void()>& context_started) -> render::Draw2D& {
     // x264's threads do most of the work and the frames queue up ahead of them, so the renderer
     // (this thread, and llvmpipe's threads, which inherit its priority when the context starts
-    // them) yields the cores to the encoder: on two cores the video took 5% less wall time (the
-    // same bytes). Lowering a priority cannot be undone, but the process ends with the video.
+    // them) yields the cores to the encoder, which the video's wall time waits on (the bytes do
+    // not depend on it; docs/performance.md). Lowering a priority cannot be undone, but the
+    // process ends with the video.
     setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kRendererNice);
     session.emplace(context_started);
     return session->draw;
   };
   Progress progress;
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = now_seconds();
   long long frames = 0;
   const std::string codec = write_video(s, plays, renderer, [&](long long done, long long total) {
     frames = total;
     progress.update("video: frame " + std::to_string(done) + "/" + std::to_string(total));
   });
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double secs = now_seconds() - t0;
   char line[256];
   std::snprintf(line, sizeof line, "video: %lld frames in %.1f s (%.0f fps)", frames, secs, frames / std::max(secs, 1e-9));
   progress.done(line);

@@ -12,6 +12,7 @@
 #include <set>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/fields.h"
@@ -28,17 +29,16 @@ inline std::string field_type_name(const FieldRef& r) {
   return "INT";
 }
 
-// An integer bound as text: the largest std::uint64_t is not a double's round number.
-inline std::string bound_text(double v, bool unsigned_field) {
-  if (unsigned_field && v >= 18446744073709551615.0) return std::to_string(std::numeric_limits<std::uint64_t>::max());
-  return std::to_string(static_cast<long long>(v));
-}
-
-// A field's help with its range, for the integer fields (whose ranges are plain), from the
-// field's own bounds so that help and check cannot disagree.
+// A field's help with its range, from the field's own bounds so that help and check cannot
+// disagree: "[1..1000000]" for an integer, "(in [0, 1))" for a number; flags and choices as
+// they are.
 template <class S>
 std::string field_help(const Field<S>& f, const FieldRef& r) {
   const bool is_unsigned = std::holds_alternative<std::uint64_t*>(r);
+  if (std::holds_alternative<double*>(r)) {
+    S probe{};
+    return std::string(f.help) + " (" + field_range(f, f.ref(std::as_const(probe))) + ")";
+  }
   if (!is_unsigned && !std::holds_alternative<int*>(r) && !std::holds_alternative<long long*>(r)) return std::string(f.help);
   return std::string(f.help) + " [" + bound_text(f.min, is_unsigned) + ".." + bound_text(f.max, is_unsigned) + "]";
 }

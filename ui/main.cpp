@@ -1,5 +1,5 @@
 // crawlerlab: the command-line entry point. It parses, dispatches to one command and maps
-// errors to DESIGN.md's exit codes; the commands live in cmd_*.cpp. Built without the renderer
+// errors to the exit codes of ui/cli.h; the commands live in cmd_*.cpp. Built without the renderer
 // (CRAWLERLAB_BUILD_RENDER=OFF), the commands that draw are still listed but only say so.
 #include <cstdio>
 #include <iostream>

@@ -83,7 +83,7 @@ SweepTraining train_sweep_runs(const fs::path& dir, const SweepGrid& g, const st
   };
   hooks.on_outcome = [&](int run, const RunOutcome& out) {
     tally.finished(run, out);
-    if (out.result == RunResult::failed)
+    if (out.result == RunOutcome::Result::failed)
       std::fprintf(stderr, "sweep: %s failed: %s\n", g.runs[static_cast<size_t>(run)].name.c_str(), out.error.c_str());
     // While runs wait, the next start follows at once and shows the line with its slot filled
     // (shown here, it would say one running too few, and the throttle would keep it).

@@ -9,7 +9,7 @@
 #include "render/render_target.h"
 #include "render/video_frame.h"
 #include "render/video_sink.h"
-#include "io/atomic_file.h"
+#include "io/errors.h"
 
 namespace crawlerlab::cli {
 
@@ -17,9 +17,8 @@ namespace {
 
 // The encoder, opened on a thread of its own once the renderer's GL context has started, so
 // that loading libav and opening x264 run beside the shaders' compiling and the first frame's
-// drawing instead of after them (the first frame reached the encoder about 20 ms sooner). Not
-// before the context: the loader takes one library at a time, and OSMesa's context waits for
-// it too (it took 56 ms instead of 12 while libav was loading).
+// drawing instead of after them. Not before the context: the loader takes one library at a
+// time, and OSMesa's context, which loads libraries of its own, would wait while libav loads.
 class SinkOpening {
  public:
   SinkOpening(std::filesystem::path out, render::VideoParams vp) {

@@ -52,6 +52,14 @@ TEST(Architecture, CentresUseFirstSpringAndFirstSuckerAsMostSignificantBits) {
   EXPECT_EQ(make_architecture({ArchKind::cc_hive, 6, 2})->tables().size(), 1u);
 }
 
+// Messages list the architectures from the one list that arch_from_name reads.
+TEST(Architecture, JoinedNamesAreTheNamesArchFromNameTakes) {
+  EXPECT_EQ(joined_arch_names(), "distributed, hive, cc, cc-hive, central");
+  EXPECT_EQ(joined_arch_names(", ", " or "), "distributed, hive, cc, cc-hive or central");
+  EXPECT_EQ(joined_arch_names("|", "|"), "distributed|hive|cc|cc-hive|central");
+  for (std::string_view n : arch_names()) EXPECT_EQ(arch_name(*arch_from_name(n)), n);
+}
+
 TEST(Architecture, CentersMustDivideSuckers) {
   EXPECT_EQ(validate(ArchSpec{ArchKind::cc, 12, 5}).field, "centers");
   EXPECT_TRUE(validate(ArchSpec{ArchKind::cc, 12, 4}).empty());

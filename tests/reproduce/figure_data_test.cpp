@@ -58,6 +58,38 @@ TEST(Fig3, ReferenceSpeedsDoNotDependOnJobs) {
   EXPECT_EQ(argmax({1, 3, 3, 2}), 1u);
 }
 
+// Over seeds: each point's spread is its own (adding a point changes no other), comparisons are
+// made where both points exist, and the training time sums every run.
+TEST(Fig3, PointsOverSeedsComparisonsAndTrainingTime) {
+  auto run = [](double mean, double seconds) { return Fig3Run{mean, mean + 0.001, 3, mean > 0.01, seconds}; };
+  const std::vector<ArchSpec> specs = {{ArchKind::hive, 12, 1}, {ArchKind::distributed, 12, 1}};
+  const std::vector<std::vector<Fig3Run>> runs = {{run(0.010, 5), run(0.012, 7), run(0.011, 6)},
+                                                  {run(0.013, 20), run(0.014, 30), run(0.012, 10)}};
+  const std::vector<Fig3Point> points = fig3_points(specs, runs, 9);
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_DOUBLE_EQ(points[0].best_mean.median, 0.011);
+  EXPECT_DOUBLE_EQ(points[0].converged_fraction, 2.0 / 3);
+  EXPECT_DOUBLE_EQ(points[0].unique_median, 3);
+  EXPECT_EQ(points[1].runs.size(), 3u);
+  const std::vector<Fig3Point> one = fig3_points({specs[0]}, {runs[0]}, 9);
+  EXPECT_EQ(one[0].best_mean.ci_low, points[0].best_mean.ci_low);
+  EXPECT_EQ(one[0].best_mean.ci_high, points[0].best_mean.ci_high);
+
+  EXPECT_EQ(find_point(points, ArchKind::distributed, 12, 7), &points[1]);  // no centres: K ignored
+  EXPECT_EQ(find_point(points, ArchKind::cc, 12, 2), nullptr);
+  const std::vector<Fig3Comparison> c = fig3_comparisons({8, 12}, points, 9);
+  ASSERT_EQ(c.size(), 1u);  // distributed - hive at 12: the only claim with both points
+  EXPECT_EQ(c[0].a.kind, ArchKind::distributed);
+  EXPECT_EQ(c[0].suckers, 12);
+  EXPECT_EQ(c[0].best_mean.n, 3);
+  EXPECT_EQ(c[0].best_mean.holds, 3);
+
+  const TrainingTime t = training_time(points);
+  EXPECT_EQ(t.runs, 6u);
+  EXPECT_DOUBLE_EQ(t.total_seconds, 78);
+  EXPECT_DOUBLE_EQ(t.longest_seconds, 30);
+}
+
 TEST(Fig4, AnalysesEachPolicyInOrder) {
   CrawlerParams p;
   p.suckers = 6;

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "io/atomic_file.h"
+#include "io/errors.h"
 
 namespace crawlerlab {
 namespace {
@@ -107,6 +107,29 @@ TEST(FieldTables, ValidateNamesTheFieldAndOneMeaningOfAdhesion) {
   p = TrainParams{};
   p.arch = ArchKind::cc_hive;
   EXPECT_EQ(validate(resolve(p)).field, "centers") << "cc-hive needs its K";
+}
+
+// A row's ref of a const struct reads the very member its ref of a mutable one writes.
+TEST(FieldTables, ConstAndMutableRefsReachTheSameMember) {
+  TrainParams p;
+  const TrainParams& c = p;
+  const auto address = [](auto q) -> const void* {
+    if constexpr (std::is_same_v<decltype(q), ChoiceRef> || std::is_same_v<decltype(q), ChoiceView>) return q.member;
+    else return q;
+  };
+  for (const auto& f : train_fields()) {
+    const FieldRef m = f.ref(p);
+    const ConstFieldRef r = f.ref(c);
+    EXPECT_EQ(m.index(), r.index()) << f.name;
+    EXPECT_EQ(std::visit(address, m), std::visit(address, r)) << f.name;
+    if (const auto* choice = std::get_if<ChoiceRef>(&m)) {
+      EXPECT_EQ(choice->name(), std::get<ChoiceView>(r).name()) << f.name;
+    }
+  }
+  const Field<CrawlerParams>* suckers = find_field(crawler_fields(), "suckers");
+  ASSERT_NE(suckers, nullptr);
+  *std::get<int*>(suckers->ref(p.crawler)) = 7;
+  EXPECT_EQ(*std::get<const int*>(suckers->ref(c.crawler)), 7);
 }
 
 }  // namespace

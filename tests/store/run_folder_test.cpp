@@ -146,7 +146,7 @@ TEST(RunFolder, CheckpointResumesOnlyItsOwnConfiguration) {
   hooks.should_stop = [] { return true; };
   Trainer t(p);
   ASSERT_EQ(run.train(t, hooks), TrainStatus::interrupted);
-  // Any field of the configuration, here one the old hand-made digest did not list.
+  // Any field of the configuration changes the digest, here one a hand-made list would miss.
   toml::table doc = train_config_document(p);
   doc["training"].as_table()->insert_or_assign("checkpoint_seconds", 12.0);
   write_file_atomic(dir / "config.toml", toml_text(doc));

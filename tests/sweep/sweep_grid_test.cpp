@@ -9,7 +9,7 @@
 #include <map>
 #include <set>
 
-#include "io/atomic_file.h"
+#include "io/errors.h"
 
 namespace crawlerlab {
 namespace {

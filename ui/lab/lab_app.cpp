@@ -7,7 +7,7 @@
 #include <memory>
 #include <thread>
 
-#include "io/atomic_file.h"
+#include "io/errors.h"
 #include "render/gl_context.h"
 #include "render/imgui_renderer.h"
 #include "render/png_sink.h"

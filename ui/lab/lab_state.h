@@ -23,7 +23,7 @@
 
 namespace crawlerlab::lab {
 
-// The dynamics the lab offers (MODEL.md section 2 and its variants).
+// The dynamics the lab offers (docs/model.md, "Overdamped dynamics" and "Variants").
 enum class DynamicsKind : int { overdamped = 0, damped = 1, periodic = 2, finite_adhesion = 3 };
 // Display names, in enum order.
 const std::vector<const char*>& dynamics_names();
@@ -48,11 +48,11 @@ struct LabSettings {
   std::string policy_path;                // policy file or run folder
   ArchKind arch = ArchKind::hive;         // to train live
   int centers = 2;                        // K, for cc and cc-hive
-  long long steps_per_episode = 0;        // 0: the architecture's default (MODEL.md 6)
+  long long steps_per_episode = 0;        // 0: the architecture's default (docs/model.md, "Training protocol")
   std::uint64_t seed = 1;
 };
 
-// The crawler parameters the settings describe (MODEL.md defaults for everything else).
+// The crawler parameters the settings describe (the defaults of docs/model.md, "Constants and their fields", for everything else).
 CrawlerParams crawler_params(const LabSettings& s);
 // The training parameters for the settings' architecture, resolved (not yet validated).
 TrainParams train_params(const LabSettings& s);

@@ -15,7 +15,7 @@ enum class PolicyCell : signed char { absent = -1, idle = 0, adhere = 1 };
 
 struct PolicyTable {
   std::vector<std::string> columns;             // "all" (hive) or "0".."Ns-1" (distributed)
-  std::vector<std::string> states;              // named states, in MODEL.md's order
+  std::vector<std::string> states;              // named states, in the order of docs/model.md, "Local states and actions"
   std::vector<std::vector<PolicyCell>> cells;   // [state][column]
 };
 

@@ -5,15 +5,11 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include "io/clock.h"
+
 namespace crawlerlab::lab {
 
 namespace fs = std::filesystem;
-
-namespace {
-double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-}  // namespace
 
 TrainerThread::TrainerThread(const TrainParams& p) : params_(p) {
   worker_ = std::thread([this] { work(); });

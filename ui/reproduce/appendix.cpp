@@ -68,7 +68,7 @@ std::string periodic_head(const fs::path& dir, RenderSession& gl) {
     << "| amplitude, simulation / continuum | " << format_num("%.4f", h.amplitude_ratio) << " | ~1 |\n"
     << "| open crawler, same parameters: max deviation of any sucker from its exact steady state (x0) | "
     << format_num("%.2e", worst_open) << " | (not given) |\n\n"
-    << "The continuum formula is sampled at s/x0 = n + 1/2 (MODEL.md's k+1 phase puts spring k's phase at\n"
+    << "The continuum formula is sampled at s/x0 = n + 1/2 (docs/model.md's k+1 phase puts spring k's phase at\n"
     << "site k+1); the remaining gap is the discreteness of the ring and the Euler time step. The open crawler's\n"
     << "steady state has no closed form; it is the solution of an Ns x Ns complex linear system (engine/theory.h).\n\n";
   return r.str();
@@ -118,7 +118,7 @@ std::string importance_over_seeds(const fs::path& dir, const ReproduceOptions& o
                                   const std::vector<int>& wavelengths, const RobustnessOptions& ro) {
   const int ns = 12, seeds = periodicity_seeds(o);
   // runs[k][w][l]: learner l trained at wavelength w, seed index k.
-  std::vector<std::vector<std::vector<RunResult>>> runs(static_cast<size_t>(seeds));
+  std::vector<std::vector<std::vector<TrainedRun>>> runs(static_cast<size_t>(seeds));
   for (int k = 0; k < seeds; ++k)
     for (int w : wavelengths) runs[static_cast<size_t>(k)].push_back(ensure_runs(learners, o, w, k));
   std::vector<std::string> names;
@@ -128,7 +128,7 @@ std::string importance_over_seeds(const fs::path& dir, const ReproduceOptions& o
   for (size_t w = 0; w < wavelengths.size(); ++w)
     for (size_t k = 0; k < static_cast<size_t>(seeds); ++k)
       for (size_t l = 0; l < learners.size(); ++l) {
-        const RunResult& run = runs[k][w][l];
+        const TrainedRun& run = runs[k][w][l];
         makers[w].push_back([&run](const CrawlerParams&) -> std::unique_ptr<Controller> {
           return std::make_unique<GreedyController>(run.best_policy().policy, "learned");
         });
@@ -169,7 +169,7 @@ std::string periodicity_importance(const fs::path& dir, RenderSession& gl, const
   const auto learners = periodicity_learners(o.quick);
   const int ns = 12;
   // runs[w][k]: learner k trained at wavelength w.
-  std::vector<std::vector<RunResult>> runs;
+  std::vector<std::vector<TrainedRun>> runs;
   for (int w : wavelengths) runs.push_back(ensure_runs(learners, o, w));
   std::vector<std::string> policies = fixed;
   for (const auto& a : learners) policies.push_back(arch_label(a) + " (learned)");
@@ -183,7 +183,7 @@ std::string periodicity_importance(const fs::path& dir, RenderSession& gl, const
       if (k < fixed.size()) {
         makers[w].push_back([name = fixed[k]](const CrawlerParams& p) { return make_fixed_policy(name, p); });
       } else {
-        const RunResult& run = runs[w][k - fixed.size()];
+        const TrainedRun& run = runs[w][k - fixed.size()];
         makers[w].push_back([&run, name = policies[k]](const CrawlerParams&) -> std::unique_ptr<Controller> {
           return std::make_unique<GreedyController>(run.best_policy().policy, name);
         });

@@ -23,7 +23,7 @@ using render::SeriesStyle;
 namespace {
 
 // One plot per run: x is the episode counted over the whole run (attempts, then exploration).
-LinePlot curve_plot(const RunResult& run, const Fig2Curve& curve) {
+LinePlot curve_plot(const TrainedRun& run, const Fig2Curve& curve) {
   LinePlot p;
   p.title = "Fig. 2: learning curve, " + arch_label(run.params.spec()) + ", Ns = 12";
   p.x_label = "episode (all attempts, then policy exploration)";

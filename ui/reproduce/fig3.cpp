@@ -4,7 +4,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "engine/random.h"
 #include "io/csv.h"
 #include "io/atomic_file.h"
 #include "render/plot.h"
@@ -31,46 +30,20 @@ void add_references(LinePlot& plot, const std::vector<int>& ns, const References
   plot.series.push_back({"pulse (heuristic)", x, ref.pulse, {}, render::rgb(0x7f7f7f), SeriesStyle::dashed});
 }
 
-}  // namespace
-
-namespace {
-
-// One point of Fig. 3 over the seeds: its runs, seed index 0 first.
-struct Point {
-  ArchSpec spec;
-  std::vector<const RunResult*> runs;
-  Spread best_mean, best_velocity;
-  double converged_fraction = 0, unique_median = 0;
-};
-
-std::vector<Point> points_over_seeds(const std::vector<ArchSpec>& specs, const std::vector<std::vector<RunResult>>& per_point,
-                                     std::uint64_t seed) {
-  std::vector<Point> points;
-  for (size_t i = 0; i < specs.size(); ++i) {
-    Point pt;
-    pt.spec = specs[i];
-    std::vector<double> mean, best, unique;
-    int converged = 0;
-    for (const RunResult& r : per_point[i]) {
-      pt.runs.push_back(&r);
-      mean.push_back(r.best.mean);
-      best.push_back(r.best_policy().velocity);
-      unique.push_back(static_cast<double>(r.policies.policies().size()));
-      converged += r.converged_episode > 0;
-    }
-    // Each point's bootstrap has its own stream, so adding a point changes no other interval.
-    pt.best_mean = spread_of(mean, derive_seed(seed ^ 0xB0075u, 2 * i));
-    pt.best_velocity = spread_of(best, derive_seed(seed ^ 0xB0075u, 2 * i + 1));
-    pt.converged_fraction = static_cast<double>(converged) / static_cast<double>(per_point[i].size());
-    std::sort(unique.begin(), unique.end());
-    pt.unique_median = quantile(unique, 0.5);
-    points.push_back(std::move(pt));
+// What the statistics over seeds read of each run, per point.
+std::vector<std::vector<Fig3Run>> fig3_runs(const std::vector<std::vector<TrainedRun>>& per_point) {
+  std::vector<std::vector<Fig3Run>> out;
+  for (const auto& runs : per_point) {
+    std::vector<Fig3Run>& point = out.emplace_back();
+    for (const TrainedRun& r : runs)
+      point.push_back({r.best.mean, r.best_policy().velocity, static_cast<double>(r.policies.policies().size()),
+                       r.converged_episode > 0, r.learning_seconds});
   }
-  return points;
+  return out;
 }
 
 // "10 seeds" or, when the points differ, "3-10 seeds".
-std::string seeds_text(const std::vector<std::vector<RunResult>>& per_point) {
+std::string seeds_text(const std::vector<std::vector<TrainedRun>>& per_point) {
   size_t lo = per_point.front().size(), hi = lo;
   for (const auto& runs : per_point) lo = std::min(lo, runs.size()), hi = std::max(hi, runs.size());
   return (lo == hi ? std::to_string(hi) : std::to_string(lo) + "-" + std::to_string(hi)) + " seeds";
@@ -80,16 +53,16 @@ std::string seeds_text(const std::vector<std::vector<RunResult>>& per_point) {
 // plots with the across-seed median, its interquartile band and each seed faintly, and which
 // of the paper's comparisons hold in how many seeds.
 void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vector<int>& ns,
-                   const std::vector<ArchSpec>& specs, const std::vector<std::vector<RunResult>>& per_point,
+                   const std::vector<ArchSpec>& specs, const std::vector<std::vector<TrainedRun>>& per_point,
                    const References& ref, const std::string& skipped) {
   const fs::path dir = o.out / "fig3";
-  const RunResult& first = per_point.front().front();
+  const TrainedRun& first = per_point.front().front();
   CsvWriter csv({"arch", "centers", "suckers", "seed_index", "seed", "best_mean", "best_std", "best_count", "best_velocity",
                  "unique_policies", "converged_episode", "learning_steps"});
   CsvWriter times({"arch", "centers", "suckers", "seed_index", "learning_seconds", "eval_seconds"});
   for (const auto& runs : per_point)
     for (size_t k = 0; k < runs.size(); ++k) {
-      const RunResult& r = runs[k];
+      const TrainedRun& r = runs[k];
       const std::string_view arch = arch_name(r.params.arch);
       csv.row(arch, r.params.centers, r.params.crawler.suckers, k, r.params.seed, r.best.mean, r.best.std, r.best.count,
               r.best_policy().velocity, r.policies.policies().size(), r.converged_episode, r.learning_steps);
@@ -98,7 +71,7 @@ void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vect
     }
   write_file_atomic(dir / "fig3.csv", csv.text());
   write_file_atomic(dir / "timings.csv", times.text());
-  const std::vector<Point> points = points_over_seeds(specs, per_point, o.seed);
+  const std::vector<Fig3Point> points = fig3_points(specs, fig3_runs(per_point), o.seed);
   CsvWriter ens({"arch", "centers", "suckers", "seeds", "best_mean_median", "best_mean_q1", "best_mean_q3", "best_mean_mean",
                  "best_mean_ci_low", "best_mean_ci_high", "best_velocity_median", "best_velocity_q1", "best_velocity_q3",
                  "converged_fraction", "unique_policies_median"});
@@ -120,9 +93,9 @@ void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vect
       band.x.push_back(x);
       band.lo.push_back(pt.best_mean.q1);
       band.hi.push_back(pt.best_mean.q3);
-      for (const RunResult* r : pt.runs) {
+      for (const Fig3Run& r : pt.runs) {
         each.x.push_back(x);
-        each.y.push_back(r->best.mean);
+        each.y.push_back(r.best_mean);
       }
       median.x.push_back(x);
       median.y.push_back(pt.best_mean.median);
@@ -156,11 +129,6 @@ void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vect
   render::write_png(dir / "fig3a_distributed.png", render::render_line_plot(gl.draw, a, 1000, 620));
   render::write_png(dir / "fig3b_centralized.png", render::render_line_plot(gl.draw, b, 1000, 620));
 
-  auto find = [&](ArchKind k, int n, int c) -> const Point* {
-    for (const auto& pt : points)
-      if (pt.spec.kind == k && pt.spec.suckers == n && (!has_centers(k) || pt.spec.centers == c)) return &pt;
-    return nullptr;
-  };
   std::ostringstream r;
   r << "## Fig. 3: speed versus number of suckers, over " << seeds_text(per_point) << "\n\n"
     << (o.quick ? "*Quick run: shortened training (see runs/*/config.toml), fewer Ns.*\n\n" : "")
@@ -177,7 +145,7 @@ void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vect
     r << "| " << ns[i] << " | " << format_num("%.4f", ref.pulse[i]) << " |";
     for (auto [k, c] : std::vector<std::pair<ArchKind, int>>{
              {ArchKind::hive, 1}, {ArchKind::distributed, 1}, {ArchKind::cc, 2}, {ArchKind::cc_hive, 2}, {ArchKind::central, 1}}) {
-      const Point* pt = find(k, ns[i], c);
+      const Fig3Point* pt = find_point(points, k, ns[i], c);
       r << " "
         << (pt ? format_num("%.4f", pt->best_mean.median) + " [" + format_num("%.4f", pt->best_mean.q1) + ", " +
                      format_num("%.4f", pt->best_mean.q3) + "]"
@@ -191,39 +159,20 @@ void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vect
     << first.params.best_count << " mean and of the best policy (bootstrap 95% interval of the mean difference):\n\n"
     << "| A - B | Ns | best-mean: A above B in | mean difference [95% interval] | best policy: A above B in | "
        "mean difference [95% interval] | paper |\n|---|---|---|---|---|---|---|\n";
-  struct Claim {
-    ArchSpec a, b;
-    const char* paper;
-    int only_ns = 0;  // not 0: the claim is the paper's at this Ns alone
-  };
   auto interval = [](const Spread& d) {
     return format_num("%.5f", d.mean) + " [" + format_num("%.5f", d.ci_low) + ", " + format_num("%.5f", d.ci_high) + "]";
   };
-  std::uint64_t stream = 0;
-  for (int n : ns)
-    for (const Claim& c : {Claim{{ArchKind::distributed, n, 1}, {ArchKind::hive, n, 1}, "distributed above hive"},
-                           Claim{{ArchKind::cc, n, 2}, {ArchKind::hive, n, 1}, "cc K=2 above hive (centralised faster)"},
-                           Claim{{ArchKind::central, n, 1}, {ArchKind::distributed, n, 1}, "central above distributed (+17% at Ns = 12)"},
-                           Claim{{ArchKind::central, n, 1}, {ArchKind::cc, n, 2}, "central (1 CC) the fastest at Ns <= 12"},
-                           Claim{{ArchKind::cc, n, 3}, {ArchKind::central, n, 1}, "central under 3 CCs at Ns = 15 (slightly)", 15},
-                           Claim{{ArchKind::cc_hive, n, 3}, {ArchKind::central, n, 1}, "central under 3 CCs at Ns = 15 (slightly)", 15}}) {
-      if (c.only_ns != 0 && c.only_ns != n) continue;
-      const Point* pa = find(c.a.kind, n, c.a.centers);
-      const Point* pb = find(c.b.kind, n, c.b.centers);
-      if (!pa || !pb) continue;
-      std::vector<double> ma, mb, ba, bb;
-      for (const RunResult* run : pa->runs) ma.push_back(run->best.mean), ba.push_back(run->best_policy().velocity);
-      for (const RunResult* run : pb->runs) mb.push_back(run->best.mean), bb.push_back(run->best_policy().velocity);
-      const Paired pm = paired_by_seed(ma, mb, derive_seed(o.seed ^ 0xC1A1u, stream++));
-      const Paired pv = paired_by_seed(ba, bb, derive_seed(o.seed ^ 0xC1A2u, stream));
-      r << "| " << arch_label(c.a) << " - " << arch_label(c.b) << " | " << n << " | " << pm.holds << " of " << pm.n << " | "
-        << interval(pm.diff) << " | " << pv.holds << " of " << pv.n << " | " << interval(pv.diff) << " | " << c.paper << " |\n";
-    }
+  for (const Fig3Comparison& c : fig3_comparisons(ns, points, o.seed)) {
+    const Paired& pm = c.best_mean;
+    const Paired& pv = c.best_velocity;
+    r << "| " << arch_label(c.a) << " - " << arch_label(c.b) << " | " << c.suckers << " | " << pm.holds << " of " << pm.n
+      << " | " << interval(pm.diff) << " | " << pv.holds << " of " << pv.n << " | " << interval(pv.diff) << " | " << c.paper
+      << " |\n";
+  }
   // The ensemble's cost: measured per run, extrapolated to K cores.
-  double total = 0, longest = 0;
-  size_t count = 0;
-  for (const auto& runs : per_point)
-    for (const RunResult& run : runs) total += run.learning_seconds, longest = std::max(longest, run.learning_seconds), ++count;
+  const TrainingTime time = training_time(points);
+  const double total = time.total_seconds, longest = time.longest_seconds;
+  const size_t count = time.runs;
   r << "\nTraining time (`timings.csv`): " << format_num("%.2f", total / 3600) << " core-hours over "
     << count << " runs, the longest "
     << format_num("%.0f", longest) << " s. *Extrapolated* to K cores (`--jobs K`, or `mpirun -n K`), as the larger of "
@@ -235,7 +184,7 @@ void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vect
 }
 
 // The report's lines for the runs not trained, and why; empty when every run was.
-std::string skipped_lines(const std::vector<RunResult>& runs) {
+std::string skipped_lines(const std::vector<TrainedRun>& runs) {
   std::ostringstream r;
   for (const auto& run : runs)
     if (!run.skipped.empty())
@@ -252,7 +201,7 @@ void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   const auto ns = fig3_suckers(o.quick);
   const auto specs = fig3_specs(o.quick);
   // Points whose tables outgrow this machine's memory are skipped, and the report says so.
-  auto runs = o.seeds > 1 ? std::vector<RunResult>{} : ensure_runs(specs, o, 0, 0, true);
+  auto runs = o.seeds > 1 ? std::vector<TrainedRun>{} : ensure_runs(specs, o, 0, 0, true);
   Progress progress;
   progress.done("fig3: reference policies");
   const References ref = reference_speeds(ns, o.quick ? 2 : 5, o.seed, o.jobs);
@@ -260,14 +209,14 @@ void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   for (size_t i = 0; i < ns.size(); ++i) rcsv.row(ns[i], ref.random[i], ref.semi_random[i], ref.pulse[i]);
   write_file_atomic(dir / "references.csv", rcsv.text());
   if (o.seeds > 1) {
-    std::vector<std::vector<RunResult>> per_point = ensure_runs_over_seeds(specs, o, true);
+    std::vector<std::vector<TrainedRun>> per_point = ensure_runs_over_seeds(specs, o, true);
     // A point is shown when every seed of it was trained.
     std::string skipped;
     std::vector<ArchSpec> kept;
-    std::vector<std::vector<RunResult>> kept_runs;
+    std::vector<std::vector<TrainedRun>> kept_runs;
     for (size_t i = 0; i < specs.size(); ++i) {
       skipped += skipped_lines(per_point[i]);
-      if (std::any_of(per_point[i].begin(), per_point[i].end(), [](const RunResult& r) { return !r.skipped.empty(); }))
+      if (std::any_of(per_point[i].begin(), per_point[i].end(), [](const TrainedRun& r) { return !r.skipped.empty(); }))
         continue;
       kept.push_back(specs[i]);
       kept_runs.push_back(std::move(per_point[i]));
@@ -278,7 +227,7 @@ void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   }
   std::string skipped = skipped_lines(runs);
   if (!skipped.empty()) skipped += "\n";
-  std::erase_if(runs, [](const RunResult& r) { return !r.skipped.empty(); });
+  std::erase_if(runs, [](const TrainedRun& r) { return !r.skipped.empty(); });
 
   CsvWriter csv({"arch", "centers", "suckers", "best_mean", "best_std", "best_count", "best_velocity", "unique_policies",
                  "converged_episode", "learning_steps"});
@@ -337,7 +286,7 @@ void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   render::write_png(dir / "fig3b_centralized.png", render::render_line_plot(gl.draw, b, 1000, 620));
 
   // The numbers the paper states, beside ours.
-  auto find = [&](ArchKind k, int n, int c) -> const RunResult* {
+  auto find = [&](ArchKind k, int n, int c) -> const TrainedRun* {
     for (const auto& r : runs)
       if (r.params.arch == k && r.params.crawler.suckers == n && (!has_centers(k) || r.params.centers == c))
         return &r;
@@ -358,14 +307,14 @@ void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
       << " | " << format_num("%.4f", ref.pulse[i]) << " |";
     for (auto [k, c] : std::vector<std::pair<ArchKind, int>>{
              {ArchKind::hive, 1}, {ArchKind::distributed, 1}, {ArchKind::cc, 2}, {ArchKind::cc_hive, 2}, {ArchKind::central, 1}}) {
-      const RunResult* run = find(k, ns[i], c);
+      const TrainedRun* run = find(k, ns[i], c);
       r << " " << (run ? format_num("%.4f", run->best.mean) + " +- " + format_num("%.4f", run->best.std) : "-") << " |";
     }
     r << "\n";
   }
-  const RunResult* h12 = find(ArchKind::hive, 12, 1);
-  const RunResult* c12 = find(ArchKind::cc, 12, 2);
-  const RunResult* d12 = find(ArchKind::distributed, 12, 1);
+  const TrainedRun* h12 = find(ArchKind::hive, 12, 1);
+  const TrainedRun* c12 = find(ArchKind::cc, 12, 2);
+  const TrainedRun* d12 = find(ArchKind::distributed, 12, 1);
   r << "\n| property | measured | paper |\n|---|---|---|\n"
     << "| Ns of the fastest pulse | " << ns[pulse_peak] << " | about 12 (intermediate) |\n"
     << "| Ns of the fastest hive | " << ns[hive_peak] << " | about 12 (intermediate) |\n";

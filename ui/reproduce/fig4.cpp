@@ -61,7 +61,7 @@ void reproduce_fig4(const ReproduceOptions& o, RenderSession& gl) {
   const auto specs = ns12_specs(o.quick);
   // Seed index 0 of every point: the run of a reproduce without --seeds, shown in full.
   const auto per_point = ensure_runs_over_seeds(specs, o);
-  std::vector<RunResult> runs;
+  std::vector<TrainedRun> runs;
   for (const auto& seeds : per_point) runs.push_back(seeds.front());
   Progress progress;
   progress.done("fig4: robustness of the best Ns = 12 policies");

@@ -32,7 +32,7 @@ const Arch* find(const std::vector<Arch>& archs, const std::string& label) {
 
 }  // namespace
 
-std::string fig4_over_seeds(const ReproduceOptions& o, RenderSession& gl, const std::vector<std::vector<RunResult>>& per_point) {
+std::string fig4_over_seeds(const ReproduceOptions& o, RenderSession& gl, const std::vector<std::vector<TrainedRun>>& per_point) {
   const fs::path dir = o.out / "fig4";
   std::vector<LabelledPolicy> policies;
   for (const auto& runs : per_point)

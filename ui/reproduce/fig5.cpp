@@ -25,7 +25,7 @@ void reproduce_fig5(const ReproduceOptions& o, RenderSession& gl) {
   check_output_dir(dir);
   // Seed index 0 of every point: the run of a reproduce without --seeds, shown in full.
   const auto per_point = ensure_runs_over_seeds(ns12_specs(o.quick), o);
-  std::vector<RunResult> runs;
+  std::vector<TrainedRun> runs;
   for (const auto& seeds : per_point) runs.push_back(seeds.front());
   Progress progress;
   progress.done("fig5: redundancy of the learned policies");

@@ -28,7 +28,7 @@ bool is_pi_h(const GreedyPolicy& p) {
 
 }  // namespace
 
-std::string fig5_over_seeds(const ReproduceOptions& o, RenderSession& gl, const std::vector<std::vector<RunResult>>& per_point) {
+std::string fig5_over_seeds(const ReproduceOptions& o, RenderSession& gl, const std::vector<std::vector<TrainedRun>>& per_point) {
   const fs::path dir = o.out / "fig5";
   CsvWriter csv({"arch", "seed_index", "seed", "stored", "unique_policies", "most_frequent_multiplicity",
                  "most_frequent_velocity", "best_velocity", "best_multiplicity", "most_frequent_is_pi_h"});

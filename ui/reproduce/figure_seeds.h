@@ -23,10 +23,10 @@ inline render::Strip strip_of(const std::vector<double>& values) {
 
 // Writes OUT/fig4/fig4_seeds.csv and the strip plots of the one-failure ratio and the head drop
 // over seeds; returns the report's section. `per_point[i]` are the seeds of `specs[i]`.
-std::string fig4_over_seeds(const ReproduceOptions& o, RenderSession& gl, const std::vector<std::vector<RunResult>>& per_point);
+std::string fig4_over_seeds(const ReproduceOptions& o, RenderSession& gl, const std::vector<std::vector<TrainedRun>>& per_point);
 
 // Writes OUT/fig5/fig5_seeds.csv and the strip plots of distinct policies and of the most
 // frequent policy's multiplicity over seeds; returns the report's section.
-std::string fig5_over_seeds(const ReproduceOptions& o, RenderSession& gl, const std::vector<std::vector<RunResult>>& per_point);
+std::string fig5_over_seeds(const ReproduceOptions& o, RenderSession& gl, const std::vector<std::vector<TrainedRun>>& per_point);
 
 }  // namespace crawlerlab::cli

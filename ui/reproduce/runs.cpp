@@ -10,7 +10,7 @@
 #include <optional>
 
 #include "engine/random.h"
-#include "io/atomic_file.h"
+#include "io/errors.h"
 #include "learning/parallel.h"
 #include "store/config_toml.h"
 #include "store/run_folder.h"
@@ -31,9 +31,9 @@ std::uint64_t run_seed(const ArchSpec& a, int wavelength, std::uint64_t base) {
   return derive_seed(base, key);
 }
 
-RunResult result_of(const RunFolder& run, bool reused) {
+TrainedRun result_of(const RunFolder& run, bool reused) {
   const RunSummary sum = run.read_summary();
-  RunResult r;
+  TrainedRun r;
   r.params = run.params();
   r.dir = run.dir();
   r.policies = run.read_policies();
@@ -47,7 +47,7 @@ RunResult result_of(const RunFolder& run, bool reused) {
   return r;
 }
 
-RunResult train_one(const TrainParams& p, const fs::path& dir) {
+TrainedRun train_one(const TrainParams& p, const fs::path& dir) {
   // A damaged checkpoint of the same configuration is refused and kept (it may be the only copy
   // of hours of training), never deleted here.
   const HeldRun held = HeldRun::hold(dir, &p, RunUse::carry_on, "reproduce");
@@ -63,7 +63,7 @@ RunResult train_one(const TrainParams& p, const fs::path& dir) {
   } catch (const TableMemoryError& e) {
     // Deterministic: the same run would outgrow the limit again, so nothing is kept.
     if (held.state() != RunState::resumable) held.discard();
-    RunResult skipped;
+    TrainedRun skipped;
     skipped.params = p;
     skipped.skipped = e.what();
     return skipped;
@@ -114,9 +114,9 @@ std::string run_name(const TrainParams& p, bool quick) {
   return quick ? name + "-quick" : name;
 }
 
-std::vector<RunResult> ensure_runs(const std::vector<ArchSpec>& specs, const ReproduceOptions& o, int wavelength,
-                                   int seed_index, bool may_skip) {
-  std::vector<RunResult> results(specs.size());
+std::vector<TrainedRun> ensure_runs(const std::vector<ArchSpec>& specs, const ReproduceOptions& o, int wavelength,
+                                    int seed_index, bool may_skip) {
+  std::vector<TrainedRun> results(specs.size());
   std::vector<TrainParams> params;
   for (const auto& s : specs) {
     params.push_back(reproduce_train_params(s, o, wavelength, seed_index));
@@ -164,16 +164,16 @@ std::vector<RunResult> ensure_runs(const std::vector<ArchSpec>& specs, const Rep
   return results;
 }
 
-std::vector<std::vector<RunResult>> ensure_runs_over_seeds(const std::vector<ArchSpec>& specs, const ReproduceOptions& o,
-                                                           bool may_skip) {
-  std::vector<std::vector<RunResult>> out(specs.size());
+std::vector<std::vector<TrainedRun>> ensure_runs_over_seeds(const std::vector<ArchSpec>& specs, const ReproduceOptions& o,
+                                                            bool may_skip) {
+  std::vector<std::vector<TrainedRun>> out(specs.size());
   for (int k = 0; k < o.seeds; ++k) {
     std::vector<ArchSpec> these;
     std::vector<size_t> where;
     for (size_t i = 0; i < specs.size(); ++i)
       if (k < fig3_seeds(specs[i], o)) these.push_back(specs[i]), where.push_back(i);
     if (these.empty()) break;
-    std::vector<RunResult> runs = ensure_runs(these, o, 0, k, may_skip);
+    std::vector<TrainedRun> runs = ensure_runs(these, o, 0, k, may_skip);
     for (size_t j = 0; j < runs.size(); ++j) out[where[j]].push_back(std::move(runs[j]));
   }
   return out;

@@ -16,8 +16,8 @@
 
 namespace crawlerlab::cli {
 
-// What a figure reads from one completed run.
-struct RunResult {
+// A trained run read back: what a figure reads from one completed run.
+struct TrainedRun {
   TrainParams params;
   std::filesystem::path dir;
   PolicySet policies;            // unique policies, multiplicities, velocities
@@ -45,12 +45,12 @@ std::string run_name(const TrainParams& p, bool quick);
 // `o.jobs` at a time; results in spec order. A run whose Q tables would hold more than this
 // machine allows (reproduce_memory_gb) is skipped, its result saying why, with `may_skip`; an
 // error without.
-std::vector<RunResult> ensure_runs(const std::vector<ArchSpec>& specs, const ReproduceOptions& o, int wavelength = 0,
-                                   int seed_index = 0, bool may_skip = false);
+std::vector<TrainedRun> ensure_runs(const std::vector<ArchSpec>& specs, const ReproduceOptions& o, int wavelength = 0,
+                                    int seed_index = 0, bool may_skip = false);
 // Every spec over its seeds (fig3_seeds(spec, o)): result[i][k] is spec i's k-th seed, seed
 // index 0 first; skipped runs as in ensure_runs.
-std::vector<std::vector<RunResult>> ensure_runs_over_seeds(const std::vector<ArchSpec>& specs, const ReproduceOptions& o,
-                                                           bool may_skip = false);
+std::vector<std::vector<TrainedRun>> ensure_runs_over_seeds(const std::vector<ArchSpec>& specs, const ReproduceOptions& o,
+                                                            bool may_skip = false);
 // The memory a reproduce run's Q tables may hold, in GB: max_table_gb's default (8), or half of
 // this machine's physical memory when that is less.
 double reproduce_memory_gb();
