@@ -12,7 +12,7 @@ Cpg::Cpg(const CrawlerParams& p, int springs)
       springs_(springs), ring_(p.periodic), cos_phi_(static_cast<size_t>(padded_lanes(springs + 1)), 0.0),
       sin_phi_(static_cast<size_t>(padded_lanes(springs + 1)), 0.0), rest_(static_cast<size_t>(padded_lanes(springs + 1) + 2), 0.0) {
   for (int k = 0; k < springs; ++k) {
-    cos_phi_[k] = std::cos(kw_ * (k + 1));  // the k+1 of MODEL.md section 2
+    cos_phi_[k] = std::cos(kw_ * (k + 1));  // the k+1 of docs/model.md, "Overdamped dynamics"
     sin_phi_[k] = std::sin(kw_ * (k + 1));
   }
   set_time(0.0);

@@ -1,5 +1,5 @@
-// Local states of a sucker: the bits of its two neighbouring springs, named as in MODEL.md
-// section 3 by the direction in which each spring pushes or pulls the sucker.
+// Local states of a sucker: the bits of its two neighbouring springs, named as in docs/model.md
+// ("Local states and actions") by the direction in which each spring pushes or pulls the sucker.
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// The reported crawling speed (MODEL.md 2): one formula for evaluation, the lab and the scenes.
+// The reported crawling speed (docs/model.md, "Crawling speed"): one formula for evaluation, the lab and the scenes.
 #pragma once
 
 #include "engine/params.h"

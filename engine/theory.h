@@ -28,7 +28,7 @@ std::complex<double> ring_wave_ode(const CrawlerParams& p);
 double cpg_phase_velocity(const CrawlerParams& p);
 
 // alpha = atan(omega zeta0 / (kappa k^2)), written as a complex amplitude, sampled at
-// s/x0 = n + site_shift. With MODEL.md's k+1 phase, spring k sits at s/x0 = k + 1/2 but carries
+// s/x0 = n + site_shift. With the k+1 phase (docs/model.md, "Overdamped dynamics"), spring k sits at s/x0 = k + 1/2 but carries
 // the phase of site k + 1, so the formula lines up with the ring at site_shift = 1/2; at 0 it
 // differs by half a site, O(k).
 std::complex<double> ring_wave_continuum(const CrawlerParams& p, double site_shift = 0.5);

@@ -55,7 +55,7 @@ void PulsePolicy::act(const Crawler& c, Rng& rng, std::span<std::uint8_t> adhesi
   if (ring) std::fill(adhesion.begin(), adhesion.begin() + ns, 0);
   else ends_.act(c, rng, adhesion);
   for (int i = 1; i < ns - 1; ++i) adhesion[i] = 0;
-  // MODEL.md: index floor(((omega t - alpha + 3 pi / 2) / k + N j) mod Ns). When N does not
+  // docs/model.md, "Fixed policies": index floor(((omega t - alpha + 3 pi / 2) / k + N j) mod Ns). When N does not
   // divide Ns the anchors live on the whole waves covering the crawler (period N * waves) and
   // only those landing on the crawler count; for N | Ns this is exactly the formula above.
   const double period = static_cast<double>(wavelength_) * waves_;

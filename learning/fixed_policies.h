@@ -1,4 +1,4 @@
-// The fixed baseline policies of MODEL.md section 4.
+// The fixed baseline policies of docs/model.md, "Fixed policies".
 #pragma once
 
 #include <memory>

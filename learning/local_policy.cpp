@@ -57,8 +57,7 @@ void LocalPolicy::act(const Crawler& c, Rng&, std::span<std::uint8_t> adhesion) 
 
 void LocalPolicy::play(Crawler& c, Rng& rng, std::span<std::uint8_t> adhesion, long long n) {
   // Beyond one register of suckers, act's words and the vector step beat the scalar pass with
-  // the choices inside (BM_SimulateStep on Zen 5: up to 1.4x at 30 suckers, 1.0-1.3x at 12
-  // with the process's stack placement; at 5 the scalar pass is 10% faster).
+  // the choices inside (BM_SimulateStep); within one register the scalar pass is faster.
   if (c.vector_step() && c.suckers() > 8) {
     for (long long s = 0; s < n; ++s) {
       LocalPolicy::act(c, rng, adhesion);

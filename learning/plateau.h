@@ -1,4 +1,4 @@
-// The plateau test of MODEL.md section 6 on a curve of G (one value per episode):
+// The plateau test of docs/model.md, "Training protocol", on a curve of G (one value per episode):
 // d = |mean(last window) - mean(previous window)| / mean(last window), rounded to `decimals`
 // decimals; a plateau when d <= threshold, tested from episode `start` on.
 #pragma once

@@ -1,4 +1,4 @@
-// The policies stored during policy exploration (MODEL.md section 6): unique policies with
+// The policies stored during policy exploration (docs/model.md, "Training protocol"): unique policies with
 // their multiplicity, the first exploration episode each was seen, and its evaluated speed;
 // and the multiplicity-weighted statistics over the best of them.
 #pragma once

@@ -1,6 +1,6 @@
 // A tabular action-value function Q(s, a) with a tournament tree over the actions of each row,
 // so that the greedy action and max_a Q(s, a) cost O(1) and a write costs O(log A) even for the
-// central architecture's 65536 actions per row (MODEL.md section 5). Rows of at most
+// central architecture's 65536 actions per row (docs/model.md, "Architectures"). Rows of at most
 // kScanActions actions (the control centres') keep their greedy action instead of a tree: a
 // write costs a comparison, and a scan of the row when the greedy action's value falls.
 //
@@ -147,7 +147,7 @@ class QTable {
     rewrite(s, r, a, old);
   }
 
-  // G of MODEL.md section 6: the mean over states of max_a Q(s, a).
+  // G of docs/model.md, "Training protocol": the mean over states of max_a Q(s, a).
   double mean_max() const;
   // All values, row-major (states x actions), of a dense table.
   std::span<const double> values() const { return {q_.data(), q_.size()}; }

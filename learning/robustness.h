@@ -12,7 +12,7 @@ namespace crawlerlab {
 
 // How many evaluations to average for each failure condition.
 struct RobustnessOptions {
-  long long steps = 20000;   // measured steps per evaluation (MODEL.md's evaluation length)
+  long long steps = 20000;   // measured steps per evaluation (docs/model.md, "Evaluation")
   int seeds = 5;             // evaluations averaged per condition (failures are random)
   std::uint64_t seed = 1;    // base seed; evaluation j uses derive_seed(seed, j)
 };

@@ -1,4 +1,4 @@
-// The learning-rate and exploration schedule of MODEL.md section 6: linear from a start value
+// The learning-rate and exploration schedule of docs/model.md, "Training protocol": linear from a start value
 // at episode 1 to an end value at episode `episodes`, constant afterwards.
 #pragma once
 

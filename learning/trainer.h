@@ -1,4 +1,4 @@
-// The training protocol of MODEL.md section 6, in memory: scheduled episodes on one continuous
+// The training protocol of docs/model.md, "Training protocol", in memory: scheduled episodes on one continuous
 // trajectory, the plateau test (per agent for distributed, which freezes converged agents),
 // retries with longer episodes, policy exploration storing one greedy policy per episode, and
 // evaluation of the unique policies. The caller advances it one episode at a time and decides

@@ -118,7 +118,7 @@ class CrawlerBatch {
 void bind_engine(py::module_& m) {
   py::register_exception<NumericalInstability>(m, "NumericalInstability", PyExc_RuntimeError);
 
-  py::class_<Crawler>(m, "Crawler", "A crawler: suckers joined by springs driven by a CPG wave (MODEL.md)")
+  py::class_<Crawler>(m, "Crawler", "A crawler: suckers joined by springs driven by a CPG wave (docs/model.md)")
       .def(py::init([](int suckers, const py::kwargs& kw) { return std::make_unique<Crawler>(crawler_params(suckers, kw)); }),
            py::arg("suckers") = 12,
            "Crawler(suckers=12, **params): any [crawler] field of config.toml (wavelength, mass, adhesion_eps, periodic, dt, ...)")

@@ -152,8 +152,8 @@ bool Draw2D::fill_by_clear(const Rect& r, Color c) {
   // On llvmpipe a blended full-screen quad costs about 10 ms at 1280x720, a scissored clear
   // about 0.3 ms. Opaque rectangles on whole pixels cover exactly the pixels a clear of the same
   // box covers, so they take the clear path; the result is byte-identical. From 32x32 pixels
-  // on: the video's ground stripes (about 95x26) as clears took 0.1 ms less a frame, and
-  // smaller boxes gained nothing more.
+  // on, so that the video's ground stripes (about 95x26) are clears; smaller boxes gain
+  // nothing.
   if (c.a != 255 || r.w * r.h < 1024.0f) return false;
   const float x0 = std::round(r.x), y0 = std::round(r.y), x1 = std::round(r.right()), y1 = std::round(r.bottom());
   if (x0 != r.x || y0 != r.y || x1 != r.right() || y1 != r.bottom()) return false;

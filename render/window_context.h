@@ -3,7 +3,7 @@
 // scenes and the same ImGui renderer then draw into it as into an OSMesa frame.
 //
 // GLFW loads the system's libGL at run time only when a window is opened, so linking this into
-// the crawlerlab executable leaves the headless paths free of libGL (DESIGN.md).
+// the crawlerlab executable leaves the headless paths free of libGL.
 #pragma once
 
 #include <string>

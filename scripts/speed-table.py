@@ -4,8 +4,8 @@
 Runs the engine, lanes, training and evaluation benchmarks ROUNDS times (each round one
 `crawlerlab bench --json` call, so every benchmark of a round shares the machine's state of the
 moment), and prints a Markdown table: the median of each figure, its range, and its median
-ratio to BM_StraightforwardStep/12 of the same round, the baseline the speed targets are set
-against. The machine is shared: read the ratios, not the absolute figures.
+ratio to BM_StraightforwardStep/12 of the same round, the baseline every speed figure is
+compared with. The machine is shared: read the ratios, not the absolute figures.
 
 With --paired, each benchmark of a round is instead run in a call of its own together with its
 baseline (one call, the two adjacent in time): where the machine's speed swings within the

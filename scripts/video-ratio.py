@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""The video command against x264 alone on the very same frames (issue 12's video target).
+"""The video command against x264 alone on the very same frames (docs/performance.md).
 
 Makes the frames once: the command with --crf 0 (lossless yuv420p), decoded to raw YUV by
-ffmpeg. Then each round runs ffmpeg's x264 alone on those frames (the README's command: the
+ffmpeg. Then each round runs ffmpeg's x264 alone on those frames (docs/performance.md's command: the
 same preset, CRF, threads and keyframe interval as the video sink), then each program's video
 command, one after the other, and times each as a whole (wall and CPU of the process and its
 children). It prints every round, then per program the median wall time, the median CPU time

@@ -152,7 +152,7 @@ class CrawlerEnv:
 
 
 def _local_state(bits, i, suckers):
-    """Sucker i's state index (MODEL.md section 3) from the spring bits: 0..3 for the inner
+    """Sucker i's state index (docs/model.md, "Local states and actions") from the spring bits: 0..3 for the inner
     suckers (left spring bit * 2 + right spring bit), the tail and head see one spring."""
     if i == 0:
         return int(bits[0])

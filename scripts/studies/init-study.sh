@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Issue 14, item 0: trains distributed and cc over seeds with both initial Q values
 # (--init shared, the authors' code, and --init independent, the former default), full protocol
-# of MODEL.md section 6, and writes one row per run and one per cell (median and range over
+# of docs/model.md ("Training protocol"), and writes one row per run and one per cell (median and range over
 # seeds) with scripts/studies/init-study-table.py.
 #
 #   scripts/studies/init-study.sh [OUT] [SEEDS] [JOBS]

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Redundancy of the stored policies over a sweep (issue 14 item 6: central's, like for like).
+"""Redundancy of the stored policies over a sweep (docs/studies/central-redundancy: central's, like for like).
 
     redundancy-table.py SWEEP_DIR [OUT_DIR]
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The distributed retry variant over a sweep (issue 14 item 7).
+"""The distributed retry variant over a sweep (docs/studies/distributed-retry).
 
     retry-table.py OUT_DIR SWEEP_DIR...
 

@@ -1,6 +1,6 @@
 // Renderer speed at 1280x720: frames per second for render + readback alone, and for render +
 // H.264 encode through the VideoSink (worker thread, bounded queue), on a one-crawler video frame
-// with its live strip. The target is render + encode >= 120 fps (DESIGN.md).
+// with its live strip. The project's aim is render + encode >= 120 fps.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>

@@ -62,7 +62,7 @@ TEST(SimulateCli, ConfigRecordsALargeSeedExactly) {
   std::filesystem::remove_all(dir);
 }
 
-// --wavelength 0 means N = Ns, as in train and in config files (simulate used to refuse it).
+// --wavelength 0 means N = Ns, as in train and in config files, and simulate accepts it.
 TEST(SimulateCli, WavelengthZeroIsTheNumberOfSuckers) {
   const auto zero = run_cli("simulate --suckers 12 --policy reference-hive --wavelength 0 --json");
   const auto twelve = run_cli("simulate --suckers 12 --policy reference-hive --wavelength 12 --json");

@@ -56,15 +56,14 @@ std::uint64_t training_hash(ArchSpec spec, QInit init) {
 TEST(Determinism, TrainingHashesEqualStoredConstants) {
   // One per training loop: sucker agents (hive, distributed), other two-action tables (cc with
   // one sucker per centre), wide tables (cc, central). Optimising the loops must keep these.
-  // Re-pinned once for the shared initial values (issue 14, MODEL.md 5), the default: the
-  // architectures with several tables of a kind (distributed, cc) start from copies of one draw.
-  // The independent start keeps the constants pinned before, the same loops from the old draws;
-  // hive and central have one table, so both starts give their old constants.
-  // Re-pinned once more for keyed tables (issue 12 item 4): cc with several suckers per centre
-  // and central draw their initial values from a counter-based generator keyed by (one draw,
-  // row, action), written when a row is first visited, instead of row by row from the
-  // trainer's stream; the two-action loops (hive, distributed, cc with one sucker per centre)
-  // keep theirs.
+  // Both initial-value modes are pinned (docs/model.md, "Q-learning"): with `shared`, the
+  // default, the architectures with several tables of a kind (distributed, cc) start from
+  // copies of one draw; with `independent` every table draws its own. Hive and central have one
+  // table, so both modes give them the same constant. cc with several suckers per centre and
+  // central hold keyed tables (docs/model.md, "Architectures"): their initial values come from
+  // a counter-based generator keyed by (one draw, row, action), written when a row is first
+  // visited; the two-action loops (hive, distributed, cc with one sucker per centre) draw
+  // their tables row by row from the trainer's stream.
   struct Case {
     ArchSpec spec;
     QInit init;

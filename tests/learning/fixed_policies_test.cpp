@@ -1,4 +1,4 @@
-// The fixed baselines reproduce MODEL.md's reference speeds and the expected symmetries.
+// The fixed baselines reproduce the reference speeds of docs/model.md ("Fixed policies") and the expected symmetries.
 #include "learning/fixed_policies.h"
 
 #include <gtest/gtest.h>

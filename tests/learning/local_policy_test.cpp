@@ -1,5 +1,5 @@
 // LocalPolicy::act, eight suckers a word, gives each sucker its table's action for its named
-// state (MODEL.md section 3), for any tables, bits and number of suckers.
+// state (docs/model.md, "Local states and actions"), for any tables, bits and number of suckers.
 #include <gtest/gtest.h>
 
 #include <vector>

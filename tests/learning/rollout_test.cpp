@@ -1,5 +1,5 @@
-// One rollout for every player: it reproduces MODEL.md's reference speeds, draws its random
-// numbers exactly as the loop evaluate() used to run (controller, failures, step, record), is
+// One rollout for every player: it reproduces the reference speeds of docs/model.md ("Fixed
+// policies"), draws its random numbers in a fixed order (controller, failures, step, record), is
 // deterministic per seed, records one row per step, and forced suckers override everything.
 #include "learning/rollout.h"
 

@@ -22,7 +22,7 @@
 namespace crawlerlab {
 namespace {
 
-// reference-hive at Ns = 12, 1000 + 20000 steps (MODEL.md section 4).
+// reference-hive at Ns = 12, 1000 + 20000 steps (docs/model.md, "Fixed policies").
 constexpr double kReferenceHive12 = 0.01579067440;
 
 // Advances the trainer to its end; returns the episodes played.
@@ -315,7 +315,7 @@ TEST(Trainer, CentralStopsWhenItsVisitedRowsExceedTheMemoryLimit) {
 }
 
 // A checkpoint's steps per episode is what its attempt gives: a corrupt LLONG_MAX is refused,
-// where it used to load and overflow (undefined) on the next retry's added steps.
+// rather than loaded to overflow (undefined) on the next retry's added steps.
 TEST(Trainer, LoadRefusesStepsPerEpisodeItsAttemptCannotHave) {
   const TrainParams p = short_params(ArchKind::hive, 5, 0);
   Trainer t(p);
@@ -343,7 +343,7 @@ TEST(Trainer, LoadRefusesStepsPerEpisodeItsAttemptCannotHave) {
 
 // The fuzzer's checkpoint (fuzz/corpus/checkpoint/state_huge_g_count, for the fuzz fixture's
 // run: hive, 4 suckers, protocol defaults) whose count of G curves is 2^27: refused before
-// anything is allocated for it (it used to reserve 3 GB first, then refuse).
+// anything is allocated for it (reserving first would take 3 GB).
 TEST(Trainer, LoadRefusesAHugeCountBeforeAllocatingIt) {
   const std::string fuzzed = read_file(std::filesystem::path(CRAWLERLAB_LEARNING_TEST_DATA) / "checkpoint_huge_g_count.bin");
   const auto path = std::filesystem::temp_directory_path() / ("crawlerlab_trainer_huge_" + std::to_string(::getpid()));

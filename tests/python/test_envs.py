@@ -8,8 +8,9 @@ import pytest
 import crawlerlab
 from crawlerlab.envs import CrawlerEnv, CrawlerParallelEnv
 
-# The paper's pi_H by local state (MODEL.md section 3; the README's policy file): inner suckers
-# by left * 2 + right spring bit (1 = elongated), the tail and the head by their one spring.
+# The paper's pi_H by local state (docs/model.md, "Local states and actions"; the README's
+# policy file): inner suckers by left * 2 + right spring bit (1 = elongated), the tail and the
+# head by their one spring.
 PI_H_INNER = [0, 0, 1, 0]
 PI_H_TAIL = [1, 0]
 PI_H_HEAD = [0, 1]

@@ -7,7 +7,7 @@ import pytest
 
 import crawlerlab
 
-PI_H_12 = 0.01579067440  # MODEL.md section 4: reference-hive at Ns = 12
+PI_H_12 = 0.01579067440  # docs/model.md, "Fixed policies": reference-hive at Ns = 12
 
 
 def test_simulate_is_the_cli_number(cli):
