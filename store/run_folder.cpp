@@ -169,17 +169,21 @@ std::string config_difference(const fs::path& config, const TrainParams& p) {
 namespace {
 
 // inspect_run, for a caller that holds the folder's lock itself when `held_here`.
-RunInspection inspect(const fs::path& dir, const TrainParams* p, bool held_here) {
-  const FolderInfo kind = folder_kind(dir);
+RunInspection inspect(const fs::path& dir, const TrainParams* p, bool see_lock) {
   RunInspection r;
+  // The lock first: a writer holds it before it writes anything, so what it is half-way
+  // through writing (its marker's temporary) is never taken for somebody else's files.
+  std::error_code ec;
+  if (see_lock && fs::symlink_status(dir, ec).type() == fs::file_type::directory &&
+      lock_held_elsewhere(dir / kLockFile, &r.holder)) {
+    r.state = RunState::busy;
+    return r;
+  }
+  const FolderInfo kind = folder_kind(dir);
   if (kind.kind == FolderKind::missing) return r;
   if (kind.kind != FolderKind::run && kind.kind != FolderKind::empty) {
     r.state = RunState::other_kind;
     r.detail = describe(kind);
-    return r;
-  }
-  if (!held_here && lock_held_elsewhere(dir / kLockFile, &r.holder)) {
-    r.state = RunState::busy;
     return r;
   }
   if (kind.kind == FolderKind::empty) return r;
@@ -197,7 +201,7 @@ RunInspection inspect(const fs::path& dir, const TrainParams* p, bool held_here)
 
 }  // namespace
 
-RunInspection inspect_run(const fs::path& dir, const TrainParams* p) { return inspect(dir, p, false); }
+RunInspection inspect_run(const fs::path& dir, const TrainParams* p, bool see_lock) { return inspect(dir, p, see_lock); }
 
 namespace {
 
@@ -280,7 +284,7 @@ HeldRun HeldRun::hold(const fs::path& dir, const TrainParams* p, RunUse use, con
     refuse(refusal(dir, busy, use, option), busy);
   }
   // Under the lock, the state that counts: another writer may have finished or started it.
-  r = inspect(dir, p, true);
+  r = inspect(dir, p, false);
   if (const std::string why = refusal(dir, r, use, option); !why.empty()) {
     refuse(why, r);  // whatever is there now is another writer's: nothing is removed
   }

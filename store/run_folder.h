@@ -114,8 +114,9 @@ struct RunInspection {
 };
 
 // What `dir` holds for a run of `p` (null: whatever configuration the folder has). Reads only;
-// follows no link.
-RunInspection inspect_run(const std::filesystem::path& dir, const TrainParams* p);
+// follows no link. A folder whose lock another process holds is busy; a reader that only asks
+// whether the results are there (`see_lock` false) is told what the files say.
+RunInspection inspect_run(const std::filesystem::path& dir, const TrainParams* p, bool see_lock = true);
 // The first field in which the configuration file `config` differs from `p`, as
 // "training.steps_per_episode is 3000 there, 5000 here"; "" when they are the same.
 std::string config_difference(const std::filesystem::path& config, const TrainParams& p);

@@ -143,13 +143,15 @@ std::vector<fs::path> make_sweep_folders(const fs::path& dir, FolderKind kind, c
     for (const fs::path& p : {dir / "runs", dir / "status", marker})
       if (missing(p)) made.push_back(p);
   try {
+    // The marker first: another process looking at a half-made folder sees its kind, never a
+    // runs/ and status/ pair without one (which is how a reproduce folder of old is known).
+    if (missing(marker)) write_marker(dir, kind);
     for (const char* sub : {"runs", "status"}) {
       std::error_code ec;
       fs::create_directories(dir / sub, ec);
       if (ec || !fs::is_directory(dir / sub))
         throw InputError(option + ": cannot create folder " + (dir / sub).string() + (ec ? ": " + ec.message() : ""));
     }
-    if (missing(marker)) write_marker(dir, kind);
   } catch (const FileError& e) {
     undo_made(made);
     throw InputError(option + ": " + e.what());
@@ -327,7 +329,9 @@ RunRecord read_record(const fs::path& dir, const SweepRun& r) {
   RunRecord rec;
   const fs::path d = run_dir(dir, r);
   const nlohmann::json status = read_status(dir, r);
-  const RunInspection in = inspect_run(d, &r.params);
+  // A process that holds a complete run's lock a moment (another sweep looking at it) changes
+  // nothing of its results: the files alone say whether it is done.
+  const RunInspection in = inspect_run(d, &r.params, false);
   if (in.state == RunState::other_config || in.state == RunState::other_kind) {
     // Never counted as done: its results are not this grid's.
     rec.state = RecordState::failed;
