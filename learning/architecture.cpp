@@ -76,8 +76,8 @@ double table_memory_bytes(const ArchSpec& s) {
 double table_memory_floor_bytes(const ArchSpec& s) {
   double total = 0;
   for (const auto& t : table_shapes(s))
-    total += t.actions > 2 ? q_table_bytes(1, t.actions) + t.states * kQTableBytesPerKeyedState
-                           : q_table_bytes(t.states, t.actions);
+    total += keyed_table(t.actions) ? q_table_bytes(1, t.actions) + t.states * kQTableBytesPerKeyedState
+                                    : q_table_bytes(t.states, t.actions);
   return total;
 }
 

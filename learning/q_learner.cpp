@@ -32,7 +32,7 @@ void QLearner::randomize(Rng& rng, QInit init) {
     // Sources come first in table order, so a copy reads values already drawn.
     // Control centres' and central's tables are keyed (their rows written when first visited):
     // one key per drawn table, a copy takes its source's key.
-    if (tables_[t].actions() > 2)
+    if (keyed_table(tables_[t].actions()))
       tables_[t].randomize_keyed(source == static_cast<int>(t) ? rng.next() : tables_[static_cast<size_t>(source)].key());
     else if (source == static_cast<int>(t)) tables_[t].randomize(rng);
     else tables_[t].assign(tables_[static_cast<size_t>(source)].values());

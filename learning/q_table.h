@@ -37,6 +37,10 @@ inline constexpr double kQTableBytesPerKeyedState = 1 + sizeof(double) + sizeof(
 // Largest number of actions per row: tree nodes hold action indices as uint16.
 inline constexpr std::uint64_t kQTableMaxActions = 1ull << 16;
 
+// Whether a table of `actions` actions per row is keyed: every table of more than two actions
+// (control centres and central) is; the two-action tables of sucker agents are dense.
+constexpr bool keyed_table(std::uint64_t actions) { return actions > 2; }
+
 // Returns the memory a dense states x actions table needs, in bytes.
 inline double q_table_bytes(std::uint64_t states, std::uint64_t actions) {
   return static_cast<double>(states) * static_cast<double>(actions) * kQTableBytesPerEntry;
@@ -88,6 +92,8 @@ class QTable {
   // Replaces every value (row-major, states x actions) and rebuilds the trees (dense).
   void assign(std::span<const double> values);
 
+  // Whether the table is keyed now (randomize_keyed, restore); QLearner keys every table of
+  // keyed_table(actions()).
   bool keyed() const { return keyed_; }
   std::uint64_t key() const { return key_; }
   // Keyed: writes row s with its initial values unless it is live; true when that took memory

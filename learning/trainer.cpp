@@ -1,12 +1,11 @@
 #include "learning/trainer.h"
 
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "io/clock.h"
+#include "io/peak_memory.h"
 
 namespace crawlerlab {
 
@@ -82,9 +81,7 @@ void Trainer::train_steps(long long steps) {
 }
 
 long long Trainer::peak_rss_bytes() const {
-  rusage u{};
-  ::getrusage(RUSAGE_SELF, &u);
-  return std::max(stored_peak_rss_, static_cast<long long>(u.ru_maxrss) * 1024);  // Linux: in KiB
+  return std::max(stored_peak_rss_, peak_memory_bytes());
 }
 
 bool Trainer::play_episode(long long total, const std::function<bool()>& pause) {
@@ -178,90 +175,272 @@ EpisodeReport Trainer::advance(const std::function<bool()>& pause) {
 
 // State ------------------------------------------------------------------------------------
 
-std::vector<std::span<const double>> Trainer::save(BinaryWriter& w) const {
-  w.put<int>(static_cast<int>(phase_));
-  w.put<int>(attempt_);
-  w.put<int>(episode_);
-  w.put<int>(converged_episode_);
-  w.put<long long>(steps_per_episode_);
-  w.put<long long>(learning_steps_);
-  w.put<double>(learning_seconds_);
-  w.put<long long>(exploration_steps_);
-  w.put<double>(exploration_seconds_);
-  w.put<long long>(peak_rss_bytes());
-  w.put<long long>(episode_done_);
-  for (int i = 0; i < 4; ++i) w.put<std::uint64_t>(rng_.state()[i]);
-  w.put_vector(std::vector<double>(crawler_.positions().begin(), crawler_.positions().end()));
-  w.put_vector(std::vector<double>(crawler_.velocities().begin(), crawler_.velocities().end()));
-  w.put_vector(std::vector<std::uint8_t>(crawler_.spring_bits().begin(), crawler_.spring_bits().end()));
-  w.put<double>(crawler_.time());
-  w.put<long long>(crawler_.step_count());
-  // Per table: 0 learning, 1 frozen at the floor epsilon, 2 frozen and greedy (its first episode).
-  std::vector<std::uint8_t> frozen;
-  for (int k = 0; k < static_cast<int>(learner_->tables().size()); ++k)
-    frozen.push_back(!learner_->frozen(k) ? 0 : learner_->frozen_epsilon(k) == 0 ? 2 : 1);
-  w.put_vector(frozen);
-  w.put<std::uint64_t>(g_.size());
-  for (const auto& g : g_) w.put_vector(g);
-  w.put<std::uint64_t>(curve_.size());
-  for (const auto& r : curve_) {
-    w.put<int>(static_cast<int>(r.phase));
-    w.put<int>(r.attempt);
-    w.put<int>(r.episode);
-    w.put<long long>(r.steps);
-    w.put<double>(r.epsilon);
-    w.put<double>(r.alpha);
-    w.put_vector(r.g);
-  }
-  w.put<std::uint64_t>(policies_.policies().size());
-  for (const auto& s : policies_.policies()) {
-    w.put<int>(s.multiplicity);
-    w.put<int>(s.first_episode);
-    w.put<double>(s.velocity);
-    w.put_vector(flatten(s.policy));
-  }
-  // Per table: whether it is keyed and, if so, its key, the rows it holds and which are live.
-  // Then the Q values last, the bulk of the bytes, streamed by the writer rather than copied
-  // here: all of a dense table, the live rows of a keyed one.
-  std::vector<std::span<const double>> tables;
-  for (const auto& t : learner_->tables()) {
-    w.put<std::uint8_t>(t.keyed() ? 1 : 0);
-    if (!t.keyed()) continue;
-    w.put<std::uint64_t>(t.key());
-    const auto rows = t.resident_rows();
-    std::vector<std::uint8_t> live;
-    for (auto s : rows) live.push_back(t.live(s) ? 1 : 0);
-    w.put_vector(rows);
-    w.put_vector(live);
-  }
-  for (const auto& t : learner_->tables()) {
-    if (!t.keyed()) {
-      tables.push_back(t.values());
-      continue;
-    }
-    for (auto s : t.resident_rows())
-      if (t.live(s)) tables.push_back(t.row_values(s));
-  }
-  return tables;
+namespace {
+
+// Saving: each field is appended to the writer as it is walked; the Q values, the bulk of the
+// bytes, are collected as spans that the caller streams after the rest rather than copied.
+class CheckpointOut {
+ public:
+  static constexpr bool loading = false;
+  explicit CheckpointOut(BinaryWriter& w) : w_(w) {}
+  template <class T>
+  void operator()(const T& v) { w_.put<T>(v); }
+  template <class T>
+  void operator()(const std::vector<T>& v) { w_.put_vector(v); }
+  void bulk(std::span<const double> q) { bulk_.push_back(q); }
+  std::vector<std::span<const double>> take_bulk() { return std::move(bulk_); }
+
+ private:
+  BinaryWriter& w_;
+  std::vector<std::span<const double>> bulk_;
+};
+
+// Loading: each field is read as it is walked, and checked by the walk before the next.
+class CheckpointIn {
+ public:
+  static constexpr bool loading = true;
+  explicit CheckpointIn(BinaryReader& r) : r_(r) {}
+  template <class T>
+  void operator()(T& v) { v = r_.get<T>(); }
+  template <class T>
+  void operator()(std::vector<T>& v) { v = r_.get_vector<T>(); }
+  void bulk(std::vector<double>& q) { r_.get_raw(q.data(), q.size() * sizeof(double)); }
+  std::uint64_t remaining() const { return r_.remaining(); }
+  [[noreturn]] void fail(const std::string& why) const { r_.fail(why); }
+  const BinaryReader& reader() const { return r_; }
+
+ private:
+  BinaryReader& r_;
+};
+
+bool is_phase(int phase) {
+  return phase == static_cast<int>(TrainPhase::training) || phase == static_cast<int>(TrainPhase::exploration);
 }
 
-// Every field of a checkpoint is checked against the parameters and against the others: a
-// damaged file must be refused, never resumed into a garbage run or a crash.
-void Trainer::load_counters(BinaryReader& r) {
-  const int phase = r.get<int>();
-  if (phase != static_cast<int>(TrainPhase::training) && phase != static_cast<int>(TrainPhase::exploration))
-    r.fail("corrupt checkpoint (phase " + std::to_string(phase) + ")");
-  phase_ = static_cast<TrainPhase>(phase);
-  attempt_ = r.get<int>();
-  episode_ = r.get<int>();
-  converged_episode_ = r.get<int>();
-  steps_per_episode_ = r.get<long long>();
-  learning_steps_ = r.get<long long>();
-  learning_seconds_ = r.get<double>();
-  exploration_steps_ = r.get<long long>();
-  exploration_seconds_ = r.get<double>();
-  stored_peak_rss_ = r.get<long long>();
-  episode_done_ = r.get<long long>();
+}  // namespace
+
+std::vector<std::span<const double>> Trainer::save(BinaryWriter& w) const {
+  CheckpointOut out(w);
+  visit(*this, out);
+  return out.take_bulk();
+}
+
+void Trainer::load(BinaryReader& r) {
+  CheckpointIn in(r);
+  visit(*this, in);
+  r.expect_end();
+}
+
+// The checkpoint's fields, in file order, each once: save() walks them with a writer (t const),
+// load() with a reader. A field that is not a member as it is stored (the phase as an int, the
+// crawler's state, the freeze states) goes through a local that the writer fills first and the
+// reader applies after. Every field read is checked against the parameters and against those
+// before it, before the next is read: a damaged file must be refused, never resumed into a
+// garbage run or a crash, and a corrupt count must not allocate.
+template <class Self, class Archive>
+void Trainer::visit(Self& t, Archive& a) {
+  constexpr bool in = Archive::loading;
+  auto& tables = t.learner_->tables();
+
+  // Counters.
+  int phase = static_cast<int>(t.phase_);
+  a(phase);
+  if constexpr (in) {
+    if (!is_phase(phase)) a.fail("corrupt checkpoint (phase " + std::to_string(phase) + ")");
+    t.phase_ = static_cast<TrainPhase>(phase);
+  }
+  a(t.attempt_);
+  a(t.episode_);
+  a(t.converged_episode_);
+  a(t.steps_per_episode_);
+  a(t.learning_steps_);
+  a(t.learning_seconds_);
+  a(t.exploration_steps_);
+  a(t.exploration_seconds_);
+  long long peak_rss = 0;  // this session's too when saved; the sessions' before when loaded
+  if constexpr (!in) peak_rss = t.peak_rss_bytes();
+  a(peak_rss);
+  a(t.episode_done_);
+  if constexpr (in) {
+    t.stored_peak_rss_ = peak_rss;
+    t.check_counters(a.reader());
+  }
+
+  // The generator.
+  std::uint64_t rng[4] = {};
+  if constexpr (!in) std::copy(t.rng_.state(), t.rng_.state() + 4, rng);
+  for (auto& v : rng) a(v);
+  if constexpr (in) {
+    if (std::all_of(rng, rng + 4, [](std::uint64_t v) { return v == 0; }))
+      a.fail("corrupt checkpoint (random generator state is zero)");
+    t.rng_.set_state(rng);
+  }
+
+  // The crawler.
+  std::vector<double> x, v;
+  std::vector<std::uint8_t> bits;
+  double time = 0;
+  long long steps = 0;
+  if constexpr (!in) {
+    x.assign(t.crawler_.positions().begin(), t.crawler_.positions().end());
+    v.assign(t.crawler_.velocities().begin(), t.crawler_.velocities().end());
+    bits.assign(t.crawler_.spring_bits().begin(), t.crawler_.spring_bits().end());
+    time = t.crawler_.time();
+    steps = t.crawler_.step_count();
+  }
+  a(x);
+  a(v);
+  a(bits);
+  a(time);
+  a(steps);
+  if constexpr (in) t.restore_crawler(a.reader(), x, v, bits, time, steps);
+
+  // Per table: 0 learning, 1 frozen at the floor epsilon, 2 frozen and greedy (its first episode).
+  std::vector<std::uint8_t> frozen;
+  if constexpr (!in)
+    for (int k = 0; k < static_cast<int>(tables.size()); ++k)
+      frozen.push_back(!t.learner_->frozen(k) ? 0 : t.learner_->frozen_epsilon(k) == 0 ? 2 : 1);
+  a(frozen);
+  if constexpr (in) t.restore_freezes(a.reader(), frozen);
+
+  // This attempt's G curve of every table.
+  std::uint64_t curves = t.g_.size();
+  a(curves);
+  if constexpr (in) {
+    // Checked before the resize: a corrupt count must not allocate (the fuzzer's 2^27 curves took 3 GB).
+    if (curves != tables.size()) a.fail("wrong number of G curves");
+    t.g_.resize(tables.size());
+  }
+  for (auto& g : t.g_) {
+    a(g);
+    if constexpr (in) t.check_g_curve(a.reader(), g);
+  }
+
+  // The learning curve.
+  std::uint64_t rows = t.curve_.size();
+  a(rows);
+  if constexpr (in) {
+    if (rows > a.remaining()) a.fail("truncated checkpoint");
+    t.curve_.resize(rows);
+  }
+  [[maybe_unused]] CurveSteps sums{t.episode_done_, t.phase_ == TrainPhase::exploration ? t.episode_done_ : 0};
+  for (auto& row : t.curve_) {
+    int row_phase = static_cast<int>(row.phase);
+    a(row_phase);
+    if constexpr (in) {
+      if (!is_phase(row_phase)) a.fail("corrupt checkpoint (a learning-curve row's phase)");
+      row.phase = static_cast<TrainPhase>(row_phase);
+    }
+    a(row.attempt);
+    a(row.episode);
+    a(row.steps);
+    a(row.epsilon);
+    a(row.alpha);
+    a(row.g);
+    if constexpr (in) t.check_curve_row(a.reader(), row, static_cast<size_t>(&row - t.curve_.data()), sums);
+  }
+  if constexpr (in) {
+    // Every learning step belongs to a row of the curve or to the episode in progress.
+    if (sums.steps != t.learning_steps_ || sums.exploring != t.exploration_steps_)
+      a.fail("corrupt checkpoint (learning steps do not add up)");
+  }
+
+  // The stored policies.
+  std::uint64_t policies = t.policies_.policies().size();
+  a(policies);
+  if constexpr (in) {
+    if (policies > a.remaining()) a.fail("truncated checkpoint");
+  }
+  [[maybe_unused]] long long stored = 0;
+  for (std::uint64_t i = 0; i < policies; ++i) {
+    StoredPolicy loaded;  // what a reader fills; a writer walks the stored one
+    auto& sp = [&]() -> auto& {
+      if constexpr (in) return loaded;
+      else return t.policies_.policies()[i];
+    }();
+    a(sp.multiplicity);
+    a(sp.first_episode);
+    a(sp.velocity);
+    if constexpr (in) {
+      if (sp.multiplicity < 1 || sp.first_episode < 0 || sp.first_episode > t.p_.exploration_episodes ||
+          !std::isfinite(sp.velocity))
+        a.fail("corrupt checkpoint (stored policy " + std::to_string(i) + ")");
+      stored += sp.multiplicity;
+    }
+    std::vector<std::int32_t> flat;
+    if constexpr (!in) flat = flatten(sp.policy);
+    a(flat);
+    if constexpr (in) {
+      try {
+        sp.policy = unflatten(t.arch_->spec(), flat);
+      } catch (const std::invalid_argument& e) {
+        a.fail(e.what());
+      }
+      t.policies_.add_stored(sp);
+    }
+  }
+  if constexpr (in) {
+    // Exploration stores the trained policy, then one per episode; training stores none.
+    const long long expected = t.phase_ == TrainPhase::exploration ? t.episode_ + 1LL : 0LL;
+    if (stored != expected)
+      a.fail("corrupt checkpoint (" + std::to_string(stored) + " stored policies, expected " + std::to_string(expected) + ")");
+  }
+
+  // Per table: whether it is keyed and, if so, its key, the rows it holds and which are live.
+  struct Keyed {
+    std::uint64_t key = 0;
+    std::vector<std::uint32_t> resident, live;
+  };
+  std::vector<Keyed> keyed(tables.size());
+  for (size_t k = 0; k < tables.size(); ++k) {
+    std::uint8_t flag = 0;
+    if constexpr (!in) flag = tables[k].keyed() ? 1 : 0;
+    a(flag);
+    // Whether a table is keyed follows from its shape.
+    if constexpr (in) {
+      if (flag != (keyed_table(tables[k].actions()) ? 1 : 0))
+        a.fail("corrupt checkpoint (kind of table " + std::to_string(k) + ")");
+    }
+    if (!flag) continue;
+    std::vector<std::uint8_t> live;
+    if constexpr (!in) {
+      keyed[k].key = tables[k].key();
+      keyed[k].resident = tables[k].resident_rows();
+      for (auto s : keyed[k].resident) live.push_back(tables[k].live(s) ? 1 : 0);
+    }
+    a(keyed[k].key);
+    a(keyed[k].resident);
+    a(live);
+    if constexpr (in) t.check_rows(a.reader(), k, keyed[k].resident, live, keyed[k].live);
+  }
+
+  // Then the Q values last: all of a dense table, the live rows of a keyed one.
+  for (size_t k = 0; k < tables.size(); ++k) {
+    auto& table = tables[k];
+    if constexpr (in) {
+      const bool is_keyed = keyed_table(table.actions());
+      const size_t n = is_keyed ? keyed[k].live.size() : table.states();
+      // Checked before the vector is sized: a corrupt row list must not allocate.
+      if (static_cast<double>(n) * table.actions() * sizeof(double) > static_cast<double>(a.remaining()))
+        a.fail("truncated checkpoint");
+      std::vector<double> q(n * table.actions());
+      a.bulk(q);
+      for (double value : q)
+        if (!std::isfinite(value)) a.fail("corrupt checkpoint (a Q value is not finite)");
+      if (is_keyed) table.restore(keyed[k].key, keyed[k].resident, keyed[k].live, q);
+      else table.assign(q);
+    } else if (!table.keyed()) {
+      a.bulk(table.values());
+    } else {
+      for (auto s : keyed[k].resident)
+        if (table.live(s)) a.bulk(table.row_values(s));
+    }
+  }
+}
+
+// The checks of what the walk reads (visit), each where its fields have been read.
+
+void Trainer::check_counters(const BinaryReader& r) const {
   const bool training = phase_ == TrainPhase::training;
   const int episodes = training ? p_.max_episodes : p_.exploration_episodes;
   if (attempt_ < 1 || attempt_ > p_.max_attempts) r.fail("corrupt checkpoint (attempt " + std::to_string(attempt_) + ")");
@@ -283,16 +462,10 @@ void Trainer::load_counters(BinaryReader& r) {
       !std::isfinite(exploration_seconds_) || exploration_seconds_ < 0 ||
       exploration_seconds_ > learning_seconds_ * (1 + 1e-9) + 1e-9 || stored_peak_rss_ < 0)
     r.fail("corrupt checkpoint (exploration steps or seconds, or peak memory)");
-  std::uint64_t s[4];
-  bool nonzero = false;
-  for (auto& v : s) nonzero |= (v = r.get<std::uint64_t>()) != 0;
-  if (!nonzero) r.fail("corrupt checkpoint (random generator state is zero)");
-  rng_.set_state(s);
-  const auto x = r.get_vector<double>();
-  const auto v = r.get_vector<double>();
-  const auto bits = r.get_vector<std::uint8_t>();
-  const double t = r.get<double>();
-  const long long steps = r.get<long long>();
+}
+
+void Trainer::restore_crawler(const BinaryReader& r, const std::vector<double>& x, const std::vector<double>& v,
+                              const std::vector<std::uint8_t>& bits, double time, long long steps) {
   if (x.size() != static_cast<size_t>(crawler_.suckers()) || v.size() != x.size() ||
       bits.size() != static_cast<size_t>(crawler_.springs()))
     r.fail("crawler state of the wrong size");
@@ -304,127 +477,51 @@ void Trainer::load_counters(BinaryReader& r) {
   if (steps < 0 || steps > learning_steps_ || steps % Cpg::kResync != 0)
     r.fail("corrupt checkpoint (crawler step " + std::to_string(steps) + ")");
   const double expected_t = static_cast<double>(steps) * p_.crawler.dt;
-  if (!std::isfinite(t) || std::abs(t - expected_t) > 1e-6 * std::max(1.0, expected_t))
+  if (!std::isfinite(time) || std::abs(time - expected_t) > 1e-6 * std::max(1.0, expected_t))
     r.fail("corrupt checkpoint (crawler time)");
-  crawler_.restore(x, v, bits, t, steps);
-  const auto frozen = r.get_vector<std::uint8_t>();
+  crawler_.restore(x, v, bits, time, steps);
+}
+
+void Trainer::restore_freezes(const BinaryReader& r, const std::vector<std::uint8_t>& frozen) {
   if (frozen.size() != learner_->tables().size()) r.fail("wrong number of tables");
+  const bool training = phase_ == TrainPhase::training;
   learner_->unfreeze_all();
   for (size_t k = 0; k < frozen.size(); ++k) {
-    // 0 learning, 1 frozen at the floor epsilon, 2 frozen and greedy (its first episode). Only
-    // a distributed agent freezes, and only in training: exploration unfreezes every agent.
+    // Only a distributed agent freezes, and only in training: exploration unfreezes every agent.
     if (frozen[k] > 2 || (frozen[k] && (!training || p_.arch != ArchKind::distributed)))
       r.fail("corrupt checkpoint (freeze state " + std::to_string(frozen[k]) + ")");
     if (frozen[k]) learner_->freeze(static_cast<int>(k), frozen[k] == 2 ? 0.0 : p_.schedule.epsilon_end);
   }
-  // Checked before the resize: a corrupt count must not allocate (the fuzzer's 2^27 curves took 3 GB).
-  if (r.get<std::uint64_t>() != learner_->tables().size()) r.fail("wrong number of G curves");
-  g_.resize(learner_->tables().size());
-  for (auto& g : g_) {
-    g = r.get_vector<double>();
-    if (g.size() > static_cast<size_t>(p_.max_episodes) || (training && g.size() != static_cast<size_t>(episode_)))
-      r.fail("corrupt checkpoint (G curve of " + std::to_string(g.size()) + " episodes)");
-    for (double value : g)
-      if (!std::isfinite(value)) r.fail("corrupt checkpoint (a G value is not finite)");
-  }
 }
 
-void Trainer::load_curve_and_policies(BinaryReader& r) {
-  const auto rows = r.get<std::uint64_t>();
-  if (rows > r.remaining()) r.fail("truncated checkpoint");
-  curve_.resize(rows);
-  long long steps = episode_done_;
-  long long exploring = phase_ == TrainPhase::exploration ? episode_done_ : 0;
-  for (auto& row : curve_) {
-    const int phase = r.get<int>();
-    if (phase != static_cast<int>(TrainPhase::training) && phase != static_cast<int>(TrainPhase::exploration))
-      r.fail("corrupt checkpoint (a learning-curve row's phase)");
-    row.phase = static_cast<TrainPhase>(phase);
-    row.attempt = r.get<int>();
-    row.episode = r.get<int>();
-    row.steps = r.get<long long>();
-    row.epsilon = r.get<double>();
-    row.alpha = r.get<double>();
-    row.g = r.get_vector<double>();
-    if (row.attempt < 1 || row.attempt > attempt_ || row.episode < 1 || row.steps < 1 || row.g.size() != g_.size() ||
-        !(row.epsilon >= 0 && row.epsilon <= 1) || !(row.alpha >= 0 && row.alpha <= 1))
-      r.fail("corrupt checkpoint (learning-curve row " + std::to_string(&row - curve_.data() + 1) + ")");
-    for (double value : row.g)
-      if (!std::isfinite(value)) r.fail("corrupt checkpoint (a G value is not finite)");
-    if (row.steps > std::numeric_limits<long long>::max() - steps) r.fail("corrupt checkpoint (step counts)");
-    steps += row.steps;
-    if (row.phase == TrainPhase::exploration) exploring += row.steps;
-  }
-  // Every learning step belongs to a row of the curve or to the episode in progress.
-  if (steps != learning_steps_ || exploring != exploration_steps_)
-    r.fail("corrupt checkpoint (learning steps do not add up)");
-  const auto n = r.get<std::uint64_t>();
-  if (n > r.remaining()) r.fail("truncated checkpoint");
-  long long stored = 0;
-  for (std::uint64_t i = 0; i < n; ++i) {
-    StoredPolicy sp;
-    sp.multiplicity = r.get<int>();
-    sp.first_episode = r.get<int>();
-    sp.velocity = r.get<double>();
-    if (sp.multiplicity < 1 || sp.first_episode < 0 || sp.first_episode > p_.exploration_episodes ||
-        !std::isfinite(sp.velocity))
-      r.fail("corrupt checkpoint (stored policy " + std::to_string(i) + ")");
-    stored += sp.multiplicity;
-    try {
-      sp.policy = unflatten(arch_->spec(), r.get_vector<std::int32_t>());
-    } catch (const std::invalid_argument& e) {
-      r.fail(e.what());
-    }
-    policies_.add_stored(sp);
-  }
-  // Exploration stores the trained policy, then one per episode; training stores none.
-  const long long expected = phase_ == TrainPhase::exploration ? episode_ + 1LL : 0LL;
-  if (stored != expected)
-    r.fail("corrupt checkpoint (" + std::to_string(stored) + " stored policies, expected " + std::to_string(expected) + ")");
+void Trainer::check_g_curve(const BinaryReader& r, const std::vector<double>& g) const {
+  if (g.size() > static_cast<size_t>(p_.max_episodes) ||
+      (phase_ == TrainPhase::training && g.size() != static_cast<size_t>(episode_)))
+    r.fail("corrupt checkpoint (G curve of " + std::to_string(g.size()) + " episodes)");
+  for (double value : g)
+    if (!std::isfinite(value)) r.fail("corrupt checkpoint (a G value is not finite)");
 }
 
-void Trainer::load(BinaryReader& r) {
-  load_counters(r);
-  load_curve_and_policies(r);
-  load_tables(r);
-  r.expect_end();
+void Trainer::check_curve_row(const BinaryReader& r, const CurveRow& row, size_t index, CurveSteps& sums) const {
+  if (row.attempt < 1 || row.attempt > attempt_ || row.episode < 1 || row.steps < 1 || row.g.size() != g_.size() ||
+      !(row.epsilon >= 0 && row.epsilon <= 1) || !(row.alpha >= 0 && row.alpha <= 1))
+    r.fail("corrupt checkpoint (learning-curve row " + std::to_string(index + 1) + ")");
+  for (double value : row.g)
+    if (!std::isfinite(value)) r.fail("corrupt checkpoint (a G value is not finite)");
+  if (row.steps > std::numeric_limits<long long>::max() - sums.steps) r.fail("corrupt checkpoint (step counts)");
+  sums.steps += row.steps;
+  if (row.phase == TrainPhase::exploration) sums.exploring += row.steps;
 }
 
-void Trainer::load_tables(BinaryReader& r) {
-  struct Keyed {
-    std::uint64_t key = 0;
-    std::vector<std::uint32_t> resident, live;
-  };
-  auto& tables = learner_->tables();
-  std::vector<Keyed> keyed(tables.size());
-  for (size_t k = 0; k < tables.size(); ++k) {
-    const auto flag = r.get<std::uint8_t>();
-    // Whether a table is keyed follows from its shape (more than two actions).
-    if (flag != (tables[k].actions() > 2 ? 1 : 0)) r.fail("corrupt checkpoint (kind of table " + std::to_string(k) + ")");
-    if (!flag) continue;
-    keyed[k].key = r.get<std::uint64_t>();
-    keyed[k].resident = r.get_vector<std::uint32_t>();
-    const auto live = r.get_vector<std::uint8_t>();
-    if (live.size() != keyed[k].resident.size()) r.fail("corrupt checkpoint (rows of table " + std::to_string(k) + ")");
-    for (size_t i = 0; i < live.size(); ++i) {
-      const std::uint32_t s = keyed[k].resident[i];
-      if (s >= tables[k].states() || (i > 0 && s <= keyed[k].resident[i - 1]) || live[i] > 1)
-        r.fail("corrupt checkpoint (rows of table " + std::to_string(k) + ")");
-      if (live[i]) keyed[k].live.push_back(s);
-    }
-  }
-  for (size_t k = 0; k < tables.size(); ++k) {
-    QTable& table = tables[k];
-    const size_t rows = table.actions() > 2 ? keyed[k].live.size() : table.states();
-    // Checked before the vector is sized: a corrupt row list must not allocate.
-    if (static_cast<double>(rows) * table.actions() * sizeof(double) > static_cast<double>(r.remaining()))
-      r.fail("truncated checkpoint");
-    std::vector<double> q(rows * table.actions());
-    r.get_raw(q.data(), q.size() * sizeof(double));
-    for (double value : q)
-      if (!std::isfinite(value)) r.fail("corrupt checkpoint (a Q value is not finite)");
-    if (table.actions() > 2) table.restore(keyed[k].key, keyed[k].resident, keyed[k].live, q);
-    else table.assign(q);
+void Trainer::check_rows(const BinaryReader& r, size_t k, const std::vector<std::uint32_t>& resident,
+                         const std::vector<std::uint8_t>& live, std::vector<std::uint32_t>& live_rows) const {
+  const QTable& table = learner_->tables()[k];
+  if (live.size() != resident.size()) r.fail("corrupt checkpoint (rows of table " + std::to_string(k) + ")");
+  for (size_t i = 0; i < live.size(); ++i) {
+    const std::uint32_t s = resident[i];
+    if (s >= table.states() || (i > 0 && s <= resident[i - 1]) || live[i] > 1)
+      r.fail("corrupt checkpoint (rows of table " + std::to_string(k) + ")");
+    if (live[i]) live_rows.push_back(s);
   }
 }
 

@@ -97,9 +97,22 @@ class Trainer {
   void train_steps(long long steps);
   // Plays what is left of an episode of `total` steps; false when pause() stopped it early.
   bool play_episode(long long total, const std::function<bool()>& pause);
-  void load_counters(BinaryReader& r);
-  void load_curve_and_policies(BinaryReader& r);
-  void load_tables(BinaryReader& r);
+  // The checkpoint's fields, once: save() walks them with a writer (Self const), load() with a
+  // reader, which checks each group of fields as it is read (trainer.cpp).
+  template <class Self, class Archive>
+  static void visit(Self& t, Archive& a);
+  // What load() checks and restores, each after its fields are read; r names the file in errors.
+  struct CurveSteps {
+    long long steps = 0, exploring = 0;  // of the curve's rows and the episode in progress
+  };
+  void check_counters(const BinaryReader& r) const;
+  void restore_crawler(const BinaryReader& r, const std::vector<double>& x, const std::vector<double>& v,
+                       const std::vector<std::uint8_t>& bits, double time, long long steps);
+  void restore_freezes(const BinaryReader& r, const std::vector<std::uint8_t>& frozen);
+  void check_g_curve(const BinaryReader& r, const std::vector<double>& g) const;
+  void check_curve_row(const BinaryReader& r, const CurveRow& row, size_t index, CurveSteps& sums) const;
+  void check_rows(const BinaryReader& r, size_t k, const std::vector<std::uint32_t>& resident,
+                  const std::vector<std::uint8_t>& live, std::vector<std::uint32_t>& live_rows) const;
   CurveRow episode_row(double epsilon, double alpha, long long steps) const;
 
   TrainParams p_;
