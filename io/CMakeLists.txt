@@ -6,5 +6,6 @@ add_library(crawlerlab_io STATIC
   file_lock.cpp
   csv.cpp
   npy.cpp
+  peak_memory.cpp
 )
 target_include_directories(crawlerlab_io PUBLIC ${PROJECT_SOURCE_DIR})
