@@ -8,6 +8,13 @@
 
 namespace crawlerlab {
 
+// Rest length l_k = x0 + a sin(wt - phi_k) = x0 + a (sin wt cos phi_k - cos wt sin phi_k), over a
+// lane type V (a double, or a register of springs), from the rotation's sin wt and cos wt.
+template <class V>
+[[gnu::always_inline]] inline V cpg_rest_length(V x0, V a, V sin_wt, V cos_wt, V cos_phi, V sin_phi) {
+  return x0 + a * (sin_wt * cos_phi - cos_wt * sin_phi);
+}
+
 // Rest lengths of all springs, advanced by one complex rotation per step instead of one sin per
 // spring. The rotation is re-synchronised from the exact time every `kResync` steps, which keeps
 // every rest length within 1e-12 of direct evaluation (tested).
@@ -66,7 +73,7 @@ class Cpg {
     const double* cp = cos_phi_.data();
     const double* sp = sin_phi_.data();
     double* r = rest_.data() + 1;
-    for (int k = 0; k < n; ++k) r[k] = x0 + a * (sw * cp[k] - cw * sp[k]);
+    for (int k = 0; k < n; ++k) r[k] = cpg_rest_length(x0, a, sw, cw, cp[k], sp[k]);
     if (ring_) r[-1] = r[n - 1];
   }
   double x0_, a_, omega_, kw_;

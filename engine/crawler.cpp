@@ -52,41 +52,32 @@ void Crawler::reset() {
   t_ = 0;
   steps_ = 0;
   cpg_.set_time(0.0);
-  const double* rest = cpg_.rest_lengths();
-  x_[0] = 0;
-  for (int i = 1; i < p_.suckers; ++i) x_[i] = x_[i - 1] + rest[i - 1];
+  physics::rest_positions(cpg_.rest_lengths(), p_.suckers, x_.data());
   std::fill(v_.begin(), v_.end(), 0.0);
   std::fill(adhesion_.begin(), adhesion_.end(), 0);
-  double sum = 0;
-  for (int i = 0; i < p_.suckers; ++i) sum += x_[i];
-  sum_ = prev_sum_ = sum;  // velocity 0
+  sum_ = prev_sum_ = physics::position_sum(x_.data(), p_.suckers);  // velocity 0
   update_extensions();
   // Every spring starts exactly at its rest length, elongated by the >= 0 convention. Set the
   // bits from that fact rather than from the rounded cumulative positions.
   std::fill_n(bits_.begin(), springs_, 1);
 }
 
-double Crawler::tension(int k) const { return ext()[k] - cpg_.rest_lengths()[k]; }
+double Crawler::tension(int k) const { return physics::tension(ext()[k], cpg_.rest_lengths()[k]); }
 
 void Crawler::update_extensions() {
-  const int ns = p_.suckers;
-  double* e = ext();
-  for (int k = 0; k < ns - 1; ++k) e[k] = x_[k + 1] - x_[k];
-  if (p_.periodic) {
-    e[ns - 1] = x_[0] + ring_offset_ - x_[ns - 1];
-    e[-1] = e[ns - 1];
-  }
+  physics::observe_extensions(x_.data(), p_.suckers, p_.periodic, ring_offset_, ext());
+}
+
+void throw_instability(long long steps, double t) {
+  throw NumericalInstability("the simulation became numerically unstable at step " + std::to_string(steps) +
+                             " (t = " + std::to_string(t) + "); reduce dt (the explicit Euler limit is about "
+                             "dt < 0.5 zeta0 / kappa)");
 }
 
 void Crawler::check_finite() const {
-  const double limit = 1e6 * ring_offset_;  // far beyond any physical stretch
-  for (int i = 0; i < p_.suckers; ++i) {
-    const double rel = x_[i] - center_of_mass();
-    if (!std::isfinite(x_[i]) || !(std::abs(rel) < limit))
-      throw NumericalInstability("the simulation became numerically unstable at step " + std::to_string(steps_) +
-                                 " (t = " + std::to_string(t_) + "); reduce dt (the explicit Euler limit is about "
-                                 "dt < 0.5 zeta0 / kappa)");
-  }
+  const double limit = physics::lost_distance(ring_offset_);
+  for (int i = 0; i < p_.suckers; ++i)
+    if (physics::position_lost(x_[i], center_of_mass(), limit)) throw_instability(steps_, t_);
 }
 
 void Crawler::idle_steps(int n) {
@@ -102,9 +93,7 @@ void Crawler::restore(std::span<const double> x, std::span<const double> v, std:
   steps_ = steps;
   cpg_.set_time(t);
   update_extensions();
-  double sum = 0;
-  for (int i = 0; i < p_.suckers; ++i) sum += x_[i];
-  sum_ = prev_sum_ = sum;  // velocity 0
+  sum_ = prev_sum_ = physics::position_sum(x_.data(), p_.suckers);  // velocity 0
 }
 
 }  // namespace crawlerlab

@@ -16,6 +16,7 @@
 #include "engine/aligned.h"
 #include "engine/cpg.h"
 #include "engine/params.h"
+#include "engine/sucker_physics.h"
 
 namespace crawlerlab {
 
@@ -24,20 +25,18 @@ class NumericalInstability : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+// Throws NumericalInstability for a run that blew up by step `steps` (time t), saying what to do.
+[[noreturn]] void throw_instability(long long steps, double t);
 
-// The per-step friction coefficients of an idle [0] and an adhering [1] sucker.
-struct Friction {
-  double mobility[2];  // dt / zeta, overdamped (kappa is in the force)
-  double decay[2];     // exp(-zeta dt / m), damped
-  double gain[2];      // (1 - decay) / zeta, damped
-};
-// Returns the coefficients of crawler `p` (infinite friction: mobility, decay and gain 0).
-Friction friction_of(const CrawlerParams& p);
 // Returns `p`; throws std::invalid_argument with validate()'s message when it is unusable.
 const CrawlerParams& validated(const CrawlerParams& p);
 
 class Crawler {
  public:
+  // Positions are checked for finiteness this often: often enough to stop within a fraction of
+  // a CPG period of a blow-up, rare enough to cost nothing in the hot loop.
+  static constexpr long long kFiniteCheckEvery = 64;
+
   // Builds a crawler at t = 0 with every spring at its rest length; throws std::invalid_argument
   // with validate()'s message for bad parameters.
   explicit Crawler(const CrawlerParams& p);
@@ -82,10 +81,7 @@ class Crawler {
   // step: a run that does not ask (simulate, evaluation) keeps two divisions off every step.
   double velocity() const { return (sum_ / p_.suckers - prev_sum_ / p_.suckers) / p_.dt; }
   // Reward of the last step: v if v > 0, else -1.
-  double reward() const {
-    const double v = velocity();
-    return v > 0 ? v : -1.0;
-  }
+  double reward() const { return physics::reward(velocity()); }
 
   // True when step() runs the AVX-512 kernel (the build and the CPU have it, the crawler is open
   // and use_vector_step has not turned it off); the same bits as the scalar pass either way.
@@ -102,9 +98,6 @@ class Crawler {
 
  private:
   void check_finite() const;
-  // Positions are checked for finiteness this often: often enough to stop within a fraction of
-  // a CPG period of a blow-up, rare enough to cost nothing in the hot loop.
-  static constexpr long long kFiniteCheckEvery = 64;
   void update_extensions();
   // The step's bookkeeping after the pass over the suckers: count_step, the CPG, check_step.
   void finish_step(double sum);
@@ -154,65 +147,22 @@ inline void Crawler::step(std::span<const std::uint8_t> adhesion) {
 
 template <class Choose>
 inline void Crawler::step_choosing(Choose&& choose) {
-  const int ns = p_.suckers;
-  const double* rest = cpg_.rest_lengths();
-  double* x = x_.data();
-  double* e = ext();  // extensions x_{k+1} - x_k: of the old positions up to k = i - 1 as sucker i moves
-  std::uint8_t* bits = bits_.data();
+  using physics::ScalarLane;
   std::uint8_t* adhesion = adhesion_.data();
-  const double kappa = p_.kappa;
-
-  // One pass over the suckers (Jacobi style: every force from the old positions): sucker i
-  // moves by its net spring force T_i - T_{i-1}, T_k = e_k - l_k(t); the padding of e and l
-  // gives T_{-1} = T_{Ns-1} = 0 - 0 for the open crawler and closes the ring on its last
-  // spring. The same pass observes spring i - 1 (both its ends have moved by then; its old
-  // extension was read as T_{i-1} one sucker before), so positions and extensions are not
-  // read back from memory a second time.
-  double t_prev = e[-1] - rest[-1];
-  double sum = 0;
-  double x_left = 0;
-  auto observe_left = [&](int i, double xi) {
-    if (i > 0) {
-      e[i - 1] = xi - x_left;
-      bits[i - 1] = (e[i - 1] - rest[i - 1]) >= 0;
-    }
-    x_left = xi;
+  const physics::PassArrays<std::uint8_t> a{x_.data(), v_.data(), ext(), bits_.data(), cpg_.rest_lengths()};
+  // The policy decides inside the pass, sucker by sucker, from the bits observed so far.
+  auto adhere = [&](int i, int) {
+    const std::uint32_t s = choose(i);
+    adhesion[i] = static_cast<std::uint8_t>(s);
+    return s;
   };
-  if (p_.mass > 0) {
-    double* v = v_.data();
-    for (int i = 0; i < ns; ++i) {
-      const std::uint32_t s = choose(i);
-      adhesion[i] = static_cast<std::uint8_t>(s);
-      const double ti = e[i] - rest[i];
-      // Exponential integrator for the friction: exact for constant force, stable for any m,
-      // and equal to the overdamped Euler step in the limit m -> 0.
-      v[i] = v[i] * f_.decay[s] + f_.gain[s] * (kappa * (ti - t_prev));
-      const double xi = x[i] + p_.dt * v[i];
-      x[i] = xi;
-      sum += xi;
-      t_prev = ti;
-      observe_left(i, xi);
-    }
-  } else {
-    // The mobility by table lookup, not a branch: exploring actions make a branch on the
-    // adhesion bit unpredictable.
-    const double mob[2] = {f_.mobility[0], f_.mobility[1]};
-    for (int i = 0; i < ns; ++i) {
-      const std::uint32_t s = choose(i);
-      adhesion[i] = static_cast<std::uint8_t>(s);
-      const double ti = e[i] - rest[i];
-      const double xi = x[i] + mob[s] * (kappa * (ti - t_prev));
-      x[i] = xi;
-      sum += xi;
-      t_prev = ti;
-      observe_left(i, xi);
-    }
-  }
-  if (p_.periodic) {
-    e[ns - 1] = x[0] + ring_offset_ - x[ns - 1];
-    bits[ns - 1] = (e[ns - 1] - rest[ns - 1]) >= 0;
-    e[-1] = e[ns - 1];
-  }
+  double sum;
+  if (p_.mass > 0)
+    physics::sucker_pass<ScalarLane, true, 1>(p_.suckers, p_.periodic, ring_offset_, p_.kappa, p_.dt, f_, a, adhere,
+                                              &sum);
+  else
+    physics::sucker_pass<ScalarLane, false, 1>(p_.suckers, p_.periodic, ring_offset_, p_.kappa, p_.dt, f_, a, adhere,
+                                               &sum);
   finish_step(sum);
 }
 

@@ -75,7 +75,6 @@ class CrawlerLanes {
 
  private:
   void check_finite() const;
-  static constexpr long long kFiniteCheckEvery = 64;  // as Crawler
 
   CrawlerParams p_;
   int springs_;

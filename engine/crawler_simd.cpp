@@ -1,9 +1,10 @@
 // The AVX-512 step of the open crawler: Crawler::step_choosing's pass, eight suckers a register.
 //
-// Every lane does the scalar pass's operations on the same operands in the same order, so the
-// positions, extensions and bits are the same bits; only the centre of mass is a sum in sucker
-// order, and stays a scalar chain. It also fills the next step's rest lengths, a register at a
-// time (Cpg::advance_phase, then Cpg::fill's formula), so that the next step's loads match the
+// Every lane computes its sucker's motion and its spring's bit with the functions of
+// engine/sucker_physics.h on the same operands as the scalar pass, so the positions, extensions
+// and bits are the same bits; only the centre of mass is a sum in sucker order, and stays a
+// scalar chain. It also fills the next step's rest lengths, a register at a time
+// (Cpg::advance_phase, then cpg_rest_length), so that the next step's loads match the
 // stores' sizes: a load of data written by narrower stores, or a narrow load of a wide store,
 // misses store-to-load forwarding (about 20 cycles on Zen 5). Compiled only where
 // CRAWLERLAB_SIMD is on (x86-64), for AVX-512 alone (target attribute), and chosen at run time,
@@ -12,7 +13,11 @@
 // GCC 12's _mm512_alignr_epi64 passes _mm512_undefined_epi32() as the ignored merge source,
 // which -Wmaybe-uninitialized reports at every use, and -Wuninitialized where the number of
 // suckers is a constant (clang has no such warnings).
+//
+// The physics' functions take registers by value without a target attribute of their own; they
+// are always inlined into the AVX-512 step, so the ABI that -Wpsabi warns of is never used.
 #if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #endif
@@ -24,6 +29,7 @@
 
 #include "engine/byte_words.h"
 #include "engine/crawler.h"
+#include "engine/sucker_physics.h"
 
 namespace crawlerlab {
 namespace {
@@ -43,10 +49,23 @@ inline __mmask8 first_lanes(int n) {
   return n >= 8 ? __mmask8(0xff) : n <= 0 ? __mmask8(0) : static_cast<__mmask8>((1u << n) - 1);
 }
 
+}  // namespace
+
+namespace physics {
+// The AVX-512 register's spelling of elongated(): the comparison into a mask register, as
+// the other lane types' extension >= rest length (ordered: false for a NaN).
+CRAWLERLAB_AVX512 inline __mmask8 elongated(__m512d extension, __m512d rest) {
+  return _mm512_cmp_pd_mask(extension, rest, _CMP_GE_OQ);
+}
+}  // namespace physics
+
+namespace {
+
 // Damped is a template argument: the two integrators share the extensions and the observation.
 // kChunks > 0 fixes the number of registers (ns + 7) / 8, so that the loop unrolls; kSuckers > 0
 // fixes ns itself (ns_run is then ignored), so that the lane masks and the lanes of the centre
-// of mass's sum fold too; 0 leaves them to ns_run.
+// of mass's sum fold too; 0 leaves them to ns_run. The lanes beyond the last sucker stay 0: their
+// extensions and rest lengths are 0, so their forces are, and so their moves.
 template <bool kDamped, int kChunks, int kSuckers = 0>
 CRAWLERLAB_AVX512 inline void step_open_avx512(double* x, double* v, double* e, std::uint8_t* bits,
                                               std::uint8_t* adhesion_out, const std::uint8_t* adhesion,
@@ -59,23 +78,24 @@ CRAWLERLAB_AVX512 inline void step_open_avx512(double* x, double* v, double* e, 
   const __m512d decay0 = _mm512_set1_pd(f.decay[0]), decay1 = _mm512_set1_pd(f.decay[1]);
   const __m512d gain0 = _mm512_set1_pd(f.gain[0]), gain1 = _mm512_set1_pd(f.gain[1]);
   // One pass over the registers. The move: T_k = e_k - l_k (the padding gives T_{-1} =
-  // T_{Ns-1} = 0 - 0) and sucker i moves by mobility * (kappa * (T_i - T_{i-1})), with the
-  // extensions of the old positions, x_{i+1} - x_i, the same subtraction that stored them. The
+  // T_{Ns-1} = 0 - 0) and sucker i moves by its net force (physics::move), with the extensions
+  // of the old positions, x_{i+1} - x_i, the same subtraction that stored them. The
   // observation of register c - 1 follows the move of register c, whose first lane it needs,
   // from registers, without reading back what the move just stored.
   __m512d x_here = _mm512_loadu_pd(x), t_before = _mm512_setzero_pd(), moved_before = _mm512_setzero_pd();
   double sum = 0;
+  // The extensions of the springs of register c, from its positions and the next register's
+  // (the first lane), 0 beyond the last spring.
+  auto extensions = [&](int base, __m512d here, __m512d next) CRAWLERLAB_AVX512 {
+    return _mm512_maskz_mov_pd(first_lanes(ns - 1 - base), physics::extension(right_of(here, next), here));
+  };
   // The new extensions of register c and each spring's bit against the rest length the step
   // used (the CPG advances after).
   auto observe = [&](int c, __m512d moved, __m512d moved_next) CRAWLERLAB_AVX512 {
     const int base = 8 * c;
-    const __mmask8 springs = first_lanes(ns - 1 - base);
-    const __m512d ext = _mm512_maskz_sub_pd(springs, right_of(moved, moved_next), moved);
+    const __m512d ext = extensions(base, moved, moved_next);
     _mm512_storeu_pd(e + base, ext);
-    // e - l >= 0 exactly when e >= l: with gradual underflow a difference of finite doubles is 0
-    // only for equal ones, and rounding keeps its sign (l is finite; an infinite e ends the run
-    // at this step's check). One subtraction fewer on the chain to the policy.
-    const __mmask8 elongated = _mm512_mask_cmp_pd_mask(springs, ext, _mm512_loadu_pd(rest + base), _CMP_GE_OQ);
+    const __mmask8 elongated = physics::elongated(ext, _mm512_loadu_pd(rest + base)) & first_lanes(ns - 1 - base);
     const std::uint64_t b = _pdep_u64(elongated, kByteOnes);
     std::memcpy(bits + base, &b, 8);
   };
@@ -83,30 +103,20 @@ CRAWLERLAB_AVX512 inline void step_open_avx512(double* x, double* v, double* e, 
   for (int c = 0; c < nc; ++c) {
     const int base = 8 * c;
     const __m512d x_next = _mm512_loadu_pd(x + base + 8);
-    const __mmask8 springs = first_lanes(ns - 1 - base), suckers = first_lanes(ns - base);
-    const __m512d ext = _mm512_maskz_sub_pd(springs, right_of(x_here, x_next), x_here);
-    const __m512d t = _mm512_sub_pd(ext, _mm512_loadu_pd(rest + base));
-    const __m512d force = _mm512_mul_pd(kappa, _mm512_sub_pd(t, left_of(t_before, t)));
+    const __m512d t = physics::tension(extensions(base, x_here, x_next), _mm512_loadu_pd(rest + base));
+    const __m512d force = physics::net_force(kappa, t, left_of(t_before, t));
     const std::uint64_t a = load_bytes(adhesion + base, std::min(8, ns - base));
     const __m128i av = _mm_cvtsi64_si128(static_cast<long long>(a));
     const __mmask8 adhere = static_cast<__mmask8>(_mm_test_epi8_mask(av, av));  // a[i] != 0
-    // Both outcomes, free and adhering, are computed before the adhesion is known, and the
+    // Both outcomes, idle and adhering, are computed before the adhesion is known, and the
     // adhesion picks between them: the policy's choice then reaches the positions through
     // one blend instead of a blend, a multiply and an add (the same operations per lane).
-    __m512d moved;
-    if constexpr (kDamped) {
-      const __m512d v_old = _mm512_loadu_pd(v + base);
-      const __m512d v_free = _mm512_maskz_add_pd(suckers, _mm512_mul_pd(v_old, decay0), _mm512_mul_pd(gain0, force));
-      const __m512d v_held = _mm512_maskz_add_pd(suckers, _mm512_mul_pd(v_old, decay1), _mm512_mul_pd(gain1, force));
-      const __m512d free = _mm512_maskz_add_pd(suckers, x_here, _mm512_mul_pd(dt, v_free));
-      const __m512d held = _mm512_maskz_add_pd(suckers, x_here, _mm512_mul_pd(dt, v_held));
-      _mm512_storeu_pd(v + base, _mm512_mask_blend_pd(adhere, v_free, v_held));
-      moved = _mm512_mask_blend_pd(adhere, free, held);
-    } else {
-      const __m512d free = _mm512_maskz_add_pd(suckers, x_here, _mm512_mul_pd(mob0, force));
-      const __m512d held = _mm512_maskz_add_pd(suckers, x_here, _mm512_mul_pd(mob1, force));
-      moved = _mm512_mask_blend_pd(adhere, free, held);
-    }
+    __m512d v_idle{}, v_held{};
+    if constexpr (kDamped) v_idle = v_held = _mm512_loadu_pd(v + base);
+    const __m512d moved_idle = physics::move<kDamped>(x_here, v_idle, force, dt, mob0, decay0, gain0);
+    const __m512d moved_held = physics::move<kDamped>(x_here, v_held, force, dt, mob1, decay1, gain1);
+    if constexpr (kDamped) _mm512_storeu_pd(v + base, _mm512_mask_blend_pd(adhere, v_idle, v_held));
+    const __m512d moved = _mm512_mask_blend_pd(adhere, moved_idle, moved_held);
     _mm512_storeu_pd(x + base, moved);
     const std::uint64_t out = _pdep_u64(adhere, kByteOnes);
     std::memcpy(adhesion_out + base, &out, 8);
@@ -135,9 +145,9 @@ CRAWLERLAB_AVX512 inline void step_open_avx512(double* x, double* v, double* e, 
   sum_out = sum;
 }
 
-// Cpg::fill()'s rest lengths, l_k = x0 + a (sin_wt cos_phi[k] - cos_wt sin_phi[k]), a register
-// at a time, zero beyond the last spring: the next step loads them with the same registers.
-// kSprings > 0 fixes the number of springs (springs_run is then ignored), and with it the masks.
+// Cpg::fill()'s rest lengths (cpg_rest_length), a register at a time, zero beyond the last
+// spring: the next step loads them with the same registers. kSprings > 0 fixes the number of
+// springs (springs_run is then ignored), and with it the masks.
 template <int kChunks, int kSprings = 0>
 CRAWLERLAB_AVX512 inline void fill_rest_avx512(const Cpg::Terms& w, double* rest, int springs_run) {
   const int springs_n = kSprings > 0 ? kSprings : springs_run;
@@ -147,9 +157,8 @@ CRAWLERLAB_AVX512 inline void fill_rest_avx512(const Cpg::Terms& w, double* rest
 #pragma GCC unroll 4
   for (int c = 0; c < nc; ++c) {
     const int base = 8 * c;
-    const __m512d wave = _mm512_sub_pd(_mm512_mul_pd(sw, _mm512_loadu_pd(w.cos_phi + base)),
-                                       _mm512_mul_pd(cw, _mm512_loadu_pd(w.sin_phi + base)));
-    _mm512_storeu_pd(rest + base, _mm512_maskz_add_pd(first_lanes(springs_n - base), x0, _mm512_mul_pd(amp, wave)));
+    const __m512d l = cpg_rest_length(x0, amp, sw, cw, _mm512_loadu_pd(w.cos_phi + base), _mm512_loadu_pd(w.sin_phi + base));
+    _mm512_storeu_pd(rest + base, _mm512_maskz_mov_pd(first_lanes(springs_n - base), l));
   }
 }
 
@@ -185,8 +194,8 @@ CRAWLERLAB_AVX512 void Crawler::step_avx512_exact(Crawler& c, const std::uint8_t
   constexpr int kChunks = (kSuckers + 7) / 8;
   double sum;
   step_open_avx512<kDamped, kChunks, kSuckers>(c.x_.data(), c.v_.data(), c.ext(), c.bits_.data(), c.adhesion_.data(),
-                                               adhesion, c.cpg_.rest_lengths(), kSuckers, c.f_, c.p_.kappa, c.p_.dt,
-                                               sum);
+                                               adhesion, c.cpg_.rest_lengths(), kSuckers, c.f_, c.p_.kappa,
+                                               c.p_.dt, sum);
   c.count_step(sum);
   // The open crawler has kSuckers - 1 springs.
   if (c.cpg_.advance_phase(c.t_))

@@ -38,16 +38,30 @@ inline std::optional<int> named_state_from_name(std::string_view name) {
   return std::nullopt;
 }
 
+// The observation map, written once over an integer lane type W (one sucker's state, or a word
+// of them: bytes of 0/1 bits, or a vector lane per crawler), for every architecture whose agents
+// are suckers. An inner sucker's state from the bits of its left and right springs.
+template <class W>
+[[gnu::always_inline]] constexpr W inner_state(W left_bit, W right_bit) {
+  return (left_bit << 1) | right_bit;
+}
+// An end sucker's state: the first of its two rows (kTailPush, kHeadPush, or a table's own
+// rows) plus the bit of its one spring (the tail's right, the head's left).
+template <class W>
+[[gnu::always_inline]] constexpr W end_state(W first_row, W bit) {
+  return first_row + bit;
+}
+
 // Returns the named state of sucker i given the spring bits (ring = periodic crawler, where
 // sucker 0's left spring is the last one and every sucker is inner).
 inline int named_state(std::span<const std::uint8_t> bits, int suckers, int i, bool ring = false) {
   if (ring) {
     const int left = bits[static_cast<size_t>((i + suckers - 1) % suckers)];
-    return (left << 1) | bits[static_cast<size_t>(i)];
+    return inner_state<int>(left, bits[static_cast<size_t>(i)]);
   }
-  if (i == 0) return kTailPush + bits[0];
-  if (i == suckers - 1) return kHeadPush + bits[static_cast<size_t>(i - 1)];
-  return (bits[static_cast<size_t>(i - 1)] << 1) | bits[static_cast<size_t>(i)];
+  if (i == 0) return end_state<int>(kTailPush, bits[0]);
+  if (i == suckers - 1) return end_state<int>(kHeadPush, bits[static_cast<size_t>(i - 1)]);
+  return inner_state<int>(bits[static_cast<size_t>(i - 1)], bits[static_cast<size_t>(i)]);
 }
 
 }  // namespace crawlerlab

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/local_state.h"
 #include "engine/fields.h"
 
 namespace crawlerlab {
@@ -95,9 +96,10 @@ std::unique_ptr<Architecture> make_architecture(const ArchSpec& spec);
 // Inline: the training loop calls it every step.
 inline void sucker_states(const std::uint8_t* bits, int suckers, std::uint32_t tail_row, std::uint32_t head_row,
                           std::uint32_t* states) {
-  states[0] = tail_row + bits[0];
-  for (int i = 1; i < suckers - 1; ++i) states[i] = (static_cast<std::uint32_t>(bits[i - 1]) << 1) | bits[i];
-  states[suckers - 1] = head_row + bits[suckers - 2];
+  using W = std::uint32_t;
+  states[0] = end_state<W>(tail_row, bits[0]);
+  for (int i = 1; i < suckers - 1; ++i) states[i] = inner_state<W>(bits[i - 1], bits[i]);
+  states[suckers - 1] = end_state<W>(head_row, bits[suckers - 2]);
 }
 
 // Control-centre architectures' observation (cc, cc-hive, central): centre c's state reads

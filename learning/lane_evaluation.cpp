@@ -24,15 +24,17 @@ CRAWLERLAB_LANE_CLONES void act_sucker_agents(const std::int64_t* __restrict row
   using U = std::uint64_t;
   auto row = [rows](int j) { return static_cast<U>(rows[j]); };
   auto bit = [bits](int j) { return static_cast<U>(bits[j]); };
-  for (int l = 0; l < L; ++l) adhesion[l] = static_cast<std::int64_t>((row(l) >> (static_cast<U>(tail_row) + bit(l))) & 1);
+  for (int l = 0; l < L; ++l)
+    adhesion[l] = static_cast<std::int64_t>((row(l) >> end_state(static_cast<U>(tail_row), bit(l))) & 1);
   for (int i = 1; i < ns - 1; ++i)
     for (int l = 0; l < L; ++l) {
-      const U s = (bit((i - 1) * L + l) << 1) | bit(i * L + l);
+      const U s = inner_state(bit((i - 1) * L + l), bit(i * L + l));
       adhesion[i * L + l] = static_cast<std::int64_t>((row(i * L + l) >> s) & 1);
     }
   const int h = ns - 1;
   for (int l = 0; l < L; ++l)
-    adhesion[h * L + l] = static_cast<std::int64_t>((row(h * L + l) >> (static_cast<U>(head_row) + bit((h - 1) * L + l))) & 1);
+    adhesion[h * L + l] =
+        static_cast<std::int64_t>((row(h * L + l) >> end_state(static_cast<U>(head_row), bit((h - 1) * L + l))) & 1);
 }
 
 // The greedy actions of up to eight policies, laid out for the lanes. It observes and actuates

@@ -1,4 +1,5 @@
 #include "learning/q_learner.h"
+#include "learning/q_update.h"
 
 #include <algorithm>
 #include <cmath>
@@ -152,7 +153,7 @@ void QLearner::train_loop(Crawler& c, Rng& rng_out, long long steps) {
     if ((g & 1) == 0) r = rng.next();
     const std::uint32_t half = static_cast<std::uint32_t>(r >> (32 * (g & 1)));
     const double* q = base[g] + 2 * s[g];
-    const std::uint32_t greedy = q[1] > q[0] ? 1u : 0u;  // ties to action 0
+    const std::uint32_t greedy = greedy_is_one(q[0], q[1]) ? 1u : 0u;
     // Masks, not a conditional: compilers turn that into a branch on the exploration draw,
     // mispredicted at every exploring step.
     const std::uint32_t explore = 0u - static_cast<std::uint32_t>((half >> 1) < thr[g]);
@@ -197,12 +198,12 @@ void QLearner::train_loop(Crawler& c, Rng& rng_out, long long steps) {
       for (int g = 0; g < agents; ++g) {
         if constexpr (kBinary) {
           double* q = base[g];
-          const double next_max = std::max(q[2 * s2[g]], q[2 * s2[g] + 1]);
+          const double next_max = row_max(q[2 * s2[g]], q[2 * s2[g] + 1]);
           double& v = q[2 * s[g] + a[g]];
-          v += alpha[g] * (reward + gamma * next_max - v);
+          v = q_updated(v, alpha[g], q_target(reward, gamma, next_max));
         } else {
           QTable& q = tables[table_of[g]];
-          if (alpha[g] != 0) q.update(s[g], a[g], alpha[g], reward + gamma * q.max_live(s2[g]));
+          if (alpha[g] != 0) q.update(s[g], a[g], alpha[g], q_target(reward, gamma, q.max_live(s2[g])));
         }
       }
       std::swap(s, s2);

@@ -106,7 +106,7 @@ CRAWLERLAB_AVX512 void QLearner::train_distributed_avx512(Crawler& c, Rng& rng_o
   // loop's order (so a step's draws are made before it, as there).
   auto choose = [&](int grp, __m512d q0, __m512d q1) CRAWLERLAB_AVX512 {
     const vector_loop::GroupDraws d = vector_loop::draw_group(rng, grp, draws, thr);
-    const __mmask8 greedy = _mm512_cmp_pd_mask(q1, q0, _CMP_GT_OQ);  // ties to action 0
+    const __mmask8 greedy = greedy_is_one(q0, q1);
     const __mmask8 act = static_cast<__mmask8>((d.explore & d.random) | (~d.explore & greedy));
     store_bytes(adhesion.data() + 8 * grp, std::min(8, ns - 8 * grp), _pdep_u64(act, kByteOnes));
     const __m512i twice = _mm512_slli_epi64(lanes_of_bytes(state[static_cast<size_t>(grp)]), 1);
@@ -131,12 +131,10 @@ CRAWLERLAB_AVX512 void QLearner::train_distributed_avx512(Crawler& c, Rng& rng_o
         double* qg = q + 8 * kEntries * grp;
         const __m512i s2 = lanes_of_bytes(state[static_cast<size_t>(grp)]);
         const __m512i e = _mm512_loadu_si512(entry + 8 * grp);
-        // The next row before this step's update, as the scalar loop reads it; std::max(q0, q1)
-        // is q1 only when q0 < q1, as _mm512_max_pd(q1, q0) is.
+        // The next row before this step's update, as the scalar loop reads it.
         const __m512d n0 = pick_row(qg, s2, 0), n1 = pick_row(qg, s2, 1);
         const __m512d v = _mm512_loadu_pd(chosen + 8 * grp);
-        const __m512d target = _mm512_add_pd(reward, _mm512_mul_pd(gamma, _mm512_max_pd(n1, n0)));
-        const __m512d v_new = _mm512_add_pd(v, _mm512_mul_pd(_mm512_loadu_pd(alpha + 8 * grp), _mm512_sub_pd(target, v)));
+        const __m512d v_new = q_updated(v, _mm512_loadu_pd(alpha + 8 * grp), q_target(reward, gamma, row_max(n0, n1)));
         for (int k = 0; k < kEntries; ++k)
           _mm512_mask_storeu_pd(qg + 8 * k, _mm512_cmpeq_epi64_mask(e, _mm512_set1_epi64(k)), v_new);
         // The next step's choices, from its row with this update where it wrote that row.

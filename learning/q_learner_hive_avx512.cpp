@@ -123,8 +123,7 @@ CRAWLERLAB_AVX512 void hive_steps(Crawler& c, Rng& rng_out, double* q, double al
         for (int k = 0; k < std::min(8, ns - 8 * grp); ++k) {
           const unsigned row = static_cast<unsigned>(next2 >> (8 * k)) & 0xffu;
           double& v = q[(e >> (8 * k)) & 0xffu];
-          const double next_max = std::max(q[row], q[row + 1]);
-          v += alpha * (reward + gamma * next_max - v);
+          v = q_updated(v, alpha, q_target(reward, gamma, row_max(q[row], q[row + 1])));
         }
       }
       if (step + 1 < steps) {

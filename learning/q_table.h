@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "engine/random.h"
+#include "learning/q_update.h"
 
 namespace crawlerlab {
 
@@ -149,7 +150,7 @@ class QTable {
     const std::size_t r = row(s);
     double& q = q_[r + a];
     const double old = q;
-    q += alpha * (target - q);
+    q = q_updated(q, alpha, target);
     rewrite(s, r, a, old);
   }
 

@@ -12,12 +12,28 @@
 #include <cstring>
 #include <new>
 
+#include "engine/local_state.h"
+#include "learning/q_update.h"
 #include "engine/random.h"
 
 namespace crawlerlab::vector_loop {
 
 // Compiles a function for AVX-512 (and BMI2) alone; callers check the CPU first.
 #define CRAWLERLAB_AVX512 __attribute__((target("avx512f,avx512dq,avx512bw,avx512vl,bmi2")))
+
+}  // namespace crawlerlab::vector_loop
+
+namespace crawlerlab {
+// The AVX-512 register's spellings of learning/q_update.h's comparisons, for eight agents at
+// once: row_max as _mm512_max_pd(q1, q0), which is q1 only when q0 < q1 (q0 on ties and NaN),
+// and the greedy action's comparison into a mask register (ordered: ties and NaN to action 0).
+CRAWLERLAB_AVX512 inline __m512d row_max(__m512d q0, __m512d q1) { return _mm512_max_pd(q1, q0); }
+CRAWLERLAB_AVX512 inline __mmask8 greedy_is_one(__m512d q0, __m512d q1) {
+  return _mm512_cmp_pd_mask(q1, q0, _CMP_GT_OQ);
+}
+}  // namespace crawlerlab
+
+namespace crawlerlab::vector_loop {
 
 // n zeroed values from the start of a 64-byte line, so that no register's lanes straddle two
 // lines (a load across two costs two, and forwards from a store less well).
@@ -46,13 +62,13 @@ inline std::uint64_t state_bytes(const std::uint8_t* bits, int grp, int ns, std:
   std::memcpy(&right, bits + 8 * grp, 8);
   const std::uint64_t left = right << 8 | before >> 56;
   before = right;
-  std::uint64_t w = (left << 1) | right;  // bytes are 0 or 1: no carries between them
+  std::uint64_t w = inner_state(left, right);  // bytes are 0 or 1: no carries between them
   auto set_byte = [&w](int i, std::uint64_t v) {
     w = (w & ~(0xffull << (8 * i))) | (v & 0xff) << (8 * i);
   };
-  if (grp == 0) set_byte(0, tail_row + (right & 0xff));
+  if (grp == 0) set_byte(0, end_state<std::uint64_t>(tail_row, right & 0xff));
   const int head = ns - 1 - 8 * grp;
-  if (head >= 0 && head < 8) set_byte(head, head_row + ((left >> (8 * head)) & 0xff));
+  if (head >= 0 && head < 8) set_byte(head, end_state<std::uint64_t>(head_row, (left >> (8 * head)) & 0xff));
   return w;
 }
 
