@@ -106,14 +106,17 @@ if(CRAWLERLAB_PYTHON)
   endif()
 endif()
 
-# Modules: io <- engine <- learning <- store <- ui; engine, io <- render <- ui ---
+# Modules: io <- engine <- learning <- store <- runner <- ui; engine, io <- render;
+# store, render <- playback <- ui, python ---------------------------------------
 add_subdirectory(io)
 add_subdirectory(engine)
 add_subdirectory(learning)
 add_subdirectory(store)
+add_subdirectory(runner)
 if(CRAWLERLAB_BUILD_RENDER)
   add_subdirectory(render)
 endif()
+add_subdirectory(playback)
 # Benchmarks are built even without tests: `crawlerlab bench` runs them.
 add_subdirectory(tests/bench)
 add_subdirectory(ui)

@@ -12,7 +12,7 @@ function(crawlerlab_fuzzer name)
 endfunction()
 
 crawlerlab_fuzzer(config_toml    SOURCES config_toml_fuzz.cpp    LIBS crawlerlab_store)
-crawlerlab_fuzzer(video_spec     SOURCES video_spec_fuzz.cpp     LIBS crawlerlab_cli)
+crawlerlab_fuzzer(video_spec     SOURCES video_spec_fuzz.cpp     LIBS crawlerlab_playback)
 crawlerlab_fuzzer(policy_json    SOURCES policy_json_fuzz.cpp    LIBS crawlerlab_store)
 crawlerlab_fuzzer(npy            SOURCES npy_fuzz.cpp            LIBS crawlerlab_io)
 crawlerlab_fuzzer(csv_line       SOURCES csv_line_fuzz.cpp       LIBS crawlerlab_io)

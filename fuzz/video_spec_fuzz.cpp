@@ -6,14 +6,14 @@
 
 #include "io/errors.h"
 #include "store/config_toml.h"
-#include "ui/video_spec.h"
+#include "playback/video_spec.h"
 
 using namespace crawlerlab;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
-    (void)cli::video_spec_from_toml(parse_toml_text(text, "fuzz.toml", "fuzz.toml"), "fuzz.toml");
+    (void)video_spec_from_toml(parse_toml_text(text, "fuzz.toml", "fuzz.toml"), "fuzz.toml");
   } catch (const InputError&) {
   }
   return 0;

@@ -6,6 +6,7 @@ add_library(crawlerlab_io STATIC
   file_lock.cpp
   csv.cpp
   npy.cpp
+  output_path.cpp
   peak_memory.cpp
 )
 target_include_directories(crawlerlab_io PUBLIC ${PROJECT_SOURCE_DIR})

@@ -18,8 +18,8 @@
 #include "learning/trainer.h"
 #include "python/bindings.h"
 #include "python/params.h"
+#include "store/policy_arg.h"
 #include "store/run_folder.h"
-#include "ui/policy_arg.h"
 
 namespace py = pybind11;
 namespace fs = std::filesystem;
@@ -32,7 +32,7 @@ namespace {
 class Policy {
  public:
   Policy(const std::string& source, const CrawlerParams& p, std::uint64_t seed)
-      : p_(p), controller_(cli::make_policy_arg(source, p, "policy")), rng_(seed), adhesion_(static_cast<size_t>(p.suckers)) {}
+      : p_(p), controller_(make_policy_arg(source, p, "policy")), rng_(seed), adhesion_(static_cast<size_t>(p.suckers)) {}
   // The adhesions this policy chooses for the crawler's current observation.
   py::array_t<std::uint8_t> act(const Crawler& c) {
     if (c.suckers() != p_.suckers)

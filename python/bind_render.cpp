@@ -6,6 +6,10 @@
 #include <memory>
 #include <string>
 
+#include "io/output_path.h"
+#include "playback/playback.h"
+#include "playback/strip_writer.h"
+#include "playback/video_writer.h"
 #include "python/bindings.h"
 #include "python/params.h"
 #include "render/crawler_scene.h"
@@ -15,9 +19,6 @@
 #include "render/kymograph_scene.h"
 #include "render/png_sink.h"
 #include "render/render_target.h"
-#include "ui/playback.h"
-#include "ui/strip_writer.h"
-#include "ui/video_writer.h"
 
 namespace py = pybind11;
 
@@ -79,11 +80,11 @@ py::array_t<std::uint8_t> kymograph(const std::string& policy, int suckers, long
   if (steps < 1 || steps > 15000) throw py::value_error("steps: must be in 1..15000 (one pixel column per step)");
   if (channel != "springs" && channel != "adhesion" && channel != "both")
     throw py::value_error("channel: springs, adhesion or both, got '" + channel + "'");
-  cli::PlaybackSpec spec;
+  PlaybackSpec spec;
   spec.params = crawler_params(suckers, kw);
   spec.policy = policy;
   spec.seed = seed;
-  cli::Playback play(spec, "");
+  Playback play(spec, "");
   for (long long s = 0; s < steps; ++s) play.step();
   const Recorder& r = play.recorder();
   render::KymographParams kp;
@@ -109,7 +110,7 @@ py::array_t<std::uint8_t> kymograph(const std::string& policy, int suckers, long
 std::string write_video(const std::string& out, const std::string& policy, int suckers, double seconds, int fps,
                         int width, int height, int steps_per_frame, std::uint64_t seed, const std::string& title,
                         const py::kwargs& kw) {
-  cli::VideoSpec s;
+  VideoSpec s;
   s.out = out;
   s.seconds = seconds;
   s.fps = fps;
@@ -117,37 +118,37 @@ std::string write_video(const std::string& out, const std::string& policy, int s
   s.height = height;
   s.steps_per_frame = steps_per_frame;
   s.title = title;
-  cli::PlaybackSpec c;
+  PlaybackSpec c;
   c.params = crawler_params(suckers, kw);
   c.policy = policy;
   c.seed = seed;
   s.crawlers = {c};
-  cli::validate_video_spec(s, "");
-  std::vector<std::unique_ptr<cli::Playback>> plays;
-  plays.push_back(std::make_unique<cli::Playback>(c, ""));
-  cli::prepare_output_file(s.out, "out", ".mp4");
+  validate_video_spec(s, "");
+  std::vector<std::unique_ptr<Playback>> plays;
+  plays.push_back(std::make_unique<Playback>(c, ""));
+  prepare_output_file(s.out, "out", ".mp4");
   Gl& g = gl();
-  return cli::write_video(s, plays, g.draw);
+  return write_video(s, plays, g.draw);
 }
 
 // `crawlerlab strip --policy ... --out out`: the same frames, title and pixels.
 py::array_t<std::uint8_t> strip(const std::string& policy, int suckers, int frames, double interval, int width,
                                 int panel_height, std::uint64_t seed, const std::string& title, const py::object& out,
                                 const py::kwargs& kw) {
-  cli::PlaybackSpec c;
+  PlaybackSpec c;
   c.params = crawler_params(suckers, kw);
   c.policy = policy;
   c.seed = seed;
-  cli::StripSpec s;
+  StripSpec s;
   s.frames = frames;
   s.interval = interval;
   s.strip.width = width;
   s.strip.panel_height = panel_height;
   s.strip.title = title;
-  cli::validate_strip_spec(s, c.params.dt, "");
-  cli::Playback play(c, "");
+  validate_strip_spec(s, c.params.dt, "");
+  Playback play(c, "");
   Gl& g = gl();
-  const render::Image img = cli::render_strip_of(play, s, g.draw);
+  const render::Image img = render_strip_of(play, s, g.draw);
   if (!out.is_none()) render::write_png(py::str(out).cast<std::string>(), img);
   return rgb_array(img);
 }

@@ -1,22 +1,8 @@
 #include "store/sweep.h"
 
-#include <chrono>
-#include <csignal>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <deque>
-#include <fcntl.h>
-#include <fstream>
-#include <map>
-#include <sys/file.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
-#include <thread>
 #include <unistd.h>
 
 #include "io/atomic_file.h"
-#include "io/clock.h"
 #include "io/csv.h"
 #include "io/file_lock.h"
 #include "store/config_toml.h"
@@ -45,23 +31,6 @@ void remove_temporaries(const fs::path& dir, const std::string& prefix = "") {
   }
 }
 
-// The peak resident memory of this process is reset where the kernel allows (Linux >= 4.0), so
-// that a process which trains several runs reports each run's own peak.
-void reset_peak_memory() {
-  if (std::FILE* f = std::fopen("/proc/self/clear_refs", "w")) {
-    std::fputs("5", f);
-    std::fclose(f);
-  }
-}
-
-// VmHWM of /proc/self/status, in bytes; 0 where unknown.
-long long peak_memory_bytes() {
-  std::ifstream in("/proc/self/status");
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("VmHWM:", 0) == 0) return std::atoll(line.c_str() + 6) * 1024;
-  return 0;
-}
-
 void write_status(const fs::path& dir, const SweepRun& r, const nlohmann::json& j) {
   write_file_atomic(status_path(dir, r), j.dump(2) + "\n");
 }
@@ -83,30 +52,6 @@ nlohmann::json read_status(const fs::path& dir, const SweepRun& r) { return read
 std::string recorded_error(const fs::path& dir, const std::string& name) {
   const nlohmann::json s = read_status_file(dir / "status" / (name + ".json"));
   return s.is_object() && s.value("status", "") == "failed" ? s.value("error", "") : "";
-}
-
-namespace {
-
-// Exit codes of a child process that trained one run.
-constexpr int kChildTrained = 0, kChildComplete = 10, kChildFailed = 11, kChildBusy = 12, kChildInterrupted = 13;
-
-int child_code(RunOutcome::Result r) {
-  switch (r) {
-    case RunOutcome::Result::trained: return kChildTrained;
-    case RunOutcome::Result::complete: return kChildComplete;
-    case RunOutcome::Result::failed: return kChildFailed;
-    case RunOutcome::Result::busy: return kChildBusy;
-    case RunOutcome::Result::interrupted: return kChildInterrupted;
-  }
-  return kChildFailed;
-}
-
-}  // namespace
-
-bool launched_by_mpi_with_peers() {
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "MPI_LOCALNRANKS"})
-    if (const char* s = std::getenv(v); s && std::atoi(s) > 1) return true;
-  return false;
 }
 
 void check_sweep_folder(const fs::path& dir, const SweepGrid& g, FolderKind kind, const std::string& option) {
@@ -184,133 +129,25 @@ void prepare_sweep_dir(const fs::path& dir, std::string_view grid_text, const st
   }
 }
 
-RunOutcome execute_sweep_run(const fs::path& dir, const SweepRun& r, bool wait_for_lock,
-                             const std::function<bool()>& should_stop) {
-  try {
-    if (!r.error.empty()) {
-      write_status(dir, r, {{"status", "failed"}, {"error", r.error}});
-      return {RunOutcome::Result::failed, r.error};
-    }
-    const fs::path d = run_dir(dir, r);
-    std::optional<HeldRun> held;
-    try {
-      held = HeldRun::hold(d, &r.params, RunUse::carry_on, "sweep", wait_for_lock);
-    } catch (const RunBusy&) {
-      return {RunOutcome::Result::busy, ""};
-    }
-    remove_temporaries(dir / "status", r.name);
-    if (held->state() == RunState::complete) {
-      // No status, or an unreadable one: killed between the run's summary and its status.
-      const nlohmann::json status = read_status(dir, r);
-      if (!status.is_object() || status.value("status", "") != "done")
-        write_status(dir, r, {{"status", "done"}, {"peak_memory_bytes", nullptr}});
-      return {RunOutcome::Result::complete, ""};
-    }
-    // A damaged checkpoint (checkpoints are renamed into place whole, so not a kill) fails
-    // the run and is kept for its owner to look at; it is never deleted here.
-    std::unique_ptr<Trainer> trainer = held->trainer();
-    reset_peak_memory();
-    TrainHooks hooks;
-    hooks.should_stop = should_stop;
-    try {
-      if (held->folder().train(*trainer, hooks) == TrainStatus::interrupted) return {RunOutcome::Result::interrupted, ""};
-    } catch (...) {
-      // A run that saved nothing (a full disk, an unstable crawler) leaves nothing behind.
-      if (held->state() != RunState::resumable && !held->folder().has_checkpoint()) held->discard();
-      throw;
-    }
-    char host[256] = "";
-    ::gethostname(host, sizeof host - 1);
-    // Who trained it, for the curious and for tests: not part of any result.
-    write_status(dir, r, {{"status", "done"}, {"peak_memory_bytes", peak_memory_bytes()}, {"host", host}, {"pid", ::getpid()}});
-    return {RunOutcome::Result::trained, ""};
-  } catch (const std::exception& e) {
-    try {
-      write_status(dir, r, {{"status", "failed"}, {"error", e.what()}});
-    } catch (const std::exception&) {
-    }
-    return {RunOutcome::Result::failed, e.what()};
-  }
+fs::path sweep_run_dir(const fs::path& dir, const SweepRun& r) { return run_dir(dir, r); }
+
+void record_run_failed(const fs::path& dir, const SweepRun& r, const std::string& error) {
+  write_status(dir, r, {{"status", "failed"}, {"error", error}});
 }
 
-bool run_sweep_local(const fs::path& dir, const SweepGrid& g, const std::vector<int>& order, int jobs,
-                     const SweepHooks& hooks) {
-  struct Item {
-    int run;
-    bool wait;
-  };
-  std::deque<Item> queue;
-  for (int r : order) queue.push_back({r, false});
-  std::map<pid_t, int> running;
-  const pid_t parent = ::getpid();
-  bool stopped = false, told_children = false;
-  auto stop_requested = [&] { return hooks.should_stop && hooks.should_stop(); };
-  while (true) {
-    if (!stopped && stop_requested()) stopped = true;
-    while (!stopped && static_cast<int>(running.size()) < jobs && !queue.empty()) {
-      const Item it = queue.front();
-      queue.pop_front();
-      std::fflush(stdout);
-      std::fflush(stderr);
-      const pid_t pid = ::fork();
-      if (pid < 0) throw FileError(std::string("fork: ") + std::strerror(errno));
-      if (pid == 0) {
-        // The child dies with the sweep: a killed sweep leaves no orphan training on.
-        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-        if (::getppid() != parent) ::_exit(kChildInterrupted);
-        const RunOutcome o = execute_sweep_run(dir, g.runs[static_cast<size_t>(it.run)], it.wait, hooks.should_stop);
-        std::fflush(stderr);
-        ::_exit(child_code(o.result));
-      }
-      running[pid] = it.run;
-      if (hooks.on_start) hooks.on_start(it.run);
-    }
-    if (running.empty() && (queue.empty() || stopped)) break;
-    if (stopped && !told_children) {
-      // A sweep stopped by SIGTERM (a batch system's time limit) lets every run checkpoint.
-      for (const auto& [pid, run] : running) ::kill(pid, SIGTERM);
-      told_children = true;
-    }
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
-    if (pid <= 0) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      continue;
-    }
-    const auto at = running.find(pid);
-    if (at == running.end()) continue;
-    const int run = at->second;
-    running.erase(at);
-    const SweepRun& r = g.runs[static_cast<size_t>(run)];
-    RunOutcome o;
-    if (WIFEXITED(status)) {
-      switch (WEXITSTATUS(status)) {
-        case kChildTrained: o.result = RunOutcome::Result::trained; break;
-        case kChildComplete: o.result = RunOutcome::Result::complete; break;
-        case kChildBusy: o.result = RunOutcome::Result::busy; break;
-        case kChildInterrupted: o.result = RunOutcome::Result::interrupted; break;
-        default: {
-          o.result = RunOutcome::Result::failed;
-          o.error = recorded_error(dir, r.name);
-          if (o.error.empty()) o.error = "exit code " + std::to_string(WEXITSTATUS(status));
-        }
-      }
-    } else {
-      o.result = RunOutcome::Result::failed;
-      o.error = std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
-      const fs::path run_lock = run_dir(dir, r) / kLockFile;
-      if (fs::is_directory(run_dir(dir, r)) && !lock_held_elsewhere(run_lock))
-        write_status(dir, r, {{"status", "failed"}, {"error", o.error}});
-    }
-    if (o.result == RunOutcome::Result::busy) {
-      // Another invocation trains it: do the rest first, then wait for it to finish there.
-      queue.push_back({run, true});
-      continue;
-    }
-    if (hooks.on_outcome) hooks.on_outcome(run, o);
-  }
-  return !stopped;
+void record_run_trained(const fs::path& dir, const SweepRun& r, long long peak_memory_bytes) {
+  char host[256] = "";
+  ::gethostname(host, sizeof host - 1);
+  write_status(dir, r, {{"status", "done"}, {"peak_memory_bytes", peak_memory_bytes}, {"host", host}, {"pid", ::getpid()}});
 }
+
+void record_run_complete(const fs::path& dir, const SweepRun& r) {
+  const nlohmann::json status = read_status(dir, r);
+  if (!status.is_object() || status.value("status", "") != "done")
+    write_status(dir, r, {{"status", "done"}, {"peak_memory_bytes", nullptr}});
+}
+
+void remove_status_temporaries(const fs::path& dir, const SweepRun& r) { remove_temporaries(dir / "status", r.name); }
 
 // Summary ----------------------------------------------------------------------------------
 
@@ -456,47 +293,6 @@ SweepCounts write_sweep_summary(const fs::path& dir, const SweepGrid& g) {
   write_file_atomic(dir / "summary.json", doc.dump(2) + "\n");
   return {doc["runs_total"].get<int>(), doc["runs_done"].get<int>(), doc["runs_failed"].get<int>(),
           doc["runs_missing"].get<int>()};
-}
-
-// Progress --------------------------------------------------------------------------------
-
-SweepTally::SweepTally(const SweepGrid& g, const std::vector<int>& mine) : g_(g), total_(static_cast<int>(mine.size())) {
-  for (int r : mine) cost_left_ += g.runs[static_cast<size_t>(r)].cost;
-  start_ = now_seconds();
-}
-
-void SweepTally::started(int) {
-  ++running_;
-  ++handed_out_;
-}
-
-void SweepTally::finished(int run, const RunOutcome& o) {
-  if (running_ > 0) --running_;
-  const double cost = g_.runs[static_cast<size_t>(run)].cost;
-  cost_left_ -= cost;
-  switch (o.result) {
-    case RunOutcome::Result::trained: ++trained_; cost_trained_ += cost; break;
-    case RunOutcome::Result::complete: ++complete_; break;
-    case RunOutcome::Result::failed: ++failed_; break;
-    default: break;
-  }
-}
-
-std::string SweepTally::line() const {
-  char eta[64] = "ETA after the first run";
-  if (trained_ + complete_ + failed_ == total_) {
-    std::snprintf(eta, sizeof eta, "all done");
-  } else if (cost_trained_ > 0) {
-    // Seconds per unit of expected cost so far, times the cost still ahead.
-    const double s = (now_seconds() - start_) / cost_trained_ * std::max(0.0, cost_left_);
-    if (s >= 3600) std::snprintf(eta, sizeof eta, "ETA %dh%02dm", static_cast<int>(s / 3600), static_cast<int>(s / 60) % 60);
-    else if (s >= 60) std::snprintf(eta, sizeof eta, "ETA %dm%02ds", static_cast<int>(s / 60), static_cast<int>(s) % 60);
-    else std::snprintf(eta, sizeof eta, "ETA %.0fs", s);
-  }
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "sweep: %d/%d runs (%d trained, %d already complete), %d failed, %d running | %s",
-                trained_ + complete_ + failed_, total_, trained_, complete_, failed_, running_, eta);
-  return buf;
 }
 
 }  // namespace crawlerlab

@@ -1,6 +1,7 @@
-// Running a sweep grid (store/sweep_grid.h) into a folder, and its summary. Every run is an
+// A sweep folder on disk: its layout, the status of each run, and its summary. Every run is an
 // ordinary run folder; what the sweep adds beside them is bookkeeping that any number of
-// processes, on any number of machines sharing the folder, can use at once:
+// processes, on any number of machines sharing the folder, can use at once (the processes
+// themselves, their locks and their progress are runner/'s):
 //
 //   DIR/.crawlerlab-sweep    the marker of a sweep folder (store/folder_kind.h)
 //   DIR/.lock                flock()ed while a process writes grid.toml or the summaries
@@ -16,7 +17,6 @@
 #pragma once
 
 #include <filesystem>
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -40,35 +40,18 @@ void undo_made(const std::vector<std::filesystem::path>& made);
 // Creates DIR, its folders and DIR/grid.toml (`grid_text`); throws InputError naming `option`.
 void prepare_sweep_dir(const std::filesystem::path& dir, std::string_view grid_text, const std::string& option = "--out");
 
-// How one attempt at a run ended.
-struct RunOutcome {
-  // trained here; complete already (nothing done); failed (see error); busy: another process
-  // holds the run; interrupted: stopped at a checkpoint.
-  enum class Result { trained, complete, failed, busy, interrupted };
-  Result result = Result::failed;
-  std::string error;  // for failed
-};
-
-// Trains run `r` of the sweep in `dir`, in this process, under the run's lock: skips a complete
-// run, resumes or restarts a partial one, records the outcome in DIR/status. With
-// `wait_for_lock` false, a run another process holds is left to it (busy). Never throws for a
-// failing run: the failure is the outcome.
-RunOutcome execute_sweep_run(const std::filesystem::path& dir, const SweepRun& r, bool wait_for_lock,
-                             const std::function<bool()>& should_stop);
-
-// What a process pool reports and asks while it runs.
-struct SweepHooks {
-  std::function<bool()> should_stop;                     // polled; true: checkpoint and stop
-  std::function<void(int run)> on_start;                 // a run was handed out
-  std::function<void(int run, const RunOutcome&)> on_outcome;
-};
-
-// Trains the runs `order` (indices into g.runs, in that order) with up to `jobs` runs at once,
-// each in a child process of its own (a crash loses that run only; its peak memory is its own).
-// A run another invocation holds is retried after the others, waiting for its lock. Returns
-// false when stopped by should_stop.
-bool run_sweep_local(const std::filesystem::path& dir, const SweepGrid& g, const std::vector<int>& order, int jobs,
-                     const SweepHooks& hooks);
+// The folder of run `r` in the sweep `dir`: DIR/runs/<name>.
+std::filesystem::path sweep_run_dir(const std::filesystem::path& dir, const SweepRun& r);
+// Records in DIR/status that run `r` failed with `error`.
+void record_run_failed(const std::filesystem::path& dir, const SweepRun& r, const std::string& error);
+// Records in DIR/status that run `r` was trained here, peaking at `peak_memory_bytes`, and by
+// which host and process (for the curious and for tests: not part of any result).
+void record_run_trained(const std::filesystem::path& dir, const SweepRun& r, long long peak_memory_bytes);
+// Records in DIR/status that run `r` is done, its peak memory unknown, unless it says so already
+// (a process killed between the run's summary.json and its status left none, or half of one).
+void record_run_complete(const std::filesystem::path& dir, const SweepRun& r);
+// Removes what killed writers of run `r`'s status left; call it under the run's lock.
+void remove_status_temporaries(const std::filesystem::path& dir, const SweepRun& r);
 
 // Where the sweep stands on disk.
 struct SweepCounts {
@@ -88,30 +71,5 @@ SweepCounts count_sweep(const std::filesystem::path& dir, const SweepGrid& g);
 SweepCounts write_sweep_summary(const std::filesystem::path& dir, const SweepGrid& g);
 // The summary.json document of `dir` as it stands.
 nlohmann::json sweep_summary_json(const std::filesystem::path& dir, const SweepGrid& g);
-
-// Progress of one invocation: counts, and an ETA from the runs it trained so far.
-class SweepTally {
- public:
-  // Tracks the runs `mine` of `g` (the ones this invocation is to do).
-  SweepTally(const SweepGrid& g, const std::vector<int>& mine);
-  // Records a handed-out run and the outcome of one.
-  void started(int run);
-  void finished(int run, const RunOutcome& o);
-  // "sweep: 3/8 runs (2 trained, 1 already complete), 0 failed, 2 running | ETA 1m05s".
-  std::string line() const;
-  int failed() const { return failed_; }
-  int trained() const { return trained_; }
-  int running() const { return running_; }
-  // True once every run has been handed out: no start follows an outcome any more.
-  bool all_started() const { return handed_out_ >= total_; }
-
- private:
-  const SweepGrid& g_;
-  int total_ = 0, trained_ = 0, complete_ = 0, failed_ = 0, running_ = 0, handed_out_ = 0;
-  double cost_left_ = 0, cost_trained_ = 0, start_ = 0;
-};
-
-// True when an MPI launcher (mpirun, srun) started this process among several.
-bool launched_by_mpi_with_peers();
 
 }  // namespace crawlerlab

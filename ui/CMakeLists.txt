@@ -1,15 +1,13 @@
 # ui: the crawlerlab executable (CLI commands and the ImGui lab). It composes library pieces;
 # no physics and no learning maths here.
 
-# The command-line pieces that need no GL (options, policy arguments, playback, the video spec parser):
-# a library so that the commands, the tests and fuzz/ share them.
+# The command-line pieces that need no GL (exit codes, JSON output, progress, the playback
+# options): a library so that the commands and the lab share them.
 add_library(crawlerlab_cli STATIC
   cli.cpp
-  playback.cpp
-  policy_arg.cpp
-  video_spec.cpp
+  playback_options.cpp
 )
-target_link_libraries(crawlerlab_cli PUBLIC crawlerlab_store CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(crawlerlab_cli PUBLIC crawlerlab_playback crawlerlab_store CLI11::CLI11 nlohmann_json::nlohmann_json
                       tomlplusplus::tomlplusplus)
 
 # The commands that need no GL; with CRAWLERLAB_BUILD_RENDER=OFF they are the whole program.
@@ -22,18 +20,14 @@ add_executable(crawlerlab
   cmd_sweep.cpp
   sweep_runner.cpp
 )
-target_link_libraries(crawlerlab PRIVATE crawlerlab_cli crawlerlab_benchmarks benchmark::benchmark Threads::Threads)
+target_link_libraries(crawlerlab PRIVATE crawlerlab_cli crawlerlab_runner crawlerlab_benchmarks benchmark::benchmark Threads::Threads)
 if(TARGET crawlerlab_sweep_mpi)
-  # `sweep` under mpirun: rank 0 hands out the runs (store/sweep_mpi.h).
+  # `sweep` under mpirun: rank 0 hands out the runs (runner/sweep_mpi.h).
   target_link_libraries(crawlerlab PRIVATE crawlerlab_sweep_mpi)
   target_compile_definitions(crawlerlab PRIVATE CRAWLERLAB_WITH_MPI=1)
 endif()
 
 if(CRAWLERLAB_BUILD_RENDER)
-  # The command-line pieces that draw: the video frame loop (`video` and the Python module).
-  add_library(crawlerlab_cli_render STATIC strip_writer.cpp video_writer.cpp)
-  target_link_libraries(crawlerlab_cli_render PUBLIC crawlerlab_cli crawlerlab_render)
-
   # The interactive lab (ui/lab): its model, panel and frame loop, a library so tests drive it.
   add_library(crawlerlab_lab STATIC
     lab/lab_app.cpp
@@ -75,6 +69,6 @@ if(CRAWLERLAB_BUILD_RENDER)
     reproduce/report.cpp
     reproduce/runs.cpp
   )
-  target_link_libraries(crawlerlab PRIVATE crawlerlab_lab crawlerlab_cli_render crawlerlab_render)
+  target_link_libraries(crawlerlab PRIVATE crawlerlab_lab crawlerlab_playback_render crawlerlab_render)
   target_compile_definitions(crawlerlab PRIVATE CRAWLERLAB_WITH_RENDER=1)
 endif()

@@ -1,5 +1,6 @@
 // Shared pieces of the crawlerlab command line: exit codes, usage errors, JSON output,
-// output folders, progress lines. Commands register themselves with add_*_command.
+// progress lines; the checks of output paths are io/output_path.h's. Commands register
+// themselves with add_*_command.
 #pragma once
 
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "io/errors.h"
+#include "io/output_path.h"  // every command checks its --out
 
 // Only the files that build commands include <CLI/CLI.hpp>: its validators are objects that every
 // file including it constructs and compiles anew, about 5 s a file (11 s under ASan).
@@ -48,18 +50,6 @@ void add_reproduce_command(CLI::App& app, Action& action);
 
 // Prints one JSON object on stdout (the only thing --json prints there).
 void print_json(const nlohmann::json& j);
-
-// Checks that results can go to folder `dir`: it is a writable folder, or the nearest folder
-// above it that exists is one (so it can be made); a symbolic link on the way that leads
-// nowhere is refused, never made again or removed. Creates nothing: the first file written
-// into it makes it (AtomicFile), so input refused later leaves no empty folder. Throws
-// UsageError naming `option`.
-void check_output_dir(const std::filesystem::path& dir, const std::string& option = "--out");
-
-// Checks that a result file can go to `file`: not a folder, not a symbolic link that leads
-// nowhere (a link that leads to a file is written through), and its folder passes
-// check_output_dir. Creates nothing; throws UsageError naming `option`.
-void check_output_file(const std::filesystem::path& file, const std::string& option);
 
 // Writes a JSON document atomically, pretty-printed.
 void write_json(const std::filesystem::path& path, const nlohmann::json& j);

@@ -10,7 +10,7 @@
 #include "ui/cli.h"
 #include "ui/field_options.h"
 #include "store/config_toml.h"
-#include "ui/playback.h"
+#include "ui/playback_options.h"
 #include "ui/render_session.h"
 
 namespace crawlerlab::cli {

@@ -13,7 +13,7 @@
 #include "ui/cli.h"
 #include "ui/field_options.h"
 #include "store/config_toml.h"
-#include "ui/policy_arg.h"
+#include "store/policy_arg.h"
 
 namespace crawlerlab::cli {
 

@@ -6,11 +6,11 @@
 
 #include "render/png_sink.h"
 #include "render/strip.h"
-#include "ui/strip_writer.h"
+#include "playback/strip_writer.h"
 #include "ui/cli.h"
 #include "ui/field_options.h"
 #include "store/config_toml.h"
-#include "ui/playback.h"
+#include "ui/playback_options.h"
 #include "ui/render_session.h"
 
 namespace crawlerlab::cli {

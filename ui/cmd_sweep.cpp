@@ -1,7 +1,8 @@
 // `crawlerlab sweep GRID.toml --out DIR [--jobs J | --shard I/N]` and `crawlerlab sweep merge
 // DIR`: many training runs from one grid file, on one machine (--jobs), over MPI (the same
 // command under mpirun or srun), or as a job array (--shard). Parsing and composition only;
-// the grid is store/sweep_grid.h, the running and the summary store/sweep.h.
+// the grid is store/sweep_grid.h, the running runner/ (through ui/sweep_runner.h), the folder
+// and its summary store/sweep.h.
 #include <algorithm>
 #include <cstdio>
 #include <memory>

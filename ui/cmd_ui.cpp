@@ -12,8 +12,8 @@
 #include "ui/field_options.h"
 #include "ui/lab/lab_app.h"
 #include "ui/lab/lab_state.h"
-#include "ui/playback.h"
-#include "ui/video_spec.h"
+#include "ui/playback_options.h"
+#include "playback/video_spec.h"
 
 namespace crawlerlab::cli {
 

@@ -12,10 +12,10 @@
 #include "ui/cli.h"
 #include "ui/field_options.h"
 #include "store/config_toml.h"
-#include "ui/playback.h"
+#include "ui/playback_options.h"
 #include "ui/render_session.h"
-#include "ui/video_spec.h"
-#include "ui/video_writer.h"
+#include "playback/video_spec.h"
+#include "playback/video_writer.h"
 
 namespace crawlerlab::cli {
 

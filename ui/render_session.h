@@ -13,7 +13,7 @@ namespace crawlerlab::cli {
 
 struct RenderSession {
   // `context_started`, if given, runs once the GL context has started, before the shaders
-  // compile: the video command starts loading libav there (see ui/video_writer.cpp).
+  // compile: the video command starts loading libav there (see playback/video_writer.cpp).
   explicit RenderSession(const std::function<void()>& context_started = {}) : started_(context_started) {}
 
  private:

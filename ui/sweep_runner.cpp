@@ -3,6 +3,9 @@
 #include <csignal>
 #include <cstdio>
 
+#include "runner/mpi_launch.h"
+#include "runner/progress.h"
+#include "runner/sweep_jobs.h"
 #include "ui/cli.h"
 
 namespace crawlerlab::cli {

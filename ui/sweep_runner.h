@@ -11,10 +11,9 @@
 #include <utility>
 #include <vector>
 
-#include "store/sweep.h"
 #include "store/sweep_grid.h"
 #ifdef CRAWLERLAB_WITH_MPI
-#include "store/sweep_mpi.h"
+#include "runner/sweep_mpi.h"
 #endif
 
 namespace crawlerlab::cli {

@@ -11,10 +11,10 @@ target_compile_definitions(render_tests PRIVATE
   CRAWLERLAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   CRAWLERLAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 
-if(TARGET crawlerlab_cli_render)
+if(TARGET crawlerlab_playback_render)
   crawlerlab_test(video_writer_tests
     SOURCES video_writer_test.cpp render_fixture.cpp
-    LIBS crawlerlab_cli_render crawlerlab_learning PkgConfig::LIBAV
+    LIBS crawlerlab_playback_render crawlerlab_learning PkgConfig::LIBAV
     LABELS render)
   target_compile_definitions(video_writer_tests PRIVATE
     CRAWLERLAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"

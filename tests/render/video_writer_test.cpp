@@ -1,4 +1,4 @@
-// The video frame loop (ui/video_writer.h): the encoder opens only once the renderer's
+// The video frame loop (playback/video_writer.h): the encoder opens only once the renderer's
 // context has started, or the renderer has returned (the loader takes one library at a time,
 // and the context's start waited on libav's load), and a renderer that fails leaves no file and
 // no temporary behind.
@@ -13,7 +13,7 @@
 
 #include "render/gl_context.h"
 #include "render_fixture.h"
-#include "ui/video_writer.h"
+#include "playback/video_writer.h"
 #include "video_probe.h"
 
 namespace crawlerlab::cli {

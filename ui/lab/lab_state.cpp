@@ -7,7 +7,7 @@
 
 #include "engine/speed.h"
 #include "learning/fixed_policies.h"
-#include "ui/policy_arg.h"
+#include "store/policy_arg.h"
 
 namespace crawlerlab::lab {
 
@@ -72,7 +72,7 @@ std::string LabState::apply(const LabSettings& s) {
         break;
       case ControllerKind::file: {
         if (s.policy_path.empty()) return status_ = "policy: give a policy file or a run folder";
-        cli::PolicyArg arg = cli::resolve_policy_arg(s.policy_path, p, "policy");
+        PolicyArg arg = resolve_policy_arg(s.policy_path, p, "policy");
         controller = std::move(arg.controller);
         file_policy = std::move(arg.learned);
         break;

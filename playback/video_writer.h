@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "render/draw2d.h"
-#include "ui/playback.h"
-#include "ui/video_spec.h"
+#include "playback/playback.h"
+#include "playback/video_spec.h"
 
-namespace crawlerlab::cli {
+namespace crawlerlab {
 
 // Checks the timing and size fields of `s` and that it has a crawler; throws InputError naming
 // `prefix + field` (e.g. "--fps", "spec.toml: fps").
@@ -32,4 +32,4 @@ using Renderer = std::function<render::Draw2D&(const std::function<void()>& cont
 std::string write_video(const VideoSpec& s, std::vector<std::unique_ptr<Playback>>& plays, const Renderer& renderer,
                         const std::function<void(long long, long long)>& on_frame = {});
 
-}  // namespace crawlerlab::cli
+}  // namespace crawlerlab

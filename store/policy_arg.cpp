@@ -1,14 +1,14 @@
-#include "ui/policy_arg.h"
+#include "store/policy_arg.h"
 
 #include <filesystem>
 
+#include "io/errors.h"
 #include "learning/fixed_policies.h"
 #include "learning/policy_controller.h"
-#include "ui/cli.h"
 #include "store/policy_file.h"
 #include "store/run_folder.h"
 
-namespace crawlerlab::cli {
+namespace crawlerlab {
 
 std::string policy_source(const std::string& arg, const std::string& option) {
   std::error_code ec;
@@ -16,7 +16,7 @@ std::string policy_source(const std::string& arg, const std::string& option) {
   // A run folder: the RunFolder says whether it holds a finished run and where its policy is.
   const RunFolder run = RunFolder::open(arg, option);
   if (!run.complete())
-    throw UsageError(option + ": " + arg + " " + run.incomplete_message());
+    throw InputError(option + ": " + arg + " " + run.incomplete_message());
   return run.best_policy_path().string();
 }
 
@@ -33,19 +33,19 @@ PolicyArg resolve_policy_arg(const std::string& name_or_path, const CrawlerParam
     const std::string label = std::string(arch_name(policy.spec.kind)) + " policy (" + source + ")";
     PolicyController played = make_policy_controller(policy, label, p);
     switch (played.error) {
-      case PolicyMismatch::suckers: throw UsageError(option + ": " + arg + " " + played.message + " (--suckers)");
-      case PolicyMismatch::periodic: throw UsageError(option + ": " + played.message);
+      case PolicyMismatch::suckers: throw InputError(option + ": " + arg + " " + played.message + " (--suckers)");
+      case PolicyMismatch::periodic: throw InputError(option + ": " + played.message);
       case PolicyMismatch::none: break;
     }
     return {std::move(played.controller), std::move(policy)};
   }
   std::string names;
   for (auto n : fixed_policy_names()) names += (names.empty() ? "" : ", ") + std::string(n);
-  throw UsageError(option + ": unknown policy '" + arg + "' (expected one of " + names + ", or a policy file)");
+  throw InputError(option + ": unknown policy '" + arg + "' (expected one of " + names + ", or a policy file)");
 }
 
 std::unique_ptr<Controller> make_policy_arg(const std::string& arg, const CrawlerParams& p, const std::string& option) {
   return resolve_policy_arg(arg, p, option).controller;
 }
 
-}  // namespace crawlerlab::cli
+}  // namespace crawlerlab

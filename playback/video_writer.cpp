@@ -1,4 +1,4 @@
-#include "ui/video_writer.h"
+#include "playback/video_writer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include "render/video_sink.h"
 #include "io/errors.h"
 
-namespace crawlerlab::cli {
+namespace crawlerlab {
 
 namespace {
 
@@ -117,4 +117,4 @@ std::string write_video(const VideoSpec& s, std::vector<std::unique_ptr<Playback
   return sink->codec();
 }
 
-}  // namespace crawlerlab::cli
+}  // namespace crawlerlab

@@ -7,9 +7,9 @@
 #include "render/draw2d.h"
 #include "render/image.h"
 #include "render/strip.h"
-#include "ui/playback.h"
+#include "playback/playback.h"
 
-namespace crawlerlab::cli {
+namespace crawlerlab {
 
 // How many frames, how far apart, and how they are drawn.
 struct StripSpec {
@@ -25,4 +25,4 @@ void validate_strip_spec(const StripSpec& s, double dt, const std::string& prefi
 // apart"), drawing with `draw` (its context current).
 render::Image render_strip_of(Playback& play, const StripSpec& s, render::Draw2D& draw);
 
-}  // namespace crawlerlab::cli
+}  // namespace crawlerlab

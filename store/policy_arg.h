@@ -1,7 +1,7 @@
 // Resolving a --policy argument: a fixed policy name, a stored policy file, or a training run
 // folder (which plays its best_policy.json). Turning a learned policy into a controller is
-// learning's (learning/policy_controller.h); this file resolves names and paths and turns the
-// mismatches into messages naming the option.
+// learning's (learning/policy_controller.h); this file resolves names and paths (run folders
+// and policy files are store's) and turns the mismatches into messages naming the option.
 #pragma once
 
 #include <memory>
@@ -12,7 +12,7 @@
 #include "learning/controller.h"
 #include "learning/greedy_policy.h"
 
-namespace crawlerlab::cli {
+namespace crawlerlab {
 
 // A resolved --policy argument.
 struct PolicyArg {
@@ -21,13 +21,13 @@ struct PolicyArg {
 };
 
 // Returns `arg`, or for a training run folder the path of its best_policy.json; throws
-// UsageError naming `option` for a folder that holds no finished run.
+// InputError naming `option` for a folder that holds no finished run.
 std::string policy_source(const std::string& arg, const std::string& option);
 
-// Resolves `arg` for crawlers `p`, reading a policy file once; throws UsageError naming `option`.
+// Resolves `arg` for crawlers `p`, reading a policy file once; throws InputError naming `option`.
 PolicyArg resolve_policy_arg(const std::string& arg, const CrawlerParams& p, const std::string& option);
 
-// Returns the controller named by `arg` for crawlers `p`; throws UsageError naming `option`.
+// Returns the controller named by `arg` for crawlers `p`; throws InputError naming `option`.
 std::unique_ptr<Controller> make_policy_arg(const std::string& arg, const CrawlerParams& p, const std::string& option);
 
-}  // namespace crawlerlab::cli
+}  // namespace crawlerlab

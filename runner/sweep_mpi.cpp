@@ -1,4 +1,4 @@
-#include "store/sweep_mpi.h"
+#include "runner/sweep_mpi.h"
 
 #include <mpi.h>
 
@@ -8,6 +8,8 @@
 #include <deque>
 #include <thread>
 
+#include "runner/sweep_run.h"
+#include "store/sweep.h"
 
 namespace crawlerlab {
 

@@ -1,13 +1,13 @@
-#include "ui/video_spec.h"
+#include "playback/video_spec.h"
 
 #include <algorithm>
 #include <charconv>
 #include <set>
 
-#include "ui/cli.h"
+#include "io/errors.h"
 #include "store/config_toml.h"
 
-namespace crawlerlab::cli {
+namespace crawlerlab {
 
 namespace {
 
@@ -24,22 +24,22 @@ PlaybackSpec parse_crawler(const toml::table& t, const std::string& where) {
     else if (k == "fail") s.failures.random_count = toml_value<int>(node, name);
     else if (k == "fail_sucker") {
       const toml::array* a = node.as_array();
-      if (!a) throw UsageError(name + ": expected an array of sucker indices");
+      if (!a) throw InputError(name + ": expected an array of sucker indices");
       std::set<int> seen;
       for (std::size_t i = 0; i < a->size(); ++i) {
         const int sucker = toml_value<int>(*a->get(i), name);
-        if (!seen.insert(sucker).second) throw UsageError(name + ": " + std::to_string(sucker) + " is given twice");
+        if (!seen.insert(sucker).second) throw InputError(name + ": " + std::to_string(sucker) + " is given twice");
         s.failures.persistent.push_back(sucker);
       }
     } else params.insert(key, node);
   }
-  if (t.contains("policy") && t.contains("run")) throw UsageError(where + ": give policy or run, not both");
+  if (t.contains("policy") && t.contains("run")) throw InputError(where + ": give policy or run, not both");
   // As simulate's --fail and --fail-sucker: random failures or chosen ones, not both.
   if (t.contains("fail") && t.contains("fail_sucker"))
-    throw UsageError(where + ".fail: not with fail_sucker (random failing suckers or chosen ones)");
+    throw InputError(where + ".fail: not with fail_sucker (random failing suckers or chosen ones)");
   apply_toml(params, s.params, where);
-  if (auto err = validate(s.params); !err.empty()) throw UsageError(where + ": " + err.field + ": " + err.message);
-  if (auto err = validate(s.failures, s.params.suckers); !err.empty()) throw UsageError(where + ": " + err);
+  if (auto err = validate(s.params); !err.empty()) throw InputError(where + ": " + err.field + ": " + err.message);
+  if (auto err = validate(s.failures, s.params.suckers); !err.empty()) throw InputError(where + ": " + err);
   return s;
 }
 
@@ -54,21 +54,21 @@ void parse_size(const std::string& text, const std::string& option, int& width, 
   const std::size_t x = text.find_first_of("xX");
   if (x == std::string::npos || !side(text.data(), text.data() + x, width) ||
       !side(text.data() + x + 1, text.data() + text.size(), height))
-    throw UsageError(option + ": expected WIDTHxHEIGHT of integers in 1.." + std::to_string(kMaxFrameSide) +
+    throw InputError(option + ": expected WIDTHxHEIGHT of integers in 1.." + std::to_string(kMaxFrameSide) +
                      ", e.g. 1280x720 (got '" + text + "')");
 }
 
 void check_video_bounds(const VideoSpec& s, const std::string& prefix, const std::string& steps_name) {
   if (s.steps_per_frame > kMaxStepsPerFrame)
-    throw UsageError(steps_name + ": must be in 1.." + std::to_string(kMaxStepsPerFrame) + " (got " +
+    throw InputError(steps_name + ": must be in 1.." + std::to_string(kMaxStepsPerFrame) + " (got " +
                      std::to_string(s.steps_per_frame) + ")");
   const int n = static_cast<int>(s.crawlers.size());
   if (s.columns > n)
-    throw UsageError(prefix + "columns: " + std::to_string(s.columns) + " is more than the " + std::to_string(n) +
+    throw InputError(prefix + "columns: " + std::to_string(s.columns) + " is more than the " + std::to_string(n) +
                      " crawler(s) (columns must be in 1..crawlers)");
   const int rows = (n + s.columns - 1) / s.columns;
   if (s.width / s.columns < kMinCellSide || s.height / rows < kMinCellSide)
-    throw UsageError(prefix + "columns: " + std::to_string(n) + " crawler(s) in " + std::to_string(s.columns) +
+    throw InputError(prefix + "columns: " + std::to_string(n) + " crawler(s) in " + std::to_string(s.columns) +
                      " column(s) leave cells of " + std::to_string(s.width / s.columns) + "x" +
                      std::to_string(s.height / rows) + " pixels in " + std::to_string(s.width) + "x" +
                      std::to_string(s.height) + " (at least " + std::to_string(kMinCellSide) + " each way)");
@@ -94,15 +94,15 @@ VideoSpec video_spec_from_toml(const toml::table& t, const std::string& source) 
     else if (k == "out") s.out = toml_value<std::string>(node, name);
     else if (k == "crawler") {
       const toml::array* a = node.as_array();
-      if (!a || !a->is_array_of_tables()) throw UsageError(name + ": expected [[crawler]] tables");
+      if (!a || !a->is_array_of_tables()) throw InputError(name + ": expected [[crawler]] tables");
       for (std::size_t i = 0; i < a->size(); ++i)
         s.crawlers.push_back(parse_crawler(*a->get(i)->as_table(), file + "crawler[" + std::to_string(i) + "]"));
     } else {
-      throw UsageError(name + ": unknown field (expected title, seconds, fps, size, steps_per_frame, crf, columns, "
+      throw InputError(name + ": unknown field (expected title, seconds, fps, size, steps_per_frame, crf, columns, "
                               "strip_time, out, crawler)");
     }
   }
   return s;
 }
 
-}  // namespace crawlerlab::cli
+}  // namespace crawlerlab

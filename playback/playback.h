@@ -1,5 +1,7 @@
 // A crawler played by a controller, every step recorded: what the video, kymograph and strip
-// commands draw. It composes engine and learning pieces; the drawing is in render/.
+// commands, the lab's exports and the Python module draw. It composes engine and learning
+// pieces and resolves the policy through store/policy_arg.h; the drawing is in render/, the
+// frame loops beside this file (strip_writer.h, video_writer.h).
 #pragma once
 
 #include <cstdint>
@@ -11,7 +13,7 @@
 #include "engine/recorder.h"
 #include "learning/rollout.h"
 
-namespace crawlerlab::cli {
+namespace crawlerlab {
 
 // What to play: crawler parameters, a policy (name or file) or a training run folder, failures.
 struct PlaybackSpec {
@@ -26,7 +28,7 @@ struct PlaybackSpec {
 
 class Playback {
  public:
-  // Resolves the policy (UsageError naming `where` for an unknown policy or a missing run) and
+  // Resolves the policy (InputError naming `where` for an unknown policy or a missing run) and
   // equilibrates the crawler (params.equilibration_steps idle steps, not recorded).
   Playback(const PlaybackSpec& spec, const std::string& where);
   // The rollout records into this object's recorder: neither copied nor moved.
@@ -48,20 +50,4 @@ class Playback {
   std::string caption_;
 };
 
-}  // namespace crawlerlab::cli
-
-namespace CLI {
-class App;
-}
-
-namespace crawlerlab::cli {
-
-// Adds --policy, --run, --suckers, --wavelength, --seed and --fail-sucker to `sub`, filling `spec`.
-void add_playback_options(CLI::App* sub, PlaybackSpec& spec);
-
-// Checks that output file `out` can be written (its folder exists writable or can be made;
-// made only when the file is written); throws UsageError naming `option` (so a bad path fails
-// before any rendering).
-void prepare_output_file(const std::filesystem::path& out, const std::string& option, const std::string& extension);
-
-}  // namespace crawlerlab::cli
+}  // namespace crawlerlab

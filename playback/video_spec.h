@@ -15,9 +15,9 @@
 #include <toml++/toml.h>
 #include <vector>
 
-#include "ui/playback.h"
+#include "playback/playback.h"
 
-namespace crawlerlab::cli {
+namespace crawlerlab {
 
 struct VideoSpec {
   std::string title;
@@ -32,7 +32,7 @@ struct VideoSpec {
   std::vector<PlaybackSpec> crawlers;
 };
 
-// Reads a spec; throws UsageError naming the file and field for unknown fields or bad values.
+// Reads a spec; throws InputError naming the file and field for unknown fields or bad values.
 VideoSpec parse_video_spec(const std::filesystem::path& path);
 // The spec in a parsed TOML document read from `source` (named in messages); throws as above.
 VideoSpec video_spec_from_toml(const toml::table& t, const std::string& source);
@@ -41,13 +41,13 @@ VideoSpec video_spec_from_toml(const toml::table& t, const std::string& source);
 // and 3600 s at 240 fps is already 10^9 steps), a crawler's cell side in pixels.
 inline constexpr int kMaxFrameSide = 8192, kMaxStepsPerFrame = 1000, kMinCellSide = 40;
 
-// Parses "WxH"; throws UsageError naming `option` when it is not two integers in 1..kMaxFrameSide.
+// Parses "WxH"; throws InputError naming `option` when it is not two integers in 1..kMaxFrameSide.
 void parse_size(const std::string& text, const std::string& option, int& width, int& height);
 
 // Checks what validate_video_spec (video_writer.h) leaves: steps_per_frame's upper bound, and
 // columns against the crawlers and the frame (1..crawlers columns, cells of kMinCellSide
-// pixels at least). Throws UsageError whose message starts with `prefix`, or for the steps
+// pixels at least). Throws InputError whose message starts with `prefix`, or for the steps
 // with `steps_name` (the option or the spec's field that set them).
 void check_video_bounds(const VideoSpec& s, const std::string& prefix, const std::string& steps_name);
 
-}  // namespace crawlerlab::cli
+}  // namespace crawlerlab

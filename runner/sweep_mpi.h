@@ -8,7 +8,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "store/sweep.h"
+#include "runner/sweep_jobs.h"
+#include "store/sweep_grid.h"
 
 namespace crawlerlab {
 

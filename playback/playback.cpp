@@ -1,0 +1,33 @@
+#include "playback/playback.h"
+
+#include <filesystem>
+
+#include "io/errors.h"
+#include "store/policy_arg.h"
+
+namespace crawlerlab {
+
+namespace {
+
+std::unique_ptr<Controller> resolve(const PlaybackSpec& s, const std::string& where) {
+  // Before anything indexes the suckers: a failing sucker outside the crawler is bad input.
+  if (auto err = validate(s.failures, s.params.suckers); !err.empty()) throw InputError(where + "fail-sucker: " + err);
+  if (s.run.empty()) return make_policy_arg(s.policy, s.params, where + "policy");
+  if (!std::filesystem::is_directory(s.run))
+    throw InputError(where + "run: no training run folder '" + s.run + "'" +
+                     (s.train_command.empty() ? "" : "; create it with: " + s.train_command));
+  // A run folder resolves like a policy file: policy_arg knows the run layout.
+  return make_policy_arg(s.run, s.params, where + "run");
+}
+
+}  // namespace
+
+Playback::Playback(const PlaybackSpec& spec, const std::string& where)
+    : recorder_(spec.params.suckers, spring_count(spec.params)),
+      rollout_(spec.params, resolve(spec, where), spec.failures, spec.seed) {
+  caption_ = spec.caption.empty() ? policy_name() + ", Ns = " + std::to_string(spec.params.suckers) : spec.caption;
+  rollout_.set_recorder(&recorder_);
+  rollout_.equilibrate();
+}
+
+}  // namespace crawlerlab

@@ -1,0 +1,30 @@
+// One run of a sweep trained in this process: under the run's lock, resumed or restarted, its
+// outcome recorded in the sweep folder (store/sweep.h). What every way of running a sweep
+// (runner/sweep_jobs.h, runner/sweep_mpi.h) does with each run it is handed.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "store/sweep_grid.h"
+
+namespace crawlerlab {
+
+// How one attempt at a run ended.
+struct RunOutcome {
+  // trained here; complete already (nothing done); failed (see error); busy: another process
+  // holds the run; interrupted: stopped at a checkpoint.
+  enum class Result { trained, complete, failed, busy, interrupted };
+  Result result = Result::failed;
+  std::string error;  // for failed
+};
+
+// Trains run `r` of the sweep in `dir`, in this process, under the run's lock: skips a complete
+// run, resumes or restarts a partial one, records the outcome in DIR/status. With
+// `wait_for_lock` false, a run another process holds is left to it (busy). Never throws for a
+// failing run: the failure is the outcome.
+RunOutcome execute_sweep_run(const std::filesystem::path& dir, const SweepRun& r, bool wait_for_lock,
+                             const std::function<bool()>& should_stop);
+
+}  // namespace crawlerlab
