@@ -86,14 +86,6 @@ std::uint64_t config_digest(const TrainParams& p) {
 
 }  // namespace
 
-std::string run_name(const TrainParams& p) {
-  std::string name = std::string(arch_name(p.arch)) + "-ns" + std::to_string(p.crawler.suckers);
-  if (p.arch == ArchKind::cc || p.arch == ArchKind::cc_hive) name += "-k" + std::to_string(p.centers);
-  if (p.crawler.wavelength != 0 && p.crawler.wavelength != p.crawler.suckers)
-    name += "-wavelength" + std::to_string(p.crawler.wavelength);
-  return name + "-seed" + std::to_string(p.seed);
-}
-
 RunFolder RunFolder::create(const fs::path& dir, const TrainParams& p, const std::string& option) {
   std::error_code ec;
   if (fs::exists(dir / "checkpoint.bin", ec) || fs::exists(dir / "summary.json", ec))

@@ -169,7 +169,4 @@ class HeldRun {
   std::filesystem::path made_;  // the topmost folder hold() made, empty when none
 };
 
-// The folder name of a run: "cc-ns12-k2-seed7" ("-wavelengthN" before the seed for N != Ns).
-std::string run_name(const TrainParams& p);
-
 }  // namespace crawlerlab

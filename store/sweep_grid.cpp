@@ -1,14 +1,16 @@
 #include "store/sweep_grid.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 
 #include "io/atomic_file.h"
 #include "store/config_toml.h"
+#include "store/run_folder.h"
+#include "store/run_naming.h"
 
 namespace crawlerlab {
 
@@ -21,15 +23,6 @@ bool is_grid_field(std::string_view k) {
 }
 
 bool is_scalar(const toml::node& n) { return !n.is_array() && !n.is_table(); }
-
-std::string number_text(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[64];
-  // Shortest text that reads back as the same double: 0.1 stays "0.1" in names and keys.
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 // A value given for field `field` at `where` (e.g. "sweep.runs[2].mass").
 struct Given {
@@ -66,43 +59,6 @@ double run_cost(const TrainParams& p) {
   // A step costs one update per sucker, more when the tables outgrow the caches (central).
   const double per_step = p.crawler.suckers * (1.0 + std::log2(1.0 + table_memory_bytes(p.spec()) / 32768.0) / 8.0);
   return (learn + eval) * per_step;
-}
-
-std::string sweep_value_text(const TrainParams& p, std::string_view field) {
-  if (field == "arch") return std::string(arch_name(p.arch));
-  ConstFieldRef r;
-  if (const auto* f = find_field(crawler_fields(), field)) r = f->ref(p.crawler);
-  else if (const auto* t = find_field(train_fields(), field)) r = t->ref(p);
-  else return "";
-  return std::visit(
-      [](auto m) -> std::string {
-        if constexpr (std::is_same_v<decltype(m), ChoiceView>) {
-          return std::string(m.name());
-        } else {
-          using T = std::remove_const_t<std::remove_pointer_t<decltype(m)>>;
-          if constexpr (std::is_same_v<T, bool>) return *m ? "true" : "false";
-          else if constexpr (std::is_same_v<T, double>) return number_text(*m);
-          else return std::to_string(*m);
-        }
-      },
-      r);
-}
-
-std::uint64_t sweep_seed(std::uint64_t base_seed, std::string_view point_key, int index) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  auto mix = [&h](std::string_view s) {
-    for (unsigned char c : s) h = (h ^ c) * 0x100000001B3ull;
-  };
-  mix("crawlerlab-sweep\nbase_seed=" + std::to_string(base_seed) + "\n");
-  mix(point_key);
-  mix("seed_index=" + std::to_string(index) + "\n");
-  // splitmix64's finaliser: nearby indices give unrelated seeds.
-  h ^= h >> 30;
-  h *= 0xbf58476d1ce4e5b9ull;
-  h ^= h >> 27;
-  h *= 0x94d049bb133111ebull;
-  h ^= h >> 31;
-  return h & ((1ull << 53) - 1);
 }
 
 SweepGrid parse_sweep_grid(std::string_view text, const std::string& name) {
@@ -260,6 +216,8 @@ SweepGrid parse_sweep_grid(std::string_view text, const std::string& name) {
         arch_given = arch_given || g.field == "arch";
         centers_given = centers_given || g.field == "centers";
       }
+      // N = Ns is the default crawler (0): one point, named and seeded as the crawler without a wavelength.
+      if (p.crawler.wavelength == p.crawler.suckers) p.crawler.wavelength = 0;
       auto where = [&](const std::string& field) { return where_of.count(field) ? where_of[field] : shared_where(field); };
       std::string values_text;  // for messages: the point's own values
       for (const auto& g : given)
@@ -293,22 +251,17 @@ SweepGrid parse_sweep_grid(std::string_view text, const std::string& name) {
       std::string key;
       for (const auto& f : keyed) key += f + "=" + sweep_value_text(p, f) + "\n";
       if (seen.insert(key).second) {
-        std::string stem = std::string(arch_name(p.arch)) + "-ns" + std::to_string(p.crawler.suckers);
-        if (takes_centers) stem += "-k" + std::to_string(p.centers);
-        for (const auto& f : keyed) {
-          if (f == "arch" || f == "suckers" || f == "centers") continue;
-          stem += "-" + f + sweep_value_text(p, f);
-          extra_columns.insert(f);
-        }
+        const std::vector<std::string> varied(keyed.begin(), keyed.end());
+        for (const auto& f : keyed)
+          if (f != "arch" && f != "suckers" && f != "centers") extra_columns.insert(f);
         for (int s = 0; s < grid.seeds; ++s) {
           SweepRun r;
-          r.name = stem + "-s" + std::to_string(s);
           r.point = point_index;
           r.seed_index = s;
-          r.point_key = key;
-          TrainParams q = p;
-          q.seed = sweep_seed(grid.base_seed, key, s);
-          r.params = resolve(q);
+          r.varied = varied;
+          r.params = resolved;
+          r.params.seed = run_seed(grid.base_seed, resolved, varied, s);
+          r.name = run_name(r.params, varied);
           r.error = error;
           r.cost = error.empty() ? run_cost(r.params) : 0.0;
           grid.runs.push_back(std::move(r));
@@ -334,6 +287,37 @@ SweepGrid parse_sweep_grid(std::string_view text, const std::string& name) {
 SweepGrid read_sweep_grid(const std::filesystem::path& path, const std::string& option) {
   const std::string text = read_input_file(path, option);
   return parse_sweep_grid(text, path.string());
+}
+
+std::string former_scheme_run(const std::filesystem::path& dir, const SweepGrid& g) {
+  namespace fs = std::filesystem;
+  const fs::path runs = dir / "runs";
+  std::error_code ec;
+  if (!fs::is_directory(runs, ec)) return "";
+  for (const auto& r : g.runs) {
+    // The former name: the point's fields by name (wavelength among them), then -sI.
+    std::string name(arch_name(r.params.arch));
+    name.append("-ns").append(std::to_string(r.params.crawler.suckers));
+    if (r.params.arch == ArchKind::cc || r.params.arch == ArchKind::cc_hive) name.append("-k").append(std::to_string(r.params.centers));
+    for (const auto& f : r.varied)
+      if (f != "arch" && f != "suckers" && f != "centers") name.append("-").append(f).append(sweep_value_text(r.params, f));
+    name.append("-s").append(std::to_string(r.seed_index));
+    const fs::path old = runs / name;
+    if (!fs::is_regular_file(old / "config.toml", ec)) continue;
+    std::string diff = config_difference(old / "config.toml", r.params);
+    if (diff.empty()) diff = "the same configuration";
+    return old.string() + " holds seed " + std::to_string(r.seed_index) + " of its point named by the sweep's former scheme (now " +
+           (runs / r.name).string() + "): " + diff;
+  }
+  // A run of the former scheme whose point this grid no longer has.
+  static const std::regex former(".*-s[0-9]+");
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(runs, ec))
+    if (std::regex_match(e.path().filename().string(), former) && fs::is_regular_file(e.path() / "config.toml", ec))
+      names.push_back(e.path().filename().string());
+  if (names.empty()) return "";
+  std::sort(names.begin(), names.end());
+  return (runs / names.front()).string() + " holds a run named by the sweep's former scheme (-sI; runs are now named -seedS)";
 }
 
 std::vector<int> longest_first(const SweepGrid& g, const std::vector<int>& runs) {

@@ -22,16 +22,18 @@
 #include <vector>
 
 #include "learning/train_params.h"
+#include "store/run_naming.h"  // run_name, run_seed, sweep_value_text: how runs are named and seeded
 
 namespace crawlerlab {
 
 // One run of a sweep: a point of the grid and one of its seeds.
 struct SweepRun {
-  std::string name;   // its folder under DIR/runs, e.g. "cc-ns6-k2-mass0.5-s1"
+  std::string name;   // its folder under DIR/runs: run_name(params, the point's varied fields),
+                      // e.g. "cc-ns6-k2-mass0.5-seed<seed>"
   int point = 0;      // index of its point in the grid
   int seed_index = 0; // 0 .. seeds-1
-  std::string point_key;  // the point's canonical text (field=value lines), what its seeds hash
-  TrainParams params;     // resolved and validated, seed included
+  std::vector<std::string> varied;  // the fields its point sets (arch, suckers, centers and the grid's others)
+  TrainParams params;     // resolved and validated, its seed run_seed(base_seed, point, seed_index)
   std::string error;      // not empty: the run can never train (e.g. its tables exceed max_table_gb)
   double cost = 0;        // expected work, in arbitrary units: orders and balances runs
 };
@@ -53,12 +55,11 @@ SweepGrid parse_sweep_grid(std::string_view text, const std::string& name);
 // Reads and parses a grid file; throws InputError naming `option` when it cannot be read.
 SweepGrid read_sweep_grid(const std::filesystem::path& path, const std::string& option);
 
-// The seed of seed `index` of the point with canonical text `point_key`: a hash of base_seed,
-// the point and the index (53 bits, exact in any JSON reader), so no other point or seed
-// changes it.
-std::uint64_t sweep_seed(std::uint64_t base_seed, std::string_view point_key, int index);
-// A field's value as a sweep writes it in names, keys and summaries ("0.5", "inf", "cc-hive").
-std::string sweep_value_text(const TrainParams& p, std::string_view field);
+// The first run under DIR/runs named by the sweep's former scheme (ARCH-nsN[-kK][-FIELDVALUE...]-sI
+// for seed index I, seeded by a hash of the point's text), as "DIR/runs/NAME holds ...: FIRST
+// DIFFERENCE" against the run that now takes its place; "" when there is none: what
+// check_sweep_folder is to refuse, so that no folder mixes the two schemes.
+std::string former_scheme_run(const std::filesystem::path& dir, const SweepGrid& g);
 
 // A run's expected work, in arbitrary units (steps times suckers, more for tables that outgrow
 // the caches): what orders and balances runs.

@@ -17,6 +17,7 @@
 #include "learning/trainer.h"
 #include "store/config_toml.h"
 #include "store/run_folder.h"
+#include "store/run_naming.h"
 #include "ui/cli.h"
 #include "ui/field_options.h"
 

@@ -19,6 +19,7 @@
 
 #include "io/atomic_file.h"
 #include "store/config_toml.h"
+#include "store/run_naming.h"
 
 namespace crawlerlab {
 namespace {
@@ -175,6 +176,7 @@ TEST(RunFolder, ReadsBackWhatItWrote) {
   EXPECT_EQ(curve.back().g, t.curve().back().g);
   EXPECT_EQ(back.read_summary().converged_episode, t.converged_episode() > 0 ? t.converged_episode() : -1);
   EXPECT_EQ(run_name(p), "cc-ns6-k2-seed42");
+  EXPECT_EQ(run_name(p, {}, "quick"), "cc-ns6-k2-seed42-quick");
   fs::remove_all(dir);
 }
 

@@ -6,7 +6,7 @@ crawlerlab_test(sweep_grid_tests
   LABELS sweep)
 crawlerlab_test(sweep_cli_tests
   SOURCES sweep_cli_test.cpp ../cli/run_cli.cpp
-  LIBS crawlerlab_io nlohmann_json::nlohmann_json
+  LIBS crawlerlab_store crawlerlab_io nlohmann_json::nlohmann_json
   LABELS "sweep;cli")
 target_compile_definitions(sweep_cli_tests PRIVATE CRAWLERLAB_EXE="$<TARGET_FILE:crawlerlab>"
                            CRAWLERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

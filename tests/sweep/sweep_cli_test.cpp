@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "io/atomic_file.h"
+#include "store/sweep_grid.h"
 #include "tests/cli/run_cli.h"
 
 namespace crawlerlab::testing {
@@ -40,6 +41,15 @@ const char* const kSlowGrid =
     "[training]\nsteps_per_episode = 2560\nschedule_episodes = 40\nplateau_start = 40\nmax_episodes = 60\n"
     "max_attempts = 1\nexploration_episodes = 10\nexploration_steps = 2560\neval_steps = 2000\nbest_count = 3\n"
     "checkpoint_seconds = 0\n";
+
+// The folder name that grid `text` gives seed `index` of arch at Ns (store/run_naming.h's scheme,
+// whose rule tests/sweep/sweep_grid_test.cpp checks).
+std::string run_named(const std::string& text, ArchKind arch, int suckers, int index = 0) {
+  for (const auto& r : parse_sweep_grid(text, "grid.toml").runs)
+    if (r.params.arch == arch && r.params.crawler.suckers == suckers && r.seed_index == index) return r.name;
+  ADD_FAILURE() << "no such run in the grid";
+  return "";
+}
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
@@ -257,7 +267,7 @@ TEST_F(SweepCli, KilledMidRunThenRerunGivesTheSameResultsAndNoTemporaries) {
   // the check below does not depend on where this kill happened to land.
   for (const auto& e : fs::directory_iterator(killed / "runs"))
     if (!fs::exists(e.path() / "summary.json")) std::ofstream(e.path() / ".checkpoint.bin.tmp999999-0") << "partial";
-  std::ofstream(killed / "status" / ".hive-ns7-s0.json.tmp999999-0") << "partial";
+  std::ofstream(killed / "status" / ("." + run_named(kSlowGrid, ArchKind::hive, 7) + ".json.tmp999999-0")) << "partial";
   // A kill between a run's summary.json and its status file: the run is complete all the same.
   for (const auto& e : fs::directory_iterator(killed / "runs"))
     if (fs::exists(e.path() / "summary.json")) {
@@ -273,11 +283,12 @@ TEST_F(SweepCli, KilledMidRunThenRerunGivesTheSameResultsAndNoTemporaries) {
   EXPECT_EQ(temporaries(killed), std::vector<std::string>{});
 
   // A finished sweep only rewrites its summary.
-  const auto before = fs::last_write_time(killed / "runs" / "hive-ns5-s0" / "policies.csv");
+  const std::string hive5 = run_named(kSlowGrid, ArchKind::hive, 5);
+  const auto before = fs::last_write_time(killed / "runs" / hive5 / "policies.csv");
   r = run_cli("sweep " + grid.string() + " --out " + killed.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(trained_in(r.err), 0) << r.err;
-  EXPECT_EQ(fs::last_write_time(killed / "runs" / "hive-ns5-s0" / "policies.csv"), before);
+  EXPECT_EQ(fs::last_write_time(killed / "runs" / hive5 / "policies.csv"), before);
   expect_same_results(ref, killed);
 }
 
@@ -295,16 +306,18 @@ TEST_F(SweepCli, TwoSweepsAtOnceNeverTrainARunTwice) {
 }
 
 TEST_F(SweepCli, AFailingRunIsRecordedAndTheOthersGoOn) {
-  const fs::path grid = write_grid(root_, std::string("[sweep]\narch = [\"central\", \"hive\"]\nsuckers = 12\n") +
-                                              kTinyTraining + "max_table_gb = 0.00001\n");
+  const std::string text = std::string("[sweep]\narch = [\"central\", \"hive\"]\nsuckers = 12\n") + kTinyTraining +
+                           "max_table_gb = 0.00001\n";
+  const fs::path grid = write_grid(root_, text);
   const fs::path dir = root_ / "out";
+  const std::string central = run_named(text, ArchKind::central, 12), hive = run_named(text, ArchKind::hive, 12);
   const CliResult r = run_cli("sweep " + grid.string() + " --out " + dir.string() + " --json");
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.err.find("central-ns12-s0 failed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(central + " failed"), std::string::npos) << r.err;
   const std::string csv = slurp(dir / "summary.csv");
-  EXPECT_NE(csv.find("central-ns12-s0,failed,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(central + ",failed,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("max_table_gb"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("hive-ns12-s0,done,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(hive + ",done,"), std::string::npos) << csv;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["runs_failed"], 1);
   EXPECT_EQ(j["runs_done"], 1);

@@ -1,6 +1,8 @@
 // Sweep grids: a grid expands to the cartesian product of its lists (crossed with explicit
-// points), each run's seed depends on its own point and seed index only, bad grids fail naming
-// the field, and shards split the runs without overlap, balanced by expected cost.
+// points), each run is seeded and named by the one scheme of store/run_naming.h (its seed
+// depends on its own point and seed index only, as reproduce's runs), a folder of the former
+// scheme is recognised, bad grids fail naming the field, and shards split the runs without
+// overlap, balanced by expected cost.
 #include "store/sweep_grid.h"
 
 #include <gtest/gtest.h>
@@ -8,8 +10,12 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <unistd.h>
 
+#include "engine/random.h"
+#include "io/atomic_file.h"
 #include "io/errors.h"
+#include "store/config_toml.h"
 
 namespace crawlerlab {
 namespace {
@@ -21,6 +27,25 @@ std::vector<std::string> names(const SweepGrid& g) {
   for (const auto& r : g.runs) n.push_back(r.name);
   return n;
 }
+
+// The rule of store/run_naming.h, restated: derive_seed of the base and the point's key (decimal
+// digits of N, the architecture's number, Ns and K, K = 1 for sucker agents), each other varied
+// field "FIELD=VALUE" (by name) folded in by its FNV-1a hash, then the seed index when it is > 0.
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : s) h = (h ^ c) * 0x100000001B3ull;
+  return h;
+}
+std::uint64_t rule_seed(std::uint64_t base, ArchKind arch, int ns, int k, int index,
+                        const std::vector<std::string>& others = {}, int wavelength = 0) {
+  std::uint64_t s = derive_seed(base, static_cast<std::uint64_t>(wavelength) * 1000000000u +
+                                          static_cast<std::uint64_t>(arch) * 1000000u + static_cast<std::uint64_t>(ns) * 1000u +
+                                          static_cast<std::uint64_t>(k));
+  for (const auto& f : others) s = derive_seed(s, fnv1a(f));
+  return index > 0 ? derive_seed(s, static_cast<std::uint64_t>(index)) : s;
+}
+// The rule's name: the point's stem, then -seedS.
+std::string rule_name(const std::string& stem, std::uint64_t seed) { return stem + "-seed" + std::to_string(seed); }
 
 // The message of the InputError that parsing `text` throws ("" when it does not throw).
 std::string error_of(const std::string& text) {
@@ -35,9 +60,12 @@ std::string error_of(const std::string& text) {
 TEST(SweepGrid, ListsMakeTheCartesianProductPointMajorSeedMinor) {
   const SweepGrid g = parse("[sweep]\narch = [\"hive\", \"distributed\"]\nsuckers = [4, 5]\nseeds = 2\n");
   // Lists keep their order; the first field (by name) turns slowest.
-  EXPECT_EQ(names(g), (std::vector<std::string>{"hive-ns4-s0", "hive-ns4-s1", "hive-ns5-s0", "hive-ns5-s1",
-                                                "distributed-ns4-s0", "distributed-ns4-s1", "distributed-ns5-s0",
-                                                "distributed-ns5-s1"}));
+  std::vector<std::string> expected;
+  for (ArchKind a : {ArchKind::hive, ArchKind::distributed})
+    for (int ns : {4, 5})
+      for (int i : {0, 1})
+        expected.push_back(rule_name(std::string(arch_name(a)) + "-ns" + std::to_string(ns), rule_seed(1, a, ns, 1, i)));
+  EXPECT_EQ(names(g), expected);
   EXPECT_EQ(g.runs[6].params.crawler.suckers, 5);
   EXPECT_EQ(g.runs[6].params.arch, ArchKind::distributed);
   EXPECT_EQ(g.runs[6].params.steps_per_episode, 54000);  // resolved: the architecture's default
@@ -51,8 +79,10 @@ TEST(SweepGrid, SharedTablesApplyToEveryRunAndVariedFieldsNameTheRuns) {
       "[sweep]\narch = \"cc\"\ncenters = 2\nsuckers = 6\nexploration_alpha = [0.001, 0.01]\nmass = [0, 0.5]\n"
       "[training]\nmax_episodes = 30\n[crawler]\ndt = 0.05\n");
   ASSERT_EQ(g.runs.size(), 4u);
-  EXPECT_EQ(g.runs[0].name, "cc-ns6-k2-exploration_alpha0.001-mass0-s0");
-  EXPECT_EQ(g.runs[3].name, "cc-ns6-k2-exploration_alpha0.01-mass0.5-s0");
+  EXPECT_EQ(g.runs[0].name, rule_name("cc-ns6-k2-exploration_alpha0.001-mass0",
+                                      rule_seed(1, ArchKind::cc, 6, 2, 0, {"exploration_alpha=0.001", "mass=0"})));
+  EXPECT_EQ(g.runs[3].name, rule_name("cc-ns6-k2-exploration_alpha0.01-mass0.5",
+                                      rule_seed(1, ArchKind::cc, 6, 2, 0, {"exploration_alpha=0.01", "mass=0.5"})));
   for (const auto& r : g.runs) {
     EXPECT_EQ(r.params.max_episodes, 30);
     EXPECT_EQ(r.params.crawler.dt, 0.05);
@@ -75,7 +105,10 @@ TEST(SweepGrid, AddingAPointOrASeedChangesNoOtherRunsSeed) {
 
 TEST(SweepGrid, CentresApplyOnlyWhereThereAreCentres) {
   const SweepGrid g = parse("[sweep]\narch = [\"hive\", \"cc\", \"central\"]\ncenters = [2, 3]\nsuckers = 6\n");
-  EXPECT_EQ(names(g), (std::vector<std::string>{"hive-ns6-s0", "cc-ns6-k2-s0", "cc-ns6-k3-s0", "central-ns6-s0"}));
+  EXPECT_EQ(names(g), (std::vector<std::string>{rule_name("hive-ns6", rule_seed(1, ArchKind::hive, 6, 1, 0)),
+                                                rule_name("cc-ns6-k2", rule_seed(1, ArchKind::cc, 6, 2, 0)),
+                                                rule_name("cc-ns6-k3", rule_seed(1, ArchKind::cc, 6, 3, 0)),
+                                                rule_name("central-ns6", rule_seed(1, ArchKind::central, 6, 1, 0))}));
   EXPECT_EQ(g.runs[3].params.centers, 1);
   EXPECT_EQ(g.runs[0].params.centers, 0);
 }
@@ -83,8 +116,51 @@ TEST(SweepGrid, CentresApplyOnlyWhereThereAreCentres) {
 TEST(SweepGrid, ExplicitPointsAreCrossedWithTheLists) {
   const SweepGrid g = parse(
       "[sweep]\nruns = [{arch = \"hive\", suckers = 12}, {arch = \"cc\", centers = 2, suckers = 8}]\nmass = [0, 1]\n");
-  EXPECT_EQ(names(g), (std::vector<std::string>{"hive-ns12-mass0-s0", "hive-ns12-mass1-s0", "cc-ns8-k2-mass0-s0",
-                                                "cc-ns8-k2-mass1-s0"}));
+  EXPECT_EQ(names(g), (std::vector<std::string>{rule_name("hive-ns12-mass0", rule_seed(1, ArchKind::hive, 12, 1, 0, {"mass=0"})),
+                                                rule_name("hive-ns12-mass1", rule_seed(1, ArchKind::hive, 12, 1, 0, {"mass=1"})),
+                                                rule_name("cc-ns8-k2-mass0", rule_seed(1, ArchKind::cc, 8, 2, 0, {"mass=0"})),
+                                                rule_name("cc-ns8-k2-mass1", rule_seed(1, ArchKind::cc, 8, 2, 0, {"mass=1"}))}));
+}
+
+TEST(SweepGrid, TheWavelengthNamesAndSeedsAsInReproduceAndNEqualNsIsTheDefaultCrawler) {
+  const SweepGrid g = parse("[sweep]\narch = \"hive\"\nsuckers = 6\nwavelength = [0, 3, 6]\nbase_seed = 7\nseeds = 2\n");
+  // wavelength = 6 at Ns = 6 is the crawler of wavelength = 0: one point, not two.
+  EXPECT_EQ(names(g), (std::vector<std::string>{rule_name("hive-ns6", rule_seed(7, ArchKind::hive, 6, 1, 0)),
+                                                rule_name("hive-ns6", rule_seed(7, ArchKind::hive, 6, 1, 1)),
+                                                rule_name("hive-ns6-wavelength3", rule_seed(7, ArchKind::hive, 6, 1, 0, {}, 3)),
+                                                rule_name("hive-ns6-wavelength3", rule_seed(7, ArchKind::hive, 6, 1, 1, {}, 3))}));
+  EXPECT_EQ(g.runs[0].params.crawler.wavelength, 0);
+  EXPECT_EQ(g.runs[2].params.crawler.wavelength, 3);
+  EXPECT_EQ(g.columns, (std::vector<std::string>{"arch", "suckers", "centers", "wavelength"}));
+}
+
+TEST(SweepGrid, SeedsAreThoseOfTrainsAndReproducesOneScheme) {
+  const SweepGrid g = parse("[sweep]\narch = [\"hive\", \"cc\"]\ncenters = 2\nsuckers = 12\nmass = 0.5\nseeds = 3\nbase_seed = 5\n");
+  for (const auto& r : g.runs) {
+    EXPECT_EQ(r.params.seed, run_seed(5, r.params, r.varied, r.seed_index)) << r.name;
+    EXPECT_EQ(r.name, run_name(r.params, r.varied));
+  }
+}
+
+TEST(SweepGrid, ARunOfTheFormerSchemeIsFoundWithItsFirstDifference) {
+  namespace fs = std::filesystem;
+  const SweepGrid g = parse("[sweep]\narch = \"hive\"\nsuckers = [4, 5]\nmass = [0.5]\nseeds = 2\n");
+  const fs::path dir = fs::temp_directory_path() / ("crawlerlab_former_scheme_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "runs" / g.runs[0].name);
+  EXPECT_EQ(former_scheme_run(dir, g), "") << "runs of the present scheme are no former run";
+  // Seed 1 of hive Ns = 5 as the former scheme named it, with the seed it gave (a hash: any other).
+  TrainParams old = g.runs[3].params;
+  old.seed = 12345;
+  write_file_atomic(dir / "runs" / "hive-ns5-mass0.5-s1" / "config.toml", toml_text(train_config_document(old)));
+  const std::string m = former_scheme_run(dir, g);
+  EXPECT_EQ(m.rfind((dir / "runs" / "hive-ns5-mass0.5-s1").string() + " holds seed 1", 0), 0u) << m;
+  EXPECT_NE(m.find("training.seed is 12345 there, " + std::to_string(g.runs[3].params.seed) + " here"), std::string::npos) << m;
+  // A former run of a point the grid no longer has is found too.
+  fs::remove_all(dir / "runs" / "hive-ns5-mass0.5-s1");
+  write_file_atomic(dir / "runs" / "hive-ns9-s0" / "config.toml", toml_text(train_config_document(old)));
+  EXPECT_NE(former_scheme_run(dir, g).find("hive-ns9-s0 holds a run named by the sweep's former scheme"), std::string::npos);
+  fs::remove_all(dir);
 }
 
 TEST(SweepGrid, BadGridsNameTheField) {

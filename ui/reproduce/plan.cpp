@@ -3,6 +3,7 @@
 #include <set>
 #include <utility>
 
+#include "store/run_naming.h"
 #include "ui/cli.h"
 #include "ui/reproduce/runs.h"
 
@@ -53,10 +54,9 @@ SweepGrid reproduce_grid(const std::vector<std::string>& figures, const Reproduc
       if (!err.empty() && err.field != "max_table_gb")
         throw UsageError("reproduce: " + arch_label(spec) + " Ns=" + std::to_string(spec.suckers) + ": " + err.message);
       r.error = err.message;
-      r.name = run_name(r.params, o.quick);
+      r.name = run_name(r.params, {}, o.quick ? "quick" : "");
       if (!seen.insert(r.name).second) continue;
       r.point = static_cast<int>(g.runs.size());
-      r.point_key = r.name;
       r.cost = run_cost(r.params);
       g.runs.push_back(std::move(r));
     }

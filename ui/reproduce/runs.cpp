@@ -9,11 +9,11 @@
 #include <cstdio>
 #include <optional>
 
-#include "engine/random.h"
 #include "io/errors.h"
 #include "learning/parallel.h"
 #include "store/config_toml.h"
 #include "store/run_folder.h"
+#include "store/run_naming.h"
 #include "store/sweep.h"
 #include "ui/cli.h"
 
@@ -22,14 +22,6 @@ namespace crawlerlab::cli {
 namespace fs = std::filesystem;
 
 namespace {
-
-// The run's seed depends on the spec only, never on which figure asked first.
-std::uint64_t run_seed(const ArchSpec& a, int wavelength, std::uint64_t base) {
-  const auto key = static_cast<std::uint64_t>(wavelength) * 1000000000u +
-                   static_cast<std::uint64_t>(static_cast<int>(a.kind)) * 1000000u +
-                   static_cast<std::uint64_t>(a.suckers) * 1000u + static_cast<std::uint64_t>(a.centers);
-  return derive_seed(base, key);
-}
 
 TrainedRun result_of(const RunFolder& run, bool reused) {
   const RunSummary sum = run.read_summary();
@@ -87,9 +79,9 @@ TrainParams reproduce_train_params(const ArchSpec& arch, const ReproduceOptions&
   // N = Ns is the default crawler: the same run folder and seed as without a wavelength.
   if (wavelength == arch.suckers) wavelength = 0;
   p.crawler.wavelength = wavelength;
-  // Seed index 0 is the seed of a single-seed reproduce, so --seeds S adds runs to it.
-  p.seed = run_seed(arch, wavelength, o.seed);
-  if (seed_index > 0) p.seed = derive_seed(p.seed, static_cast<std::uint64_t>(seed_index));
+  // The spec alone decides the seed, never which figure asked first; seed index 0 is the seed of
+  // a single-seed reproduce, so --seeds S adds runs to it.
+  p.seed = run_seed(o.seed, p, {}, seed_index);
   if (o.quick) {
     // A third of the schedule, one attempt and 50 exploration episodes: seconds per run, still
     // long enough for hive to find pi_H and cc K=2 to beat it at Ns = 12.
@@ -107,11 +99,6 @@ TrainParams reproduce_train_params(const ArchSpec& arch, const ReproduceOptions&
     }
   }
   return resolve(p);
-}
-
-std::string run_name(const TrainParams& p, bool quick) {
-  const std::string name = crawlerlab::run_name(p);
-  return quick ? name + "-quick" : name;
 }
 
 std::vector<TrainedRun> ensure_runs(const std::vector<ArchSpec>& specs, const ReproduceOptions& o, int wavelength,
@@ -135,7 +122,7 @@ std::vector<TrainedRun> ensure_runs(const std::vector<ArchSpec>& specs, const Re
   int finished = 0;
   parallel_for(static_cast<int>(specs.size()), o.jobs, [&](int i) {
     const TrainParams& p = params[static_cast<size_t>(i)];
-    const std::string name = run_name(p, o.quick);
+    const std::string name = run_name(p, {}, o.quick ? "quick" : "");
     // The training stage (a sweep) records a run that outgrew the memory as failed: not tried again.
     if (may_skip && results[static_cast<size_t>(i)].skipped.empty()) {
       const std::string error = recorded_error(o.out, name);

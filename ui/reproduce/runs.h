@@ -37,10 +37,9 @@ struct TrainedRun {
 
 // The training parameters of a reproduce run (the paper's protocol; shortened under --quick),
 // with CPG periodicity N = `wavelength` (0: N = Ns), the `seed_index`-th of its seeds (0: the
-// seed of a reproduce without --seeds).
+// seed of a reproduce without --seeds) by run_seed (store/run_naming.h). Its folder is
+// run_name(p, {}, "quick") under --quick, run_name(p) without.
 TrainParams reproduce_train_params(const ArchSpec& arch, const ReproduceOptions& o, int wavelength = 0, int seed_index = 0);
-// Folder name of the run, e.g. "cc-ns12-k2-seed123-quick" ("-wavelength6" before the seed for N != Ns).
-std::string run_name(const TrainParams& p, bool quick);
 // Trains (or reads back, or resumes) every spec at CPG periodicity `wavelength` (0: N = Ns),
 // `o.jobs` at a time; results in spec order. A run whose Q tables would hold more than this
 // machine allows (reproduce_memory_gb) is skipped, its result saying why, with `may_skip`; an
