@@ -44,12 +44,14 @@ class Crawler {
   // Returns to the initial condition (t = 0, springs at rest, velocities zero).
   void reset();
 
-  // Advances one step with adhesion[i] in {0, 1} (1 = adhere), size suckers().
-  void step(std::span<const std::uint8_t> adhesion);
+  // Advances one step with adhesion[i] in {0, 1} (1 = adhere), size suckers(). Always inlined,
+  // as step_choosing: a call a step costs the scalar pass a few per cent.
+  [[gnu::always_inline]] void step(std::span<const std::uint8_t> adhesion);
   // Advances one step, asking choose(i) for the adhesion bit (0 or 1) of sucker i, in order
   // i = 0..Ns-1, as it integrates: a learner decides its actions inside the physics loop.
+  // Always inlined, so that the chooser's code sits inside the pass and no call is paid a step.
   template <class Choose>
-  void step_choosing(Choose&& choose);
+  [[gnu::always_inline]] void step_choosing(Choose&& choose);
   // Advances `n` steps with no sucker adhering (equilibration).
   void idle_steps(int n);
 

@@ -13,8 +13,11 @@
 // kernel, which the adhesion reaches as byte words (engine/byte_words.h).
 //
 // GCC 12's AVX-512 intrinsics pass undefined registers as ignored merge sources, which
-// -Wmaybe-uninitialized reports at every use (clang has no such warning).
+// -Wmaybe-uninitialized reports at every use (clang has no such warning). learning/q_update.h's
+// functions take registers by value without a target attribute of their own; they are always
+// inlined into the AVX-512 loop, so the ABI that -Wpsabi warns of is never used.
 #if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 #include <immintrin.h>

@@ -177,10 +177,7 @@ void bind_engine(py::module_& m) {
       .def_property_readonly("center_of_mass", [](const CrawlerBatch& b) { return b.each([](const CrawlerLanes& g, int l) { return g.center_of_mass(l); }); })
       .def_property_readonly("velocity", [](const CrawlerBatch& b) { return b.each([](const CrawlerLanes& g, int l) { return g.velocity(l); }); })
       .def_property_readonly("reward", [](const CrawlerBatch& b) {
-        return b.each([](const CrawlerLanes& g, int l) {
-          const double v = g.velocity(l);
-          return v > 0 ? v : -1.0;  // Crawler::reward()
-        });
+        return b.each([](const CrawlerLanes& g, int l) { return physics::reward(g.velocity(l)); });
       });
 }
 

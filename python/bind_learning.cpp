@@ -10,8 +10,10 @@
 #include <optional>
 #include <string>
 
+#include "engine/crawler.h"
 #include "engine/random.h"
 #include "io/errors.h"
+#include "learning/architecture.h"
 #include "learning/controller.h"
 #include "learning/evaluation.h"
 #include "learning/fixed_policies.h"
@@ -165,6 +167,20 @@ void bind_learning(py::module_& m) {
     }
   });
 
+  m.def(
+      "local_states",
+      [](const Crawler& c) {
+        // The distributed architecture's rows: each sucker's own table (tail and head 0..1,
+        // inner 0..3), the observation the learners use (learning/architecture.h).
+        const int ns = c.suckers();
+        std::vector<std::uint32_t> states(static_cast<size_t>(ns));
+        sucker_states(c.spring_bits().data(), ns, sucker_row(ArchKind::distributed, ns, 0, kTailPush),
+                      sucker_row(ArchKind::distributed, ns, ns - 1, kHeadPush), states.data());
+        return states;
+      },
+      py::arg("crawler"),
+      "Each sucker's local state (tail and head 0..1, inner suckers 0..3: left spring bit * 2 + right spring bit), "
+      "as the distributed learners observe it");
   m.def("fixed_policies", [] {
     std::vector<std::string> names;
     for (auto n : fixed_policy_names()) names.emplace_back(n);

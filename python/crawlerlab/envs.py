@@ -151,16 +151,6 @@ class CrawlerEnv:
         pass
 
 
-def _local_state(bits, i, suckers):
-    """Sucker i's state index (docs/model.md, "Local states and actions") from the spring bits: 0..3 for the inner
-    suckers (left spring bit * 2 + right spring bit), the tail and head see one spring."""
-    if i == 0:
-        return int(bits[0])
-    if i == suckers - 1:
-        return int(bits[suckers - 2])
-    return 2 * int(bits[i - 1]) + int(bits[i])
-
-
 class CrawlerParallelEnv:
     """PettingZoo-style parallel environment. With centers=None, agents "sucker_0" (tail) ..
     "sucker_{Ns-1}" (head), each observing its local state (Discrete(4): the bits of the
@@ -204,9 +194,10 @@ class CrawlerParallelEnv:
         return self._episode.crawler
 
     def _observations(self):
-        bits = self._episode.crawler.spring_bits
         if self.centers is None:
-            return {a: _local_state(bits, i, self.suckers) for i, a in enumerate(self.agents)}
+            states = _crawlerlab.local_states(self._episode.crawler)
+            return {a: int(states[i]) for i, a in enumerate(self.agents)}
+        bits = self._episode.crawler.spring_bits
         n = self._group
         return {a: np.array(bits[k * n:k * n + n - 1], dtype=np.int8) for k, a in enumerate(self.agents)}
 

@@ -41,6 +41,16 @@ def test_a_python_loop_over_crawler_step_is_the_engine_bit_for_bit():
     assert c.crawling_speed(cm0, c.center_of_mass, 20000) == crawlerlab.simulate("reference-hive", 12)["velocity"]
 
 
+def test_local_states_are_the_springs_on_each_side():
+    c = crawlerlab.Crawler(7)
+    rng = np.random.default_rng(3)
+    for _ in range(200):
+        c.step(rng.integers(0, 2, 7).astype(np.uint8))
+        b = [int(x) for x in c.spring_bits]
+        expected = [b[0]] + [2 * b[i - 1] + b[i] for i in range(1, 6)] + [b[5]]
+        assert [int(s) for s in crawlerlab._crawlerlab.local_states(c)] == expected
+
+
 def test_arrays_are_read_only_views_of_the_engine():
     c = crawlerlab.Crawler(5)
     x = c.positions
