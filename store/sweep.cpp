@@ -71,6 +71,11 @@ void check_sweep_folder(const fs::path& dir, const SweepGrid& g, FolderKind kind
                                                                          : " is " + in.detail) +
                        " (" + what + " into another " + option + ", or remove it)");
   }
+  // Runs named by the sweeps' former scheme (-s<index>) hold other seeds: a sweep beside them
+  // would mix two ensembles of the same points.
+  if (kind == FolderKind::sweep)
+    if (const std::string former = former_scheme_run(dir, g); !former.empty())
+      throw InputError(option + ": " + former + " (sweep into another " + option + ", or remove it)");
 }
 
 std::vector<fs::path> make_sweep_folders(const fs::path& dir, FolderKind kind, const std::string& option) {
