@@ -14,10 +14,13 @@
 namespace crawlerlab {
 namespace {
 
-void BM_EngineStep(benchmark::State& state) {
+// One step of reference-hive (act, then step), through the vector step where `vector` and the
+// CPU has it, else the scalar pass.
+void engine_step(benchmark::State& state, bool vector) {
   CrawlerParams p;
   p.suckers = static_cast<int>(state.range(0));
   Crawler c(p);
+  c.use_vector_step(vector);
   LocalPolicy policy("reference-hive", reference_hive_actions(), p.suckers);
   Rng rng(1);
   std::vector<std::uint8_t> adh(p.suckers);
@@ -28,25 +31,13 @@ void BM_EngineStep(benchmark::State& state) {
   benchmark::DoNotOptimize(c.center_of_mass());
   state.counters["steps_per_second"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
+
+void BM_EngineStep(benchmark::State& state) { engine_step(state, true); }
 BENCHMARK(BM_EngineStep)->Arg(5)->Arg(12)->Arg(30);
 
 // BM_EngineStep with the scalar pass (engine/sucker_physics.h over doubles), as on a CPU or a
 // build without the AVX-512 step; the same bits.
-void BM_ScalarStep(benchmark::State& state) {
-  CrawlerParams p;
-  p.suckers = static_cast<int>(state.range(0));
-  Crawler c(p);
-  c.use_vector_step(false);
-  LocalPolicy policy("reference-hive", reference_hive_actions(), p.suckers);
-  Rng rng(1);
-  std::vector<std::uint8_t> adh(p.suckers);
-  for (auto _ : state) {
-    policy.act(c, rng, adh);
-    c.step(adh);
-  }
-  benchmark::DoNotOptimize(c.center_of_mass());
-  state.counters["steps_per_second"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-}
+void BM_ScalarStep(benchmark::State& state) { engine_step(state, false); }
 BENCHMARK(BM_ScalarStep)->Arg(5)->Arg(12)->Arg(30);
 
 // The loop of `simulate` and of evaluation: Rollout::run under reference-hive, where nothing
