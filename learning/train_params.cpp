@@ -15,7 +15,9 @@ constexpr double kMaxSteps = 1e9, kMaxEpisodes = 1e6;
 using F = Field<TrainParams>;
 // The member of a (const or mutable) TrainParams a row describes (FieldAccess).
 #define REF(member) [](auto& p) { return &p.member; }
-const std::array<F, 26> kTrainFields = {{
+const std::array<F, 27> kTrainFields = {{
+    {.name = "arch", .ref = [](auto& p) { return choice_ref(&p.arch, arch_names()); },
+     .help = "Architecture (docs/model.md, \"Architectures\")", .min = 0, .max = 0},
     {.name = "centers", .ref = REF(centers), .help = "Control centres K (cc, cc-hive; must divide Ns)", .min = 0,
      .max = 4096},
     {.name = "seed", .ref = REF(seed), .help = "The run's one random seed (default 1)", .min = 0,

@@ -61,8 +61,8 @@ struct TrainParams {
   ArchSpec spec() const { return {arch, crawler.suckers, centers}; }
 };
 
-// The numeric fields of TrainParams ([training] in config.toml, one option each); `arch` is a
-// name and is read and written beside them.
+// The fields of TrainParams ([training] in config.toml, one option each), `arch` and `init` as
+// choices read and written by name.
 std::span<const Field<TrainParams>> train_fields();
 
 // The decimals a plateau threshold is written with (0.01: 2, 0.005: 3), at most 15: the

@@ -78,9 +78,12 @@ CrawlerParams crawler_params(int suckers, const py::kwargs& kwargs) {
 
 TrainParams train_params(const std::string& arch, int suckers, std::uint64_t seed, const py::kwargs& kwargs) {
   TrainParams p;
-  const auto kind = arch_from_name(arch);
-  if (!kind) throw py::value_error("arch: '" + arch + "' is not an architecture (" + joined_arch_names() + ")");
-  p.arch = *kind;
+  try {
+    // The name as typed, as the command line's --arch reads it.
+    set_field_from_text(p, *find_field(train_fields(), "arch"), arch, "arch");
+  } catch (const InputError& e) {
+    throw py::value_error(e.what());
+  }
   p.crawler.suckers = suckers;
   p.seed = seed;
   for (const auto& [k, v] : kwargs) {

@@ -159,7 +159,7 @@ void apply_fields(const toml::table& t, S& s, std::span<const Field<S>> fields, 
 }
 
 bool is_crawler_field(std::string_view k) { return find_field(crawler_fields(), k) != nullptr; }
-bool is_train_field(std::string_view k) { return k == "arch" || find_field(train_fields(), k) != nullptr; }
+bool is_train_field(std::string_view k) { return find_field(train_fields(), k) != nullptr; }
 
 }  // namespace
 
@@ -175,21 +175,13 @@ void apply_toml(const toml::table& t, CrawlerParams& p, const std::string& where
 }
 
 toml::table to_toml(const TrainParams& p) {
-  toml::table t{{"arch", std::string(arch_name(p.arch))}};
+  toml::table t;
   insert_fields(t, p, train_fields());
   return t;
 }
 
 void apply_toml(const toml::table& t, TrainParams& p, const std::string& where) {
-  toml::table rest = t;
-  if (const toml::node* a = t.get("arch")) {
-    const auto s = a->value_exact<std::string>();
-    const auto kind = s ? arch_from_name(*s) : std::nullopt;
-    if (!kind) throw InputError(where + ".arch: expected one of " + joined_arch_names());
-    p.arch = *kind;
-    rest.erase("arch");
-  }
-  apply_fields(rest, p, train_fields(), where, "crawler", &is_crawler_field);
+  apply_fields(t, p, train_fields(), where, "crawler", &is_crawler_field);
 }
 
 toml::table train_config_document(const TrainParams& p) {

@@ -19,7 +19,7 @@ namespace {
 bool is_crawler_field(std::string_view k) { return find_field(crawler_fields(), k) != nullptr; }
 // The fields a grid may vary: every field of a run's config.toml but its seed, which the sweep derives.
 bool is_grid_field(std::string_view k) {
-  return k == "arch" || is_crawler_field(k) || (k != "seed" && find_field(train_fields(), k) != nullptr);
+  return is_crawler_field(k) || (k != "seed" && find_field(train_fields(), k) != nullptr);
 }
 
 bool is_scalar(const toml::node& n) { return !n.is_array() && !n.is_table(); }
@@ -31,12 +31,7 @@ struct Given {
 };
 
 void set_grid_field(TrainParams& p, const Given& g) {
-  if (g.field == "arch") {
-    const auto s = g.node->value_exact<std::string>();
-    const auto kind = s ? arch_from_name(*s) : std::nullopt;
-    if (!kind) throw InputError(g.where + ": expected one of " + joined_arch_names());
-    p.arch = *kind;
-  } else if (const auto* f = find_field(crawler_fields(), g.field)) {
+  if (const auto* f = find_field(crawler_fields(), g.field)) {
     set_field(p.crawler, *f, *g.node, g.where);
   } else if (const auto* t = find_field(train_fields(), g.field)) {
     set_field(p, *t, *g.node, g.where);

@@ -28,7 +28,6 @@ namespace fs = std::filesystem;
 namespace {
 
 struct TrainOptions {
-  std::string arch;
   std::string out, config, resume;
   bool json = false, out_given = false;
   GivenFields crawler, training;  // field -> command-line text, from the field tables
@@ -42,24 +41,17 @@ extern "C" void on_sigint(int sig) { g_interrupted = sig; }
 
 TrainParams params_from_options(const TrainOptions& o) {
   TrainParams p;
-  bool arch_given = false, centers_given = o.training.count("centers") > 0;
+  bool arch_given = o.training.count("arch") > 0, centers_given = o.training.count("centers") > 0;
   bool config_centers = false, config_best_count = false;
   if (!o.config.empty()) {
     const toml::table doc = parse_toml_file(o.config, "--config");
     apply_train_document(doc, p, "--config " + o.config);
     if (const toml::table* t = doc["training"].as_table()) {
-      arch_given = t->contains("arch");
+      arch_given = arch_given || t->contains("arch");
       config_centers = t->contains("centers");
       centers_given = centers_given || config_centers;
       config_best_count = t->contains("best_count");
     }
-  }
-  if (!o.arch.empty()) {
-    const auto kind = arch_from_name(o.arch);
-    if (!kind)
-      throw UsageError("--arch: unknown architecture '" + o.arch + "' (expected " + joined_arch_names(", ", " or ") + ")");
-    p.arch = *kind;
-    arch_given = true;
   }
   if (!arch_given)
     throw UsageError("--arch: required, here or as training.arch in --config (" + joined_arch_names(", ", " or ") + ")");
@@ -76,7 +68,7 @@ TrainParams params_from_options(const TrainOptions& o) {
       !(p.arch == ArchKind::cc || p.arch == ArchKind::cc_hive))
     throw UsageError("--config " + o.config + ": training.centers: " + std::to_string(p.centers) + " is not for " +
                      std::string(arch_name(p.arch)) + (p.arch == ArchKind::central ? " (one centre)" : " (no control centres)") +
-                     (o.arch.empty() ? "" : ", the architecture --arch gives"));
+                     (o.training.count("arch") ? ", the architecture --arch gives" : ""));
   require_valid(validate(p.crawler));
   p = resolve(p);
   require_valid(validate(p));
@@ -101,7 +93,7 @@ int run_train(const TrainOptions& o) {
   std::optional<HeldRun> held;
   if (!o.resume.empty()) {
     // Everything comes from the run folder; only --json may accompany --resume.
-    if (!o.arch.empty() || !o.out.empty() || !o.config.empty() || !o.crawler.empty() || !o.training.empty())
+    if (!o.out.empty() || !o.config.empty() || !o.crawler.empty() || !o.training.empty())
       throw UsageError("--resume: takes the run's parameters from its config.toml; give no other option but --json");
     held = HeldRun::hold(o.resume, nullptr, RunUse::resume, "--resume");
   } else {
@@ -190,7 +182,7 @@ int run_train(const TrainOptions& o) {
 void add_train_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<TrainOptions>();
   auto* sub = app.add_subcommand("train", "Learn a crawling policy (docs/model.md) and store the run in a folder");
-  sub->add_option("--arch,-a", o->arch, "Architecture: " + joined_arch_names());
+  add_field_option(sub, *find_field(train_fields(), "arch"), o->training, "-a");
   sub->add_option_function<std::string>("--out,-o", [o](const std::string& v) { o->out = v; o->out_given = true; },
                                         "Run folder (default runs/ARCH-nsN[-kK]-seedS); refused when it holds anything "
                                         "but a run stopped before its first checkpoint, or another process writes it");
@@ -199,7 +191,7 @@ void add_train_command(CLI::App& app, Action& action) {
   sub->add_flag("--json", o->json, "Print one JSON summary on stdout");
   // Every [crawler] and [training] field is an option too (_ as -), from the field tables.
   add_field_options(sub, crawler_fields(), o->crawler);
-  add_field_options(sub, train_fields(), o->training);
+  add_field_options(sub, train_fields(), o->training, {"arch"});
   sub->callback([o, &action] { action = [o] { return run_train(*o); }; });
 }
 

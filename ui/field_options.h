@@ -46,24 +46,28 @@ std::string field_help(const Field<S>& f, const FieldRef& r) {
 // Option texts given on the command line, by field name.
 using GivenFields = std::map<std::string, std::string>;
 
-// Adds an option per field of `fields` to `sub` except those in `skip`; what the user types is
-// kept in `given` (a boolean field becomes a flag).
+// Adds the option of field `f` to `sub`, also called `short_name` ("-a") when one is given;
+// what the user types is kept in `given` (a boolean field becomes a flag).
+template <class S>
+void add_field_option(CLI::App* sub, const Field<S>& f, GivenFields& given, const std::string& short_name = {}) {
+  S probe{};  // only to learn the field's type
+  const std::string name(f.name);
+  const std::string opt = field_option(f) + (short_name.empty() ? "" : "," + short_name);
+  if (std::holds_alternative<bool*>(f.ref(probe))) {
+    sub->add_flag_callback(opt, [&given, name] { given[name] = "true"; }, std::string(f.help));
+  } else {
+    sub->add_option_function<std::string>(opt, [&given, name](const std::string& v) { given[name] = v; },
+                                          field_help(f, f.ref(probe)))
+        ->type_name(field_type_name(f.ref(probe)));
+  }
+}
+
+// Adds an option per field of `fields` to `sub` except those in `skip` (add_field_option).
 template <class S>
 void add_field_options(CLI::App* sub, std::span<const Field<S>> fields, GivenFields& given,
                        const std::set<std::string>& skip = {}) {
-  S probe{};  // only to learn each field's type
-  for (const auto& f : fields) {
-    const std::string name(f.name);
-    if (skip.count(name) || f.option == "-") continue;
-    const std::string opt = field_option(f);
-    if (std::holds_alternative<bool*>(f.ref(probe))) {
-      sub->add_flag_callback(opt, [&given, name] { given[name] = "true"; }, std::string(f.help));
-    } else {
-      sub->add_option_function<std::string>(opt, [&given, name](const std::string& v) { given[name] = v; },
-                                            field_help(f, f.ref(probe)))
-          ->type_name(field_type_name(f.ref(probe)));
-    }
-  }
+  for (const auto& f : fields)
+    if (!skip.count(std::string(f.name)) && f.option != "-") add_field_option(sub, f, given);
 }
 
 // Adds an option for each field of `fields` named in `only`, which sets the field of `s` as it

@@ -34,6 +34,7 @@ TEST(ConfigToml, EveryTrainFieldRoundTrips) {
   p.init = QInit::independent;
   const std::string text = toml_text(train_config_document(resolve(p)));
   EXPECT_NE(text.find("init = 'independent'"), std::string::npos) << text;
+  EXPECT_NE(text.find("arch = 'cc'"), std::string::npos) << text;
   TrainParams q;
   apply_train_document(toml::parse(text), q, "test", true);
   EXPECT_EQ(toml_text(train_config_document(q)), text);
@@ -42,6 +43,7 @@ TEST(ConfigToml, EveryTrainFieldRoundTrips) {
   EXPECT_EQ(q.schedule.episodes, 77);
   EXPECT_EQ(q.crawler.adhesion_eps, 2.5);
   EXPECT_EQ(q.init, QInit::independent);
+  EXPECT_EQ(q.arch, ArchKind::cc);
   EXPECT_EQ(q.spec(), resolve(p).spec());
 }
 
@@ -55,7 +57,11 @@ TEST(ConfigToml, ErrorsNameTheField) {
   EXPECT_NE(error_of([&] { apply_toml(toml::parse("plateau_window = 1.5"), p); }).find("training.plateau_window"),
             std::string::npos);
   EXPECT_NE(error_of([&] { apply_toml(toml::parse("seed = -1"), p); }).find(">= 0"), std::string::npos);
-  EXPECT_NE(error_of([&] { apply_toml(toml::parse("arch = \"hive2\""), p); }).find("training.arch"), std::string::npos);
+  EXPECT_NE(error_of([&] { apply_toml(toml::parse("arch = \"hive2\""), p); })
+                .find("training.arch: expected one of distributed, hive, cc, cc-hive, central"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { apply_toml(toml::parse("arch = \"cc\""), p.crawler); }).find("belongs in [training]"),
+            std::string::npos);
   // A choice names itself and its values, for a wrong name and for a wrong type.
   for (const char* bad : {"init = \"copied\"", "init = 1"}) {
     const std::string e = error_of([&] { apply_toml(toml::parse(bad), p); });
@@ -80,6 +86,11 @@ TEST(ConfigToml, OptionTextsReadAsTomlValues) {
   EXPECT_EQ(t.init, QInit::shared);
   EXPECT_NE(error_of([&] { set_field_from_text(t, *find_field(train_fields(), "init"), "both", "--init"); })
                 .find("--init: expected one of shared, independent, got 'both'"),
+            std::string::npos);
+  set_field_from_text(t, *find_field(train_fields(), "arch"), "cc-hive", "--arch");
+  EXPECT_EQ(t.arch, ArchKind::cc_hive);
+  EXPECT_NE(error_of([&] { set_field_from_text(t, *find_field(train_fields(), "arch"), "hivemind", "--arch"); })
+                .find("--arch: expected one of distributed, hive, cc, cc-hive, central, got 'hivemind'"),
             std::string::npos);
   EXPECT_NE(error_of([&] { set_field_from_text(c, *find_field(crawler_fields(), "suckers"), "abc", "--suckers"); })
                 .find("--suckers"),
