@@ -46,12 +46,15 @@ std::uint64_t fnv1a64(std::string_view s) {
 
 }  // namespace
 
+std::optional<ConstFieldRef> train_field_ref(const TrainParams& p, std::string_view field) {
+  if (const auto* f = find_field(crawler_fields(), field)) return f->ref(p.crawler);
+  if (const auto* t = find_field(train_fields(), field)) return t->ref(p);
+  return std::nullopt;
+}
+
 std::string sweep_value_text(const TrainParams& p, std::string_view field) {
-  if (field == "arch") return std::string(arch_name(p.arch));
-  ConstFieldRef r;
-  if (const auto* f = find_field(crawler_fields(), field)) r = f->ref(p.crawler);
-  else if (const auto* t = find_field(train_fields(), field)) r = t->ref(p);
-  else return "";
+  const std::optional<ConstFieldRef> r = train_field_ref(p, field);
+  if (!r) return "";
   return std::visit(
       [](auto m) -> std::string {
         if constexpr (std::is_same_v<decltype(m), ChoiceView>) {
@@ -63,7 +66,7 @@ std::string sweep_value_text(const TrainParams& p, std::string_view field) {
           else return std::to_string(*m);
         }
       },
-      r);
+      *r);
 }
 
 std::uint64_t run_seed(std::uint64_t base_seed, const TrainParams& p, const std::vector<std::string>& varied,

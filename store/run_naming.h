@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -32,6 +33,8 @@ std::uint64_t run_seed(std::uint64_t base_seed, const TrainParams& p, const std:
 // The folder name of the run `p` (its seed included), e.g. "cc-ns12-k2-seed7",
 // "hive-ns6-mass0.5-seed42", "hive-ns12-seed9-quick" with `tag` "quick".
 std::string run_name(const TrainParams& p, const std::vector<std::string>& varied = {}, std::string_view tag = "");
+// The member of crawler or training field `field` of p (its type and value), if it names one.
+std::optional<ConstFieldRef> train_field_ref(const TrainParams& p, std::string_view field);
 // A field's value as names, seeds and sweep summaries write it ("0.5", "inf", "cc-hive", "true");
 // "" for a field no table has.
 std::string sweep_value_text(const TrainParams& p, std::string_view field);

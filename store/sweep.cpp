@@ -203,9 +203,11 @@ const char* state_name(RecordState s) { return s == RecordState::done ? "done" :
 
 // A grid value as JSON: a number where it is one (JSON has no inf), else its text.
 nlohmann::json value_json(const TrainParams& p, const std::string& field) {
+  // By the field's type, from the text of the CSV column, so that both show the same value.
   const std::string t = sweep_value_text(p, field);
-  if (field == "arch") return t;
-  if (t == "true" || t == "false") return t == "true";
+  const std::optional<ConstFieldRef> r = train_field_ref(p, field);
+  if (!r || std::holds_alternative<ChoiceView>(*r)) return t;
+  if (std::holds_alternative<const bool*>(*r)) return t == "true";
   if (t.find_first_not_of("0123456789-") == std::string::npos) return std::stoll(t);
   if (t == "inf" || t == "-inf" || t == "nan") return t;
   return std::stod(t);

@@ -323,6 +323,22 @@ TEST_F(SweepCli, AFailingRunIsRecordedAndTheOthersGoOn) {
   EXPECT_EQ(j["runs_done"], 1);
 }
 
+TEST_F(SweepCli, AChoiceAxisIsWrittenByName) {
+  const std::string text =
+      std::string("[sweep]\narch = \"cc\"\ncenters = 2\nsuckers = 4\ninit = [\"shared\", \"independent\"]\n") +
+      kTinyTraining;
+  const fs::path grid = write_grid(root_, text);
+  const fs::path dir = root_ / "out";
+  const CliResult r = run_cli("sweep " + grid.string() + " --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(dir / "summary.json"));
+  std::set<std::string> inits;
+  for (const auto& run : j.at("runs")) inits.insert(run.at("values").at("init").get<std::string>());
+  EXPECT_EQ(inits, (std::set<std::string>{"shared", "independent"}));
+  const std::string csv = slurp(dir / "summary.csv");
+  EXPECT_NE(csv.find(",independent,"), std::string::npos) << csv;
+}
+
 TEST_F(SweepCli, BadGridsExit2NamingTheFieldAndWriteNothing) {
   const std::pair<std::string, std::string> cases[] = {
       {"[sweep]\narch = \"hive\"\nsuckerz = [4, 5]\n", "sweep.suckerz"},
