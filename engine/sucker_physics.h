@@ -130,27 +130,33 @@ template <class Lane, bool kDamped, int kChunks, class Adhere>
   V t_prev[kChunks], sum[kChunks], x_left[kChunks];
   for (int c = 0; c < kChunks; ++c) {
     t_prev[c] = tension(Lane::load(e - S + c * Lane::lanes), Lane::splat(rest[-1]));
-    sum[c] = x_left[c] = Lane::splat(0.0);
+    sum[c] = Lane::splat(0.0);
   }
-  for (int i = 0; i < ns; ++i) {
-    const V rest_i = Lane::splat(rest[i]);
+  // Sucker i's register c moves (its choice asked first); returns its new positions.
+  auto move_sucker = [&](int i, int c) __attribute__((always_inline)) {
+    const int o = i * S + c * Lane::lanes;
+    const auto held = adhere(i, c);
+    const V ti = tension(Lane::load(e + o), Lane::splat(rest[i]));
+    V v{};
+    if constexpr (kDamped) v = Lane::load(vel + o);
+    const V xi = move<kDamped>(Lane::load(x + o), v, net_force(kappa, ti, t_prev[c]), dt, Lane::pick(held, mobility),
+                               Lane::pick(held, decay), Lane::pick(held, gain));
+    if constexpr (kDamped) Lane::store(vel + o, v);
+    Lane::store(x + o, xi);
+    sum[c] += xi;
+    t_prev[c] = ti;
+    return xi;
+  };
+  // Sucker 0 has no spring on its left to observe: its move stands alone, so that the loop has
+  // no branch on i.
+  for (int c = 0; c < kChunks; ++c) x_left[c] = move_sucker(0, c);
+  for (int i = 1; i < ns; ++i) {
     for (int c = 0; c < kChunks; ++c) {
+      const V xi = move_sucker(i, c);
       const int o = i * S + c * Lane::lanes;
-      const auto held = adhere(i, c);
-      const V ti = tension(Lane::load(e + o), rest_i);
-      V v{};
-      if constexpr (kDamped) v = Lane::load(vel + o);
-      const V xi = move<kDamped>(Lane::load(x + o), v, net_force(kappa, ti, t_prev[c]), dt, Lane::pick(held, mobility),
-                                 Lane::pick(held, decay), Lane::pick(held, gain));
-      if constexpr (kDamped) Lane::store(vel + o, v);
-      Lane::store(x + o, xi);
-      sum[c] += xi;
-      t_prev[c] = ti;
-      if (i > 0) {
-        const V el = extension(xi, x_left[c]);
-        Lane::store(e + o - S, el);
-        Lane::store_bit(bits + o - S, elongated(el, Lane::splat(rest[i - 1])));
-      }
+      const V el = extension(xi, x_left[c]);
+      Lane::store(e + o - S, el);
+      Lane::store_bit(bits + o - S, elongated(el, Lane::splat(rest[i - 1])));
       x_left[c] = xi;
     }
   }
