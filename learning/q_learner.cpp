@@ -154,10 +154,8 @@ void QLearner::train_loop(Crawler& c, Rng& rng_out, long long steps) {
     const std::uint32_t half = static_cast<std::uint32_t>(r >> (32 * (g & 1)));
     const double* q = base[g] + 2 * s[g];
     const std::uint32_t greedy = greedy_is_one(q[0], q[1]) ? 1u : 0u;
-    // Masks, not a conditional: compilers turn that into a branch on the exploration draw,
-    // mispredicted at every exploring step.
     const std::uint32_t explore = 0u - static_cast<std::uint32_t>((half >> 1) < thr[g]);
-    return (half & explore & 1u) | (greedy & ~explore);
+    return epsilon_greedy<std::uint32_t>(explore, half & 1u, greedy);
   };
   // A keyed table writes a row when its state is first observed; what it then holds is
   // checked against the memory limit.

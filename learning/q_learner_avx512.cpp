@@ -110,7 +110,7 @@ CRAWLERLAB_AVX512 void QLearner::train_distributed_avx512(Crawler& c, Rng& rng_o
   auto choose = [&](int grp, __m512d q0, __m512d q1) CRAWLERLAB_AVX512 {
     const vector_loop::GroupDraws d = vector_loop::draw_group(rng, grp, draws, thr);
     const __mmask8 greedy = greedy_is_one(q0, q1);
-    const __mmask8 act = static_cast<__mmask8>((d.explore & d.random) | (~d.explore & greedy));
+    const __mmask8 act = epsilon_greedy<__mmask8>(d.explore, d.random, greedy);
     store_bytes(adhesion.data() + 8 * grp, std::min(8, ns - 8 * grp), _pdep_u64(act, kByteOnes));
     const __m512i twice = _mm512_slli_epi64(lanes_of_bytes(state[static_cast<size_t>(grp)]), 1);
     _mm512_storeu_si512(entry + 8 * grp, _mm512_mask_add_epi64(twice, act, twice, one));

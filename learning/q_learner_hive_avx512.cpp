@@ -97,7 +97,7 @@ CRAWLERLAB_AVX512 void hive_steps(Crawler& c, Rng& rng_out, double* q, double al
       const std::uint64_t s = state[grp];
       const __m128i g = _mm_shuffle_epi8(by_state, _mm_cvtsi64_si128(static_cast<long long>(s)));
       const std::uint32_t x = drawn[grp].explore;
-      const std::uint32_t act = (x & drawn[grp].random) | (~x & _mm_test_epi8_mask(g, g));
+      const std::uint32_t act = epsilon_greedy<std::uint32_t>(x, drawn[grp].random, _mm_test_epi8_mask(g, g));
       const std::uint64_t words = _pdep_u64(act & 0xff, kByteOnes);
       store_bytes(adhesion_bytes + 8 * grp, std::min(8, ns - 8 * grp), words);
       entry[grp] = (s << 1) + words;  // bytes 2 s + a <= 15: no carries

@@ -27,4 +27,13 @@ template <class V>
   return q1 > q0;
 }
 
+// Epsilon-greedy over a two-action agent's draw (or a word of agents' draws, bit by bit): an
+// exploring agent takes its random action, the others their greedy one. All three are masks
+// or 0/1 bits; masks, not a conditional, which compilers turn into a branch on the draw,
+// mispredicted at every exploring step.
+template <class W>
+[[gnu::always_inline]] inline W epsilon_greedy(W explore, W random, W greedy) {
+  return (explore & random) | (~explore & greedy);
+}
+
 }  // namespace crawlerlab
