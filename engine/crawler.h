@@ -45,7 +45,7 @@ class Crawler {
   void reset();
 
   // Advances one step with adhesion[i] in {0, 1} (1 = adhere), size suckers(). Always inlined,
-  // as step_choosing: a call a step costs the scalar pass a few per cent.
+  // as step_choosing: the scalar pass is short, and a call a step is a visible part of it.
   [[gnu::always_inline]] void step(std::span<const std::uint8_t> adhesion);
   // Advances one step, asking choose(i) for the adhesion bit (0 or 1) of sucker i, in order
   // i = 0..Ns-1, as it integrates: a learner decides its actions inside the physics loop.
