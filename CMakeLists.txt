@@ -41,6 +41,14 @@ if(CRAWLERLAB_SIMD AND NOT crawlerlab_x86_64)
   message(STATUS "CRAWLERLAB_SIMD: off on ${CMAKE_SYSTEM_PROCESSOR} (x86-64 only)")
   set(CRAWLERLAB_SIMD OFF)
 endif()
+# The kernels share engine/sucker_physics.h and learning/q_update.h with the scalar paths:
+# functions without a target attribute of their own, always inlined into the AVX-512 ones.
+# GCC compiles that; clang refuses any call that passes a 512-bit vector to a function not
+# compiled for AVX-512, inlined or not, so a clang build takes the scalar paths.
+if(CRAWLERLAB_SIMD AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(STATUS "CRAWLERLAB_SIMD: off with ${CMAKE_CXX_COMPILER_ID} (the kernels need GCC)")
+  set(CRAWLERLAB_SIMD OFF)
+endif()
 if(CRAWLERLAB_SIMD)
   add_compile_definitions(CRAWLERLAB_SIMD=1)
 endif()
