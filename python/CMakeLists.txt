@@ -12,6 +12,7 @@ set(CRAWLERLAB_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/crawlerlab)
 set_target_properties(crawlerlab_python PROPERTIES
   OUTPUT_NAME _crawlerlab
   LIBRARY_OUTPUT_DIRECTORY ${CRAWLERLAB_PYTHON_PACKAGE_DIR})
+target_compile_definitions(crawlerlab_python PRIVATE CRAWLERLAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(crawlerlab_python PRIVATE crawlerlab_playback crawlerlab_store crawlerlab_learning crawlerlab_engine)
 if(CRAWLERLAB_BUILD_RENDER)
   target_sources(crawlerlab_python PRIVATE bind_render.cpp)

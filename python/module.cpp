@@ -5,6 +5,7 @@
 
 PYBIND11_MODULE(_crawlerlab, m) {
   m.doc() = "CrawlerLab's engine, learners and renderer (the C++ library, not a second implementation)";
+  m.attr("__version__") = CRAWLERLAB_VERSION;  // CMakeLists.txt's project version
   crawlerlab::python::bind_engine(m);
   crawlerlab::python::bind_learning(m);
 #ifdef CRAWLERLAB_PYTHON_RENDER

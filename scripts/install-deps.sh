@@ -24,4 +24,5 @@ $SUDO apt-get install -y -q --no-install-recommends \
   libopenmpi-dev openmpi-bin \
   slurm-wlm munge \
   pybind11-dev python3-dev python3-numpy python3-pytest python3-nbclient python3-nbformat python3-ipykernel \
+  python3-venv python3-pip python3-setuptools python3-wheel \
   linux-perf

@@ -26,10 +26,12 @@ from ._crawlerlab import (  # noqa: F401  (the public names)
 )
 from . import _crawlerlab
 
+__version__ = _crawlerlab.__version__
+
 if has_render:
     from ._crawlerlab import kymograph, png_bytes, render_frame, strip, write_video  # noqa: F401
 
-__all__ = ["Crawler", "CrawlerBatch", "NumericalInstability", "Policy", "fixed_policies", "simulate", "train",
+__all__ = ["__version__", "Crawler", "CrawlerBatch", "NumericalInstability", "Policy", "fixed_policies", "simulate", "train",
            "read_run", "render_frame", "kymograph", "strip", "write_video", "png_bytes", "has_render"]
 
 

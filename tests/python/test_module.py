@@ -1,6 +1,7 @@
 """The crawlerlab module against the C++ command line: the same engine, the same numbers."""
 import json
 import os
+import re
 
 import numpy as np
 import pytest
@@ -39,6 +40,11 @@ def test_a_python_loop_over_crawler_step_is_the_engine_bit_for_bit():
     for _ in range(20000):
         c.step(pol.act(c))
     assert c.crawling_speed(cm0, c.center_of_mass, 20000) == crawlerlab.simulate("reference-hive", 12)["velocity"]
+
+
+def test_version_is_the_projects(root):
+    text = open(os.path.join(root, "CMakeLists.txt")).read()
+    assert crawlerlab.__version__ == re.search(r"project\(\s*CrawlerLab\s+VERSION\s+([0-9.]+)", text).group(1)
 
 
 def test_local_states_are_the_springs_on_each_side():
