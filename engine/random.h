@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string_view>
 
 namespace crawlerlab {
 
@@ -19,6 +20,14 @@ inline std::uint64_t splitmix64(std::uint64_t& state) {
 inline std::uint64_t derive_seed(std::uint64_t base, std::uint64_t index) {
   std::uint64_t s = base ^ (0xD1B54A32D192ED03ull * (index + 1));
   return splitmix64(s);
+}
+
+// Returns the 64-bit FNV-1a hash of s: a key of a text that is the same on every platform (the
+// seed of a run's point, a configuration's digest).
+inline std::uint64_t fnv1a64(std::string_view s) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : s) h = (h ^ c) * 0x100000001B3ull;
+  return h;
 }
 
 // xoshiro256**: 256 bits of state, period 2^256 - 1.

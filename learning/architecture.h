@@ -29,6 +29,8 @@ std::string_view arch_name(ArchKind k);
 std::optional<ArchKind> arch_from_name(std::string_view name);
 // True for the control-centre architectures (cc, cc-hive, central).
 inline bool has_centers(ArchKind k) { return k == ArchKind::cc || k == ArchKind::cc_hive || k == ArchKind::central; }
+// True for the architectures whose number of control centres K is chosen (cc, cc-hive).
+inline bool takes_centers(ArchKind k) { return k == ArchKind::cc || k == ArchKind::cc_hive; }
 
 // Which architecture, on how many suckers, with how many control centres.
 struct ArchSpec {

@@ -122,7 +122,7 @@ TrainParams resolve(TrainParams p) {
 FieldError validate(const TrainParams& p) {
   if (auto err = validate(p.crawler); !err.empty()) return err;
   if (p.crawler.periodic) return {"periodic", "periodic: training supports the open crawler only"};
-  if ((p.arch == ArchKind::cc || p.arch == ArchKind::cc_hive) && p.centers == 0)
+  if (takes_centers(p.arch) && p.centers == 0)
     return {"centers", "centers: required for " + std::string(arch_name(p.arch)) + " (K control centres, dividing suckers)"};
   if (auto err = validate(p.spec()); !err.empty()) return err;
   if (auto err = check_fields(p, train_fields()); !err.empty()) return err;

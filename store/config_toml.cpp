@@ -205,7 +205,7 @@ void apply_train_document(const toml::table& doc, TrainParams& p, const std::str
   if (complete) {
     const toml::table* t = doc["training"].as_table();
     if (!t || !t->contains("arch")) throw InputError(where + ": training.arch: missing (the architecture to train)");
-    if ((p.arch == ArchKind::cc || p.arch == ArchKind::cc_hive) && !t->contains("centers"))
+    if (takes_centers(p.arch) && !t->contains("centers"))
       throw InputError(where + ": training.centers: missing (K control centres for " + std::string(arch_name(p.arch)) + ")");
   }
 }

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "engine/random.h"
 #include "io/atomic_file.h"
 #include "io/binary.h"
 #include "io/clock.h"
@@ -79,9 +80,7 @@ bool checksum_matches(const fs::path& path) {
 // FNV-1a of the configuration's text: a checkpoint resumes only the configuration that wrote
 // it, and a field added to the tables is covered without anyone listing it here.
 std::uint64_t config_digest(const TrainParams& p) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char ch : toml_text(train_config_document(p))) h = (h ^ ch) * 0x100000001B3ull;
-  return h;
+  return fnv1a64(toml_text(train_config_document(p)));
 }
 
 }  // namespace

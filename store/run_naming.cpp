@@ -21,8 +21,6 @@ std::string number_text(double v) {
   return std::string(buf, r.ptr);
 }
 
-bool takes_k(ArchKind k) { return k == ArchKind::cc || k == ArchKind::cc_hive; }
-
 // The CPG periodicity as names and seeds see it: 0 for N = Ns, the default crawler.
 int periodicity(const TrainParams& p) {
   return p.crawler.wavelength == p.crawler.suckers ? 0 : p.crawler.wavelength;
@@ -36,12 +34,6 @@ std::vector<std::string> other_fields(const std::vector<std::string>& varied) {
   std::sort(f.begin(), f.end());
   f.erase(std::unique(f.begin(), f.end()), f.end());
   return f;
-}
-
-std::uint64_t fnv1a64(std::string_view s) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : s) h = (h ^ c) * 0x100000001B3ull;
-  return h;
 }
 
 }  // namespace
@@ -91,7 +83,7 @@ std::string run_name(const TrainParams& p, const std::vector<std::string>& varie
   // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "-x" + std::string.
   std::string name(arch_name(p.arch));
   name.append("-ns").append(std::to_string(p.crawler.suckers));
-  if (takes_k(p.arch)) name.append("-k").append(std::to_string(p.centers));
+  if (takes_centers(p.arch)) name.append("-k").append(std::to_string(p.centers));
   if (const int n = periodicity(p); n != 0) name.append("-wavelength").append(std::to_string(n));
   for (const auto& f : other_fields(varied)) name.append("-").append(f).append(sweep_value_text(p, f));
   name.append("-seed").append(std::to_string(p.seed));

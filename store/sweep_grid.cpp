@@ -219,15 +219,15 @@ SweepGrid parse_sweep_grid(std::string_view text, const std::string& name) {
         if (keyed.count(g.field)) values_text += (values_text.empty() ? "" : ", ") + g.field + " = " + point_text(g);
       const std::string at = values_text.empty() ? "" : " (at " + values_text + ")";
       if (!arch_given) throw InputError("sweep.arch: missing (the architectures to train, e.g. arch = [\"hive\", \"cc\"])");
-      const bool takes_centers = p.arch == ArchKind::cc || p.arch == ArchKind::cc_hive;
-      if (takes_centers && !centers_given)
+      const bool chosen_k = takes_centers(p.arch);
+      if (chosen_k && !centers_given)
         throw InputError("sweep.centers: required for " + std::string(arch_name(p.arch)) + " (K control centres, dividing suckers)" + at);
       // Centres mean nothing to sucker agents and central has one: those points ignore them,
       // so arch = ["hive", "cc"] x centers = [2, 3] gives one hive point, not two.
-      if (!takes_centers) keyed.erase("centers");
+      if (!chosen_k) keyed.erase("centers");
       keyed.insert("arch");
       keyed.insert("suckers");
-      if (takes_centers) keyed.insert("centers");
+      if (chosen_k) keyed.insert("centers");
 
       const TrainParams resolved = resolve(p);
       std::string error;
@@ -293,7 +293,7 @@ std::string former_scheme_run(const std::filesystem::path& dir, const SweepGrid&
     // The former name: the point's fields by name (wavelength among them), then -sI.
     std::string name(arch_name(r.params.arch));
     name.append("-ns").append(std::to_string(r.params.crawler.suckers));
-    if (r.params.arch == ArchKind::cc || r.params.arch == ArchKind::cc_hive) name.append("-k").append(std::to_string(r.params.centers));
+    if (takes_centers(r.params.arch)) name.append("-k").append(std::to_string(r.params.centers));
     for (const auto& f : r.varied)
       if (f != "arch" && f != "suckers" && f != "centers") name.append("-").append(f).append(sweep_value_text(r.params, f));
     name.append("-s").append(std::to_string(r.seed_index));

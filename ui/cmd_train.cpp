@@ -58,14 +58,14 @@ TrainParams params_from_options(const TrainOptions& o) {
   apply_given(o.crawler, crawler_fields(), p.crawler);
   apply_given(o.training, train_fields(), p);
   if (o.training.count("centers") && !has_centers(p.arch)) throw UsageError("--centers: only for cc, cc-hive and central");
-  if ((p.arch == ArchKind::cc || p.arch == ArchKind::cc_hive) && !centers_given)
+  if (takes_centers(p.arch) && !centers_given)
     throw UsageError("--centers: required for " + std::string(arch_name(p.arch)));
   if (p.arch == ArchKind::central && p.centers != 1 && o.training.count("centers"))
     throw UsageError("--centers: central has one centre (use cc --centers K)");
   // A run's own config.toml holds centers = 0 (sucker agents) or 1 (central): those mean what
   // the architecture implies; any other value would be dropped, so it is refused.
   if (config_centers && !o.training.count("centers") && p.centers != (p.arch == ArchKind::central ? 1 : 0) &&
-      !(p.arch == ArchKind::cc || p.arch == ArchKind::cc_hive))
+      !takes_centers(p.arch))
     throw UsageError("--config " + o.config + ": training.centers: " + std::to_string(p.centers) + " is not for " +
                      std::string(arch_name(p.arch)) + (p.arch == ArchKind::central ? " (one centre)" : " (no control centres)") +
                      (o.training.count("arch") ? ", the architecture --arch gives" : ""));

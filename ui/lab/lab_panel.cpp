@@ -112,7 +112,7 @@ void controller_section(LabState& state, LabUi& ui) {
           changed = true;
         }
       }
-      if (s.arch == ArchKind::cc || s.arch == ArchKind::cc_hive) {
+      if (takes_centers(s.arch)) {
         if (ImGui::SliderInt("centres K", &s.centers, 1, s.suckers)) changed = true;
         help_marker("K must divide Ns; each centre controls Ns/K suckers.");
       }

@@ -170,7 +170,7 @@ std::vector<CurveRow> read_learning_curve(const fs::path& dir) { return RunFolde
 
 std::string arch_label(const ArchSpec& a) {
   std::string s(arch_name(a.kind));
-  if (a.kind == ArchKind::cc || a.kind == ArchKind::cc_hive) s += " K=" + std::to_string(a.centers);
+  if (takes_centers(a.kind)) s += " K=" + std::to_string(a.centers);
   return s;
 }
 
