@@ -54,10 +54,9 @@ void QLearner::check_memory() const {
     if (t.keyed()) rows += t.resident_row_count();
   char buf[256];
   std::snprintf(buf, sizeof buf,
-                "max_table_gb: the Q tables hold %.3g GB after %llu visited rows, above the limit of %.3g GB: stopped "
-                "(raise --max-table-gb)",
+                "max_table_gb: the Q tables hold %.3g GB after %llu visited rows, above the limit of %.3g GB: stopped",
                 held / 1e9, static_cast<unsigned long long>(rows), memory_limit_ / 1e9);
-  throw TableMemoryError(buf);
+  throw TableMemoryError(buf, "(raise --max-table-gb)");
 }
 
 void QLearner::set_rates(double alpha, double epsilon) {

@@ -9,6 +9,7 @@
 #include <limits>
 #include <span>
 #include <stdexcept>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -26,9 +27,16 @@ enum class QInit { shared, independent };
 // Names of the QInit values, in value order (the [training] field `init`).
 std::span<const std::string_view> q_init_names();
 
-// Thrown by training when the keyed tables' visited rows grow past the memory limit.
+// Thrown by training when the keyed tables' visited rows grow past the memory limit. what() ends
+// with the command line's remedy (raise --max-table-gb); fact() is the message without it, for
+// callers that name the limit in their own words (Python's max_table_gb=).
 struct TableMemoryError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  TableMemoryError(const std::string& fact, const std::string& cli_remedy)
+      : std::runtime_error(fact + " " + cli_remedy), fact_(fact) {}
+  const std::string& fact() const { return fact_; }
+
+ private:
+  std::string fact_;
 };
 
 class QLearner {

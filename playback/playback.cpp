@@ -12,12 +12,12 @@ namespace {
 std::unique_ptr<Controller> resolve(const PlaybackSpec& s, const std::string& where) {
   // Before anything indexes the suckers: a failing sucker outside the crawler is bad input.
   if (auto err = validate(s.failures, s.params.suckers); !err.empty()) throw InputError(where + "fail-sucker: " + err);
-  if (s.run.empty()) return make_policy_arg(s.policy, s.params, where + "policy");
+  if (s.run.empty()) return make_policy_arg(s.policy, s.params, where + "policy", s.audience);
   if (!std::filesystem::is_directory(s.run))
     throw InputError(where + "run: no training run folder '" + s.run + "'" +
                      (s.train_command.empty() ? "" : "; create it with: " + s.train_command));
   // A run folder resolves like a policy file: policy_arg knows the run layout.
-  return make_policy_arg(s.run, s.params, where + "run");
+  return make_policy_arg(s.run, s.params, where + "run", s.audience);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "engine/failures.h"
 #include "engine/recorder.h"
 #include "learning/rollout.h"
+#include "store/audience.h"
 
 namespace crawlerlab {
 
@@ -24,6 +25,7 @@ struct PlaybackSpec {
   std::string caption;          // empty: derived from the policy
   std::uint64_t seed = 1;
   FailureSpec failures;
+  Audience audience = Audience::cli;  // whose words the messages about `policy` and `run` use
 };
 
 class Playback {

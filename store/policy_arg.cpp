@@ -10,19 +10,20 @@
 
 namespace crawlerlab {
 
-std::string policy_source(const std::string& arg, const std::string& option) {
+std::string policy_source(const std::string& arg, const std::string& option, Audience audience) {
   std::error_code ec;
   if (!std::filesystem::is_directory(arg, ec)) return arg;
   // A run folder: the RunFolder says whether it holds a finished run and where its policy is.
   const RunFolder run = RunFolder::open(arg, option);
   if (!run.complete())
-    throw InputError(option + ": " + arg + " " + run.incomplete_message());
+    throw InputError(option + ": " + shown_path(audience, arg) + " " + run.incomplete_message(audience));
   return run.best_policy_path().string();
 }
 
-PolicyArg resolve_policy_arg(const std::string& name_or_path, const CrawlerParams& p, const std::string& option) {
+PolicyArg resolve_policy_arg(const std::string& name_or_path, const CrawlerParams& p, const std::string& option,
+                             Audience audience) {
   if (auto fixed = make_fixed_policy(name_or_path, p)) return {std::move(fixed), std::nullopt};
-  const std::string arg = policy_source(name_or_path, option);
+  const std::string arg = policy_source(name_or_path, option, audience);
   if (is_policy_file(arg)) {
     GreedyPolicy policy = load_policy_file(arg, option).policy;
     // Captions and summaries name the architecture and the run (or file) it came from.
@@ -33,7 +34,9 @@ PolicyArg resolve_policy_arg(const std::string& name_or_path, const CrawlerParam
     const std::string label = std::string(arch_name(policy.spec.kind)) + " policy (" + source + ")";
     PolicyController played = make_policy_controller(policy, label, p);
     switch (played.error) {
-      case PolicyMismatch::suckers: throw InputError(option + ": " + arg + " " + played.message + " (--suckers)");
+      case PolicyMismatch::suckers:
+        throw InputError(option + ": " + shown_path(audience, arg) + " " + played.message +
+                         (audience == Audience::python ? " (suckers)" : " (--suckers)"));
       case PolicyMismatch::periodic: throw InputError(option + ": " + played.message);
       case PolicyMismatch::none: break;
     }
@@ -44,8 +47,9 @@ PolicyArg resolve_policy_arg(const std::string& name_or_path, const CrawlerParam
   throw InputError(option + ": unknown policy '" + arg + "' (expected one of " + names + ", or a policy file)");
 }
 
-std::unique_ptr<Controller> make_policy_arg(const std::string& arg, const CrawlerParams& p, const std::string& option) {
-  return resolve_policy_arg(arg, p, option).controller;
+std::unique_ptr<Controller> make_policy_arg(const std::string& arg, const CrawlerParams& p, const std::string& option,
+                                            Audience audience) {
+  return resolve_policy_arg(arg, p, option, audience).controller;
 }
 
 }  // namespace crawlerlab

@@ -11,6 +11,7 @@
 #include "engine/params.h"
 #include "learning/controller.h"
 #include "learning/greedy_policy.h"
+#include "store/audience.h"
 
 namespace crawlerlab {
 
@@ -21,13 +22,16 @@ struct PolicyArg {
 };
 
 // Returns `arg`, or for a training run folder the path of its best_policy.json; throws
-// InputError naming `option` for a folder that holds no finished run.
-std::string policy_source(const std::string& arg, const std::string& option);
+// InputError naming `option` for a folder that holds no finished run (what to do with it in the
+// words of `audience`).
+std::string policy_source(const std::string& arg, const std::string& option, Audience audience = Audience::cli);
 
 // Resolves `arg` for crawlers `p`, reading a policy file once; throws InputError naming `option`.
-PolicyArg resolve_policy_arg(const std::string& arg, const CrawlerParams& p, const std::string& option);
+PolicyArg resolve_policy_arg(const std::string& arg, const CrawlerParams& p, const std::string& option,
+                             Audience audience = Audience::cli);
 
 // Returns the controller named by `arg` for crawlers `p`; throws InputError naming `option`.
-std::unique_ptr<Controller> make_policy_arg(const std::string& arg, const CrawlerParams& p, const std::string& option);
+std::unique_ptr<Controller> make_policy_arg(const std::string& arg, const CrawlerParams& p, const std::string& option,
+                                            Audience audience = Audience::cli);
 
 }  // namespace crawlerlab

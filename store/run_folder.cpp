@@ -83,19 +83,27 @@ std::uint64_t config_digest(const TrainParams& p) {
   return fnv1a64(toml_text(train_config_document(p)));
 }
 
+// How to continue a run whose folder the message has just named: the command line's option, or
+// Python's argument of the same call.
+std::string resume_option(Audience a) { return a == Audience::python ? "train(..., resume=True)" : "--resume"; }
+
+// How to look at a completed run from Python (the command line's refusals name no reader).
+std::string python_read_hint(const std::string& shown) { return "read it with crawlerlab.read_run(" + shown + ")"; }
+
 }  // namespace
 
-RunFolder RunFolder::create(const fs::path& dir, const TrainParams& p, const std::string& option) {
+RunFolder RunFolder::create(const fs::path& dir, const TrainParams& p, const std::string& option, Audience audience) {
   std::error_code ec;
   if (fs::exists(dir / "checkpoint.bin", ec) || fs::exists(dir / "summary.json", ec))
-    throw InputError(option + ": " + dir.string() + " already holds a run (continue it with --resume, or choose another " +
-                     option + ")");
+    throw InputError(option + ": " + shown_path(audience, dir.string()) + " already holds a run (continue it with " +
+                     resume_option(audience) + ", or choose another " + option + ")");
   fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw InputError(option + ": cannot create folder " + dir.string() + (ec ? ": " + ec.message() : ""));
+  if (ec || !fs::is_directory(dir))
+    throw InputError(option + ": cannot create folder " + shown_path(audience, dir.string()) + (ec ? ": " + ec.message() : ""));
   // Before anything else, so that a folder killed at any point says what it is.
   write_marker(dir, FolderKind::run);
   write_file_atomic(dir / kIncompleteMarker,
-                    "This run is not finished. Continue it with: crawlerlab train --resume " + dir.string() +
+                    "This run is not finished. Continue it with: " + resume_command(audience, dir.string()) +
                         "\n(without checkpoint.bin, nothing was saved yet: train it again)\n");
   write_file_atomic(dir / "config.toml", toml_text(train_config_document(p)));
   return RunFolder(dir, p);
@@ -196,23 +204,30 @@ RunInspection inspect_run(const fs::path& dir, const TrainParams* p, bool see_lo
 
 namespace {
 
-// Why `use` does not take a folder in state `r`, as a message naming `option`; "" when it does.
-std::string refusal(const fs::path& dir, const RunInspection& r, RunUse use, const std::string& option) {
-  const std::string d = dir.string();
+// Why `use` does not take a folder in state `r`, as a message naming `option` in the words of
+// `a`; "" when it does.
+std::string refusal(const fs::path& dir, const RunInspection& r, RunUse use, const std::string& option, Audience a) {
+  const std::string d = shown_path(a, dir.string());
+  const bool python = a == Audience::python;
   switch (r.state) {
     case RunState::fresh:
       if (use != RunUse::resume) return "";
       return option + ": " + (present(dir) ? d + " holds no run (no config.toml)" : "no such folder " + d);
     case RunState::unstarted:
       return use == RunUse::resume ? option + ": " + d + " holds an unfinished run (" + kIncompleteMarker +
-                                         ") stopped before its first checkpoint: nothing to continue, train it again"
+                                         ") stopped before its first checkpoint: nothing to continue, train it again" +
+                                         (python ? " with resume=False" : "")
                                    : "";
     case RunState::resumable:
-      return use == RunUse::start ? option + ": " + d + " already holds a run (continue it with --resume, or choose another " +
-                                        option + ")"
+      return use == RunUse::start ? option + ": " + d + " already holds a run (continue it with " + resume_option(a) +
+                                        ", or choose another " + option + ")"
                                   : "";
     case RunState::complete:
       if (use == RunUse::carry_on) return "";
+      if (python)
+        return use == RunUse::resume ? option + ": " + d + " holds a completed run: nothing to continue (" + python_read_hint(d) + ")"
+                                     : option + ": " + d + " already holds a run (it is complete: " + python_read_hint(d) +
+                                           ", or choose another " + option + ")";
       return use == RunUse::resume ? option + ": " + d + " holds a completed run"
                                    : option + ": " + d + " already holds a run (it is complete; choose another " + option + ")";
     case RunState::other_config:
@@ -241,12 +256,13 @@ fs::path deepest_existing(const fs::path& dir) {
 
 }  // namespace
 
-HeldRun HeldRun::hold(const fs::path& dir, const TrainParams* p, RunUse use, const std::string& option, bool wait) {
+HeldRun HeldRun::hold(const fs::path& dir, const TrainParams* p, RunUse use, const std::string& option, bool wait,
+                      Audience audience) {
   if (dir.empty()) throw InputError(option + ": must not be empty");
   // Decided once before anything is written, so that a refused folder stays as it was.
   RunInspection r = inspect_run(dir, p);
   if (!(wait && r.state == RunState::busy))
-    if (const std::string why = refusal(dir, r, use, option); !why.empty()) refuse(why, r);
+    if (const std::string why = refusal(dir, r, use, option, audience); !why.empty()) refuse(why, r);
   HeldRun h;
   h.dir_ = dir;
   if (r.state == RunState::fresh && !present(dir)) {
@@ -254,10 +270,10 @@ HeldRun HeldRun::hold(const fs::path& dir, const TrainParams* p, RunUse use, con
     std::error_code ec, st;
     // A link on the way is followed when it leads to a folder; one that leads nowhere is refused.
     if (!top.empty() && !fs::is_directory(top, st))
-      throw InputError(option + ": cannot create folder " + dir.string() + ": " + top.string() + " is " +
-                       describe(folder_kind(top)));
+      throw InputError(option + ": cannot create folder " + shown_path(audience, dir.string()) + ": " +
+                       shown_path(audience, top.string()) + " is " + describe(folder_kind(top)));
     fs::create_directories(dir, ec);
-    if (ec) throw InputError(option + ": cannot create folder " + dir.string() + ": " + ec.message());
+    if (ec) throw InputError(option + ": cannot create folder " + shown_path(audience, dir.string()) + ": " + ec.message());
     // The topmost folder made here: discard() removes it and nothing above.
     for (fs::path q = dir; !q.empty() && q != top; q = q.parent_path()) h.made_ = q;
   }
@@ -272,11 +288,11 @@ HeldRun HeldRun::hold(const fs::path& dir, const TrainParams* p, RunUse use, con
     RunInspection busy;
     busy.state = RunState::busy;
     busy.holder = h.lock_->holder();
-    refuse(refusal(dir, busy, use, option), busy);
+    refuse(refusal(dir, busy, use, option, audience), busy);
   }
   // Under the lock, the state that counts: another writer may have finished or started it.
   r = inspect(dir, p, false);
-  if (const std::string why = refusal(dir, r, use, option); !why.empty()) {
+  if (const std::string why = refusal(dir, r, use, option, audience); !why.empty()) {
     refuse(why, r);  // whatever is there now is another writer's: nothing is removed
   }
   h.state_ = r.state;
@@ -297,7 +313,7 @@ HeldRun HeldRun::hold(const fs::path& dir, const TrainParams* p, RunUse use, con
     // Nothing of an unstarted run is worth keeping: its files go, the folder and others stay.
     if (r.state == RunState::unstarted) h.remove_run_files(false);
     try {
-      h.folder_ = RunFolder::create(dir, *p, option);
+      h.folder_ = RunFolder::create(dir, *p, option, audience);
     } catch (...) {
       h.discard();
       throw;
@@ -358,7 +374,7 @@ bool RunFolder::has_checkpoint() const {
   return fs::is_regular_file(dir_ / "checkpoint.bin", ec);
 }
 
-std::string RunFolder::incomplete_message() const {
+std::string RunFolder::incomplete_message(Audience audience) const {
   // What the folder holds, not what a folder of this program would: one changed by hand may lack
   // the INCOMPLETE marker or hold a folder where a file belongs.
   const fs::path summary = dir_ / "summary.json", checkpoint = dir_ / "checkpoint.bin";
@@ -368,7 +384,7 @@ std::string RunFolder::incomplete_message() const {
   const bool marked = present(dir_ / kIncompleteMarker);
   const std::string what = marked ? "holds an unfinished run (" + std::string(kIncompleteMarker) + ")"
                                   : "holds no summary.json (not a completed run)";
-  if (has_checkpoint()) return what + ": continue it with crawlerlab train --resume " + dir_.string();
+  if (has_checkpoint()) return what + ": continue it with " + resume_command(audience, dir_.string());
   return what + (marked ? " stopped before its first checkpoint" : " and no checkpoint.bin") +
          ": nothing to continue, train it again";
 }

@@ -35,6 +35,7 @@
 #include "io/file_lock.h"
 #include "store/run_summary.h"
 #include "learning/trainer.h"
+#include "store/audience.h"
 
 namespace crawlerlab {
 
@@ -55,8 +56,10 @@ enum class TrainStatus { done, interrupted };
 class RunFolder {
  public:
   // Starts a new run in `dir` (created, with parents): refuses a folder that already holds a
-  // run, then writes config.toml. Throws InputError naming `option`.
-  static RunFolder create(const std::filesystem::path& dir, const TrainParams& p, const std::string& option = "--out");
+  // run, then writes config.toml. Throws InputError naming `option`; the refusal and INCOMPLETE
+  // say how to continue a run in the words of `audience`.
+  static RunFolder create(const std::filesystem::path& dir, const TrainParams& p, const std::string& option = "--out",
+                          Audience audience = Audience::cli);
   // Opens the run in `dir` and reads its config.toml; throws InputError naming `option` for a
   // missing folder or a folder that holds no run.
   static RunFolder open(const std::filesystem::path& dir, const std::string& option);
@@ -67,8 +70,8 @@ class RunFolder {
   bool complete() const;
   bool has_checkpoint() const;
   // For a folder that is not complete: what it holds and what to do ("holds an unfinished run
-  // (INCOMPLETE): continue it with ...").
-  std::string incomplete_message() const;
+  // (INCOMPLETE): continue it with ...", the command in the words of `audience`).
+  std::string incomplete_message(Audience audience = Audience::cli) const;
   std::filesystem::path best_policy_path() const { return dir_ / "best_policy.json"; }
   // summary.json, as the command line prints it with --json.
   std::filesystem::path summary_path() const { return dir_ / "summary.json"; }
@@ -145,9 +148,10 @@ class HeldRun {
   // when it is fresh) and refuses, with InputError naming `option`, every state that `use` does
   // not take, before it writes anything. A folder another process holds throws RunBusy, or with
   // `wait` is waited for. A fresh or unstarted folder is given its marker, INCOMPLETE and
-  // config.toml; `p` is the configuration (null for resume: the folder's own).
+  // config.toml; `p` is the configuration (null for resume: the folder's own; given, a folder of
+  // another configuration is refused). Refusals say what to do in the words of `audience`.
   static HeldRun hold(const std::filesystem::path& dir, const TrainParams* p, RunUse use, const std::string& option,
-                      bool wait = false);
+                      bool wait = false, Audience audience = Audience::cli);
 
   // The state the folder was in when it was taken: fresh, unstarted, resumable or complete.
   RunState state() const { return state_; }
