@@ -17,9 +17,11 @@
 #include "learning/controller.h"
 #include "learning/evaluation.h"
 #include "learning/fixed_policies.h"
+#include "learning/q_learner.h"
 #include "learning/trainer.h"
 #include "python/bindings.h"
 #include "python/params.h"
+#include "store/audience.h"
 #include "store/policy_arg.h"
 #include "store/run_folder.h"
 
@@ -34,7 +36,10 @@ namespace {
 class Policy {
  public:
   Policy(const std::string& source, const CrawlerParams& p, std::uint64_t seed)
-      : p_(p), controller_(make_policy_arg(source, p, "policy")), rng_(seed), adhesion_(static_cast<size_t>(p.suckers)) {}
+      : p_(p),
+        controller_(make_policy_arg(source, p, "policy", Audience::python)),
+        rng_(seed),
+        adhesion_(static_cast<size_t>(p.suckers)) {}
   // The adhesions this policy chooses for the crawler's current observation.
   py::array_t<std::uint8_t> act(const Crawler& c) {
     if (c.suckers() != p_.suckers)
@@ -57,14 +62,18 @@ class Policy {
   std::vector<std::uint8_t> adhesion_;
 };
 
-// The numbers `crawlerlab simulate --json` prints, for the same options.
-py::dict simulate(const std::string& policy, int suckers, long long steps, std::uint64_t seed, const py::kwargs& kw) {
+// The numbers `crawlerlab simulate --json` prints, for the same options (--fail, --fail-sucker:
+// fail, fail_suckers).
+py::dict simulate(const std::string& policy, int suckers, long long steps, std::uint64_t seed, int fail,
+                  const std::vector<int>& fail_suckers, const py::kwargs& kw) {
   const CrawlerParams p = crawler_params(suckers, kw);
   if (steps < 1) throw py::value_error("steps: must be >= 1");
+  const FailureSpec failures = failure_spec(fail, fail_suckers, p.suckers);
   Policy pol(policy, p, seed);
   EvalOptions eo;
   eo.steps = steps;
   eo.seed = seed;
+  eo.failures = failures;
   EvalResult r;
   {
     py::gil_scoped_release release;
@@ -82,6 +91,8 @@ py::dict simulate(const std::string& policy, int suckers, long long steps, std::
   d["cm_start"] = r.cm_start;
   d["cm_end"] = r.cm_end;
   d["steps_per_second"] = r.seconds > 0 ? static_cast<double>(r.steps) / r.seconds : 0.0;
+  d["failing_random"] = failures.random_count;
+  d["failing_suckers"] = failures.persistent;
   return d;
 }
 
@@ -93,12 +104,15 @@ const char* phase_name(TrainPhase ph) {
   }
 }
 
-// Trains into run folder `dir` (which must not hold a run); `progress(dict)` after each
-// episode. Ctrl-C checkpoints the run and raises KeyboardInterrupt.
-void train_into(const TrainParams& p, const std::string& dir, const py::object& progress) {
-  const HeldRun held = HeldRun::hold(dir, &p, RunUse::start, "out");
+// Trains into run folder `dir`: a new run there (the folder must hold none, or one stopped before
+// its first checkpoint), or with `resume` the checkpointed run of configuration `p` there, as
+// `crawlerlab train --resume` does. `progress(dict)` after each episode. Ctrl-C checkpoints the
+// run and raises KeyboardInterrupt. Refusals name Python's arguments (out, resume), not options.
+void train_into(const TrainParams& p, const std::string& dir, const py::object& progress, bool resume) {
+  const HeldRun held = HeldRun::hold(dir, &p, resume ? RunUse::resume : RunUse::start, "out", false, Audience::python);
   const RunFolder& folder = held.folder();
-  Trainer t(p);
+  const bool fresh = held.state() != RunState::resumable;
+  const std::unique_ptr<Trainer> t = held.trainer();  // a damaged checkpoint: OSError, the file kept
   TrainHooks hooks;
   std::optional<py::error_already_set> error;
   if (!progress.is_none()) {
@@ -132,9 +146,20 @@ void train_into(const TrainParams& p, const std::string& dir, const py::object& 
     }
     return false;
   };
-  {
+  // What is left behind when training fails is the command line's choice too: a run that would
+  // fail the same way on every resume goes, one with a checkpoint stays to be resumed.
+  try {
     py::gil_scoped_release release;
-    folder.train(t, hooks);
+    folder.train(*t, hooks);
+  } catch (const NumericalInstability&) {
+    if (fresh) held.discard();
+    throw;
+  } catch (const TableMemoryError& e) {
+    if (fresh) held.discard();
+    throw std::runtime_error(e.fact() + " (pass a larger max_table_gb=)");
+  } catch (...) {
+    if (fresh && !folder.has_checkpoint()) held.discard();
+    throw;
   }
   if (error) throw std::move(*error);
 }
@@ -199,14 +224,16 @@ void bind_learning(py::module_& m) {
       .def_property_readonly("suckers", [](const Policy& p) { return p.params().suckers; });
 
   m.def("simulate", &simulate, py::arg("policy") = "reference-hive", py::arg("suckers") = 12, py::arg("steps") = 20000,
-        py::arg("seed") = 1,
-        "simulate(policy='reference-hive', suckers=12, steps=20000, seed=1, **params) -> the numbers of `crawlerlab "
-        "simulate --json`: equilibration, then `steps` steps of the policy; velocity is vbar");
+        py::arg("seed") = 1, py::arg("fail") = 0, py::arg("fail_suckers") = std::vector<int>{},
+        "simulate(policy='reference-hive', suckers=12, steps=20000, seed=1, fail=0, fail_suckers=(), **params) -> the "
+        "numbers of `crawlerlab simulate --json`: equilibration, then `steps` steps of the policy; velocity is vbar. "
+        "fail: that many random suckers fail each step, or fail_suckers: these always (a failing sucker adheres at "
+        "random)");
 
   m.def("_train_into",
         [](const std::string& arch, int suckers, std::uint64_t seed, const std::string& dir, const py::object& progress,
-           const py::kwargs& kw) { train_into(train_params(arch, suckers, seed, kw), dir, progress); },
-        py::arg("arch"), py::arg("suckers"), py::arg("seed"), py::arg("dir"), py::arg("progress"));
+           bool resume, const py::kwargs& kw) { train_into(train_params(arch, suckers, seed, kw), dir, progress, resume); },
+        py::arg("arch"), py::arg("suckers"), py::arg("seed"), py::arg("dir"), py::arg("progress"), py::arg("resume") = false);
   m.def("_policies_of", &policies_of, py::arg("dir"));
   m.def("_check_train_params",
         [](const std::string& arch, int suckers, std::uint64_t seed, const py::kwargs& kw) { train_params(arch, suckers, seed, kw); },

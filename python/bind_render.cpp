@@ -2,9 +2,11 @@
 // kymographs, strips and videos. One GL context per process, made at the first call.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "io/output_path.h"
 #include "playback/playback.h"
@@ -19,6 +21,7 @@
 #include "render/kymograph_scene.h"
 #include "render/png_sink.h"
 #include "render/render_target.h"
+#include "store/audience.h"
 
 namespace py = pybind11;
 
@@ -75,8 +78,10 @@ py::array_t<std::uint8_t> render_frame(const Crawler& c, int width, int height, 
   return rgb_array(target.read_top_down());
 }
 
+// `crawlerlab kymograph` of `steps` steps, failing suckers as simulate() takes them.
 py::array_t<std::uint8_t> kymograph(const std::string& policy, int suckers, long long steps, const std::string& channel,
-                                    std::uint64_t seed, const py::object& out, const py::kwargs& kw) {
+                                    std::uint64_t seed, const py::object& out, int fail, const std::vector<int>& fail_suckers,
+                                    const py::kwargs& kw) {
   if (steps < 1 || steps > 15000) throw py::value_error("steps: must be in 1..15000 (one pixel column per step)");
   if (channel != "springs" && channel != "adhesion" && channel != "both")
     throw py::value_error("channel: springs, adhesion or both, got '" + channel + "'");
@@ -84,6 +89,8 @@ py::array_t<std::uint8_t> kymograph(const std::string& policy, int suckers, long
   spec.params = crawler_params(suckers, kw);
   spec.policy = policy;
   spec.seed = seed;
+  spec.failures = failure_spec(fail, fail_suckers, spec.params.suckers);
+  spec.audience = Audience::python;
   Playback play(spec, "");
   for (long long s = 0; s < steps; ++s) play.step();
   const Recorder& r = play.recorder();
@@ -122,6 +129,7 @@ std::string write_video(const std::string& out, const std::string& policy, int s
   c.params = crawler_params(suckers, kw);
   c.policy = policy;
   c.seed = seed;
+  c.audience = Audience::python;
   s.crawlers = {c};
   validate_video_spec(s, "");
   std::vector<std::unique_ptr<Playback>> plays;
@@ -139,6 +147,7 @@ py::array_t<std::uint8_t> strip(const std::string& policy, int suckers, int fram
   c.params = crawler_params(suckers, kw);
   c.policy = policy;
   c.seed = seed;
+  c.audience = Audience::python;
   StripSpec s;
   s.frames = frames;
   s.interval = interval;
@@ -178,9 +187,11 @@ void bind_render(py::module_& m) {
         py::arg("caption") = "",
         "The crawler as the video draws it: an (height, width, 3) uint8 array (OSMesa, the same bytes every run)");
   m.def("kymograph", &kymograph, py::arg("policy") = "reference-hive", py::arg("suckers") = 12, py::arg("steps") = 1200,
-        py::arg("channel") = "both", py::arg("seed") = 1, py::arg("out") = py::none(),
-        "kymograph(policy, suckers=12, steps=1200, channel='both', seed=1, out=None, **params): spring bits and "
-        "adhesion over time as `crawlerlab kymograph` draws them, an (h, w, 3) uint8 array; out: also a PNG there");
+        py::arg("channel") = "both", py::arg("seed") = 1, py::arg("out") = py::none(), py::arg("fail") = 0,
+        py::arg("fail_suckers") = std::vector<int>{},
+        "kymograph(policy, suckers=12, steps=1200, channel='both', seed=1, out=None, fail=0, fail_suckers=(), **params): "
+        "spring bits and adhesion over time as `crawlerlab kymograph` draws them, an (h, w, 3) uint8 array; out: also a "
+        "PNG there; fail, fail_suckers: failing suckers as simulate() takes them");
   m.def("write_video", &write_video, py::arg("out"), py::arg("policy") = "reference-hive", py::arg("suckers") = 12,
         py::arg("seconds") = 10.0, py::arg("fps") = 30, py::arg("width") = 1280, py::arg("height") = 720,
         py::arg("steps_per_frame") = 5, py::arg("seed") = 1, py::arg("title") = "",

@@ -97,6 +97,25 @@ TrainParams train_params(const std::string& arch, int suckers, std::uint64_t see
   return p;
 }
 
+FailureSpec failure_spec(int fail, const std::vector<int>& fail_suckers, int suckers) {
+  if (fail != 0 && !fail_suckers.empty())
+    throw py::value_error("fail, fail_suckers: give one of them (random failing suckers, or chosen ones)");
+  if (fail < 0 || fail > suckers)
+    throw py::value_error("fail: must be in 0.." + std::to_string(suckers) + " (the number of suckers), got " +
+                          std::to_string(fail));
+  for (size_t k = 0; k < fail_suckers.size(); ++k) {
+    const int i = fail_suckers[k];
+    if (i < 0 || i >= suckers)
+      throw py::value_error("fail_suckers: " + std::to_string(i) + " is not a sucker of 0.." + std::to_string(suckers - 1));
+    for (size_t j = 0; j < k; ++j)
+      if (fail_suckers[j] == i) throw py::value_error("fail_suckers: " + std::to_string(i) + " is given twice");
+  }
+  FailureSpec f;
+  f.random_count = fail;
+  f.persistent = fail_suckers;
+  return f;
+}
+
 py::dict crawler_dict(const CrawlerParams& p) {
   py::dict d;
   for (const auto& f : crawler_fields())

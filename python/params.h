@@ -5,6 +5,9 @@
 
 #include <pybind11/pybind11.h>
 
+#include <vector>
+
+#include "engine/failures.h"
 #include "engine/params.h"
 #include "learning/train_params.h"
 
@@ -16,6 +19,9 @@ CrawlerParams crawler_params(int suckers, const pybind11::kwargs& kwargs);
 // TrainParams of architecture `arch` on `suckers` suckers with `seed`, and any [crawler] or
 // [training] field in `kwargs` (centers included), resolved and validated.
 TrainParams train_params(const std::string& arch, int suckers, std::uint64_t seed, const pybind11::kwargs& kwargs);
+// Failing suckers as simulate() and kymograph() take them: `fail` random ones redrawn every step,
+// or the chosen `fail_suckers` (not both, as on the command line); raises ValueError naming them.
+FailureSpec failure_spec(int fail, const std::vector<int>& fail_suckers, int suckers);
 // The [crawler] fields of `p` as a dict.
 pybind11::dict crawler_dict(const CrawlerParams& p);
 

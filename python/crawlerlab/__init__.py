@@ -43,23 +43,29 @@ def read_run(path):
     return {"summary": summary, "policies": _crawlerlab._policies_of(str(path)), "path": str(path)}
 
 
-def train(arch="hive", suckers=12, seed=1, out=None, progress=None, **params):
+def train(arch="hive", suckers=12, seed=1, out=None, progress=None, resume=False, **params):
     """Trains `arch` on `suckers` suckers with the paper's protocol (the C++ Trainer, as
     `crawlerlab train`), any [crawler] or [training] field of config.toml as a keyword
     (centers=2, max_episodes=300, ...). out: the run folder to write (None: a temporary one,
-    removed after reading it). progress(dict) is called after every episode (phase, attempt,
-    episode, steps, epsilon, alpha, g, frozen_tables, steps_per_second). Ctrl-C stops with a
-    checkpoint (`crawlerlab train --resume out` continues) and raises KeyboardInterrupt.
-    Returns read_run(out)."""
+    removed after reading it); a folder that already holds a run is refused. resume=True
+    continues the checkpointed run in `out` instead, as `crawlerlab train --resume` does: give
+    the arguments of the call that started it (a run of another configuration is refused).
+    progress(dict) is called after every episode (phase, attempt, episode, steps, epsilon, alpha,
+    g, frozen_tables, steps_per_second). Ctrl-C, or an exception raised by progress, stops with a
+    checkpoint (train(..., out=out, resume=True) continues) and is raised. Returns read_run(out)."""
     if progress is not None and not callable(progress):
         raise TypeError("progress: must be callable or None")
+    if not isinstance(resume, bool):
+        raise TypeError("resume: must be True or False")
+    if resume and out is None:
+        raise ValueError("resume: needs out, the folder of the run to continue")
     # Every parameter is checked before a folder is made.
     _crawlerlab._check_train_params(arch, suckers, seed, **params)
     temporary = out is None
     folder = tempfile.mkdtemp(prefix="crawlerlab-train-") if temporary else os.fspath(out)
     run_dir = os.path.join(folder, "run") if temporary else folder
     try:
-        _crawlerlab._train_into(arch, suckers, seed, run_dir, progress, **params)
+        _crawlerlab._train_into(arch, suckers, seed, run_dir, progress, resume, **params)
         result = read_run(run_dir)
     finally:
         if temporary:

@@ -153,3 +153,57 @@ def test_an_exception_in_progress_stops_the_run_and_propagates(tmp_path):
 def test_fixed_policies_are_the_clis():
     names = crawlerlab.fixed_policies()
     assert "reference-hive" in names and "pulse" in names
+
+
+def test_resume_finishes_a_stopped_run_as_if_it_had_not_stopped(tmp_path):
+    def boom(_):
+        raise RuntimeError("stop here")
+    with pytest.raises(RuntimeError, match="stop here"):
+        crawlerlab.train("hive", 5, out=tmp_path / "run", progress=boom, **TINY)
+    r = crawlerlab.train("hive", 5, out=tmp_path / "run", resume=True, **TINY)
+    whole = crawlerlab.train("hive", 5, out=tmp_path / "whole", **TINY)
+    assert r["summary"]["best_velocity"] == whole["summary"]["best_velocity"]
+    assert (tmp_path / "run" / "policies.csv").read_bytes() == (tmp_path / "whole" / "policies.csv").read_bytes()
+
+
+def _refusal(**kw):
+    with pytest.raises(ValueError) as e:
+        crawlerlab.train("hive", 5, **kw)
+    return str(e.value)
+
+
+def test_train_refusals_name_python_arguments_not_options(tmp_path):
+    # Python users pass out= and resume=True: no message may send them to --resume or --out.
+    def boom(_):
+        raise RuntimeError("stop here")
+    with pytest.raises(RuntimeError):
+        crawlerlab.train("hive", 5, out=tmp_path / "run", progress=boom, **TINY)
+    held = _refusal(out=tmp_path / "run", **TINY)
+    assert "resume=True" in held and held.startswith("out: ")
+    other = _refusal(out=tmp_path / "run", resume=True, seed=9, **dict(TINY))
+    assert "training.seed" in other
+    with pytest.raises(ValueError, match="resume=True") as e:
+        crawlerlab.Policy(str(tmp_path / "run"), 5)
+    messages = [held, other, str(e.value)]
+    crawlerlab.train("hive", 5, out=tmp_path / "run", resume=True, **TINY)
+    messages.append(_refusal(out=tmp_path / "run", **TINY))
+    messages.append(_refusal(out=tmp_path / "run", resume=True, **TINY))
+    assert all("read_run(" in m for m in messages[-2:])
+    messages.append(_refusal(out=tmp_path / "nosuch", resume=True, **TINY))
+    messages.append(_refusal(resume=True, **TINY))
+    for m in messages:
+        assert "--" not in m and "crawlerlab train" not in m, m
+    assert not (tmp_path / "nosuch").exists()
+
+
+def test_failing_suckers_give_the_cli_number(cli):
+    for kw, options in (({"fail": 2}, ["--fail", "2"]), ({"fail_suckers": [0, 11]}, ["--fail-sucker", "0", "--fail-sucker", "11"])):
+        py = crawlerlab.simulate("reference-hive", 12, steps=5000, **kw)
+        c = json.loads(cli("simulate", "--suckers", "12", "--steps", "5000", "--json", *options))
+        for k in ("velocity", "failing_random", "failing_suckers"):
+            assert py[k] == c[k], (kw, k)
+    assert py["velocity"] < crawlerlab.simulate("reference-hive", 12, steps=5000)["velocity"]
+    for kw, name in (({"fail": 13}, "fail"), ({"fail_suckers": [12]}, "fail_suckers"), ({"fail_suckers": [3, 3]}, "fail_suckers"),
+                     ({"fail": 1, "fail_suckers": [2]}, "fail, fail_suckers")):
+        with pytest.raises(ValueError, match="^" + name + ":"):
+            crawlerlab.simulate("reference-hive", 12, **kw)

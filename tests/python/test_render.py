@@ -34,6 +34,16 @@ def test_kymograph_writes_the_clis_png(cli, tmp_path):
     assert img.ndim == 3 and img.shape[2] == 3
 
 
+def test_kymograph_with_failing_suckers_is_the_clis(cli, tmp_path):
+    crawlerlab.kymograph("pulse", 12, steps=400, out=str(tmp_path / "py.png"), fail_suckers=[3, 7])
+    cli("kymograph", "--policy", "pulse", "--suckers", "12", "--steps", "400", "--fail-sucker", "3", "--fail-sucker", "7",
+        "--out", str(tmp_path / "cli.png"))
+    assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
+    assert not np.array_equal(crawlerlab.kymograph("pulse", 12, steps=400, fail=2), crawlerlab.kymograph("pulse", 12, steps=400))
+    with pytest.raises(ValueError, match="^fail_suckers:"):
+        crawlerlab.kymograph("pulse", 12, fail_suckers=[12])
+
+
 def test_strip_writes_the_clis_png(cli, tmp_path):
     img = crawlerlab.strip("reference-hive", 10, frames=4, interval=7.5, width=600, out=str(tmp_path / "py.png"),
                            wavelength=5)
