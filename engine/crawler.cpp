@@ -85,8 +85,10 @@ void Crawler::idle_steps(int n) {
 }
 
 void Crawler::restore(std::span<const double> x, std::span<const double> v, std::span<const std::uint8_t> bits,
-                      double t, long long steps) {
+                      double t, long long steps, std::span<const std::uint8_t> adhesion) {
   std::copy(x.begin(), x.end(), x_.begin());
+  std::fill(adhesion_.begin(), adhesion_.end(), std::uint8_t{0});
+  std::copy(adhesion.begin(), adhesion.end(), adhesion_.begin());
   std::copy(v.begin(), v.end(), v_.begin());
   std::copy(bits.begin(), bits.end(), bits_.begin());
   t_ = t;

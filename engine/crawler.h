@@ -94,9 +94,10 @@ class Crawler {
   // True when this build has the AVX-512 step (CRAWLERLAB_SIMD) and this CPU can run it.
   static bool vector_step_available();
 
-  // Restores a state saved from positions(), velocities(), spring_bits(), time() and step_count().
+  // Restores a state saved from positions(), velocities(), spring_bits(), time() and step_count(),
+  // and adhesion() when given (else nothing adheres).
   void restore(std::span<const double> x, std::span<const double> v, std::span<const std::uint8_t> bits,
-               double t, long long steps);
+               double t, long long steps, std::span<const std::uint8_t> adhesion = {});
 
  private:
   void check_finite() const;

@@ -186,6 +186,10 @@ void CrawlerLanes::use_simd_width(int width) {
   throw std::invalid_argument("CrawlerLanes: this CPU does not run " + std::to_string(width) + " doubles a register");
 }
 
+void CrawlerLanes::rewards(double* out) const {
+  for (int l = 0; l < L; ++l) out[l] = physics::reward(velocity(l));
+}
+
 void CrawlerLanes::idle_steps(int n) {
   for (int s = 0; s < n; ++s) step(idle_.data());
 }

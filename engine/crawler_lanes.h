@@ -66,6 +66,11 @@ class CrawlerLanes {
   const std::int64_t* spring_bits() const { return bits_.data(); }
   // Position of sucker i of lane l.
   double position(int l, int i) const { return x_[static_cast<size_t>(i * kLanes + l)]; }
+  // The learners' reward of every lane's last step into out[kLanes] (physics::reward of
+  // velocity(l)), in one loop over the lanes: no branch a lane.
+  void rewards(double* out) const;
+  // Velocity of sucker i of lane l (zero for the overdamped crawler).
+  double sucker_velocity(int l, int i) const { return v_[static_cast<size_t>(i * kLanes + l)]; }
   // Centre of mass of lane l, the mean of its positions.
   double center_of_mass(int l) const { return sum_[static_cast<size_t>(l)] / p_.suckers; }
   // Velocity of lane l over the last step, (CM_new - CM_old) / dt.

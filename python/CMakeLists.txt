@@ -7,6 +7,8 @@ pybind11_add_module(crawlerlab_python MODULE NO_EXTRAS
   params.cpp
   bind_engine.cpp
   bind_learning.cpp
+  bind_envs.cpp
+  vector_env.cpp
 )
 set(CRAWLERLAB_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/crawlerlab)
 set_target_properties(crawlerlab_python PROPERTIES
@@ -24,7 +26,7 @@ endif()
 file(WRITE ${PROJECT_BINARY_DIR}/python/python-executable "${Python3_EXECUTABLE}\n")
 
 # The pure-Python files beside the module (copied again whenever they change).
-set(CRAWLERLAB_PYTHON_FILES crawlerlab/__init__.py crawlerlab/envs.py)
+file(GLOB CRAWLERLAB_PYTHON_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS crawlerlab/*.py)
 foreach(f ${CRAWLERLAB_PYTHON_FILES})
   configure_file(${f} ${PROJECT_BINARY_DIR}/python/${f} COPYONLY)
 endforeach()

@@ -9,6 +9,8 @@ namespace crawlerlab::python {
 void bind_engine(pybind11::module_& m);
 // Policies, simulate, train, run folders (learning/, store/).
 void bind_learning(pybind11::module_& m);
+// The C++ cores of crawlerlab.envs (python/vector_env.h).
+void bind_envs(pybind11::module_& m);
 // render_frame, kymograph, strip, write_video (render/); absent in a build without it.
 void bind_render(pybind11::module_& m);
 

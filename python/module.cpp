@@ -8,6 +8,7 @@ PYBIND11_MODULE(_crawlerlab, m) {
   m.attr("__version__") = CRAWLERLAB_VERSION;  // CMakeLists.txt's project version
   crawlerlab::python::bind_engine(m);
   crawlerlab::python::bind_learning(m);
+  crawlerlab::python::bind_envs(m);
 #ifdef CRAWLERLAB_PYTHON_RENDER
   crawlerlab::python::bind_render(m);
 #else

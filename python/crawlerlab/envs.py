@@ -1,6 +1,9 @@
-"""Environments with the conventions of Gymnasium and PettingZoo, without depending on either.
+"""Environments with Gymnasium's and PettingZoo's types when those packages are installed, and
+stand-ins with the same interface when not (crawlerlab/_api.py, crawlerlab/spaces.py).
 
 CrawlerEnv: one agent sees every spring bit and sets every adhesion (the central architecture).
+CrawlerVectorEnv: num_envs of them (or of the sucker or control-centre views) stepped together
+in C++ (crawlerlab/vector_env.py).
 CrawlerParallelEnv: one agent per sucker (PettingZoo's parallel API) seeing its local state,
 or one per control centre (centers=K), all rewarded with the crawler's global reward.
 
@@ -12,68 +15,13 @@ the crawler has no end state). info["speed"] is vbar since the episode started, 
 import numpy as np
 
 from . import _crawlerlab
-
-try:  # the real spaces when gymnasium is there; small stand-ins otherwise
-    from gymnasium import spaces as _spaces
-except ImportError:  # pragma: no cover - depends on what is installed
-    _spaces = None
-
-
-class MultiBinary:
-    """A stand-in for gymnasium.spaces.MultiBinary(n): arrays of n values in {0, 1}."""
-
-    def __init__(self, n, seed=None):
-        self.n = int(n)
-        self.shape = (self.n,)
-        self.dtype = np.int8
-        self._rng = np.random.default_rng(seed)
-
-    def seed(self, seed=None):
-        self._rng = np.random.default_rng(seed)
-
-    def sample(self):
-        return self._rng.integers(0, 2, size=self.shape, dtype=self.dtype)
-
-    def contains(self, x):
-        x = np.asarray(x)
-        return x.shape == self.shape and bool(np.all((x == 0) | (x == 1)))
-
-    def __repr__(self):
-        return f"MultiBinary({self.n})"
-
-
-class Discrete:
-    """A stand-in for gymnasium.spaces.Discrete(n)."""
-
-    def __init__(self, n, seed=None):
-        self.n = int(n)
-        self.shape = ()
-        self.dtype = np.int64
-        self._rng = np.random.default_rng(seed)
-
-    def seed(self, seed=None):
-        self._rng = np.random.default_rng(seed)
-
-    def sample(self):
-        return int(self._rng.integers(0, self.n))
-
-    def contains(self, x):
-        return isinstance(x, (int, np.integer)) and 0 <= int(x) < self.n
-
-    def __repr__(self):
-        return f"Discrete({self.n})"
-
-
-def _multi_binary(n):
-    return _spaces.MultiBinary(n) if _spaces else MultiBinary(n)
-
-
-def _discrete(n):
-    return _spaces.Discrete(n) if _spaces else Discrete(n)
+from ._api import Env, ParallelEnv
+from .spaces import Discrete, MultiBinary, seeding_np_random
+from .vector_env import CrawlerVectorEnv  # noqa: F401  (a public name of this module)
 
 
 class _Episode:
-    """The crawler of an environment and its episode bookkeeping."""
+    """The crawler of a parallel environment and its episode bookkeeping."""
 
     def __init__(self, suckers, max_steps, params):
         self.crawler = _crawlerlab.Crawler(suckers, **params)
@@ -96,68 +44,71 @@ class _Episode:
     def info(self):
         c = self.crawler
         speed = c.crawling_speed(self.cm_start, c.center_of_mass, self.steps) if self.steps else 0.0
-        return {"center_of_mass": c.center_of_mass, "time": c.time, "steps": self.steps, "speed": speed}
+        return {"speed": speed, "center_of_mass": c.center_of_mass, "time": c.time, "steps": self.steps}
 
 
-class CrawlerEnv:
-    """Gymnasium-style single-agent environment: observation = the spring bits (Ns - 1
-    values, 1 = elongated), action = the adhesion of every sucker, reward = the learners'
-    reward of the step (the centre of mass velocity, or -1 when it is not positive)."""
+class CrawlerEnv(Env):
+    """Single-agent environment: observation = the spring bits (Ns - 1 values, 1 = elongated;
+    Ns for the periodic crawler), action = the adhesion of every sucker, reward = the learners'
+    reward of the step (the centre of mass velocity, or -1 when it is not positive). One step is
+    one call into C++; the observation is a read-only view written again two steps later (copy
+    what you keep longer). info: speed (vbar since the episode started), center_of_mass, time,
+    steps."""
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
 
     def __init__(self, suckers=12, max_steps=20000, render_mode=None, render_size=(640, 240), **params):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode: None or 'rgb_array', got {render_mode!r}")
-        self._episode = _Episode(suckers, max_steps, params)
+        self._core = _crawlerlab._SingleEnvCore(int(suckers), int(max_steps), **params)
+        self._core._bind()
+        self._core.reset()
         self.render_mode = render_mode
         self.render_size = tuple(render_size)
-        springs = self._episode.crawler.springs
-        self.observation_space = _multi_binary(springs)
-        self.action_space = _multi_binary(suckers)
+        self.observation_space = MultiBinary(self._core.crawler.springs)
+        self.action_space = MultiBinary(suckers)
         self.suckers = suckers
+        self.max_steps = int(max_steps)
 
     @property
     def crawler(self):
-        return self._episode.crawler
+        """The environment's crawlerlab.Crawler (it steps with the environment)."""
+        return self._core.crawler
 
-    def _obs(self):
-        return np.array(self._episode.crawler.spring_bits, dtype=np.int8)
-
-    def reset(self, seed=None, options=None):
+    def reset(self, *, seed=None, options=None):
+        """Back to the start, equilibrated: (observation, info). The crawler is deterministic:
+        seed seeds np_random and the spaces' sample()."""
+        super().reset(seed=seed)
         if seed is not None:
             self.action_space.seed(seed)
             self.observation_space.seed(seed)
-        self._episode.reset()
-        return self._obs(), self._episode.info()
+        return self._core.reset(), self._core.info()
 
     def step(self, action):
-        a = np.asarray(action)
-        if a.shape != (self.suckers,):
-            raise ValueError(f"action: expected shape ({self.suckers},), got {a.shape}")
-        self._episode.step(a.astype(np.uint8))
-        truncated = self._episode.steps >= self._episode.max_steps
-        return self._obs(), float(self._episode.crawler.reward), False, truncated, self._episode.info()
+        """(observation, reward, terminated=False, truncated, info) of one step with these adhesions."""
+        return self._core.step(action)
 
     def render(self):
+        """The crawler as an (h, w, 3) uint8 array when render_mode is 'rgb_array', else None."""
         if self.render_mode != "rgb_array":
             return None
         if not _crawlerlab.has_render:
             raise RuntimeError("render: this crawlerlab was built without the renderer")
         w, h = self.render_size
-        return _crawlerlab.render_frame(self._episode.crawler, w, h)
+        return _crawlerlab.render_frame(self._core.crawler, w, h)
 
     def close(self):
-        pass
+        """Nothing to release: the crawler lives in the C++ core."""
 
 
-class CrawlerParallelEnv:
+class CrawlerParallelEnv(ParallelEnv):
     """PettingZoo-style parallel environment. With centers=None, agents "sucker_0" (tail) ..
     "sucker_{Ns-1}" (head), each observing its local state (Discrete(4): the bits of the
     springs on its two sides; the tail and head see one, Discrete(2)) and choosing its own
     adhesion (Discrete(2)). With centers=K (dividing Ns), agents "center_0".."center_{K-1}",
     each observing the bits of the springs inside its group (MultiBinary(n - 1)) and choosing
-    the adhesion of its n = Ns / K suckers (MultiBinary(n)). Every agent gets the global reward."""
+    the adhesion of its n = Ns / K suckers (MultiBinary(n)). Every agent gets the global reward.
+    state() is the whole crawler's observation, the spring bits (state_space)."""
 
     metadata = {"render_modes": ["rgb_array"], "name": "crawlerlab_parallel_v0"}
 
@@ -171,26 +122,45 @@ class CrawlerParallelEnv:
         self.render_size = tuple(render_size)
         if centers is None:
             self.possible_agents = [f"sucker_{i}" for i in range(suckers)]
-            self._obs_spaces = {a: _discrete(2 if i in (0, suckers - 1) else 4) for i, a in enumerate(self.possible_agents)}
-            self._act_spaces = {a: _discrete(2) for a in self.possible_agents}
+            self.observation_spaces = {a: Discrete(2 if i in (0, suckers - 1) else 4) for i, a in enumerate(self.possible_agents)}
+            self.action_spaces = {a: Discrete(2) for a in self.possible_agents}
         else:
             if centers < 1 or suckers % centers != 0:
                 raise ValueError(f"centers: must divide suckers ({suckers}), got {centers}")
             n = suckers // centers
             self._group = n
             self.possible_agents = [f"center_{k}" for k in range(centers)]
-            self._obs_spaces = {a: _multi_binary(n - 1) for a in self.possible_agents}
-            self._act_spaces = {a: _multi_binary(n) for a in self.possible_agents}
+            self.observation_spaces = {a: MultiBinary(n - 1) for a in self.possible_agents}
+            self.action_spaces = {a: MultiBinary(n) for a in self.possible_agents}
+        self.state_space = MultiBinary(self._episode.crawler.springs)
         self.agents = []
 
     def observation_space(self, agent):
-        return self._obs_spaces[agent]
+        """The observation space of `agent`."""
+        return self.observation_spaces[agent]
 
     def action_space(self, agent):
-        return self._act_spaces[agent]
+        """The action space of `agent`."""
+        return self.action_spaces[agent]
+
+    spec = None
+    _np_random = None
+    _np_random_seed = None
+
+    @property
+    def np_random(self):
+        """The environment's Generator (seeded by reset(seed=...), else from fresh entropy on first use)."""
+        if self._np_random is None:
+            self._np_random, self._np_random_seed = seeding_np_random()
+        return self._np_random
+
+    def state(self):
+        """The global state: every spring bit (int8, state_space)."""
+        return np.array(self._episode.crawler.spring_bits, dtype=np.int8)
 
     @property
     def crawler(self):
+        """The environment's crawlerlab.Crawler (it steps with the environment)."""
         return self._episode.crawler
 
     def _observations(self):
@@ -202,16 +172,20 @@ class CrawlerParallelEnv:
         return {a: np.array(bits[k * n:k * n + n - 1], dtype=np.int8) for k, a in enumerate(self.agents)}
 
     def reset(self, seed=None, options=None):
+        """Back to the start, equilibrated: (observations, infos) of every agent. The crawler is
+        deterministic: seed seeds np_random and the agents' spaces (agent i: seed + i)."""
         if seed is not None:
+            self._np_random, self._np_random_seed = seeding_np_random(seed)
             for i, a in enumerate(self.possible_agents):
-                self._act_spaces[a].seed(seed + i)
-                self._obs_spaces[a].seed(seed + i)
+                self.action_spaces[a].seed(seed + i)
+                self.observation_spaces[a].seed(seed + i)
         self.agents = list(self.possible_agents)
         self._episode.reset()
         info = self._episode.info()
         return self._observations(), {a: dict(info) for a in self.agents}
 
     def step(self, actions):
+        """(observations, rewards, terminations, truncations, infos) of one step, each a dict by agent."""
         if not self.agents:
             raise RuntimeError("step: the episode is over; call reset()")
         adhesion = np.zeros(self.suckers, dtype=np.uint8)
@@ -234,10 +208,13 @@ class CrawlerParallelEnv:
                 {a: dict(info) for a in agents})
 
     def render(self):
+        """The crawler as an (h, w, 3) uint8 array when render_mode is 'rgb_array', else None."""
         if self.render_mode != "rgb_array":
             return None
+        if not _crawlerlab.has_render:
+            raise RuntimeError("render: this crawlerlab was built without the renderer")
         w, h = self.render_size
         return _crawlerlab.render_frame(self._episode.crawler, w, h)
 
     def close(self):
-        pass
+        """Nothing to release."""
