@@ -106,23 +106,28 @@ inline void sucker_states(const std::uint8_t* bits, int suckers, std::uint32_t t
 
 // Control-centre architectures' observation (cc, cc-hive, central): centre c's state reads
 // the n - 1 springs inside it (n = suckers per centre), the first spring the most significant
-// bit. Inline: the training loop calls it every step.
-inline void centre_states(const std::uint8_t* bits, int centres, int n, std::uint32_t* states) {
-  for (int c = 0; c < centres; ++c) {
-    std::uint32_t w = 0;
-    const std::uint8_t* b = bits + c * n;
-    for (int j = 0; j < n - 1; ++j) w = (w << 1) | b[j];
-    states[c] = w;
-  }
+// bit; bit(k) is spring k's bit. Written once over the accessor: bytes here, a lane of words
+// in the vector environment (python/vector_env.cpp).
+template <class Word, class Bit>
+[[gnu::always_inline]] inline Word centre_state(int c, int n, Bit&& bit) {
+  Word w = 0;
+  for (int j = 0; j < n - 1; ++j) w = (w << 1) | static_cast<Word>(bit(c * n + j));
+  return w;
 }
 // Control-centre architectures' actuation: sucker j of centre c adheres by bit n - 1 - j of
-// the centre's action (the first sucker the most significant bit).
+// the centre's action (the first sucker the most significant bit); set(i, bit) sets sucker i's.
+template <class Word, class Set>
+[[gnu::always_inline]] inline void centre_action_adhesion(Word action, int c, int n, Set&& set) {
+  for (int j = 0; j < n; ++j) set(c * n + j, (action >> (n - 1 - j)) & 1u);
+}
+// centre_state of every centre from spring bytes. Inline: the training loop calls it every step.
+inline void centre_states(const std::uint8_t* bits, int centres, int n, std::uint32_t* states) {
+  for (int c = 0; c < centres; ++c) states[c] = centre_state<std::uint32_t>(c, n, [bits](int k) { return bits[k]; });
+}
+// centre_action_adhesion of every centre into adhesion bytes.
 inline void centre_adhesion(const std::uint32_t* actions, int centres, int n, std::uint8_t* adhesion) {
-  for (int c = 0; c < centres; ++c) {
-    const std::uint32_t w = actions[c];
-    std::uint8_t* a = adhesion + c * n;
-    for (int j = 0; j < n; ++j) a[j] = static_cast<std::uint8_t>((w >> (n - 1 - j)) & 1u);
-  }
+  for (int c = 0; c < centres; ++c)
+    centre_action_adhesion(actions[c], c, n, [adhesion](int i, std::uint32_t b) { adhesion[i] = static_cast<std::uint8_t>(b); });
 }
 
 // Sucker architectures: the table row of sucker i in named state s (engine/local_state.h).

@@ -90,6 +90,27 @@ CRAWLERLAB_LANE_CLONES void store_bit_group(const std::int64_t* __restrict words
     for (int l = 0; l < VectorEnv::L; ++l) rows[l * row_stride + k] = static_cast<std::int8_t>(words[k * VectorEnv::L + l]);
 }
 
+// A whole group's local states (the distributed rows: tail and head 0..1, inner 0..3) into
+// rows of int64 observations, row_stride apart.
+CRAWLERLAB_LANE_CLONES void store_sucker_group(const std::int64_t* __restrict words, int suckers, long long row_stride,
+                                               std::int64_t* __restrict rows) {
+  constexpr int L = VectorEnv::L;
+  const int h = suckers - 1;
+  for (int l = 0; l < L; ++l) rows[l * row_stride] = end_state<std::int64_t>(0, words[l]);
+  for (int i = 1; i < h; ++i)
+    for (int l = 0; l < L; ++l) rows[l * row_stride + i] = inner_state(words[(i - 1) * L + l], words[i * L + l]);
+  for (int l = 0; l < L; ++l) rows[l * row_stride + h] = end_state<std::int64_t>(0, words[(h - 1) * L + l]);
+}
+
+// A whole group's control-centre states into rows of int64 observations, row_stride apart.
+CRAWLERLAB_LANE_CLONES void store_centre_group(const std::int64_t* __restrict words, int centres, int n, long long row_stride,
+                                               std::int64_t* __restrict rows) {
+  constexpr int L = VectorEnv::L;
+  for (int c = 0; c < centres; ++c)
+    for (int l = 0; l < L; ++l)
+      rows[l * row_stride + c] = centre_state<std::int64_t>(c, n, [words, l](int k) { return words[k * L + l]; });
+}
+
 }  // namespace
 
 VectorEnv::VectorEnv(int num_envs, const CrawlerParams& p, EnvView view, int centers, long long max_steps)
@@ -145,20 +166,22 @@ void VectorEnv::observe_group(int g, size_t b) {
   const int ns = p_.suckers, springs = spring_count(p_);
   const int lanes = std::min(L, n_ - g * L);
   const std::int64_t* words = groups_[static_cast<size_t>(g)].spring_bits();
+  const auto first = static_cast<size_t>(g * L) * static_cast<size_t>(obs_width_);
+  if (lanes == L && !(view_ == EnvView::suckers && p_.periodic)) {
+    if (view_ == EnvView::central) return store_bit_group(words, springs, obs_width_, bits_[b].data() + first);
+    if (view_ == EnvView::suckers) return store_sucker_group(words, ns, obs_width_, states_[b].data() + first);
+    return store_centre_group(words, centers_, group_, obs_width_, states_[b].data() + first);
+  }
+  // A last group only partly used, and the ring: an environment at a time.
   std::uint8_t* bits = scratch_bits_.data();
   std::uint32_t* states = scratch_states_.data();
   for (int l = 0; l < lanes; ++l) {
     const auto row = static_cast<size_t>(g * L + l) * static_cast<size_t>(obs_width_);
-    if (view_ == EnvView::central && lanes == L) {
-      store_bit_group(words, springs, obs_width_, bits_[b].data() + row);
-      return;
-    }
+    for (int k = 0; k < springs; ++k) bits[k] = static_cast<std::uint8_t>(words[k * L + l]);
     if (view_ == EnvView::central) {
-      std::int8_t* out = bits_[b].data() + row;
-      for (int k = 0; k < springs; ++k) out[k] = static_cast<std::int8_t>(words[k * L + l]);
+      std::copy(bits, bits + springs, bits_[b].begin() + static_cast<std::ptrdiff_t>(row));
       continue;
     }
-    for (int k = 0; k < springs; ++k) bits[k] = static_cast<std::uint8_t>(words[k * L + l]);
     std::int64_t* out = states_[b].data() + row;
     if (view_ == EnvView::suckers) {
       if (p_.periodic) {
@@ -185,8 +208,6 @@ void VectorEnv::load_actions(int g, const T* rows, long long row_stride, std::in
       if (lanes == L) return load_byte_group(reinterpret_cast<const std::uint8_t*>(rows), row_stride, ns, words);
     return load_bits(rows, row_stride, lanes, ns, words);
   }
-  std::uint32_t* actions = scratch_states_.data();
-  std::uint8_t* adhesion = scratch_bits_.data();
   for (int l = 0; l < lanes; ++l) {
     const T* a = rows + l * row_stride;
     for (int c = 0; c < centers_; ++c) {
@@ -194,10 +215,9 @@ void VectorEnv::load_actions(int g, const T* rows, long long row_stride, std::in
       if (w < 0 || (group_ < 63 && w >= (1LL << group_)))
         throw std::invalid_argument("actions: a centre's action must be in 0.." + std::to_string((1LL << group_) - 1) +
                                     ", got " + std::to_string(w) + " (environment " + std::to_string(g * L + l) + ")");
-      actions[c] = static_cast<std::uint32_t>(w);
+      centre_action_adhesion(static_cast<std::uint64_t>(w), c, group_,
+                             [words, l](int i, std::uint64_t bit) { words[i * L + l] = static_cast<std::int64_t>(bit); });
     }
-    centre_adhesion(actions, centers_, group_, adhesion);
-    for (int i = 0; i < ns; ++i) words[i * L + l] = adhesion[i];
   }
 }
 

@@ -7,8 +7,12 @@
 
 Crawler and CrawlerBatch step the engine; Policy plays a built-in policy, a policy file or a
 train run folder; simulate() and train() are `crawlerlab simulate` and `crawlerlab train`;
-render_frame(), kymograph(), strip() and write_video() draw through OSMesa as the CLI does. crawlerlab.envs has Gymnasium- and
-PettingZoo-style environments.
+render_frame(), kymograph(), strip() and write_video() draw through OSMesa as the CLI does.
+crawlerlab.envs has the environments: CrawlerEnv (a gymnasium.Env), CrawlerVectorEnv (a
+gymnasium.vector.VectorEnv stepped in C++) and CrawlerParallelEnv (a pettingzoo.ParallelEnv),
+with stand-ins of those types where the packages are not installed; with gymnasium,
+gymnasium.make("crawlerlab/Crawler-v0") and gymnasium.make_vec(..., vectorization_mode=
+"vector_entry_point") make them.
 """
 import json
 import os
@@ -24,9 +28,13 @@ from ._crawlerlab import (  # noqa: F401  (the public names)
     has_render,
     simulate,
 )
-from . import _crawlerlab
+from . import _api, _crawlerlab
 
 __version__ = _crawlerlab.__version__
+
+# gymnasium.make("crawlerlab/Crawler-v0") and make_vec work once crawlerlab is imported (where
+# gymnasium is installed; nothing happens without it).
+_api.register_envs()
 
 if has_render:
     from ._crawlerlab import kymograph, png_bytes, render_frame, strip, write_video  # noqa: F401
