@@ -25,6 +25,17 @@ def project_version():
     return m.group(1)
 
 
+def pybind11_hint():
+    """-Dpybind11_DIR for CMake when the pybind11 Python package is importable: with build
+    isolation, pip installs it into the build environment (pyproject.toml's requires), where
+    CMake would not look; without, it is the system's (Debian's pybind11-dev has it too)."""
+    try:
+        import pybind11
+        return [f"-Dpybind11_DIR={pybind11.get_cmake_dir()}"]
+    except (ImportError, AttributeError, RuntimeError):
+        return []
+
+
 class CMakeBuild(build_ext):
     """Configures the project with this interpreter and builds the crawlerlab_python target."""
 
@@ -36,7 +47,7 @@ class CMakeBuild(build_ext):
         build.mkdir(parents=True, exist_ok=True)
         subprocess.run(["cmake", "-S", str(ROOT), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release",
                         f"-DPython3_EXECUTABLE={sys.executable}", "-DCRAWLERLAB_BUILD_TESTS=OFF",
-                        "-DCRAWLERLAB_MPI=OFF"], check=True)
+                        "-DCRAWLERLAB_MPI=OFF", *pybind11_hint()], check=True)
         jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL", str(os.cpu_count() or 1))
         subprocess.run(["cmake", "--build", str(build), "--target", "crawlerlab_python", "-j", jobs], check=True)
         built = sorted((build / "python" / "crawlerlab").glob("_crawlerlab*.so"))

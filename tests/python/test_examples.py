@@ -76,9 +76,10 @@ def test_notebook_runs_twice_and_writes_only_to_a_temporary_folder(name, tmp_pat
         assert any("image/png" in o.get("data", {}) for o in outputs), "the first draw made no plot"
 
 
-def test_own_learner_reaches_a_positive_speed():
+@pytest.mark.parametrize("example", ["own_learner.py", "vector_learner.py"])
+def test_own_learner_reaches_a_positive_speed(example):
     env = dict(os.environ, PYTHONPATH=os.path.join(BUILD, "python"))
-    r = subprocess.run([sys.executable, os.path.join(ROOT, "examples", "own_learner.py")], capture_output=True, text=True,
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "examples", example)], capture_output=True, text=True,
                        env=env, timeout=600)
     assert r.returncode == 0, r.stderr
     m = re.search(r"learned speed (-?[0-9.]+)", r.stdout)
