@@ -4,10 +4,12 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "io/errors.h"
 #include "io/output_path.h"
 #include "playback/playback.h"
 #include "playback/strip_writer.h"
@@ -49,6 +51,27 @@ void check_size(int width, int height) {
   if (width < 1 || height < 1 || width > most || height > most)
     throw py::value_error("width, height: must be in 1.." + std::to_string(most) + ", got " + std::to_string(width) + "x" +
                           std::to_string(height));
+}
+
+// A message of the shared validators ("panel-height: must be ...") with the field in Python's
+// spelling: the keyword it came from ("panel_height: ..."; "size" is width and height).
+std::string python_field_names(std::string message) {
+  const auto colon = message.find(':');
+  if (colon == std::string::npos || message.find(' ') < colon) return message;
+  std::string field = message.substr(0, colon);
+  if (field == "size") field = "width, height";
+  std::replace(field.begin(), field.end(), '-', '_');
+  return field + message.substr(colon);
+}
+
+// Runs a shared validator, raising its complaint as a ValueError in Python's names.
+template <class F>
+void validate_for_python(F&& validate) {
+  try {
+    validate();
+  } catch (const InputError& e) {
+    throw py::value_error(python_field_names(e.what()));
+  }
 }
 
 // A top-down RGBA image as an (h, w, 3) uint8 array.
@@ -131,7 +154,7 @@ std::string write_video(const std::string& out, const std::string& policy, int s
   c.seed = seed;
   c.audience = Audience::python;
   s.crawlers = {c};
-  validate_video_spec(s, "");
+  validate_for_python([&] { validate_video_spec(s, ""); });
   std::vector<std::unique_ptr<Playback>> plays;
   plays.push_back(std::make_unique<Playback>(c, ""));
   prepare_output_file(s.out, "out", ".mp4");
@@ -154,7 +177,7 @@ py::array_t<std::uint8_t> strip(const std::string& policy, int suckers, int fram
   s.strip.width = width;
   s.strip.panel_height = panel_height;
   s.strip.title = title;
-  validate_strip_spec(s, c.params.dt, "");
+  validate_for_python([&] { validate_strip_spec(s, c.params.dt, ""); });
   Playback play(c, "");
   Gl& g = gl();
   const render::Image img = render_strip_of(play, s, g.draw);

@@ -72,3 +72,18 @@ def test_env_render_mode_rgb_array():
     env.reset()
     frame = env.render()
     assert frame.shape == (100, 200, 3)
+
+
+@pytest.mark.skipif(not crawlerlab.has_render, reason="built without the renderer")
+@pytest.mark.parametrize("call,kwargs,field", [
+    ("strip", {"panel_height": 5}, "panel_height:"),
+    ("write_video", {"steps_per_frame": 0}, "steps_per_frame:"),
+    ("write_video", {"width": 5}, "width, height:"),
+])
+def test_bad_picture_arguments_are_named_as_python_keywords(call, kwargs, field, tmp_path):
+    if call == "write_video":
+        kwargs = dict(kwargs, out=str(tmp_path / "v.mp4"))
+    with pytest.raises(ValueError) as e:
+        getattr(crawlerlab, call)(**kwargs)
+    assert str(e.value).startswith(field) and "-" not in str(e.value).split(":")[0]
+    assert not list(tmp_path.iterdir()), "nothing written"
