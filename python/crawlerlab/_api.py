@@ -31,38 +31,17 @@ ENV_ID = "crawlerlab/Crawler-v0"
 _np_random = STANDINS.np_random
 
 
-class _Env:
-    """Stand-in for gymnasium.Env: metadata, render_mode, spec, a lazily seeded np_random that
-    reset(seed=...) reseeds (environments call super().reset(seed=seed)), unwrapped, close and
-    the with-statement."""
-
-    metadata = {"render_modes": []}
-    render_mode = None
-    spec = None
+class Seeded:
+    """np_random and np_random_seed as Gymnasium's Env and VectorEnv have them: a Generator made
+    lazily, or by _seed(seed) (reset(seed=...)); mixed into the stand-ins and the parallel
+    environment, whose PettingZoo base has none."""
 
     _np_random = None
     _np_random_seed = None
 
-    def step(self, action):
-        """One step: (observation, reward, terminated, truncated, info)."""
-        raise NotImplementedError
-
-    def reset(self, *, seed=None, options=None):
-        """Reseeds np_random when seed is given (a non-negative int); subclasses return (observation, info)."""
-        if seed is not None:
-            self._np_random, self._np_random_seed = _np_random(seed)
-
-    def render(self):
-        """The frame of the render_mode given at construction."""
-        raise NotImplementedError
-
-    def close(self):
-        """Releases what the environment holds; may be called more than once."""
-
-    @property
-    def unwrapped(self):
-        """The base environment: this one."""
-        return self
+    def _seed(self, seed):
+        """Reseeds np_random with seed (a non-negative int)."""
+        self._np_random, self._np_random_seed = _np_random(seed)
 
     @property
     def np_random(self):
@@ -82,6 +61,37 @@ class _Env:
         if self._np_random_seed is None:
             self._np_random, self._np_random_seed = _np_random()
         return self._np_random_seed
+
+
+class _Env(Seeded):
+    """Stand-in for gymnasium.Env: metadata, render_mode, spec, a lazily seeded np_random that
+    reset(seed=...) reseeds (environments call super().reset(seed=seed)), unwrapped, close and
+    the with-statement."""
+
+    metadata = {"render_modes": []}
+    render_mode = None
+    spec = None
+
+    def step(self, action):
+        """One step: (observation, reward, terminated, truncated, info)."""
+        raise NotImplementedError
+
+    def reset(self, *, seed=None, options=None):
+        """Reseeds np_random when seed is given (a non-negative int); subclasses return (observation, info)."""
+        if seed is not None:
+            self._seed(seed)
+
+    def render(self):
+        """The frame of the render_mode given at construction."""
+        raise NotImplementedError
+
+    def close(self):
+        """Releases what the environment holds; may be called more than once."""
+
+    @property
+    def unwrapped(self):
+        """The base environment: this one."""
+        return self
 
     def has_wrapper_attr(self, name):
         """Whether the environment has the attribute name."""
@@ -111,7 +121,7 @@ class _Env:
         return False  # exceptions propagate
 
 
-class _VectorEnv:
+class _VectorEnv(Seeded):
     """Stand-in for gymnasium.vector.VectorEnv: metadata, spec, render_mode, closed, np_random,
     unwrapped and close() (once, through close_extras()); subclasses set num_envs,
     single_observation_space, single_action_space, observation_space and action_space."""
@@ -128,13 +138,10 @@ class _VectorEnv:
     single_observation_space: object
     single_action_space: object
 
-    _np_random = None
-    _np_random_seed = None
-
     def reset(self, *, seed=None, options=None):
         """Reseeds np_random when seed is an int; subclasses return (observations, infos)."""
         if seed is not None:
-            self._np_random, self._np_random_seed = _np_random(seed)
+            self._seed(seed)
 
     def step(self, actions):
         """One step of every sub-environment: (observations, rewards, terminations, truncations, infos)."""
@@ -153,25 +160,6 @@ class _VectorEnv:
 
     def close_extras(self, **kwargs):
         """What a subclass releases on close()."""
-
-    @property
-    def np_random(self):
-        """The environment's Generator, made from fresh entropy on first use when never seeded."""
-        if self._np_random is None:
-            self._np_random, self._np_random_seed = _np_random()
-        return self._np_random
-
-    @np_random.setter
-    def np_random(self, value):
-        self._np_random = value
-        self._np_random_seed = -1
-
-    @property
-    def np_random_seed(self):
-        """The seed of np_random (-1 when a Generator was assigned directly)."""
-        if self._np_random_seed is None:
-            self._np_random, self._np_random_seed = _np_random()
-        return self._np_random_seed
 
     @property
     def unwrapped(self):

@@ -15,9 +15,9 @@ the crawler has no end state). info["speed"] is vbar since the episode started, 
 import numpy as np
 
 from . import _crawlerlab
-from ._api import Env, ParallelEnv
-from .spaces import Discrete, MultiBinary, seeding_np_random
-from .vector_env import CrawlerVectorEnv  # noqa: F401  (a public name of this module)
+from ._api import Env, ParallelEnv, Seeded
+from .spaces import Discrete, MultiBinary
+from .vector_env import CrawlerVectorEnv, rgb_frame  # noqa: F401  (CrawlerVectorEnv: a public name here)
 
 
 class _Episode:
@@ -90,18 +90,13 @@ class CrawlerEnv(Env):
 
     def render(self):
         """The crawler as an (h, w, 3) uint8 array when render_mode is 'rgb_array', else None."""
-        if self.render_mode != "rgb_array":
-            return None
-        if not _crawlerlab.has_render:
-            raise RuntimeError("render: this crawlerlab was built without the renderer")
-        w, h = self.render_size
-        return _crawlerlab.render_frame(self._core.crawler, w, h)
+        return rgb_frame(self._core.crawler, self.render_size) if self.render_mode == "rgb_array" else None
 
     def close(self):
         """Nothing to release: the crawler lives in the C++ core."""
 
 
-class CrawlerParallelEnv(ParallelEnv):
+class CrawlerParallelEnv(ParallelEnv, Seeded):
     """PettingZoo-style parallel environment. With centers=None, agents "sucker_0" (tail) ..
     "sucker_{Ns-1}" (head), each observing its local state (Discrete(4): the bits of the
     springs on its two sides; the tail and head see one, Discrete(2)) and choosing its own
@@ -144,15 +139,6 @@ class CrawlerParallelEnv(ParallelEnv):
         return self.action_spaces[agent]
 
     spec = None
-    _np_random = None
-    _np_random_seed = None
-
-    @property
-    def np_random(self):
-        """The environment's Generator (seeded by reset(seed=...), else from fresh entropy on first use)."""
-        if self._np_random is None:
-            self._np_random, self._np_random_seed = seeding_np_random()
-        return self._np_random
 
     def state(self):
         """The global state: every spring bit (int8, state_space)."""
@@ -175,7 +161,7 @@ class CrawlerParallelEnv(ParallelEnv):
         """Back to the start, equilibrated: (observations, infos) of every agent. The crawler is
         deterministic: seed seeds np_random and the agents' spaces (agent i: seed + i)."""
         if seed is not None:
-            self._np_random, self._np_random_seed = seeding_np_random(seed)
+            self._seed(seed)
             for i, a in enumerate(self.possible_agents):
                 self.action_spaces[a].seed(seed + i)
                 self.observation_spaces[a].seed(seed + i)
@@ -209,12 +195,7 @@ class CrawlerParallelEnv(ParallelEnv):
 
     def render(self):
         """The crawler as an (h, w, 3) uint8 array when render_mode is 'rgb_array', else None."""
-        if self.render_mode != "rgb_array":
-            return None
-        if not _crawlerlab.has_render:
-            raise RuntimeError("render: this crawlerlab was built without the renderer")
-        w, h = self.render_size
-        return _crawlerlab.render_frame(self._episode.crawler, w, h)
+        return rgb_frame(self._episode.crawler, self.render_size) if self.render_mode == "rgb_array" else None
 
     def close(self):
         """Nothing to release."""

@@ -33,6 +33,13 @@ from .spaces import MultiBinary, MultiDiscrete, batch_space
 VIEWS = ("central", "suckers", "centers")
 
 
+def rgb_frame(crawler, size):
+    """The crawler drawn as an (h, w, 3) uint8 array of size (w, h): what render() returns."""
+    if not _crawlerlab.has_render:
+        raise RuntimeError("render: this crawlerlab was built without the renderer")
+    return _crawlerlab.render_frame(crawler, *size)
+
+
 class CrawlerVectorEnv(VectorEnv):
     """num_envs crawlers of Ns suckers as a Gymnasium vector environment (see the module)."""
 
@@ -113,10 +120,7 @@ class CrawlerVectorEnv(VectorEnv):
         """A tuple of num_envs (h, w, 3) uint8 frames when render_mode is 'rgb_array', else None."""
         if self.render_mode != "rgb_array":
             return None
-        if not _crawlerlab.has_render:
-            raise RuntimeError("render: this crawlerlab was built without the renderer")
-        w, h = self.render_size
-        return tuple(_crawlerlab.render_frame(self._core.crawler(i), w, h) for i in range(self.num_envs))
+        return tuple(rgb_frame(self._core.crawler(i), self.render_size) for i in range(self.num_envs))
 
     def close_extras(self, **kwargs):
         """Nothing to release: the crawlers live in the C++ core."""
