@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <filesystem>
 #include <set>
 
 #include "io/errors.h"
@@ -72,6 +73,44 @@ void check_video_bounds(const VideoSpec& s, const std::string& prefix, const std
                      " column(s) leave cells of " + std::to_string(s.width / s.columns) + "x" +
                      std::to_string(s.height / rows) + " pixels in " + std::to_string(s.width) + "x" +
                      std::to_string(s.height) + " (at least " + std::to_string(kMinCellSide) + " each way)");
+}
+
+void check_run_folders(const VideoSpec& s, const std::string& prefix) {
+  // Missing folders in the order crawlers first name them; a folder two crawlers play (say,
+  // with and without failures) is one run to train.
+  struct Missing {
+    std::string run, crawlers, command;
+  };
+  std::vector<Missing> missing;
+  for (std::size_t i = 0; i < s.crawlers.size(); ++i) {
+    const PlaybackSpec& c = s.crawlers[i];
+    if (c.run.empty() || std::filesystem::is_directory(c.run)) continue;
+    const std::string who = "crawler[" + std::to_string(i) + "].run";
+    auto it = std::find_if(missing.begin(), missing.end(), [&](const Missing& m) { return m.run == c.run; });
+    if (it == missing.end()) missing.push_back({c.run, who, c.train_command});
+    else {
+      it->crawlers += ", " + who;
+      if (it->command.empty()) it->command = c.train_command;
+    }
+  }
+  if (missing.empty()) return;
+  if (missing.size() == 1) {
+    const Missing& m = missing.front();
+    throw InputError(prefix + m.crawlers + ": no training run folder '" + m.run + "'" +
+                     (m.command.empty() ? "" : "; create it with: " + m.command));
+  }
+  std::string msg = prefix + std::to_string(missing.size()) + " training run folders do not exist:";
+  std::string commands, without;
+  for (const Missing& m : missing) {
+    msg += "\n  " + m.crawlers + ": " + m.run;
+    if (m.command.empty()) without += (without.empty() ? "" : ", ") + m.run;
+    // A line that ends in && continues the command: pasted whole, it stops at the first failure.
+    else commands += (commands.empty() ? "" : " &&\n") + std::string("  ") + m.command;
+  }
+  if (!without.empty()) msg += "\nthe spec gives no train_command for " + without;
+  if (!commands.empty())
+    msg += std::string("\ntrain ") + (without.empty() ? "them all" : "the others") + " with this one command:\n" + commands;
+  throw InputError(msg);
 }
 
 VideoSpec parse_video_spec(const std::filesystem::path& path) {

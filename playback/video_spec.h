@@ -37,6 +37,12 @@ VideoSpec parse_video_spec(const std::filesystem::path& path);
 // The spec in a parsed TOML document read from `source` (named in messages); throws as above.
 VideoSpec video_spec_from_toml(const toml::table& t, const std::string& source);
 
+// Checks, before any crawler is played, that every training run folder the crawlers name exists.
+// Throws InputError starting with `prefix` that lists every missing folder with the crawlers
+// that play it and, from their train_command fields, one shell command that trains exactly
+// those runs (a user fixes them all at once rather than one failed video at a time).
+void check_run_folders(const VideoSpec& s, const std::string& prefix);
+
 // Bounds of a video: a frame side, the steps between frames (1..this: a frame is a glance,
 // and 3600 s at 240 fps is already 10^9 steps), a crawler's cell side in pixels.
 inline constexpr int kMaxFrameSide = 8192, kMaxStepsPerFrame = 1000, kMinCellSide = 40;

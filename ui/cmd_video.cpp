@@ -70,6 +70,8 @@ int run_video(const VideoOptions& o) {
   // The output place is checked before any crawler is played (their equilibration is work);
   // every crawler's policy and failures before the output folder exists.
   prepare_output_file(s.out, "--out", ".mp4");
+  // Every missing run folder of a spec at once, with the command that trains them all.
+  if (!o.spec_file.empty()) check_run_folders(s, o.spec_file + ": ");
   std::vector<std::unique_ptr<Playback>> plays;
   for (std::size_t i = 0; i < s.crawlers.size(); ++i)
     plays.push_back(std::make_unique<Playback>(
