@@ -18,15 +18,18 @@ std::uint64_t policy_hash(const GreedyPolicy& p) {
 }
 }  // namespace
 
-void PolicySet::add(const GreedyPolicy& p, int episode) {
+int PolicySet::add(const GreedyPolicy& p, int episode) {
   const std::uint64_t h = policy_hash(p);
   for (size_t i = 0; i < policies_.size(); ++i)
     if (hashes_[i] == h && policies_[i].policy == p) {
       ++policies_[i].multiplicity;
-      return;
+      sequence_.push_back(static_cast<int>(i));
+      return sequence_.back();
     }
   policies_.push_back({p, 1, episode, 0.0});
   hashes_.push_back(h);
+  sequence_.push_back(static_cast<int>(policies_.size()) - 1);
+  return sequence_.back();
 }
 
 void PolicySet::add_stored(const StoredPolicy& s) {

@@ -21,10 +21,17 @@ struct StoredPolicy {
 
 class PolicySet {
  public:
-  // Counts `p`, seen at exploration episode `episode`: a new entry or one more of an old one.
-  void add(const GreedyPolicy& p, int episode);
+  // Counts `p`, seen at exploration episode `episode`: a new entry or one more of an old one;
+  // returns its index among the unique policies.
+  int add(const GreedyPolicy& p, int episode);
   // Appends a unique policy with its counts as stored (checkpoints); no duplicate check.
   void add_stored(const StoredPolicy& s);
+  // The index of the unique policy each add() counted, in order: entry 0 the policy training
+  // ended with, entry e the greedy policy at the end of exploration episode e (-1 where a
+  // checkpoint of an older format did not record it).
+  const std::vector<int>& sequence() const { return sequence_; }
+  // Restores sequence() as stored (checkpoints); the caller checks it against the policies.
+  void set_sequence(std::vector<int> s) { sequence_ = std::move(s); }
   // Evaluates each unique policy once (fresh crawler, equilibration, opt.steps greedy steps).
   void evaluate_all(const CrawlerParams& crawler, const EvalOptions& opt);
 
@@ -40,6 +47,7 @@ class PolicySet {
  private:
   std::vector<StoredPolicy> policies_;
   std::vector<std::uint64_t> hashes_;
+  std::vector<int> sequence_;
 };
 
 // Multiplicity-weighted mean and standard deviation of vbar over the best `count` policies.

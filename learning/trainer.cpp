@@ -44,6 +44,21 @@ void Trainer::start_exploration() {
   crawler_.reset();
 }
 
+double Trainer::exploration_velocity(int e) const {
+  const auto& seq = policies_.sequence();
+  if (e < 1 || e >= static_cast<int>(seq.size()) || seq[static_cast<size_t>(e)] < 0)
+    return std::numeric_limits<double>::quiet_NaN();
+  return policies_.policies()[static_cast<size_t>(seq[static_cast<size_t>(e)])].velocity;
+}
+
+int Trainer::collapse_episode() const {
+  const StoredPolicy* trained = training_policy();
+  if (!trained) return -1;
+  for (int e = 1; e < static_cast<int>(policies_.sequence().size()); ++e)
+    if (exploration_velocity(e) < 0.5 * trained->velocity) return e;
+  return -1;
+}
+
 CurveRow Trainer::episode_row(double epsilon, double alpha, long long steps) const {
   CurveRow r;
   r.phase = phase_;
@@ -182,7 +197,9 @@ namespace {
 class CheckpointOut {
  public:
   static constexpr bool loading = false;
-  explicit CheckpointOut(BinaryWriter& w) : w_(w) {}
+  CheckpointOut(BinaryWriter& w, int format) : w_(w), format_(format) {}
+  // The version being written (Trainer::kStateFormat, or an older one).
+  int format() const { return format_; }
   template <class T>
   void operator()(const T& v) { w_.put<T>(v); }
   template <class T>
@@ -192,6 +209,7 @@ class CheckpointOut {
 
  private:
   BinaryWriter& w_;
+  int format_;
   std::vector<std::span<const double>> bulk_;
 };
 
@@ -199,7 +217,9 @@ class CheckpointOut {
 class CheckpointIn {
  public:
   static constexpr bool loading = true;
-  explicit CheckpointIn(BinaryReader& r) : r_(r) {}
+  CheckpointIn(BinaryReader& r, int format) : r_(r), format_(format) {}
+  // The version of the checkpoint being read (Trainer::kStateFormat or older).
+  int format() const { return format_; }
   template <class T>
   void operator()(T& v) { v = r_.get<T>(); }
   template <class T>
@@ -211,6 +231,7 @@ class CheckpointIn {
 
  private:
   BinaryReader& r_;
+  int format_;
 };
 
 bool is_phase(int phase) {
@@ -219,14 +240,14 @@ bool is_phase(int phase) {
 
 }  // namespace
 
-std::vector<std::span<const double>> Trainer::save(BinaryWriter& w) const {
-  CheckpointOut out(w);
+std::vector<std::span<const double>> Trainer::save(BinaryWriter& w, int format) const {
+  CheckpointOut out(w, format);
   visit(*this, out);
   return out.take_bulk();
 }
 
-void Trainer::load(BinaryReader& r) {
-  CheckpointIn in(r);
+void Trainer::load(BinaryReader& r, int format) {
+  CheckpointIn in(r, format);
   visit(*this, in);
   r.expect_end();
 }
@@ -384,6 +405,17 @@ void Trainer::visit(Self& t, Archive& a) {
     const long long expected = t.phase_ == TrainPhase::exploration ? t.episode_ + 1LL : 0LL;
     if (stored != expected)
       a.fail("corrupt checkpoint (" + std::to_string(stored) + " stored policies, expected " + std::to_string(expected) + ")");
+  }
+  // Which unique policy each stored one is, in order (unknown in format 5).
+  std::vector<std::int32_t> sequence;
+  if constexpr (!in) sequence.assign(t.policies_.sequence().begin(), t.policies_.sequence().end());
+  if (a.format() >= 6) a(sequence);
+  if constexpr (in) {
+    if (a.format() < 6) sequence.assign(static_cast<size_t>(stored), -1);
+    if (sequence.size() != static_cast<size_t>(stored)) a.fail("corrupt checkpoint (policy sequence)");
+    for (auto i : sequence)
+      if (i < -1 || i >= static_cast<std::int32_t>(policies)) a.fail("corrupt checkpoint (policy sequence)");
+    t.policies_.set_sequence(std::vector<int>(sequence.begin(), sequence.end()));
   }
 
   // Per table: whether it is keyed and, if so, its key, the rows it holds and which are live.

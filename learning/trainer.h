@@ -64,11 +64,15 @@ class Trainer {
   // Learning steps left if the run converges at the earliest (for an ETA).
   double steps_left_at_best() const;
 
-  // (whole state) => (scalars appended to `w`, the Q tables to write after them, in order).
-  std::vector<std::span<const double>> save(BinaryWriter& w) const;
-  // (a reader positioned after what save() wrote first) => the state; throws FileError when it
-  // does not fit these parameters.
-  void load(BinaryReader& r);
+  // The format save() writes (a checkpoint's version), and the oldest load() reads: format 5
+  // lacks the policy sequence (PolicySet::sequence()), read back as unknown.
+  static constexpr int kStateFormat = 6, kOldestStateFormat = 5;
+  // (whole state) => (scalars appended to `w` in `format`, the Q tables to write after them,
+  // in order). An older format loses what it lacks (tests of reading it).
+  std::vector<std::span<const double>> save(BinaryWriter& w, int format = kStateFormat) const;
+  // (a reader positioned after what save() wrote first, in `format`) => the state; throws
+  // FileError when it does not fit these parameters.
+  void load(BinaryReader& r, int format = kStateFormat);
 
   const TrainParams& params() const { return p_; }
   TrainPhase phase() const { return phase_; }
@@ -77,6 +81,14 @@ class Trainer {
   int attempts() const { return attempt_; }
   const std::vector<CurveRow>& curve() const { return curve_; }
   const PolicySet& policies() const { return policies_; }
+  // The greedy policy training ended with (stored first), once exploration has begun.
+  const StoredPolicy* training_policy() const { return policies_.policies().empty() ? nullptr : &policies_.policies().front(); }
+  // The speed of the greedy policy at the end of exploration episode e (1-based), once the
+  // policies are evaluated; NaN where an older checkpoint did not record which policy it was.
+  double exploration_velocity(int e) const;
+  // The first exploration episode whose greedy policy plays below half the training policy's
+  // speed (docs/model.md, "Training protocol"), once evaluated; -1 if none.
+  int collapse_episode() const;
   const QLearner& learner() const { return *learner_; }
   // Training and exploration steps so far and the wall seconds they took (all sessions).
   long long learning_steps() const { return learning_steps_; }

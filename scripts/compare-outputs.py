@@ -5,7 +5,8 @@ and JSON keys about seconds, speed of the machine, memory, the output path or th
 process that trained a run (a sweep's status/ files). Markdown
 reports carry wall times and are skipped. Prints each difference; exits 1 if there is any.
 With --schema, JSON files are compared on the keys both sides have (a -1 and a null episode
-count as equal) and the keys only one side has are listed: for a change of summary schema.
+count as equal), CSV files on the columns both have, and the keys, columns and files only the
+new side has are listed without counting as differences: for a change that adds fields.
 
     python3 scripts/compare-outputs.py [--schema] OLD_DIR NEW_DIR
 """
@@ -40,6 +41,20 @@ def common(a, b):
     return a, b, []
 
 
+def csv_common(text_a, text_b):
+    """Two CSV texts restricted to the columns both headers have, and the columns only one has."""
+    rows_a = [line.split(",") for line in text_a.splitlines()]
+    rows_b = [line.split(",") for line in text_b.splitlines()]
+    if not rows_a or not rows_b:
+        return rows_a, rows_b, []
+    shared = [c for c in rows_a[0] if c in rows_b[0]]
+    ia = [rows_a[0].index(c) for c in shared]
+    ib = [rows_b[0].index(c) for c in shared]
+    extra = sorted(set(rows_a[0]) ^ set(rows_b[0]))
+    pick = lambda rows, idx: [[r[i] if i < len(r) else None for i in idx] for r in rows]
+    return pick(rows_a, ia), pick(rows_b, ib), extra
+
+
 def files(root):
     out = set()
     for d, _, names in os.walk(root):
@@ -55,7 +70,7 @@ def main(a, b, schema=False):
     bad = 0
     for rel in sorted(fa ^ fb):
         print(("only in %s: " % (a if rel in fa else b)) + rel)
-        bad += 1
+        bad += 0 if schema and rel in fb else 1
     same = 0
     schema_keys = set()
     for rel in sorted(fa & fb):
@@ -67,6 +82,11 @@ def main(a, b, schema=False):
                 for k in extra:
                     schema_keys.add(k)
             eq = ja == jb
+        elif schema and rel.endswith(".csv"):
+            ca, cb, extra = csv_common(open(pa).read(), open(pb).read())
+            for k in extra:
+                schema_keys.add(os.path.basename(rel) + ":" + k)
+            eq = ca == cb
         else:
             eq = open(pa, "rb").read() == open(pb, "rb").read()
         if eq:
@@ -75,7 +95,7 @@ def main(a, b, schema=False):
             print("differs: " + rel)
             bad += 1
     if schema_keys:
-        print("keys only one side's JSON has (schema): " + ", ".join(sorted(schema_keys)))
+        print("keys or columns only one side has (schema): " + ", ".join(sorted(schema_keys)))
     print("%d files identical, %d differences" % (same, bad))
     return 1 if bad else 0
 

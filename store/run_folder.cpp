@@ -31,8 +31,9 @@ namespace {
 // the run's configuration, the trainer's state (Trainer::save: counters, generator, the steps
 // played of the episode in progress, so that a checkpoint can be taken inside an episode, the
 // learning curve, and for keyed tables the visited rows), the Q tables' values, and a CRC-32 of
-// everything before it as the last 4 bytes. A file of another version is refused.
-constexpr char kMagic[8] = {'C', 'R', 'L', 'B', 'C', 'K', '0', '5'};
+// everything before it as the last 4 bytes. The version is Trainer::kStateFormat; a file of
+// an older version Trainer::load still reads is resumed, any other refused.
+constexpr char kMagicPrefix[6] = {'C', 'R', 'L', 'B', 'C', 'K'};
 constexpr std::size_t kChecksumBytes = sizeof(std::uint32_t);
 // The first checkpoint comes early, so that a run killed in its first minute, or a disk that is
 // full, is known within seconds; later ones every checkpoint_seconds.
@@ -117,7 +118,7 @@ namespace {
 bool is_run_entry(const std::string& name) {
   static const char* const kFiles[] = {kRunMarker,      kLockFile,       kIncompleteMarker, "config.toml",
                                        "learning_curve.csv", "checkpoint.bin", "policies.csv", "policies.npy",
-                                       "best_policy.json", "summary.json"};
+                                       "best_policy.json", "training_policy.json", "summary.json"};
   for (const char* f : kFiles)
     if (name == f) return true;
   if (name.rfind("q_table_", 0) == 0 && name.size() > 4 && name.compare(name.size() - 4, 4, ".npy") == 0) return true;
@@ -394,7 +395,9 @@ std::string RunFolder::incomplete_message(Audience audience) const {
 void RunFolder::write_checkpoint(const Trainer& t) const {
   write_curve(t);
   BinaryWriter w;
-  w.put_raw(kMagic, sizeof kMagic);
+  const char version[2] = {static_cast<char>('0' + Trainer::kStateFormat / 10), static_cast<char>('0' + Trainer::kStateFormat % 10)};
+  w.put_raw(kMagicPrefix, sizeof kMagicPrefix);
+  w.put_raw(version, sizeof version);
   w.put<std::uint64_t>(config_digest(params_));
   const auto tables = t.save(w);
   AtomicFile f(dir_ / "checkpoint.bin");
@@ -416,11 +419,15 @@ std::unique_ptr<Trainer> RunFolder::resume() const {
   BinaryReader r(path, kChecksumBytes);
   char magic[8];
   r.get_raw(magic, sizeof magic);
-  if (std::memcmp(magic, kMagic, sizeof magic) != 0) r.fail("not a CrawlerLab checkpoint of this version");
+  const bool digits = magic[6] >= '0' && magic[6] <= '9' && magic[7] >= '0' && magic[7] <= '9';
+  const int format = digits ? (magic[6] - '0') * 10 + (magic[7] - '0') : -1;
+  if (std::memcmp(magic, kMagicPrefix, sizeof kMagicPrefix) != 0 || format < Trainer::kOldestStateFormat ||
+      format > Trainer::kStateFormat)
+    r.fail("not a CrawlerLab checkpoint of this version");
   if (r.get<std::uint64_t>() != config_digest(params_))
     r.fail("the checkpoint was written with other parameters than " + (dir_ / "config.toml").string());
   auto t = std::make_unique<Trainer>(params_);
-  t->load(r);
+  t->load(r, format);
   return t;
 }
 
@@ -469,10 +476,17 @@ TrainStatus RunFolder::train(Trainer& t, const TrainHooks& hooks) const {
 void RunFolder::write_curve(const Trainer& t) const {
   std::vector<std::string> header = {"phase", "attempt", "episode", "steps", "epsilon", "alpha"};
   for (size_t k = 0; k < t.learner().tables().size(); ++k) header.push_back("G_" + std::to_string(k));
+  // The speed of the greedy policy at the end of each exploration episode: a collapse of what
+  // training learned shows as a fall (empty for training rows and where not recorded).
+  header.push_back("greedy_velocity");
   CsvWriter csv(header);
   for (const auto& r : t.curve()) {
     csv.field(r.phase == TrainPhase::training ? "training" : "exploration").field(r.attempt).field(r.episode);
-    csv.field(r.steps).field(r.epsilon).field(r.alpha).fields(r.g).end_row();
+    csv.field(r.steps).field(r.epsilon).field(r.alpha).fields(r.g);
+    const double v = r.phase == TrainPhase::exploration ? t.exploration_velocity(r.episode) : std::nan("");
+    if (std::isnan(v)) csv.field("");
+    else csv.field(v);
+    csv.end_row();
   }
   write_file_atomic(dir_ / "learning_curve.csv", csv.text());
 }
@@ -509,6 +523,8 @@ void RunFolder::write_results(const Trainer& t, double wall_seconds) const {
   }
   const StoredPolicy& best = ps[static_cast<size_t>(t.policies().best())];
   write_file_atomic(best_policy_path(), policy_json(best.policy, best.velocity, &params_.crawler).dump(2) + "\n");
+  const StoredPolicy& trained = *t.training_policy();
+  write_file_atomic(dir_ / "training_policy.json", policy_json(trained.policy, trained.velocity, &params_.crawler).dump(2) + "\n");
   nlohmann::json j = to_json(summarize(t, wall_seconds));
   j["best_policy"] = policy_json(best.policy, best.velocity);
   write_file_atomic(dir_ / "summary.json", j.dump(2) + "\n");  // last: its presence marks a complete run
@@ -567,10 +583,16 @@ std::vector<CurveRow> RunFolder::read_curve() const {
   std::istringstream csv(read_file(path));
   std::string line;
   std::getline(csv, line);
+  // The G_k columns follow the six fixed ones; runs written before it lack greedy_velocity.
+  const auto header = split_csv_line(line);
+  size_t g_columns = 0;
+  while (6 + g_columns < header.size() && header[6 + g_columns].rfind("G_", 0) == 0) ++g_columns;
+  const bool has_greedy = 6 + g_columns < header.size() && header[6 + g_columns] == "greedy_velocity";
   std::vector<CurveRow> rows;
   while (std::getline(csv, line)) {
     const auto f = split_csv_line(line);
-    if (f.size() < 7) throw InputError(path.string() + ": malformed row " + std::to_string(rows.size() + 2));
+    if (f.size() < 7 || f.size() != 6 + g_columns + (has_greedy ? 1 : 0))
+      throw InputError(path.string() + ": malformed row " + std::to_string(rows.size() + 2));
     CurveRow r;
     r.phase = f[0] == "training" ? TrainPhase::training : TrainPhase::exploration;
     try {
@@ -579,7 +601,7 @@ std::vector<CurveRow> RunFolder::read_curve() const {
       r.steps = std::stoll(f[3]);
       r.epsilon = std::stod(f[4]);
       r.alpha = std::stod(f[5]);
-      for (size_t k = 6; k < f.size(); ++k) r.g.push_back(std::stod(f[k]));
+      for (size_t k = 6; k < 6 + g_columns; ++k) r.g.push_back(std::stod(f[k]));
     } catch (const std::exception&) {
       throw InputError(path.string() + ": malformed row " + std::to_string(rows.size() + 2));
     }

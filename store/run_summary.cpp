@@ -1,6 +1,7 @@
 #include "store/run_summary.h"
 
 #include <algorithm>
+#include <cmath>
 #include <variant>
 
 #include "io/errors.h"
@@ -93,6 +94,8 @@ RunSummary summarize(const Trainer& t, double wall_seconds) {
   s.exploration_steps = t.exploration_steps();
   s.exploration_seconds = t.exploration_seconds();
   s.peak_rss_bytes = t.peak_rss_bytes();
+  if (const StoredPolicy* trained = t.training_policy()) s.training_policy_velocity = trained->velocity;
+  s.collapse_episode = t.collapse_episode();
   for (const auto& q : t.learner().tables()) {
     TableSummary ts;
     ts.states = q.states();
@@ -125,6 +128,9 @@ nlohmann::json to_json(const RunSummary& s) {
       {"evaluation", {{"policies", s.unique_policies}, {"seconds", s.eval_seconds},
                       {"policies_per_second", rate(s.unique_policies, s.eval_seconds)}}}};
   j["peak_rss_bytes"] = s.peak_rss_bytes;
+  // What training learned, apart from what exploration stored (null where not recorded).
+  j["training_policy_velocity"] = std::isnan(s.training_policy_velocity) ? nlohmann::json(nullptr) : nlohmann::json(s.training_policy_velocity);
+  j["collapse_episode"] = s.collapse_episode > 0 ? nlohmann::json(s.collapse_episode) : nlohmann::json(nullptr);
   // Per Q table: its shape, and the rows it holds (a keyed table: those visited in any attempt;
   // rows_visited: in the final one, null for a dense table, which holds every row).
   nlohmann::json tables = nlohmann::json::array();
@@ -150,6 +156,10 @@ RunSummary summary_from_json(const nlohmann::json& j, const std::string& where) 
       s.exploration_seconds = j.at("phases").at("exploration").at("seconds").get<double>();
     }
     s.peak_rss_bytes = j.value("peak_rss_bytes", 0LL);
+    if (j.contains("training_policy_velocity") && !j.at("training_policy_velocity").is_null())
+      s.training_policy_velocity = j.at("training_policy_velocity").get<double>();
+    if (j.contains("collapse_episode") && !j.at("collapse_episode").is_null())
+      s.collapse_episode = j.at("collapse_episode").get<int>();
     if (j.contains("q_tables"))
       for (const auto& t : j.at("q_tables")) {
         TableSummary ts;

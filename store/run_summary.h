@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,11 @@ struct RunSummary {
   long long exploration_steps = 0;
   double exploration_seconds = 0;
   long long peak_rss_bytes = 0;  // 0 in summaries written before these were recorded
+  // The greedy policy training ended with (training_policy.json) and its speed, and the first
+  // exploration episode that played below half of it (-1: none); NaN and -1 in summaries
+  // written before they were recorded.
+  double training_policy_velocity = std::numeric_limits<double>::quiet_NaN();
+  int collapse_episode = -1;
   std::vector<TableSummary> tables;  // empty in summaries written before they were recorded
 };
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "io/atomic_file.h"
@@ -22,8 +23,8 @@ using testing::tiny_training;
 using testing::run_cli;
 using testing::train_tiny_run;
 
-const char* const kRunFiles[] = {"config.toml", "summary.json", "best_policy.json", "policies.csv", "policies.npy",
-                                 "learning_curve.csv", "q_table_0.npy"};
+const char* const kRunFiles[] = {"config.toml", "summary.json", "best_policy.json", "training_policy.json", "policies.csv",
+                                 "policies.npy", "learning_curve.csv", "q_table_0.npy"};
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
@@ -285,6 +286,50 @@ TEST(EvalCli, PolicyFileMatchesItsStoredVelocity) {
     EXPECT_EQ(j.at("velocity"), j.at("stored_velocity")) << file;
     EXPECT_EQ(j.at("velocity"), json::parse(read_file(file)).at("velocity")) << file;
   }
+  fs::remove_all(dir);
+}
+
+TEST(TrainCli, KeepsWhatTrainingLearnedApartFromWhatExplorationStored) {
+  // training_policy.json is the greedy policy training ended with: its velocity in the summary
+  // is what simulate gives it, and learning_curve.csv's greedy_velocity follows exploration.
+  const fs::path dir = testing::fresh_temp_dir("train_training_policy");
+  train_tiny_run(dir / "run", "--eval-steps 20000");
+  const json summary = json::parse(read_file(dir / "run" / "summary.json"));
+  const json trained = json::parse(read_file(dir / "run" / "training_policy.json"));
+  const auto sim = run_cli("simulate --suckers 5 --steps 20000 --json --policy " + (dir / "run" / "training_policy.json").string());
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  EXPECT_EQ(json::parse(sim.out).at("velocity"), summary.at("training_policy_velocity"));
+  EXPECT_EQ(trained.at("velocity"), summary.at("training_policy_velocity"));
+  // policies.csv's first policy is the training policy (first_episode 0).
+  const auto csv = lines(read_file(dir / "run" / "policies.csv"));
+  ASSERT_GE(csv.size(), 2u);
+  EXPECT_EQ(csv[1].rfind("0,", 0), 0u) << csv[1];
+  EXPECT_EQ(csv[1].substr(csv[1].size() - 2), ",0") << csv[1];
+
+  const auto curve = lines(read_file(dir / "run" / "learning_curve.csv"));
+  ASSERT_GE(curve.size(), 2u);
+  EXPECT_EQ(curve[0].substr(curve[0].rfind(',') + 1), "greedy_velocity");
+  // Every exploration row's greedy velocity is one of the stored policies' velocities, and the
+  // collapse episode is the first below half the training policy's.
+  std::set<std::string> velocities;
+  for (size_t i = 1; i < csv.size(); ++i) {
+    const auto a = csv[i].find(',') + 1, b = csv[i].find(',', a) + 1;
+    velocities.insert(csv[i].substr(b, csv[i].find(',', b) - b));
+  }
+  const double half = 0.5 * summary.at("training_policy_velocity").get<double>();
+  int exploring = 0, collapse = -1;
+  for (size_t i = 1; i < curve.size(); ++i) {
+    const std::string v = curve[i].substr(curve[i].rfind(',') + 1);
+    if (curve[i].rfind("training,", 0) == 0) {
+      EXPECT_EQ(v, "") << curve[i];
+      continue;
+    }
+    ++exploring;
+    EXPECT_TRUE(velocities.count(v)) << curve[i];
+    if (collapse < 0 && std::stod(v) < half) collapse = exploring;
+  }
+  EXPECT_EQ(exploring, 5);
+  EXPECT_EQ(summary.at("collapse_episode"), collapse > 0 ? json(collapse) : json(nullptr));
   fs::remove_all(dir);
 }
 

@@ -5,6 +5,7 @@
 #include "tests/learning/short_protocol.h"
 
 #include <climits>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <sys/resource.h>
@@ -267,6 +268,58 @@ TEST(Trainer, SavedInsideAnEpisodeLoadsAndFinishesBitForBit) {
 // Central's table is keyed: the checkpoint holds its key, its visited rows and their values.
 TEST(Trainer, CentralSavedInsideAnEpisodeLoadsAndFinishesBitForBit) {
   expect_saved_inside_an_episode_finishes_bit_for_bit(long_episode_params(ArchKind::central, 6));
+}
+
+// Every stored policy is a unique one by index: the training policy first, then the greedy
+// policy of each exploration episode, whose speeds make the collapse test.
+TEST(Trainer, RecordsWhichPolicyEachExplorationEpisodeEndedWith) {
+  Trainer t(testing::short_protocol(ArchKind::hive, 5, 1));
+  run_to_end(t);
+  const auto& seq = t.policies().sequence();
+  const auto& ps = t.policies().policies();
+  ASSERT_EQ(static_cast<int>(seq.size()), t.policies().total());
+  ASSERT_NE(t.training_policy(), nullptr);
+  EXPECT_EQ(seq.front(), 0);
+  EXPECT_EQ(t.training_policy(), &ps.front());
+  int collapse = -1;
+  for (int e = 1; e < static_cast<int>(seq.size()); ++e) {
+    ASSERT_GE(seq[static_cast<size_t>(e)], 0);
+    EXPECT_EQ(t.exploration_velocity(e), ps[static_cast<size_t>(seq[static_cast<size_t>(e)])].velocity);
+    EXPECT_LE(ps[static_cast<size_t>(seq[static_cast<size_t>(e)])].first_episode, e);
+    if (collapse < 0 && t.exploration_velocity(e) < 0.5 * ps.front().velocity) collapse = e;
+  }
+  EXPECT_EQ(t.collapse_episode(), collapse);
+  EXPECT_TRUE(std::isnan(t.exploration_velocity(0)));
+  EXPECT_TRUE(std::isnan(t.exploration_velocity(static_cast<int>(seq.size()))));
+}
+
+// A checkpoint of format 5 has no policy sequence: it resumes to the same run, the episodes
+// before it of unknown greedy policy.
+TEST(Trainer, ResumesAFormatFiveCheckpointWithoutItsSequence) {
+  const TrainParams p = testing::short_protocol(ArchKind::hive, 5, 1);
+  Trainer whole(p);
+  run_to_end(whole);
+  Trainer first(p);
+  while (!(first.phase() == TrainPhase::exploration && first.curve().back().phase == TrainPhase::exploration &&
+           first.curve().back().episode == 2))
+    first.advance();
+  BinaryWriter w;
+  const auto tables = first.save(w, 5);
+  std::string bytes = w.bytes();
+  for (const auto& q : tables) bytes.append(reinterpret_cast<const char*>(q.data()), q.size() * sizeof(double));
+  const auto path = std::filesystem::temp_directory_path() / ("crawlerlab_trainer_v5_" + std::to_string(::getpid()));
+  write_file_atomic(path, bytes);
+  Trainer second(p);
+  BinaryReader reader(path);
+  second.load(reader, 5);
+  std::filesystem::remove(path);
+  run_to_end(second);
+  expect_same_tables(whole, second);
+  ASSERT_EQ(second.policies().total(), whole.policies().total());
+  EXPECT_EQ(second.training_policy()->velocity, whole.training_policy()->velocity);
+  EXPECT_TRUE(std::isnan(second.exploration_velocity(1)));
+  EXPECT_TRUE(std::isnan(second.exploration_velocity(2)));
+  for (int e = 3; e < second.policies().total(); ++e) EXPECT_EQ(second.exploration_velocity(e), whole.exploration_velocity(e));
 }
 
 // retry_keeps_tables: the second attempt starts from the first one's learned values (the

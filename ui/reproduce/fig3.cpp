@@ -58,14 +58,16 @@ void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vect
   const fs::path dir = o.out / "fig3";
   const TrainedRun& first = per_point.front().front();
   CsvWriter csv({"arch", "centers", "suckers", "seed_index", "seed", "best_mean", "best_std", "best_count", "best_velocity",
-                 "unique_policies", "converged_episode", "learning_steps"});
+                 "unique_policies", "converged_episode", "learning_steps", "training_policy_velocity",
+                 "collapse_episode"});
   CsvWriter times({"arch", "centers", "suckers", "seed_index", "learning_seconds", "eval_seconds"});
   for (const auto& runs : per_point)
     for (size_t k = 0; k < runs.size(); ++k) {
       const TrainedRun& r = runs[k];
       const std::string_view arch = arch_name(r.params.arch);
       csv.row(arch, r.params.centers, r.params.crawler.suckers, k, r.params.seed, r.best.mean, r.best.std, r.best.count,
-              r.best_policy().velocity, r.policies.policies().size(), r.converged_episode, r.learning_steps);
+              r.best_policy().velocity, r.policies.policies().size(), r.converged_episode, r.learning_steps,
+              r.training_policy_velocity, r.collapse_episode);
       times.row(arch, r.params.centers, r.params.crawler.suckers, k, format_num("%.3f", r.learning_seconds),
                 format_num("%.3f", r.eval_seconds));
     }

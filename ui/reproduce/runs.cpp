@@ -33,6 +33,8 @@ TrainedRun result_of(const RunFolder& run, bool reused) {
   r.converged_episode = sum.converged_episode;
   r.attempts = sum.attempts;
   r.learning_steps = sum.learning_steps;
+  r.training_policy_velocity = sum.training_policy_velocity;
+  r.collapse_episode = sum.collapse_episode;
   r.learning_seconds = sum.learning_seconds;
   r.eval_seconds = sum.eval_seconds;
   r.reused = reused;

@@ -25,6 +25,8 @@ struct TrainedRun {
   int converged_episode = -1;    // -1: no plateau in any attempt
   int attempts = 1;
   long long learning_steps = 0;
+  double training_policy_velocity = 0;  // the greedy policy training ended with (NaN: not recorded)
+  int collapse_episode = -1;     // first exploration episode below half of it; -1: none
   double learning_seconds = 0;   // wall time of training + exploration (all sessions)
   double eval_seconds = 0;       // wall time of evaluating the unique policies (this session)
   bool reused = false;           // read back from an earlier reproduce
