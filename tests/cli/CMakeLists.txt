@@ -11,10 +11,11 @@ crawlerlab_test(cli_tests
 target_compile_definitions(cli_tests PRIVATE CRAWLERLAB_EXE="$<TARGET_FILE:crawlerlab>")
 add_dependencies(cli_tests crawlerlab)
 
-# The bad-input catalogue (data/bad_inputs.tsv) and what failed or signalled commands leave:
-# rows and tests of the commands that draw are skipped in a build without the renderer.
+# The bad-input catalogue (data/bad_inputs.tsv), what failed or signalled commands leave, and
+# the refusal of a video spec whose runs are missing: rows and tests of the commands that draw
+# are skipped in a build without the renderer.
 crawlerlab_test(bad_input_tests
-  SOURCES bad_input_catalogue_test.cpp nothing_left_test.cpp run_cli.cpp
+  SOURCES bad_input_catalogue_test.cpp nothing_left_test.cpp video_runs_test.cpp run_cli.cpp
   LIBS crawlerlab_io
   LABELS cli)
 target_compile_definitions(bad_input_tests PRIVATE
