@@ -40,7 +40,7 @@ def _execute(path, folder):
 
 @pytest.mark.parametrize("name", sorted(n for n in os.listdir(NOTEBOOKS) if n.endswith(".ipynb")))
 def test_notebook_runs_twice_and_writes_only_to_a_temporary_folder(name, tmp_path, monkeypatch):
-    for module in ("nbformat", "nbclient", "matplotlib", "ipywidgets"):
+    for module in ("nbformat", "nbclient", "matplotlib", "ipywidgets") + (("torch",) if "neural" in name else ()):
         pytest.importorskip(module)
     # The kernel inherits this environment: the build's package first, and a TMPDIR of this
     # test's own, where the notebook's temporary folders can be found and are cleaned up.
