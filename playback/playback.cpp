@@ -28,6 +28,14 @@ Playback::Playback(const PlaybackSpec& spec, const std::string& where)
   caption_ = spec.caption.empty() ? policy_name() + ", Ns = " + std::to_string(spec.params.suckers) : spec.caption;
   rollout_.set_recorder(&recorder_);
   rollout_.equilibrate();
+  persistent_ = spec.failures.persistent;
+}
+
+std::vector<std::uint8_t> Playback::failing_now() const {
+  if (recorder_.size() > 0) return {rollout_.failing().begin(), rollout_.failing().end()};
+  std::vector<std::uint8_t> f(static_cast<std::size_t>(crawler().suckers()), 0);
+  for (int i : persistent_) f[static_cast<std::size_t>(i)] = 1;
+  return f;
 }
 
 }  // namespace crawlerlab

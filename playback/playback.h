@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "engine/crawler.h"
 #include "engine/failures.h"
@@ -45,11 +46,15 @@ class Playback {
   const std::string& caption() const { return caption_; }
   std::string policy_name() const { return rollout_.controller().name(); }
   bool has_failures() const { return rollout_.has_failures(); }
+  // 1 for each sucker failing now: in the last step played, or before any step the persistent
+  // ones (so a picture of the first state shows them).
+  std::vector<std::uint8_t> failing_now() const;
 
  private:
   Recorder recorder_;
   Rollout rollout_;
   std::string caption_;
+  std::vector<int> persistent_;
 };
 
 }  // namespace crawlerlab

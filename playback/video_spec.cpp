@@ -130,6 +130,7 @@ VideoSpec video_spec_from_toml(const toml::table& t, const std::string& source) 
     else if (k == "crf") s.crf = toml_value<int>(node, name);
     else if (k == "columns") s.columns = toml_value<int>(node, name);
     else if (k == "strip_time") s.strip_time = toml_value<double>(node, name);
+    else if (k == "font_scale") s.font_scale = toml_value<double>(node, name);
     else if (k == "out") s.out = toml_value<std::string>(node, name);
     else if (k == "crawler") {
       const toml::array* a = node.as_array();
@@ -138,7 +139,7 @@ VideoSpec video_spec_from_toml(const toml::table& t, const std::string& source) 
         s.crawlers.push_back(parse_crawler(*a->get(i)->as_table(), file + "crawler[" + std::to_string(i) + "]"));
     } else {
       throw InputError(name + ": unknown field (expected title, seconds, fps, size, steps_per_frame, crf, columns, "
-                              "strip_time, out, crawler)");
+                              "strip_time, font_scale, out, crawler)");
     }
   }
   return s;

@@ -2,6 +2,7 @@
 //
 //   title = "..."            seconds = 20      fps = 30          size = "1280x720"
 //   steps_per_frame = 5      crf = 20          columns = 1       strip_time = 60
+//   font_scale = 1           text larger or smaller than the frame's size gives (0.5..4)
 //   out = "out/videos/NAME.mp4"
 //   [[crawler]]              one table per crawler, drawn in this order
 //   caption = "..."          policy = "pulse" | "path/to/policy.json"   (or)   run = "out/runs/DIR"
@@ -27,7 +28,8 @@ struct VideoSpec {
   int steps_per_frame = 5;
   int crf = 20;
   int columns = 1;
-  double strip_time = 60;       // time units in each live strip
+  double strip_time = 60;       // time (zeta0/kappa) in each live strip
+  double font_scale = 1;        // text on top of the frame's scale (checked by validate_video_spec)
   std::string out;
   std::vector<PlaybackSpec> crawlers;
 };

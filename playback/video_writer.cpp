@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "render/render_target.h"
+#include "render/theme.h"
 #include "render/video_frame.h"
 #include "render/video_sink.h"
 #include "io/errors.h"
@@ -69,6 +70,8 @@ void validate_video_spec(const VideoSpec& s, const std::string& prefix) {
   if (s.steps_per_frame < 1) throw InputError(prefix + "steps-per-frame: must be a positive integer");
   if (s.columns < 1) throw InputError(prefix + "columns: must be a positive integer");
   if (!(s.strip_time > 0)) throw InputError(prefix + "strip_time: must be positive");
+  if (auto err = render::check_font_scale(s.font_scale); !err.empty())
+    throw InputError(prefix + (prefix == "--" ? "font-scale: " : "font_scale: ") + err);
   if (s.crawlers.empty()) throw InputError(prefix + "crawler: at least one [[crawler]] is needed");
 }
 
@@ -90,6 +93,7 @@ std::string write_video(const VideoSpec& s, std::vector<std::unique_ptr<Playback
   fp.height = s.height;
   fp.columns = s.columns;
   fp.strip_time = s.strip_time;
+  fp.font_scale = static_cast<float>(s.font_scale);
   for (const auto& p : plays) fp.show_failing_key |= p->has_failures();
   SinkOpening opening(s.out, vp);
   render::Draw2D& draw = renderer([&] { opening.start(); });
@@ -104,7 +108,9 @@ std::string write_video(const VideoSpec& s, std::vector<std::unique_ptr<Playback
     if (f > 0)
       for (auto& p : plays)
         for (int k = 0; k < s.steps_per_frame; ++k) p->step();
-    for (std::size_t i = 0; i < plays.size(); ++i) panels[i] = {&plays[i]->crawler(), &plays[i]->recorder(), plays[i]->caption()};
+    for (std::size_t i = 0; i < plays.size(); ++i)
+      panels[i] = {&plays[i]->crawler(), &plays[i]->recorder(), plays[i]->caption(),
+                   f == 0 ? plays[i]->failing_now() : std::vector<std::uint8_t>{}};
     target.bind();
     drawer.draw(panels);
     render::Yuv420Image img = sink ? sink->acquire_yuv() : render::Yuv420Image{};

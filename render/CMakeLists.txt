@@ -57,6 +57,8 @@ add_library(crawlerlab_render STATIC
   gl_context.cpp
   image.cpp
   layout.cpp
+  layout_record.cpp
+  crawler_legend.cpp
   plot.cpp
   kymograph_scene.cpp
   png_sink.cpp

@@ -35,8 +35,10 @@ struct Palette {
   Color adhering = rgb(0xe08214);     // sucker anchored
   Color idle = rgb(0xe4e7eb);         // sucker free
   Color idle_edge = rgb(0x7b8794);
-  Color failing = rgb(0xc51b7d);
+  Color failing = rgb(0xc51b7d);          // a failing sucker's frame and cross; its anchored steps in strips
+  Color failing_idle = rgb(0xf1b6da);     // a failing sucker's idle steps in strips and kymographs
   Color center_of_mass = rgb(0x1f2933);
+  Color head_line = rgb(0x1b7837);        // a strip's line at the head's first position
   Color ground = rgb(0xe9e4da);
   Color ground_stripe = rgb(0xd8d0c2);
 };

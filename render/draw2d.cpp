@@ -106,6 +106,8 @@ void Draw2D::begin_copy(const RenderTarget& first, Color base, const std::vector
 void Draw2D::start(int width, int height, Color base) {
   width_ = width;
   height_ = height;
+  group_.clear();
+  if (record_) record_->pictures.push_back({width, height, {}});
   batch_.clear();
   clipped_ = false;
   base_ = base;
@@ -332,21 +334,34 @@ void Draw2D::triangle(float x0, float y0, float x1, float y1, float x2, float y2
   push({x2, y2, u, v, c.r, c.g, c.b, c.a, -1});
 }
 
-float Draw2D::text_width(std::string_view s, float size) const { return font_.text_width(s, font_.size_index(size)); }
+float Draw2D::text_width(std::string_view s, float size) const {
+  const FontPick f = font_.pick(size);
+  return font_.text_width(s, f.index) * f.scale;
+}
 
-float Draw2D::line_height(float size) const { return font_.size_at(font_.size_index(size)); }
+float Draw2D::line_height(float size) const {
+  const FontPick f = font_.pick(size);
+  return font_.size_at(f.index) * f.scale;
+}
+
+void Draw2D::note(BoxKind kind, const Rect& box, std::string_view what, std::string_view group) {
+  if (record_ && !record_->pictures.empty())
+    record_->pictures.back().boxes.push_back({kind, box, std::string(what), std::string(group)});
+}
 
 float Draw2D::text(float x, float y, std::string_view s, float size, Color c, Align align) {
-  const int idx = font_.size_index(size);
-  const float w = font_.text_width(s, idx);
+  const FontPick f = font_.pick(size);
+  const float k = f.scale, w = font_.text_width(s, f.index) * k;
   float pen = align == Align::left ? x : align == Align::center ? x - w * 0.5f : x - w;
-  // Whole-pixel pen positions keep glyphs as sharp as the atlas made them.
+  // Whole-pixel pen positions keep glyphs as sharp as the atlas made them (scaled glyphs are
+  // resampled anyway).
   pen = std::round(pen);
   const float top = std::round(y);
+  if (record_) note(BoxKind::text, {pen, top, w, font_.size_at(f.index) * k}, s, group_);
   for (std::size_t i = 0; i < s.size();) {
-    const Glyph g = font_.glyph(next_codepoint(s, i), idx);
-    if (g.x1 > g.x0) quad(pen + g.x0, top + g.y0, pen + g.x1, top + g.y1, g.u0, g.v0, g.u1, g.v1, c);
-    pen += g.advance;
+    const Glyph g = font_.glyph(next_codepoint(s, i), f.index);
+    if (g.x1 > g.x0) quad(pen + g.x0 * k, top + g.y0 * k, pen + g.x1 * k, top + g.y1 * k, g.u0, g.v0, g.u1, g.v1, c);
+    pen += g.advance * k;
   }
   return w;
 }

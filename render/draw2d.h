@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -14,16 +15,10 @@
 #include "render/colors.h"
 #include "render/font.h"
 #include "render/image.h"
+#include "render/layout_record.h"
 #include "render/render_target.h"
 
 namespace crawlerlab::render {
-
-// An axis-aligned rectangle in pixels.
-struct Rect {
-  float x = 0, y = 0, w = 0, h = 0;
-  float right() const { return x + w; }
-  float bottom() const { return y + h; }
-};
 
 // Horizontal placement of text relative to the x given.
 enum class Align { left, center, right };
@@ -71,14 +66,26 @@ class Draw2D {
   // blit(), and reused from call to call: one made per frame would allocate and fault in fresh
   // pages every frame. Valid until the next call.
   Image& scratch_image(int w, int h, std::uint32_t rgba);
-  // Draws UTF-8 text with the top of its line at y; returns its width.
+  // Draws UTF-8 text with the top of its line at y; returns its width. Any size is drawn at
+  // that size (from the font's next larger baked size when none is within half a pixel).
   float text(float x, float y, std::string_view s, float size, Color c, Align align = Align::left);
   // Draws text vertically centred on y.
   float text_centered_y(float x, float y, std::string_view s, float size, Color c, Align align = Align::left);
   // Width of text in pixels at `size`.
   float text_width(std::string_view s, float size) const;
-  // Height of a line of text at `size` (the baked size).
+  // Height of a line of text at `size`: the box text() fills is text_width() x line_height().
   float line_height(float size) const;
+
+  // Attaches `r` (null: none): from the next begin() on, every text drawn and every box noted
+  // is recorded in it, one LayoutPicture per begin() (see layout_record.h).
+  void record_layout(LayoutRecord* r) { record_ = r; }
+  // Whether a record is attached (scenes skip working out boxes otherwise).
+  bool recording() const { return record_ != nullptr; }
+  // Records a box that is not text (a crawler's body, a ruler, a panel's edge) in the record.
+  void note(BoxKind kind, const Rect& box, std::string_view what, std::string_view group = {});
+  // Sets the group of the texts drawn from now on ("" for none; begin() resets it): texts that
+  // belong to a noted box (a ruler's labels) share its group.
+  void set_layout_group(std::string_view group) { group_ = group; }
 
   const Font& font() const { return font_; }
   // Returns how many fills since begin() were skipped because their pixels still held its colour.
@@ -121,6 +128,8 @@ class Draw2D {
   Color base_;               // begin()'s colour
   int fills_skipped_ = 0;
   std::vector<Box> drawn_;   // bounds of each thing drawn since begin() (a superset of the pixels changed)
+  LayoutRecord* record_ = nullptr;
+  std::string group_;
 };
 
 }  // namespace crawlerlab::render

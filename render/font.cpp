@@ -34,8 +34,9 @@ Font::Font(const FontParams& params) : atlas_(std::make_unique<ImFontAtlas>()) {
   for (float size : params.sizes) {
     ImFontConfig cfg;
     cfg.FontDataOwnedByAtlas = false;
-    // Crisp horizontal text at integer pen positions; 2x horizontal oversampling for spacing.
-    cfg.OversampleH = 2;
+    // Crisp horizontal text at integer pen positions; 2x horizontal oversampling for spacing
+    // where a pixel is a good part of a stroke (large sizes gain little and double the atlas).
+    cfg.OversampleH = size < 20 ? 2 : 1;
     cfg.OversampleV = 1;
     cfg.PixelSnapH = true;
     ImFont* f = atlas_->AddFontFromMemoryTTF(ttf_.data(), static_cast<int>(ttf_.size()), size, &cfg, kRanges);
@@ -51,11 +52,18 @@ Font::Font(const FontParams& params) : atlas_(std::make_unique<ImFontAtlas>()) {
 
 Font::~Font() = default;
 
-int Font::size_index(float pixels) const {
-  int best = 0;
-  for (int i = 1; i < static_cast<int>(fonts_.size()); ++i)
-    if (std::abs(fonts_[i]->FontSize - pixels) < std::abs(fonts_[best]->FontSize - pixels)) best = i;
-  return best;
+FontPick Font::pick(float pixels) const {
+  if (!(pixels > 0) || fonts_.empty()) return {};
+  int nearest = 0, larger = -1, largest = 0;
+  for (int i = 0; i < static_cast<int>(fonts_.size()); ++i) {
+    const float s = fonts_[i]->FontSize;
+    if (std::abs(s - pixels) < std::abs(fonts_[nearest]->FontSize - pixels)) nearest = i;
+    if (s >= pixels && (larger < 0 || s < fonts_[larger]->FontSize)) larger = i;
+    if (s > fonts_[largest]->FontSize) largest = i;
+  }
+  if (std::abs(fonts_[nearest]->FontSize - pixels) <= 0.5f) return {nearest, 1.0f};
+  const int from = larger >= 0 ? larger : largest;
+  return {from, pixels / fonts_[from]->FontSize};
 }
 
 float Font::size_at(int index) const { return fonts_[index]->FontSize; }

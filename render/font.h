@@ -1,5 +1,7 @@
-// Text from assets/fonts/DejaVuSans.ttf, rasterised at a few pixel sizes into one alpha atlas
-// by ImGui's font atlas (stb_truetype inside libimgui). No ImGui context is needed.
+// Text from assets/fonts/DejaVuSans.ttf, rasterised at many pixel sizes into one alpha atlas
+// by ImGui's font atlas (stb_truetype inside libimgui). No ImGui context is needed. Text of a
+// size between two baked sizes is drawn from the larger one with its quads scaled, so every
+// size is drawn at the size asked (pictures scale with their frame, render/theme.h).
 #pragma once
 
 #include <memory>
@@ -11,9 +13,18 @@ struct ImFont;
 
 namespace crawlerlab::render {
 
-// Sizes (pixel heights) baked into the atlas; text asks for the nearest one.
+// Sizes (pixel heights) baked into the atlas: every pixel to 16, then steps of about a tenth
+// (21, 30 and 36 are the caption and title of a 1920x1080 frame). Above the largest, text is
+// the largest scaled up.
 struct FontParams {
-  std::vector<float> sizes = {12, 14, 16, 20, 24, 30};
+  std::vector<float> sizes = {6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 18, 20, 21, 22, 24, 27, 30, 33, 36, 40, 44, 48, 56, 64};
+};
+
+// Where text of one size comes from: a baked size and the factor its glyph quads are scaled
+// by (exactly 1 when a baked size is within half a pixel: such text stays pixel-sharp).
+struct FontPick {
+  int index = 0;
+  float scale = 1;
 };
 
 // One glyph's quad relative to the pen (top of the line), and its atlas coordinates.
@@ -39,8 +50,9 @@ class Font {
   float white_u() const { return white_u_; }
   float white_v() const { return white_v_; }
 
-  // Returns the index of the baked size nearest to `pixels`.
-  int size_index(float pixels) const;
+  // Returns how text of `pixels` is drawn: the baked size within half a pixel, else the next
+  // larger one (the largest, for text larger than every baked size) scaled to `pixels`.
+  FontPick pick(float pixels) const;
   // Returns the baked pixel size at `index`.
   float size_at(int index) const;
   // Returns the glyph of `codepoint` at size `index` ('?' when missing).

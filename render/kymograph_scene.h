@@ -3,7 +3,9 @@
 // with a shared time axis.
 //
 // Every cell is a whole-pixel rectangle of one colour, so the image can be checked pixel for
-// pixel against the matrix (kymograph_cell() gives the mapping).
+// pixel against the matrix (kymograph_cell() gives the mapping). Cells a channel marks (the
+// steps a sucker fails) take the marked colours. Text, lines and margins follow the theme
+// (render/theme.h); the commands scale it with the cell height (kymograph_theme).
 #pragma once
 
 #include <cstdint>
@@ -13,6 +15,7 @@
 #include "engine/recorder.h"
 #include "render/colors.h"
 #include "render/draw2d.h"
+#include "render/theme.h"
 
 namespace crawlerlab::render {
 
@@ -24,11 +27,17 @@ struct KymographChannel {
   std::vector<std::uint8_t> values;
   Color zero, one;
   std::string zero_label, one_label;
+  // Optional: 1 where a cell is marked (steps x count, as values; any other size is ignored),
+  // drawn in the marked colours instead (a failing sucker's steps).
+  std::vector<std::uint8_t> marks;
+  Color marked_zero, marked_one;
+  std::string marked_zero_label, marked_one_label;
 };
 
 // Returns the spring-bit channel of a recording (0 compressed, 1 elongated).
 KymographChannel spring_channel(const Recorder& r, const Palette& pal = {});
-// Returns the adhesion channel of a recording (0 idle, 1 anchored).
+// Returns the adhesion channel of a recording (0 idle, 1 anchored), its failing steps marked
+// when any sucker failed.
 KymographChannel adhesion_channel(const Recorder& r, const Palette& pal = {});
 
 // Sizes of the figure.
@@ -38,9 +47,14 @@ struct KymographParams {
   int cell_width = 1;           // pixels per column
   int cell_height = 14;         // pixels per index
   int stride = 1;               // steps per column (column c shows step c * stride)
-  double t0 = 0, dt = 0.1;      // time of step 0, and of one step
-  float text_size = 16;
+  double t0 = 0, dt = 0.1;      // time of step 0, and of one step (zeta0/kappa)
+  float text_size = 16;         // the labels' size at the theme's scale 1 (then times scale and font_scale)
+  Theme theme;
 };
+
+// The theme of a kymograph of `cell_height` pixels per row: the default 14 is the reference
+// (scale 1); the scale follows the cells, within 0.5..4.
+Theme kymograph_theme(int cell_height, float font_scale = 1);
 
 // Where everything goes; width x height is the image size.
 struct KymographLayout {

@@ -75,3 +75,35 @@ double nice_tick(double span, int count) {
 }
 
 }  // namespace crawlerlab::render
+
+namespace crawlerlab::render {
+
+std::vector<std::string> wrap_text(const Draw2D& d, const std::string& text, float size, float width) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const std::size_t j = std::min(text.find(' ', i), text.size());
+    const std::string word = text.substr(i, j - i);
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (!line.empty() && d.text_width(longer, size) > width) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = longer;
+    }
+    i = j + 1;
+  }
+  if (!line.empty() || lines.empty()) lines.push_back(line);
+  return lines;
+}
+
+double nice_step_at_least(double least) {
+  if (!(least > 0) || !std::isfinite(least)) return 1;
+  double mag = std::pow(10.0, std::floor(std::log10(least)));
+  for (;; mag *= 10)
+    for (double m : {1.0, 2.0, 5.0})
+      if (m * mag >= least * (1 - 1e-12)) return m * mag;
+}
+
+}  // namespace crawlerlab::render

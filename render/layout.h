@@ -26,7 +26,14 @@ std::vector<Rect> uncovered(int width, int height, const std::vector<Rect>& cove
 // Returns `v` formatted with the printf format `fmt` (one double), for labels and read-outs.
 std::string format_number(const char* fmt, double v);
 
+// Splits `text` at spaces into lines no wider than `width` at `size` (a word wider than the
+// width gets a line of its own).
+std::vector<std::string> wrap_text(const Draw2D& d, const std::string& text, float size, float width);
+
 // Returns a "nice" tick spacing (1, 2 or 5 times a power of ten) giving about `count` ticks over `span`.
 double nice_tick(double span, int count);
+// Returns the smallest "nice" step (1, 2 or 5 times a power of ten) of at least `least`: ticks
+// that many pixels apart never come closer.
+double nice_step_at_least(double least);
 
 }  // namespace crawlerlab::render

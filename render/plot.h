@@ -1,6 +1,8 @@
 // Figures as plots (the paper's Figs. 3-5 and the appendix): line plots with markers, error
 // bars and reference lines; bar histograms; heat maps with a colour bar. Plain data in, pixels
 // out through Draw2D, so plots share the font, palette and determinism of every other scene.
+// Text, lines, markers and margins follow the theme of the plot's height (render/theme.h):
+// tick labels whose text would meet are thinned, category names wrapped to their slot.
 #pragma once
 
 #include <optional>
@@ -10,6 +12,7 @@
 #include "render/colors.h"
 #include "render/draw2d.h"
 #include "render/image.h"
+#include "render/theme.h"
 
 namespace crawlerlab::render {
 
@@ -63,21 +66,24 @@ struct PlotFrame {
   Rect area;                          // the plotting area inside the axes
   double x_min = 0, x_max = 1, y_min = 0, y_max = 1;
   Rect legend;                        // where the legend was drawn (zero size: no legend)
+  Theme theme;                        // the sizes it was drawn with
+  float tick_size = 0;                // the tick labels' and the legend's text size
   // Pixel x of data x.
   float px(double x) const { return area.x + static_cast<float>((x - x_min) / (x_max - x_min)) * area.w; }
   // Pixel y of data y (y grows upwards in data, downwards in pixels).
   float py(double y) const { return area.bottom() - static_cast<float>((y - y_min) / (y_max - y_min)) * area.h; }
 };
 
-// Draws `plot` into `bounds` (inside an open Draw2D frame); returns its mapping.
-PlotFrame draw_line_plot(Draw2D& d, const Rect& bounds, const LinePlot& plot, const Palette& pal = {});
-// Draws `map` into `bounds` (inside an open Draw2D frame).
-void draw_heat_map(Draw2D& d, const Rect& bounds, const HeatMap& map, const Palette& pal = {});
+// Draws `plot` into `bounds` (inside an open Draw2D frame), sized by the theme of bounds' height
+// with text font_scale times larger; returns its mapping.
+PlotFrame draw_line_plot(Draw2D& d, const Rect& bounds, const LinePlot& plot, const Palette& pal = {}, float font_scale = 1);
+// Draws `map` into `bounds` (inside an open Draw2D frame), sized as draw_line_plot.
+void draw_heat_map(Draw2D& d, const Rect& bounds, const HeatMap& map, const Palette& pal = {}, float font_scale = 1);
 
 // Renders one plot into a width x height image (needs a current GL context).
-Image render_line_plot(Draw2D& d, const LinePlot& plot, int width = 900, int height = 600);
+Image render_line_plot(Draw2D& d, const LinePlot& plot, int width = 900, int height = 600, float font_scale = 1);
 // Renders one heat map into a width x height image (needs a current GL context).
-Image render_heat_map(Draw2D& d, const HeatMap& map, int width = 900, int height = 600);
+Image render_heat_map(Draw2D& d, const HeatMap& map, int width = 900, int height = 600, float font_scale = 1);
 
 // The categorical colours of series (colour-blind safe), cycling.
 Color series_color(int index);

@@ -1,7 +1,11 @@
 // A PNG strip (a filmstrip for papers): K frames of a crawler stacked top to bottom, each with
-// its time, under one fixed camera so the displacement reads from panel to panel.
+// its time and the centre of mass's displacement since the first, under one fixed camera that
+// holds the first and the last frame, so the advance reads from panel to panel against a line
+// at the head's first position. A header holds the title and the colour key. Sizes follow the
+// width (render/theme.h: a 1280-pixel-wide strip has the sizes of a 1280x720 frame).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -34,11 +38,17 @@ struct StripParams {
   std::string title;            // header line; empty for none
   int width = 1200;
   int panel_height = 120;
-  int label_width = 120;        // left margin holding each panel's time
-  float text_size = 16;
+  int label_width = 0;          // left margin holding each panel's time; 0: as wide as the labels
+  float text_size = 0;          // the panels' labels; 0: the theme's
+  float font_scale = 1;         // text only, on top of the width's scale
 };
 
+// The theme of a strip `width` pixels wide.
+Theme strip_theme(int width, float font_scale = 1);
+
 // Renders `frames` (crawler states in time order) as one strip image; needs a current context.
-Image render_strip(Draw2D& d, const std::vector<Crawler>& frames, const StripParams& sp);
+// `failing` is empty or holds each frame's failing suckers (1 each).
+Image render_strip(Draw2D& d, const std::vector<Crawler>& frames, const StripParams& sp,
+                   const std::vector<std::vector<std::uint8_t>>& failing = {});
 
 }  // namespace crawlerlab::render

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/crawler_legend.h"
 #include "render/layout.h"
 
 namespace crawlerlab::render {
@@ -12,18 +13,34 @@ namespace {
 // Where a frame's parts go; the same for every frame of a video.
 struct FrameLayout {
   GridParams grid;
-  float ts = 0;
+  Theme theme;
+  float title_size = 0;
+  Rect legend;
   std::vector<Rect> tops, bottoms;  // each panel's crawler and strip
   std::vector<Rect> panels;         // what the panels fill (a strip only where there is a history)
   std::vector<Rect> outside;        // the rest of the frame, in the background colour
 };
 
-FrameLayout frame_layout(const std::vector<VideoPanel>& panels, const VideoFrameParams& vp) {
+CrawlerLegend legend_of(const FrameLayout& l, const VideoFrameParams& vp) {
+  CrawlerLegend key;
+  key.palette = vp.palette;
+  key.failing = vp.show_failing_key;
+  key.theme = l.theme;
+  return key;
+}
+
+FrameLayout frame_layout(const Draw2D& d, const std::vector<VideoPanel>& panels, const VideoFrameParams& vp) {
   FrameLayout l;
-  l.ts = std::clamp(vp.height / 36.0f, 12.0f, 24.0f);
+  l.theme = Theme::for_height(static_cast<float>(vp.height), vp.font_scale);
+  l.title_size = l.theme.text(kTitleText);
   l.grid.columns = vp.columns;
-  l.grid.header = vp.title.empty() ? 0 : std::round(l.ts * 2.0f);
-  l.grid.footer = std::round(l.ts * 1.9f);
+  l.grid.margin = std::round(l.theme.px(12));
+  l.grid.gap = std::round(l.theme.px(10));
+  l.grid.header = vp.title.empty() ? 0 : std::round(d.line_height(l.title_size) + l.theme.px(10));
+  // The key takes as many rows as the frame's width needs.
+  const float key_w = vp.width - 2 * l.grid.margin;
+  l.grid.footer = std::ceil(crawler_legend_height(d, key_w, legend_of(l, vp)));
+  l.legend = {l.grid.margin, std::round(vp.height - l.grid.footer - l.grid.margin * 0.5f), key_w, l.grid.footer};
   const std::vector<Rect> cells = grid_cells(vp.width, vp.height, static_cast<int>(panels.size()), l.grid);
   for (std::size_t i = 0; i < panels.size(); ++i) {
     const Rect& cell = cells[i];
@@ -43,9 +60,9 @@ FrameLayout frame_layout(const std::vector<VideoPanel>& panels, const VideoFrame
 void draw_outside_panels(Draw2D& d, const FrameLayout& l, const VideoFrameParams& vp) {
   const Palette& pal = vp.palette;
   for (const Rect& r : l.outside) d.rect(r, pal.background);
-  if (!vp.title.empty()) d.text_centered_y(14, l.grid.margin + l.grid.header * 0.5f, vp.title, l.ts * 1.1f, pal.text);
-  draw_crawler_legend(d, {0, vp.height - l.grid.footer - 4, static_cast<float>(vp.width), l.grid.footer}, pal, l.ts * 0.75f,
-                      vp.show_failing_key);
+  if (!vp.title.empty())
+    d.text_centered_y(l.grid.margin + l.theme.px(2), (l.grid.header + l.grid.margin) * 0.5f, vp.title, l.title_size, pal.text);
+  draw_crawler_legend(d, l.legend, legend_of(l, vp));
 }
 
 void draw_panels(Draw2D& d, const FrameLayout& l, const std::vector<VideoPanel>& panels, const VideoFrameParams& vp) {
@@ -58,13 +75,14 @@ void draw_panels(Draw2D& d, const FrameLayout& l, const std::vector<VideoPanel>&
     CrawlerSceneParams cp;
     cp.palette = pal;
     cp.caption = p.caption;
-    cp.text_size = std::clamp(top.h * 0.075f, 11.0f, l.ts);
+    cp.theme = l.theme;
+    cp.failing = p.failing;
     draw_crawler(d, *p.crawler, p.history, top, view, cp);
     if (p.history) {
       SpaceTimeParams sp;
       sp.palette = pal;
       sp.window_time = vp.strip_time;
-      sp.text_size = std::clamp(bottom.h * 0.09f, 11.0f, l.ts * 0.85f);
+      sp.theme = l.theme;
       draw_space_time(d, *p.history, p.crawler->params(), bottom, view, sp);
     }
   }
@@ -73,7 +91,7 @@ void draw_panels(Draw2D& d, const FrameLayout& l, const std::vector<VideoPanel>&
 }  // namespace
 
 void draw_video_frame(Draw2D& d, const std::vector<VideoPanel>& panels, const VideoFrameParams& vp) {
-  const FrameLayout l = frame_layout(panels, vp);
+  const FrameLayout l = frame_layout(d, panels, vp);
   // The panels cover nine tenths of the frame. On llvmpipe a clear of the whole frame is nearly
   // free, while a scissored clear shades every pixel (about 3 ms a frame for the panels at
   // 1280x720): so the frame is cleared to the panels' colour and the background painted around
@@ -84,6 +102,14 @@ void draw_video_frame(Draw2D& d, const std::vector<VideoPanel>& panels, const Vi
   d.end();
 }
 
+Rect video_title_box(const Draw2D& d, const VideoFrameParams& vp) {
+  if (vp.title.empty()) return {};
+  const FrameLayout l = frame_layout(d, {}, vp);
+  const float h = d.line_height(l.title_size);
+  return {std::round(l.grid.margin + l.theme.px(2)), std::round((l.grid.header + l.grid.margin) * 0.5f - h * 0.5f),
+          d.text_width(vp.title, l.title_size), h};
+}
+
 VideoFrameDrawer::VideoFrameDrawer(Draw2D& d, VideoFrameParams vp) : draw_(d), params_(std::move(vp)) {}
 
 VideoFrameDrawer::~VideoFrameDrawer() = default;
@@ -91,7 +117,7 @@ VideoFrameDrawer::~VideoFrameDrawer() = default;
 void VideoFrameDrawer::draw(const std::vector<VideoPanel>& panels) {
   std::vector<bool> shape;
   for (const VideoPanel& p : panels) shape.push_back(p.history != nullptr);
-  const FrameLayout l = frame_layout(panels, params_);
+  const FrameLayout l = frame_layout(draw_, panels, params_);
   if (!outside_ || shape != shape_) {
     // The first frame (or a new arrangement of panels): draw what lies outside the panels into
     // the layer every frame starts from.

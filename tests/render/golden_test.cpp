@@ -68,11 +68,12 @@ TEST(Golden, VideoFramesFromTheLayerAreTheFramesDrawnWhole) {
 }
 
 TEST(Golden, Kymograph) {
-  Played run = play("reference-hive", 12, 400);
+  // A failing sucker (5), so that its marked cells and their legend are covered too.
+  Played run = play("reference-hive", 12, 400, {5});
   Gl& g = gl();
   const std::vector<KymographChannel> ch = {spring_channel(run.recorder), adhesion_channel(run.recorder)};
   KymographParams kp;
-  kp.title = "reference-hive, Ns = 12";
+  kp.title = "reference-hive, Ns = 12, sucker 5 failing";
   kp.t0 = run.recorder.time().front() - 0.1;
   const KymographLayout l = kymograph_layout(ch, 400, kp);
   RenderTarget target(l.width, l.height);
@@ -83,15 +84,20 @@ TEST(Golden, Kymograph) {
 }
 
 TEST(Golden, Strip) {
-  // Replaying from the start gives the same trajectory, so each frame is a replay to its step.
+  // Replaying from the start gives the same trajectory, so each frame is a replay to its step;
+  // sucker 3 fails, so that its marks and the key's entry are covered too.
   std::vector<Crawler> frames;
-  for (int k = 0; k < 4; ++k) frames.push_back(play("pulse", 12, 150 * k + 1).crawler);
+  std::vector<std::vector<std::uint8_t>> failing;
+  for (int k = 0; k < 4; ++k) {
+    Played run = play("pulse", 12, 300 * k + 1, {3});
+    frames.push_back(run.crawler);
+    failing.emplace_back(run.recorder.failing().end() - 12, run.recorder.failing().end());
+  }
   StripParams sp;
-  sp.title = "pulse, Ns = 12: four frames 15 time units apart";
-  sp.width = 640;
-  sp.panel_height = 90;
-  sp.text_size = 14;
-  const Image img = render_strip(gl().draw, frames, sp);
+  sp.title = "pulse, Ns = 12, sucker 3 failing: four frames 30 zeta0/kappa apart";
+  sp.width = 960;
+  sp.panel_height = 96;
+  const Image img = render_strip(gl().draw, frames, sp, failing);
   const std::string err = check_golden("strip", img);
   EXPECT_TRUE(err.empty()) << err;
 }

@@ -105,14 +105,15 @@ TEST(LinePlot, TheLegendTellsDashedMarkersFromSolid) {
   PlotFrame f;
   const Image img = render_plot(plot, 600, 400, &f);
   ASSERT_GT(f.legend.w, 0);
-  // The swatches' rows: entries are spaced a line and 4 px apart from 4 px below the box's top.
-  const float lh = (f.legend.h - 8) / 2;
+  // The swatches' rows: entries are spaced a line and 4 reference pixels apart from 4 below the
+  // box's top; the 24-pixel swatch starts 8 in (plot.cpp), all times the plot's scale.
+  const float u = f.theme.scale, lh = (f.legend.h - 8 * u) / 2, half_w = 12 * u;
   // Columns of a swatch's half (0: left of the marker, 1: right) where the line leaves a gap.
   auto gaps = [&](int entry, int half) {
-    const int y = static_cast<int>(std::floor(f.legend.y + 4 + lh / 2 + entry * lh));
-    const int x0 = static_cast<int>(f.legend.x + 8) + 12 * half;
+    const int y = static_cast<int>(std::floor(f.legend.y + 4 * u + lh / 2 + entry * lh));
+    const int x0 = static_cast<int>(f.legend.x + 8 * u + half_w * half);
     int n = 0;
-    for (int x = x0; x < x0 + 12; ++x) {
+    for (int x = x0; x < x0 + static_cast<int>(half_w); ++x) {
       bool inked = false;
       for (int dy = -2; dy <= 2; ++dy) inked = inked || pixel(img, x, y + dy) == solid.color.packed();
       n += inked ? 0 : 1;
@@ -151,10 +152,12 @@ TEST(CategoryPlots, TheAxisNamesTheCategories) {
   for (size_t c = 0; c < names.size(); ++c) {
     const int x = static_cast<int>(std::round(f.px(static_cast<double>(c))));
     int left = 1 << 20, right = -1;
-    for (int y = static_cast<int>(f.area.bottom()) + 8; y < static_cast<int>(f.area.bottom()) + 24; ++y)
+    // The rows of the names, under the ticks, within the image.
+    const int y0 = static_cast<int>(f.area.bottom()) + 3, y1 = std::min(img.height, y0 + static_cast<int>(f.tick_size * 1.5f));
+    for (int y = y0; y < y1; ++y)
       for (int dx = -60; dx <= 60; ++dx)
         if ((pixel(img, x + dx, y) >> 24) < 160) left = std::min(left, dx), right = std::max(right, dx);
-    const float width = g.draw.text_width(names[c], 14);  // plot.cpp's tick size
+    const float width = g.draw.text_width(names[c], f.tick_size);
     EXPECT_GT(right - left, width * 0.7) << "no name under category " << c;
     EXPECT_LT(std::abs((left + right) / 2.0), 6) << "the name of category " << c << " is not centred";
   }
