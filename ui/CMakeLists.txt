@@ -49,6 +49,7 @@ if(CRAWLERLAB_BUILD_RENDER)
     cmd_strip.cpp
     cmd_video.cpp
     cmd_reproduce.cpp
+    picture_options.cpp
     reproduce/appendix.cpp
     reproduce/appendix_data.cpp
     reproduce/fig2.cpp
@@ -64,6 +65,7 @@ if(CRAWLERLAB_BUILD_RENDER)
     reproduce/fig5_seeds.cpp
     reproduce/fig6.cpp
     reproduce/fig6_data.cpp
+    reproduce/figure_image.cpp
     reproduce/plan.cpp
     reproduce/points.cpp
     reproduce/report.cpp

@@ -9,6 +9,7 @@
 #include "render/render_target.h"
 #include "ui/cli.h"
 #include "ui/field_options.h"
+#include "ui/picture_options.h"
 #include "store/config_toml.h"
 #include "ui/playback_options.h"
 #include "ui/render_session.h"
@@ -22,6 +23,7 @@ struct KymographOptions {
   long long steps = 1200;
   std::string channel = "both";
   render::KymographParams figure;
+  double font_scale = 1;
   std::string out;
 };
 
@@ -41,6 +43,7 @@ int run_kymograph(const KymographOptions& o) {
     throw UsageError("--stride: must be 1..--steps (" + std::to_string(o.steps) + ")");
   if (o.steps / o.figure.stride * o.figure.cell_width > 15000)
     throw UsageError("--steps: " + std::to_string(o.steps) + " steps make an image over 15000 pixels wide; raise --stride");
+  check_font_scale_option(o.font_scale);
   require_distinct(o.crawler.failures.persistent, "--fail-sucker");
   // Every output place is checked before the crawler is played (its equilibration is work).
   prepare_output_file(o.out, "--out", ".png");
@@ -53,6 +56,8 @@ int run_kymograph(const KymographOptions& o) {
   const Recorder& r = play.recorder();
   std::vector<render::KymographChannel> channels;
   render::KymographParams kp = o.figure;
+  // Text, lines and margins grow with the cells (14 pixels a row: the reference).
+  kp.theme = render::kymograph_theme(kp.cell_height, static_cast<float>(o.font_scale));
   if (o.channel != "adhesion") channels.push_back(render::spring_channel(r, kp.palette));
   if (o.channel != "springs") channels.push_back(render::adhesion_channel(r, kp.palette));
   if (kp.title.empty()) kp.title = play.caption();
@@ -99,9 +104,13 @@ void add_kymograph_command(CLI::App& app, Action& action) {
       ->capture_default_str();
   const std::string cell = " [1.." + std::to_string(kMaxCellSide) + "]";
   sub->add_option("--cell-width", o->figure.cell_width, "Pixels per column" + cell)->capture_default_str();
-  sub->add_option("--cell-height", o->figure.cell_height, "Pixels per spring or sucker" + cell)->capture_default_str();
+  sub->add_option("--cell-height", o->figure.cell_height,
+                  "Pixels per spring or sucker" + cell + "; text, lines and margins scale with it (14: the sizes of a "
+                  "1280x720 video frame; within 0.5..4 times those)")
+      ->capture_default_str();
   sub->add_option("--stride", o->figure.stride, "Steps per column [1..--steps]")->capture_default_str();
   sub->add_option("--title", o->figure.title, "Title (default: policy and Ns)");
+  add_font_scale_option(sub, o->font_scale);
   sub->add_option("--out,-o", o->out, "Output PNG; NAME.spring_bits.npy and NAME.adhesion.npy go beside it")
       ->required()
       ->check(non_empty_path());

@@ -20,7 +20,9 @@
 
 #include "store/sweep.h"
 #include "ui/cli.h"
+#include "playback/video_spec.h"
 #include "ui/field_options.h"
+#include "ui/picture_options.h"
 #include "ui/reproduce/plan.h"
 #include "ui/reproduce/reproduce.h"
 #include "ui/reproduce/runs.h"
@@ -32,6 +34,8 @@ namespace {
 
 // More seeds than any ensemble needs: a typo (--seeds 1000000) is refused, not trained.
 constexpr int kMaxSeeds = 1000;
+// The smallest --size: a plot's title, axes and labels need this room.
+constexpr int kMinFigureWidth = 320, kMinFigureHeight = 180;
 
 struct ReproduceArgs {
   std::string figure;
@@ -42,6 +46,8 @@ struct ReproduceArgs {
   int jobs = 0, seeds = 1, seeds_rest = -1, seeds_big = -1;  // -1: as many as the tier above
   std::uint64_t seed = 1;
   double max_table_gb = 0;  // 0: reproduce_memory_gb()
+  std::string size;         // every plot's WxH; empty: each figure's own
+  double font_scale = 1;
 };
 
 using FigureFn = void (*)(const ReproduceOptions&, RenderSession&);
@@ -91,7 +97,9 @@ int reproduce_ranks(const ReproduceArgs& a, const ReproduceOptions& o, const std
                             (o.seeds != 1 ? " --seeds " + std::to_string(o.seeds) : "") +
                             (a.seeds_rest > 0 ? " --seeds-rest " + std::to_string(a.seeds_rest) : "") +
                             (a.seeds_big > 0 ? " --seeds-big " + std::to_string(a.seeds_big) : "") +
-                            (a.max_table_gb > 0 ? " --max-table-gb " + format_num("%g", a.max_table_gb) : "");
+                            (a.max_table_gb > 0 ? " --max-table-gb " + format_num("%g", a.max_table_gb) : "") +
+                            (a.size.empty() ? "" : " --size " + a.size) +
+                            (a.font_scale != 1 ? " --font-scale " + format_num("%g", a.font_scale) : "");
   if (!a.merge) {
     if (root) make_sweep_folders(o.out, FolderKind::reproduce, "--out");
 #ifdef CRAWLERLAB_WITH_MPI
@@ -154,6 +162,15 @@ int run_reproduce(const ReproduceArgs& a) {
   if (a.max_table_gb_given && !(a.max_table_gb > 0 && std::isfinite(a.max_table_gb)))
     throw UsageError("--max-table-gb: must be a finite number > 0 (got " + format_num("%g", a.max_table_gb) + ")");
   o.max_table_gb = a.max_table_gb > 0 ? a.max_table_gb : reproduce_memory_gb();
+  if (!a.size.empty()) {
+    parse_size(a.size, "--size", o.width, o.height);
+    // Smaller plots have no room for their axes' labels.
+    if (o.width < kMinFigureWidth || o.height < kMinFigureHeight)
+      throw UsageError("--size: plots must be at least " + std::to_string(kMinFigureWidth) + "x" +
+                       std::to_string(kMinFigureHeight) + " (got " + a.size + ")");
+  }
+  check_font_scale_option(a.font_scale);
+  o.font_scale = a.font_scale;
   o.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   check_output_dir(o.out);
   std::vector<std::string> chosen;
@@ -202,6 +219,11 @@ void add_reproduce_command(CLI::App& app, Action& action) {
                   "Memory each run's Q tables may hold, in GB (default: 8, or half of this machine's memory when "
                   "less); a Fig. 3 point whose tables outgrow it is skipped, and the report says so")
       ->type_name("GB");
+  sub->add_option("--size", a->size,
+                  "Every plot's size WIDTHxHEIGHT (default: each figure's own, about 1000x560); text, lines and "
+                  "margins scale with the height (720: the reference), kymographs' rows with it")
+      ->type_name("WxH");
+  add_font_scale_option(sub, a->font_scale);
   sub->callback([a, &action] { action = [a] { return run_reproduce(*a); }; });
 }
 

@@ -9,6 +9,7 @@
 #include "playback/strip_writer.h"
 #include "ui/cli.h"
 #include "ui/field_options.h"
+#include "ui/picture_options.h"
 #include "store/config_toml.h"
 #include "ui/playback_options.h"
 #include "ui/render_session.h"
@@ -20,18 +21,22 @@ namespace {
 struct StripOptions {
   PlaybackSpec crawler;
   StripSpec spec;
+  double font_scale = 1;
   std::string out;
 };
 
 int run_strip(const StripOptions& o) {
   require_valid(validate(o.crawler.params));
+  check_font_scale_option(o.font_scale);
   validate_strip_spec(o.spec, o.crawler.params.dt, "--");
   require_distinct(o.crawler.failures.persistent, "--fail-sucker");
   // The output place is checked before the crawler is played (its equilibration is work).
   prepare_output_file(o.out, "--out", ".png");
   Playback play(o.crawler, "--");  // resolves and checks the policy and failures first
   RenderSession session;
-  const render::Image img = render_strip_of(play, o.spec, session.draw);
+  StripSpec spec = o.spec;
+  spec.strip.font_scale = static_cast<float>(o.font_scale);
+  const render::Image img = render_strip_of(play, spec, session.draw);
   render::write_png(o.out, img);
   std::printf("wrote %s (%dx%d, %d frames)\n", o.out.c_str(), img.width, img.height, o.spec.frames);
   return kExitOk;
@@ -45,12 +50,17 @@ void add_strip_command(CLI::App& app, Action& action) {
   add_playback_options(sub, o->crawler);
   sub->add_option("--frames,-k", o->spec.frames, "Number of frames K [1..100]")->capture_default_str();
   sub->add_option("--interval", o->spec.interval,
-                  "Time between frames (time units; first frame after equilibration; one step .. 10^7 steps)")
+                  "Time between frames in zeta0/kappa (first frame after equilibration; one step .. 10^7 steps); "
+                  "0: one CPG period, 2 pi / omega (62.8), the wave at the same phase in every frame")
       ->capture_default_str();
-  sub->add_option("--width", o->spec.strip.width, "Image width in pixels [200..8192]")->capture_default_str();
+  sub->add_option("--width", o->spec.strip.width,
+                  "Image width in pixels [200..8192]; text, lines and margins scale with it (1280: the sizes of a "
+                  "1280x720 video frame)")
+      ->capture_default_str();
   sub->add_option("--panel-height", o->spec.strip.panel_height, "Height of one frame in pixels [40..2000]")
       ->capture_default_str();
-  sub->add_option("--title", o->spec.strip.title, "Title line (default: policy, Ns and spacing)");
+  sub->add_option("--title", o->spec.strip.title, "Title line (default: policy, Ns, spacing and the advance)");
+  add_font_scale_option(sub, o->font_scale);
   sub->add_option("--out,-o", o->out, "Output PNG")->required()->check(non_empty_path());
   sub->callback([o, &action] { action = [o] { return run_strip(*o); }; });
 }

@@ -11,6 +11,7 @@
 #include "io/clock.h"
 #include "ui/cli.h"
 #include "ui/field_options.h"
+#include "ui/picture_options.h"
 #include "store/config_toml.h"
 #include "ui/playback_options.h"
 #include "ui/render_session.h"
@@ -30,17 +31,21 @@ struct VideoOptions {
   VideoSpec video;
   std::string size = "1280x720";
   std::string title;
+  double font_scale = 1;
   CLI::App* sub = nullptr;
 };
 
 bool given(const VideoOptions& o, const char* name) { return o.sub->count(name) > 0; }
 
 VideoSpec resolve(const VideoOptions& o) {
+  // An option is named as the option, before a spec's own value could be blamed for it.
+  if (given(o, "--font-scale")) check_font_scale_option(o.font_scale);
   VideoSpec s;
   if (o.spec_file.empty()) {
     s = o.video;
     s.crawlers = {o.crawler};
     s.title = o.title;
+    s.font_scale = o.font_scale;
     require_valid(validate(o.crawler.params));
   } else {
     // The spec describes every crawler; an option that would describe one is refused, not ignored.
@@ -55,6 +60,7 @@ VideoSpec resolve(const VideoOptions& o) {
     if (given(o, "--crf")) s.crf = o.video.crf;
     if (given(o, "--out")) s.out = o.video.out;
     if (given(o, "--title")) s.title = o.title;
+    if (given(o, "--font-scale")) s.font_scale = o.font_scale;
   }
   if (o.spec_file.empty() || given(o, "--size")) parse_size(o.size, "--size", s.width, s.height);
   if (o.spec_file.empty()) require_distinct(o.crawler.failures.persistent, "--fail-sucker");
@@ -120,6 +126,7 @@ void add_video_command(CLI::App& app, Action& action) {
       ->capture_default_str();
   sub->add_option("--crf", o->video.crf, "x264 quality: 0 (lossless) .. 51 (worst)")->capture_default_str();
   sub->add_option("--title", o->title, "Title line above the crawlers");
+  add_font_scale_option(sub, o->font_scale);
   sub->add_option("--out,-o", o->video.out, "Output MP4 file (required without a spec)")->check(non_empty_path());
   sub->callback([o, &action] { action = [o] { return run_video(*o); }; });
 }

@@ -137,6 +137,37 @@ TEST(StripCommand, WritesPngAndRefusesBadFrames) {
   EXPECT_NE(err.find("--frames"), std::string::npos) << err;
 }
 
+// --font-scale (and a spec's font_scale) is checked on every picture command: exit code 2, the
+// option or field named, no file; a good one changes the picture and is deterministic.
+TEST(PictureCommands, FontScaleIsCheckedNamedAndApplied) {
+  const fs::path dir = out_dir() / "font_scale";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string err;
+  for (const std::string bad : {"0.1", "4.5", "nan"}) {
+    EXPECT_EQ(run("video --policy pulse --seconds 1 --font-scale " + bad + " --out " + (dir / "v.mp4").string(), &err), 2) << bad;
+    EXPECT_NE(err.find("--font-scale"), std::string::npos) << err;
+    EXPECT_EQ(run("video videos/supplementary1_pulse.toml --seconds 1 --font-scale " + bad + " --out " + (dir / "v.mp4").string(), &err), 2)
+        << bad;
+    EXPECT_NE(err.find("--font-scale"), std::string::npos) << err;
+    EXPECT_EQ(run("kymograph --steps 100 --font-scale " + bad + " --out " + (dir / "k.png").string(), &err), 2) << bad;
+    EXPECT_NE(err.find("--font-scale"), std::string::npos) << err;
+    EXPECT_EQ(run("strip --frames 2 --font-scale " + bad + " --out " + (dir / "s.png").string(), &err), 2) << bad;
+    EXPECT_NE(err.find("--font-scale"), std::string::npos) << err;
+  }
+  const fs::path spec = dir / "big.toml";
+  write_file_atomic(spec, "font_scale = 9\n[[crawler]]\npolicy = \"pulse\"\n");
+  EXPECT_EQ(run("video " + spec.string() + " --out " + (dir / "v.mp4").string(), &err), 2);
+  EXPECT_NE(err.find("font_scale"), std::string::npos) << err;
+  for (const char* f : {"v.mp4", "k.png", "s.png", "k.spring_bits.npy"}) EXPECT_FALSE(fs::exists(dir / f)) << f;
+  const std::string strip = "strip --policy pulse --frames 2 --width 400 --panel-height 60 --out ";
+  ASSERT_EQ(run(strip + (dir / "one.png").string()), 0);
+  ASSERT_EQ(run(strip + (dir / "two.png").string() + " --font-scale 2"), 0);
+  ASSERT_EQ(run(strip + (dir / "two_again.png").string() + " --font-scale 2"), 0);
+  EXPECT_NE(read_file(dir / "one.png"), read_file(dir / "two.png"));
+  EXPECT_EQ(read_file(dir / "two.png"), read_file(dir / "two_again.png")) << "the same options gave different bytes";
+}
+
 // --- Playing a trained run (a tiny hive on 5 suckers, trained per test) -------------------
 
 // A tiny run in a fresh folder of its own; `run` below is then RUN/best_policy.json's crawler.
@@ -222,7 +253,10 @@ TEST(ReproduceCommand, BadFigureOrOptionsExitWithTwoAndWriteNothing) {
                         Case{"reproduce --quick --out " + (dir / "out").string(), "figure"},
                         Case{"reproduce fig3 --quick", "--out"},
                         Case{"reproduce fig3 --quick --jobs -1 --out " + (dir / "out").string(), "--jobs"},
-                        Case{"reproduce fig3 --quick --out /proc/no/such/dir", "--out"}}) {
+                        Case{"reproduce fig3 --quick --out /proc/no/such/dir", "--out"},
+                        Case{"reproduce fig3 --quick --size 100x100 --out " + (dir / "out").string(), "--size"},
+                        Case{"reproduce fig3 --quick --size big --out " + (dir / "out").string(), "--size"},
+                        Case{"reproduce fig3 --quick --font-scale 5 --out " + (dir / "out").string(), "--font-scale"}}) {
     std::string err;
     EXPECT_EQ(run(c.args, &err), 2) << c.args;
     EXPECT_NE(err.find(c.names), std::string::npos) << c.args << ": " << err;

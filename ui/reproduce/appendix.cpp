@@ -14,6 +14,7 @@
 #include "render/png_sink.h"
 #include "ui/cli.h"
 #include "ui/reproduce/appendix_data.h"
+#include "ui/reproduce/figure_image.h"
 #include "ui/reproduce/reproduce.h"
 #include "ui/reproduce/runs.h"
 
@@ -27,7 +28,7 @@ using render::SeriesStyle;
 namespace {
 
 // (A) Head of a 10-sucker ring, a = x0/3, against the exact and continuum waves.
-std::string periodic_head(const fs::path& dir, RenderSession& gl) {
+std::string periodic_head(const fs::path& dir, RenderSession& gl, const ReproduceOptions& o) {
   CrawlerParams p;
   p.suckers = 10;
   p.periodic = true;
@@ -45,7 +46,7 @@ std::string periodic_head(const fs::path& dir, RenderSession& gl) {
 
   LinePlot plot;
   plot.title = "Periodic crawler, Ns = N = 10, a = x0/3, no adhesion: head position";
-  plot.x_label = "time (zeta0 / kappa)";
+  plot.x_label = "time (zeta0/kappa)";
   plot.y_label = "head position about its mean (x / x0)";
   Series s_sim{"simulation", {}, {}, {}, render::series_color(1), SeriesStyle::markers};
   for (size_t i = 0; i < t.size(); i += 25) {
@@ -55,7 +56,7 @@ std::string periodic_head(const fs::path& dir, RenderSession& gl) {
   plot.series.push_back({"continuum theory u0(s, t)", t, h.continuum, {}, render::series_color(0), SeriesStyle::lines});
   plot.series.push_back({"exact discrete ring", t, h.exact, {}, render::series_color(2), SeriesStyle::dashed});
   plot.series.push_back(s_sim);
-  render::write_png(dir / "periodic_head.png", render::render_line_plot(gl.draw, plot, 1000, 560));
+  render::write_png(dir / "periodic_head.png", figure_image(o, gl, plot, 1000, 560));
 
   std::ostringstream r;
   r << "### A. Periodic crawler without adhesion (paper Fig. 8)\n\n"
@@ -95,13 +96,13 @@ std::string pulse_theory(const fs::path& dir, RenderSession& gl, const Reproduce
     LinePlot plot;
     plot.title = "Pulse policy, " + c.name + ": speed vs N";
     plot.x_label = "N = Ns";
-    plot.y_label = "vbar (x0 per unit time)";
+    plot.y_label = "vbar (x0 per zeta0/kappa)";
     const std::vector<double> x(ns.begin(), ns.end());
     plot.series.push_back({"simulation", x, y, {}, render::series_color(1), SeriesStyle::markers});
     plot.series.push_back({"theory w/sqrt(1+w^4), scaled to the peak", c.theory_n, c.theory_scaled, {}, render::series_color(0),
                            SeriesStyle::lines});
     const std::string file = k == 0 ? "pulse_theory_eps1.png" : (k == 1 ? "pulse_theory_eps_inf.png" : "pulse_finite.png");
-    render::write_png(dir / file, render::render_line_plot(gl.draw, plot, 900, 560));
+    render::write_png(dir / file, figure_image(o, gl, plot, 900, 560));
     r << "| " << c.name << " | " << ns[best] << " (vbar " << format_num("%.4g", y[best]) << ") | "
       << format_num("%.1f", pt.theory_peak) << " |\n";
   }
@@ -237,7 +238,7 @@ std::string periodicity_importance(const fs::path& dir, RenderSession& gl, const
     }
     for (int i = 0; i < ns; ++i) m.col_labels.push_back(std::to_string(i));
     const std::string file = "periodicity_importance_" + tag + ".png";
-    render::write_png(dir / file, render::render_heat_map(gl.draw, m, 900, 520));
+    render::write_png(dir / file, figure_image(o, gl, m, 900, 520));
     r << "\n![" << policies[k] << "](" << file << ")\n";
   }
   r << "\nThe paper (learned policies of every architecture): the head is the most important sucker\n"
@@ -254,7 +255,7 @@ void reproduce_appendix(const ReproduceOptions& o, RenderSession& gl) {
   Progress progress;
   std::string report = "## Appendix\n\n";
   progress.done("appendix: periodic crawler vs theory");
-  report += periodic_head(dir, gl);
+  report += periodic_head(dir, gl, o);
   progress.done("appendix: pulse vs small-adhesion theory");
   report += pulse_theory(dir, gl, o);
   progress.done("appendix: CPG periodicity and sucker importance");

@@ -10,6 +10,7 @@
 #include "render/png_sink.h"
 #include "ui/cli.h"
 #include "ui/reproduce/fig2_data.h"
+#include "ui/reproduce/figure_image.h"
 #include "ui/reproduce/reproduce.h"
 #include "ui/reproduce/runs.h"
 
@@ -63,7 +64,7 @@ void reproduce_fig2(const ReproduceOptions& o, RenderSession& gl) {
     const std::string tag = file_tag(arch_label(run.params.spec()));
     // The run's own learning_curve.csv is the data; a copy sits beside the plot.
     write_file_atomic(dir / ("fig2_curve_" + tag + ".csv"), read_file(run.dir / "learning_curve.csv"));
-    render::write_png(dir / ("fig2_curve_" + tag + ".png"), render::render_line_plot(gl.draw, curve_plot(run, curve), 1000, 560));
+    render::write_png(dir / ("fig2_curve_" + tag + ".png"), figure_image(o, gl, curve_plot(run, curve), 1000, 560));
     const long long steps = curve.steps_per_episode;
     r << "| " << arch_label(run.params.spec()) << " | " << steps << " | " << run.attempts << " | "
       << (run.converged_episode > 0 ? std::to_string(run.converged_episode) : std::string("none")) << " | "

@@ -11,6 +11,7 @@
 #include "ui/cli.h"
 #include "ui/reproduce/ensemble.h"
 #include "ui/reproduce/fig3_data.h"
+#include "ui/reproduce/figure_image.h"
 #include "ui/reproduce/reproduce.h"
 #include "ui/reproduce/runs.h"
 
@@ -112,7 +113,7 @@ void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vect
   LinePlot a;
   a.title = "Fig. 3a: distributed architectures, " + what;
   a.x_label = "number of suckers Ns";
-  a.y_label = "vbar (x0 per unit time)";
+  a.y_label = "vbar (x0 per zeta0/kappa)";
   add_references(a, ns, ref);
   add_series(a, ArchKind::hive, 1, render::series_color(0), SeriesStyle::lines_markers);
   add_series(a, ArchKind::distributed, 1, render::series_color(3), SeriesStyle::lines_markers);
@@ -128,8 +129,8 @@ void fig3_ensemble(const ReproduceOptions& o, RenderSession& gl, const std::vect
                  k == ArchKind::cc ? SeriesStyle::lines_markers : SeriesStyle::dashed_markers);
   add_series(b, ArchKind::central, 1, render::rgb(0x000000), SeriesStyle::lines_markers);
   for (LinePlot* p : {&a, &b}) p->x_max = ns.back() + 0.45 * (ns.back() - ns.front());
-  render::write_png(dir / "fig3a_distributed.png", render::render_line_plot(gl.draw, a, 1000, 620));
-  render::write_png(dir / "fig3b_centralized.png", render::render_line_plot(gl.draw, b, 1000, 620));
+  render::write_png(dir / "fig3a_distributed.png", figure_image(o, gl, a, 1000, 620));
+  render::write_png(dir / "fig3b_centralized.png", figure_image(o, gl, b, 1000, 620));
 
   std::ostringstream r;
   r << "## Fig. 3: speed versus number of suckers, over " << seeds_text(per_point) << "\n\n"
@@ -262,7 +263,7 @@ void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   LinePlot a;
   a.title = "Fig. 3a: distributed architectures, best-" + std::to_string(runs.front().params.best_count) + " mean +- std";
   a.x_label = "number of suckers Ns";
-  a.y_label = "vbar (x0 per unit time)";
+  a.y_label = "vbar (x0 per zeta0/kappa)";
   add_references(a, ns, ref);
   a.series.push_back(series_of(ArchKind::hive, 1, 0, SeriesStyle::lines_markers, -0.15));
   a.series.push_back(series_of(ArchKind::distributed, 1, 3, SeriesStyle::lines_markers, 0.15));
@@ -284,8 +285,8 @@ void reproduce_fig3(const ReproduceOptions& o, RenderSession& gl) {
   b.series.back().color = render::rgb(0x000000);
   // Room on the right for the legend.
   for (LinePlot* p : {&a, &b}) p->x_max = ns.back() + 0.45 * (ns.back() - ns.front());
-  render::write_png(dir / "fig3a_distributed.png", render::render_line_plot(gl.draw, a, 1000, 620));
-  render::write_png(dir / "fig3b_centralized.png", render::render_line_plot(gl.draw, b, 1000, 620));
+  render::write_png(dir / "fig3a_distributed.png", figure_image(o, gl, a, 1000, 620));
+  render::write_png(dir / "fig3b_centralized.png", figure_image(o, gl, b, 1000, 620));
 
   // The numbers the paper states, beside ours.
   auto find = [&](ArchKind k, int n, int c) -> const TrainedRun* {

@@ -12,6 +12,7 @@
 #include "ui/cli.h"
 #include "ui/reproduce/fig4_data.h"
 #include "ui/reproduce/figure_seeds.h"
+#include "ui/reproduce/figure_image.h"
 #include "ui/reproduce/reproduce.h"
 #include "ui/reproduce/runs.h"
 
@@ -24,7 +25,7 @@ using render::SeriesStyle;
 
 namespace {
 
-void write_visit_maps(const fs::path& dir, RenderSession& gl, const ArchSpec& a, const VisitMap& v) {
+void write_visit_maps(const fs::path& dir, const ReproduceOptions& o, RenderSession& gl, const ArchSpec& a, const VisitMap& v) {
   const int n = v.suckers;
   for (int which = 0; which < 2; ++which) {
     render::HeatMap m;
@@ -49,7 +50,7 @@ void write_visit_maps(const fs::path& dir, RenderSession& gl, const ArchSpec& a,
     }
     for (int i = 0; i < n; ++i) m.col_labels.push_back(std::to_string(i));
     const std::string file = std::string(which == 0 ? "fig4e_visits_" : "fig4e_adhesion_") + file_tag(arch_label(a)) + ".png";
-    render::write_png(dir / file, render::render_heat_map(gl.draw, m, 900, 480));
+    render::write_png(dir / file, figure_image(o, gl, m, 900, 480));
   }
 }
 
@@ -97,7 +98,7 @@ void reproduce_fig4(const ReproduceOptions& o, RenderSession& gl) {
   LinePlot a;
   a.title = "Fig. 4a: speed vs number of failing suckers (random actions), Ns = 12";
   a.x_label = "failing suckers f (redrawn every step)";
-  a.y_label = "vbar (x0 per unit time)";
+  a.y_label = "vbar (x0 per zeta0/kappa)";
   for (size_t k = 0; k < runs.size(); ++k) {
     Series s{labels[k], {}, {}, {}, render::series_color(static_cast<int>(k)), SeriesStyle::lines_markers};
     const auto& bf = an[k].robust.by_failures;
@@ -108,7 +109,7 @@ void reproduce_fig4(const ReproduceOptions& o, RenderSession& gl) {
     }
     a.series.push_back(s);
   }
-  render::write_png(dir / "fig4a_failures.png", render::render_line_plot(gl.draw, a, 1000, 600));
+  render::write_png(dir / "fig4a_failures.png", figure_image(o, gl, a, 1000, 600));
 
   std::vector<double> rel, head;
   for (const auto& x : an) {
@@ -116,11 +117,11 @@ void reproduce_fig4(const ReproduceOptions& o, RenderSession& gl) {
     head.push_back(x.robust.head_drop);
   }
   render::write_png(dir / "fig4b_one_failure.png",
-                    render::render_line_plot(gl.draw, render::category_bars("Fig. 4b: speed with one random failing sucker / intact",
+                    figure_image(o, gl, render::category_bars("Fig. 4b: speed with one random failing sucker / intact",
                                                                             "relative speed", labels, {{"", rel}}),
                                              900, 560));
   render::write_png(dir / "fig4d_head_drop.png",
-                    render::render_line_plot(gl.draw, render::category_bars("Fig. 4d: speed drop when the head fails",
+                    figure_image(o, gl, render::category_bars("Fig. 4d: speed drop when the head fails",
                                                                             "1 - v(head fails) / v(intact)", labels, {{"", head}}),
                                              900, 560));
   LinePlot c;
@@ -132,8 +133,8 @@ void reproduce_fig4(const ReproduceOptions& o, RenderSession& gl) {
     for (int i = 0; i < ns; ++i) s.x.push_back(i);
     c.series.push_back(s);
   }
-  render::write_png(dir / "fig4c_importance.png", render::render_line_plot(gl.draw, c, 1000, 600));
-  for (size_t k = 0; k < runs.size(); ++k) write_visit_maps(dir, gl, runs[k].params.spec(), an[k].visits);
+  render::write_png(dir / "fig4c_importance.png", figure_image(o, gl, c, 1000, 600));
+  for (size_t k = 0; k < runs.size(); ++k) write_visit_maps(dir, o, gl, runs[k].params.spec(), an[k].visits);
 
   std::ostringstream r;
   r << "## Fig. 4: robustness of the best Ns = 12 policies\n\n"

@@ -9,6 +9,7 @@
 #include "ui/cli.h"
 #include "ui/reproduce/ensemble.h"
 #include "ui/reproduce/fig4_data.h"
+#include "ui/reproduce/figure_image.h"
 #include "ui/reproduce/figure_seeds.h"
 
 namespace crawlerlab::cli {
@@ -68,7 +69,7 @@ std::string fig4_over_seeds(const ReproduceOptions& o, RenderSession& gl, const 
   }
   auto strips = [&](const std::string& title, const std::string& y, const std::vector<render::Strip>& s) {
     const render::LinePlot p = render::category_strips(title, y, labels, s);
-    return render::render_line_plot(gl.draw, p, 1000, 560);
+    return figure_image(o, gl, p, 1000, 560);
   };
   render::write_png(dir / "fig4b_one_failure_seeds.png",
                     strips("Fig. 4b over seeds: speed with one random failing sucker / intact", "relative speed", rel));

@@ -10,6 +10,7 @@
 #include "ui/cli.h"
 #include "ui/reproduce/fig5_data.h"
 #include "ui/reproduce/figure_seeds.h"
+#include "ui/reproduce/figure_image.h"
 #include "ui/reproduce/reproduce.h"
 #include "ui/reproduce/runs.h"
 
@@ -48,7 +49,7 @@ void reproduce_fig5(const ReproduceOptions& o, RenderSession& gl) {
     const SpeedHistogram& h = row.histogram;
     LinePlot p;
     p.title = "Fig. 5: speeds of the " + std::to_string(row.stored) + " stored policies, " + row.label;
-    p.x_label = "vbar (x0 per unit time)";
+    p.x_label = "vbar (x0 per zeta0/kappa)";
     p.y_label = "policies per bin";
     p.series.push_back({"stored (with multiplicity)", h.centers, {}, {}, render::series_color(1), SeriesStyle::bars});
     p.series.push_back({"unique", h.centers, {}, {}, render::series_color(0), SeriesStyle::bars});
@@ -57,12 +58,12 @@ void reproduce_fig5(const ReproduceOptions& o, RenderSession& gl) {
       p.series[1].y.push_back(h.unique[b]);
       hcsv.row(row.label, h.centers[b], h.stored[b], h.unique[b]);
     }
-    render::write_png(dir / ("fig5_histogram_" + file_tag(row.label) + ".png"), render::render_line_plot(gl.draw, p, 900, 520));
+    render::write_png(dir / ("fig5_histogram_" + file_tag(row.label) + ".png"), figure_image(o, gl, p, 900, 520));
   }
   write_file_atomic(dir / "fig5.csv", csv.text());
   write_file_atomic(dir / "fig5_histograms.csv", hcsv.text());
   render::write_png(dir / "fig5a_counts.png",
-                    render::render_line_plot(gl.draw,
+                    figure_image(o, gl,
                                              render::category_bars("Fig. 5a: distinct policies and multiplicity of the most frequent",
                                                                    "policies", labels,
                                                                    {{"distinct policies", unique}, {"most frequent: times stored", frequent}}),

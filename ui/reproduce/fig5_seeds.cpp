@@ -11,6 +11,7 @@
 #include "ui/cli.h"
 #include "ui/reproduce/ensemble.h"
 #include "ui/reproduce/fig5_data.h"
+#include "ui/reproduce/figure_image.h"
 #include "ui/reproduce/figure_seeds.h"
 
 namespace crawlerlab::cli {
@@ -58,7 +59,7 @@ std::string fig5_over_seeds(const ReproduceOptions& o, RenderSession& gl, const 
     for (const auto& x : v) s.push_back(strip_of(x));
     render::LinePlot p = render::category_strips(title, y, labels, s);
     p.y_min = 0;
-    return render::render_line_plot(gl.draw, p, 1000, 560);
+    return figure_image(o, gl, p, 1000, 560);
   };
   render::write_png(dir / "fig5a_distinct_seeds.png", strips("Fig. 5a over seeds: distinct policies stored", "policies", unique));
   render::write_png(dir / "fig5a_most_frequent_seeds.png",

@@ -13,6 +13,7 @@
 #include "render/render_target.h"
 #include "ui/cli.h"
 #include "ui/reproduce/fig6_data.h"
+#include "ui/reproduce/figure_image.h"
 #include "ui/reproduce/reproduce.h"
 #include "ui/reproduce/runs.h"
 
@@ -24,7 +25,8 @@ namespace {
 
 constexpr int kWindow = 1300;  // kymograph steps shown: two CPG periods (2 pi / omega / dt = 628 steps each)
 
-void draw_kymograph_png(const fs::path& file, RenderSession& gl, const Recorder& rec, const std::string& title, double dt) {
+void draw_kymograph_png(const fs::path& file, const ReproduceOptions& o, RenderSession& gl, const Recorder& rec,
+                        const std::string& title, double dt) {
   // The first kWindow steps of the recording, as their own recorder-free channels.
   auto spring = render::spring_channel(rec), adhesion = render::adhesion_channel(rec);
   spring.values.resize(static_cast<size_t>(kWindow * spring.count));
@@ -34,6 +36,7 @@ void draw_kymograph_png(const fs::path& file, RenderSession& gl, const Recorder&
   kp.dt = dt;
   kp.t0 = rec.time().front() - dt;
   const std::vector<render::KymographChannel> channels = {spring, adhesion};
+  size_kymograph(o, channels, kWindow, kp);
   const auto layout = render::kymograph_layout(channels, kWindow, kp);
   render::RenderTarget target(layout.width, layout.height);
   target.bind();
@@ -66,7 +69,7 @@ void reproduce_fig6(const ReproduceOptions& o, RenderSession& gl) {
     words.push_back(static_cast<double>(p.words));
     bands.push_back(std::isfinite(p.band_velocity) ? p.band_velocity : 0);
     bands_in_time.push_back(std::isfinite(p.band_velocity_in_time) ? p.band_velocity_in_time : 0);
-    draw_kymograph_png(dir / ("fig6a_kymograph_" + tag + ".png"), gl, *p.rec,
+    draw_kymograph_png(dir / ("fig6a_kymograph_" + tag + ".png"), o, gl, *p.rec,
                        "Fig. 6a: " + p.label + ", Ns = 12 (vbar " + format_num("%.4f", p.velocity) + ")", crawler.dt);
     const size_t n = static_cast<size_t>(kWindow);
     write_npy<std::uint8_t>(dir / ("fig6a_spring_bits_" + tag + ".npy"),
@@ -75,16 +78,16 @@ void reproduce_fig6(const ReproduceOptions& o, RenderSession& gl) {
   }
   write_file_atomic(dir / "fig6.csv", csv.text());
   render::write_png(dir / "fig6b_spring_words.png",
-                    render::render_line_plot(gl.draw,
+                    figure_image(o, gl,
                                              render::category_bars("Fig. 6b: distinct global spring words in 20000 steps (of 2048)",
                                                                    "distinct words", labels, {{"", words}}),
                                              1000, 560));
   auto band_plot = render::category_bars("Fig. 6: compression-band phase velocity vs the CPG's omega N / (2 pi)",
-                                         "springs per unit time", labels,
+                                         "springs per zeta0/kappa", labels,
                                          {{"spring to spring", bands}, {"N / onset interval", bands_in_time}});
   band_plot.series.push_back({"CPG omega N / (2 pi)", {-0.6, static_cast<double>(labels.size()) - 0.4}, {cpg, cpg}, {},
                               render::rgb(0x000000), render::SeriesStyle::dashed});
-  render::write_png(dir / "fig6c_band_velocity.png", render::render_line_plot(gl.draw, band_plot, 1000, 560));
+  render::write_png(dir / "fig6c_band_velocity.png", figure_image(o, gl, band_plot, 1000, 560));
 
   std::ostringstream r;
   r << "## Fig. 6: travelling waves of compression (Ns = 12)\n\n"

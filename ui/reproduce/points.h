@@ -21,6 +21,8 @@ struct ReproduceOptions {
   // `seeds_rest`, the largest tables `seeds_big`; never more than `seeds`.
   int seeds = 1, seeds_rest = 1, seeds_big = 1;
   double max_table_gb = 8;    // memory each run's Q tables may hold (cli: reproduce_memory_gb() by default)
+  int width = 0, height = 0;  // every plot's size (--size); 0: each figure's own
+  double font_scale = 1;      // text on top of the figure's scale (--font-scale)
 };
 
 // The Ns values of Fig. 3.
