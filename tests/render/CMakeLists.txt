@@ -21,6 +21,21 @@ if(TARGET crawlerlab_playback_render)
     CRAWLERLAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 endif()
 
+# No overlaps in any picture (layout_test.cpp): videos, strips and kymographs drawn here, the
+# figures of `reproduce all --quick` by the command; about 40 s on 2 cores, most of it the
+# reproduce runs' training.
+if(TARGET crawlerlab_playback_render AND TARGET crawlerlab)
+  crawlerlab_test(layout_tests
+    SOURCES layout_test.cpp render_fixture.cpp
+    LIBS crawlerlab_playback_render crawlerlab_learning
+    LABELS render layout)
+  target_compile_definitions(layout_tests PRIVATE
+    CRAWLERLAB_EXE="$<TARGET_FILE:crawlerlab>"
+    CRAWLERLAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+    CRAWLERLAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+  add_dependencies(layout_tests crawlerlab)
+endif()
+
 crawlerlab_test(plot_tests
   SOURCES plot_test.cpp render_fixture.cpp
   LIBS crawlerlab_render crawlerlab_learning
