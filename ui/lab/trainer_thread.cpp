@@ -12,6 +12,9 @@ namespace crawlerlab::lab {
 namespace fs = std::filesystem;
 
 TrainerThread::TrainerThread(const TrainParams& p) : params_(p) {
+  speed_ = std::make_unique<GreedySpeedEvaluator>(p.crawler, [this](std::vector<SpeedPoint> points) {
+    add_speed(std::move(points));
+  });
   worker_ = std::thread([this] { work(); });
 }
 
@@ -23,6 +26,7 @@ TrainerThread::~TrainerThread() {
   }
   cv_.notify_all();
   if (worker_.joinable()) worker_.join();
+  speed_.reset();  // before the mutex its callback takes goes
 }
 
 void TrainerThread::pause() { paused_ = true; }
@@ -46,6 +50,23 @@ bool TrainerThread::wait_for_episodes(int episodes, double timeout_s) const {
                       [&] { return snap_.finished || static_cast<int>(snap_.g.size()) >= episodes; });
 }
 
+bool TrainerThread::wait_for_speed_points(int points, double timeout_s) const {
+  std::unique_lock lock(mu_);
+  return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                      [&] { return static_cast<int>(snap_.speed.size()) >= points; });
+}
+
+void TrainerThread::add_speed(std::vector<SpeedPoint> points) {
+  {
+    std::lock_guard lock(mu_);
+    // Batches come in order, but a cached point may repeat an episode already shown.
+    for (const SpeedPoint& p : points)
+      if (snap_.speed.empty() || p.episode > snap_.speed.back().episode) snap_.speed.push_back(p);
+    snap_.version = ++version_;
+  }
+  cv_.notify_all();
+}
+
 bool TrainerThread::on_episode(const Trainer& trainer, const EpisodeReport& report, double steps_per_second) {
   const CurveRow& row = *report.row;
   double g = 0;
@@ -54,9 +75,13 @@ bool TrainerThread::on_episode(const Trainer& trainer, const EpisodeReport& repo
   GreedyPolicy greedy = greedy_policy(trainer.learner());
   {
     std::lock_guard lock(mu_);
+    const bool new_attempt = snap_.g.empty() ? row.attempt > 1 : row.attempt != snap_.attempt;
+    const bool exploring = row.phase == TrainPhase::exploration && (snap_.g.empty() || snap_.phase != row.phase);
+    if (new_attempt || exploring) snap_.marks.push_back({static_cast<int>(snap_.g.size()), row.phase, row.attempt});
     snap_.g.push_back(g);
     snap_.epsilon.push_back(row.epsilon);
     snap_.alpha.push_back(row.alpha);
+    speed_->submit(static_cast<int>(snap_.g.size()) - 1, greedy);  // its lock is never held while taking ours
     snap_.greedy = std::move(greedy);
     snap_.phase = row.phase;
     snap_.attempt = row.attempt;

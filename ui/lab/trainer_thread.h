@@ -1,11 +1,14 @@
 // Live training for the lab: the training protocol (learning/trainer.h) on a worker thread, so
 // the window keeps drawing at its frame rate. After every episode the worker publishes a
-// snapshot (curve of G, epsilon, alpha, current greedy policy) under a mutex; the render thread
-// copies it when its version changes. Pausing holds the worker at the next episode boundary.
+// snapshot (curve of G, epsilon, alpha, where attempts and exploration begin, the current greedy
+// policy) under a mutex and hands the greedy policy to a GreedySpeedEvaluator, whose points join
+// the snapshot as they come; the render thread copies it when its version changes. Pausing
+// holds the worker at the next episode boundary.
 #pragma once
 
 #include <atomic>
 #include <condition_variable>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -15,14 +18,25 @@
 #include "learning/greedy_policy.h"
 #include "learning/train_params.h"
 #include "learning/trainer.h"
+#include "ui/lab/greedy_speed.h"
 
 namespace crawlerlab::lab {
+
+// Where the curves change regime: a new attempt after a failed one (docs/model.md, "Retries"),
+// or the start of policy exploration.
+struct CurveMark {
+  int episode = 0;  // index into the curves of its first episode
+  TrainPhase phase = TrainPhase::training;
+  int attempt = 1;
+};
 
 // What the render thread sees of a training run.
 struct TrainSnapshot {
   int version = 0;                  // bumps after every episode
   std::vector<double> g;            // G per episode, mean over the tables
   std::vector<double> epsilon, alpha;  // per episode
+  std::vector<CurveMark> marks;     // attempts after the first, exploration
+  std::vector<SpeedPoint> speed;    // greedy policy's vbar, episodes in order (some skipped)
   std::optional<GreedyPolicy> greedy;  // after the last episode
   TrainPhase phase = TrainPhase::training;
   int attempt = 1, episode = 0;     // within the phase
@@ -56,11 +70,15 @@ class TrainerThread {
   TrainSnapshot snapshot() const;
   // Blocks until `episodes` episodes are done (or the worker finished), at most `timeout_s`; for tests.
   bool wait_for_episodes(int episodes, double timeout_s) const;
+  // Blocks until the speed curve has `points` points, at most `timeout_s`; for tests.
+  bool wait_for_speed_points(int points, double timeout_s) const;
 
   const TrainParams& params() const { return params_; }
 
  private:
   void work();
+  // Adds the evaluator's points to the snapshot.
+  void add_speed(std::vector<SpeedPoint> points);
   // Publishes the episode, then waits out the pacing and any pause; false when told to stop.
   bool on_episode(const Trainer& trainer, const EpisodeReport& report, double steps_per_second);
 
@@ -72,6 +90,7 @@ class TrainerThread {
   std::atomic<bool> paused_{false}, stop_{false};
   std::atomic<double> rate_limit_{0};
   double last_episode_time_ = 0;
+  std::unique_ptr<GreedySpeedEvaluator> speed_;  // outlives the worker, which feeds it
   std::thread worker_;
 };
 
