@@ -30,6 +30,7 @@ endif()
 if(CRAWLERLAB_BUILD_RENDER)
   # The interactive lab (ui/lab): its model, panel and frame loop, a library so tests drive it.
   add_library(crawlerlab_lab STATIC
+    lab/exploring_controller.cpp
     lab/greedy_speed.cpp
     lab/lab_app.cpp
     lab/lab_panel.cpp

@@ -34,7 +34,7 @@ struct UiOptions {
   std::string train;
   int centers = 2;
   long long steps_per_episode = 0;
-  double episode_rate = 0;
+  double episode_rate = lab::LabState::kClassEpisodeRate;
   std::uint64_t seed = 1;
   bool play = false;
   int steps_per_frame = 10;
@@ -146,7 +146,8 @@ void add_ui_command(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--steps-per-episode", o->steps_per_episode,
                   "Training steps per episode (0: the paper's) [0.." + std::to_string(kMaxStepsPerEpisode) + "]");
-  cmd->add_option("--episode-rate", o->episode_rate, "At most this many training episodes per second (0: no limit)");
+  cmd->add_option("--episode-rate", o->episode_rate, "At most this many training episodes per second (0: no limit)")
+      ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed of training and of random actions [0..2^64-1]")
       ->check(seed_text())
       ->capture_default_str();

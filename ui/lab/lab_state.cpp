@@ -1,6 +1,7 @@
 #include "ui/lab/lab_state.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
@@ -8,6 +9,7 @@
 #include "engine/speed.h"
 #include "learning/fixed_policies.h"
 #include "store/policy_arg.h"
+#include "ui/lab/exploring_controller.h"
 
 namespace crawlerlab::lab {
 
@@ -157,11 +159,16 @@ const Recorder& LabState::history() const {
   return history_a_.size() >= history_b_.size() ? history_a_ : history_b_;
 }
 
+int LabState::recent_speed_steps() const {
+  const auto n = static_cast<long long>(history().size());
+  return n < 2 ? 0 : static_cast<int>(std::min<long long>(kSpeedWindow, n - 1));
+}
+
 double LabState::recent_speed() const {
   const Recorder& h = history();
   const auto n = static_cast<long long>(h.size());
   if (n < 2) return 0;
-  const long long w = std::min<long long>(kSpeedWindow, n - 1);
+  const long long w = recent_speed_steps();
   const auto& cm = h.center_of_mass();
   return crawling_speed(crawler().params(), cm[static_cast<size_t>(n - 1 - w)], cm[static_cast<size_t>(n - 1)], w);
 }
@@ -221,27 +228,55 @@ bool LabState::wait_for_episodes(int episodes, double timeout_s) const {
   return trainer_ && trainer_->wait_for_episodes(episodes, timeout_s);
 }
 
+bool LabState::wait_for_speed_points(int points, double timeout_s) const {
+  return trainer_ && trainer_->wait_for_speed_points(points, timeout_s);
+}
+
+void LabState::set_shown_policy(ShownPolicy s) {
+  shown_ = s;
+  play_snapshot_policy();
+}
+
 void LabState::take_snapshot() {
   if (!trainer_ || trainer_->version() == snapshot_.version) return;
   snapshot_ = trainer_->snapshot();
   if (!snapshot_.error.empty()) status_ = "training stopped: " + snapshot_.error;
   else if (snapshot_.finished) status_ = "training finished after " + std::to_string(snapshot_.steps) + " steps";
-  // The crawler on screen plays the run's current greedy policy.
-  if (snapshot_.greedy) {
+  play_snapshot_policy();
+}
+
+void LabState::play_snapshot_policy() {
+  if (settings_.controller != ControllerKind::train || !snapshot_.greedy) return;
+  const GreedyPolicy& g = *snapshot_.greedy;
+  if (shown_ == ShownPolicy::greedy) {
     auto* played = dynamic_cast<GreedyController*>(&rollout_->controller());
-    if (!played || !(played->policy() == *snapshot_.greedy))
-      rollout_->set_controller(std::make_unique<GreedyController>(*snapshot_.greedy));
+    if (!played || !(played->policy() == g)) rollout_->set_controller(std::make_unique<GreedyController>(g));
+    return;
   }
+  // The learner's own rate: the episode's epsilon (a finished run's last, its exploration rate).
+  const double eps = snapshot_.epsilon.empty() ? 0.0 : snapshot_.epsilon.back();
+  auto* played = dynamic_cast<ExploringController*>(&rollout_->controller());
+  if (!played || !(played->policy() == g) || played->epsilon() != eps)
+    rollout_->set_controller(std::make_unique<ExploringController>(g, eps));
 }
 
 std::string LabState::controller_name() const {
   if (settings_.controller == ControllerKind::train) {
     std::string s(arch_name(settings_.arch));
     if (!trainer_ && snapshot_.g.empty()) return s + " (not trained yet)";
-    const char* phase = snapshot_.phase == TrainPhase::exploration ? "exploring" : "training";
+    const char* phase = snapshot_.phase == TrainPhase::exploration ? "policy exploration" : "training";
     if (snapshot_.finished) phase = "trained";
     else if (training_paused()) phase = "paused";
-    return s + " (" + phase + ", episode " + std::to_string(snapshot_.episode) + ")";
+    // Says what the crawler plays, so that a picture of the lab explains itself.
+    std::string shown = "greedy policy";
+    if (auto* e = dynamic_cast<const ExploringController*>(&rollout_->controller())) {
+      char eps[48];
+      std::snprintf(eps, sizeof eps, "exploring, epsilon %.3g", e->epsilon());
+      shown = eps;
+    } else if (!snapshot_.greedy) {
+      shown = "idle until the first episode";
+    }
+    return s + " " + shown + " (" + phase + ", episode " + std::to_string(snapshot_.episode) + ")";
   }
   if (settings_.controller == ControllerKind::file)
     return std::filesystem::path(settings_.policy_path).filename().string();
@@ -250,6 +285,7 @@ std::string LabState::controller_name() const {
 
 const GreedyPolicy* LabState::played_policy() const {
   if (auto* g = dynamic_cast<const GreedyController*>(&rollout_->controller())) return &g->policy();
+  if (auto* e = dynamic_cast<const ExploringController*>(&rollout_->controller())) return &e->policy();
   return file_policy_ ? &*file_policy_ : nullptr;
 }
 

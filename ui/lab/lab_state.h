@@ -31,6 +31,11 @@ const std::vector<const char*>& dynamics_names();
 // Where the actions come from.
 enum class ControllerKind : int { fixed = 0, file = 1, train = 2 };
 
+// What the crawler on screen plays while a run trains: the current greedy policy (what has been
+// learned; the default) or that policy with the current epsilon of random actions (what the
+// learner does, ExploringController).
+enum class ShownPolicy : int { greedy = 0, exploring = 1 };
+
 // What the user forces on one sucker.
 enum class SuckerOverride : std::uint8_t { none = 0, adhere = 1, release = 2, fail = 3 };
 // Display name: "none", "adhere", "release", "fail".
@@ -63,6 +68,9 @@ class LabState {
   static constexpr int kHistorySteps = 3000;
   // Steps over which recent_speed() measures.
   static constexpr int kSpeedWindow = 600;
+  // The episode rate training starts with: a few a second, so that a class sees the greedy
+  // policy settle between changes (the panel's "fastest" lifts the limit).
+  static constexpr double kClassEpisodeRate = 3;
 
   // A lab showing the settings `s` (throws std::invalid_argument when they cannot be applied).
   explicit LabState(const LabSettings& s = {});
@@ -117,10 +125,15 @@ class LabState {
   // Limits the run to this many episodes per second (0: unlimited).
   void set_episode_rate_limit(double per_second);
   double episode_rate_limit() const { return rate_limit_; }
+  // Which policy the crawler on screen plays while training (from the next frame on).
+  void set_shown_policy(ShownPolicy s);
+  ShownPolicy shown_policy() const { return shown_; }
   // The trainer's snapshot as of the last frame().
   const TrainSnapshot& train_snapshot() const { return snapshot_; }
   // Blocks until the run has `episodes` episodes (for tests); returns false on timeout.
   bool wait_for_episodes(int episodes, double timeout_s) const;
+  // Blocks until the run's speed curve has `points` points (for tests); false on timeout.
+  bool wait_for_speed_points(int points, double timeout_s) const;
 
   // ---- Read-outs
   const Crawler& crawler() const { return rollout_->crawler(); }
@@ -130,11 +143,14 @@ class LabState {
   std::span<const std::uint8_t> failing() const { return rollout_->failing(); }
   // vbar over the last kSpeedWindow steps (fewer at the start); 0 before two steps.
   double recent_speed() const;
+  // Steps recent_speed() measured over (kSpeedWindow, fewer at the start).
+  int recent_speed_steps() const;
   // Steps since the last reset (after equilibration).
   long long steps_since_reset() const { return steps_since_reset_; }
   // Name of the controller playing, e.g. "reference-hive" or "hive (training, episode 12)".
   std::string controller_name() const;
-  // The learned policy being played, if the controller is one (file or live training).
+  // The learned policy being played, if the controller is one (file or live training; while
+  // exploring, the greedy policy under the random actions).
   const GreedyPolicy* played_policy() const;
   // The last message for the status line (errors of apply(), load and save results, ...).
   const std::string& status() const { return status_; }
@@ -144,6 +160,8 @@ class LabState {
   // Hands the overrides and random failures to the rollout (failures start afresh).
   void push_overrides();
   void take_snapshot();
+  // Makes the crawler on screen play the snapshot's policy as shown_ says, if it does not yet.
+  void play_snapshot_policy();
 
   LabSettings settings_;
   std::unique_ptr<Rollout> rollout_;  // the crawler on screen, its controller and failures
@@ -158,7 +176,8 @@ class LabState {
   int random_failures_ = 0;
   std::unique_ptr<TrainerThread> trainer_;
   TrainSnapshot snapshot_;
-  double rate_limit_ = 0;
+  double rate_limit_ = kClassEpisodeRate;
+  ShownPolicy shown_ = ShownPolicy::greedy;
   std::string status_;
 };
 
