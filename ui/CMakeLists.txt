@@ -33,7 +33,9 @@ if(CRAWLERLAB_BUILD_RENDER)
     lab/exploring_controller.cpp
     lab/greedy_speed.cpp
     lab/lab_app.cpp
+    lab/lab_export.cpp
     lab/lab_panel.cpp
+    lab/lab_recording.cpp
     lab/lab_state.cpp
     lab/lab_style.cpp
     lab/lab_views.cpp

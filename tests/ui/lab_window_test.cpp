@@ -1,10 +1,14 @@
 // `crawlerlab ui` draws the panel and the crawler: a 60-frame run in a window under xvfb-run
 // and the same run headless (OSMesa) each leave a screenshot whose panel and crawler regions
 // show their content, not a blank or uniform image; without a display the command exits with 2.
+// Every file it writes it names on stdout with its size, and its MP4 is tagged with the frame
+// rate the lab ran at (or says how much faster it plays).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <regex>
 #include <set>
 #include <string>
 #include <sys/wait.h>
@@ -20,6 +24,16 @@ namespace {
 
 int run(const std::string& cmd) {
   const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Runs `cmd` and returns its exit code; its stdout and stderr go to `out`.
+int run_capture(const std::string& cmd, std::string& out) {
+  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
+  if (!pipe) return -1;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
+  const int status = pclose(pipe);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -91,8 +105,11 @@ TEST(LabWindow, HeadlessScreenshotShowsPanelAndCrawler) {
   const fs::path png = output("lab-headless.png");
   const std::string cmd = std::string("env -u DISPLAY ") + CRAWLERLAB_EXE + " ui --headless --frames 20 --play --screenshot " +
                           png.string();
-  ASSERT_EQ(run(cmd), 0) << cmd;
+  std::string out;
+  ASSERT_EQ(run_capture(cmd, out), 0) << cmd << "\n" << out;
   expect_lab_frame(png);
+  // It says what it wrote: the path, the size in pixels and in bytes.
+  EXPECT_NE(out.find("wrote " + png.string() + " (1280x820, "), std::string::npos) << out;
 }
 
 TEST(LabWindow, WithoutDisplayExitsWithUsageCode) {
@@ -104,12 +121,37 @@ TEST(LabWindow, HeadlessExportsViewKymographPolicyAndVideo) {
   const fs::path dir = fs::path(CRAWLERLAB_TEST_OUTPUT_DIR) / "exports-headless";
   fs::remove_all(dir);
   const std::string cmd = std::string("env -u DISPLAY ") + CRAWLERLAB_EXE +
-                          " ui --headless --train hive --play --frames 40 --record --export --out " + dir.string() +
-                          " 2>/dev/null";
-  ASSERT_EQ(run(cmd), 0) << cmd;
-  for (const char* name : {"lab-view-001.png", "lab-kymograph-001.png", "lab-policy-001.json", "lab-recording-001.mp4"})
+                          " ui --headless --train hive --play --frames 40 --record --export --out " + dir.string();
+  std::string out;
+  ASSERT_EQ(run_capture(cmd, out), 0) << cmd << "\n" << out;
+  for (const char* name : {"lab-view-001.png", "lab-kymograph-001.png", "lab-policy-001.json", "lab-recording-001.mp4"}) {
     EXPECT_TRUE(fs::is_regular_file(dir / name)) << name;
+    // Each file is named on stdout with its size.
+    EXPECT_TRUE(std::regex_search(out, std::regex("wrote " + (dir / name).string() + R"( \(.*[0-9]+ (bytes|KB|MB))")))
+        << name << " not reported in:\n" << out;
+  }
   const Image view = crawlerlab::render::read_png(dir / "lab-view-001.png");
   EXPECT_GT(colours(view, 0, 0, view.width, view.height).size(), 20u);
   EXPECT_GT(fs::file_size(dir / "lab-recording-001.mp4"), 10000u);
+
+  // The MP4's rate is the one the lab says it tagged; that tag is the rate measured, or the
+  // output says how much faster (or slower) the file plays.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(lab-recording-001\.mp4 \(40 frames, .*tagged ([0-9]+) fps(.*)\))")))
+      << out;
+  const int tagged = std::stoi(m[1]);
+  const std::string rest = m[2];
+  std::smatch r;
+  if (std::regex_search(rest, r, std::regex(R"(the rate the lab ran at \(([0-9.]+) fps)"))) {
+    EXPECT_NEAR(std::stod(r[1]), tagged, 0.1 * std::stod(r[1]) + 0.5) << out;
+  } else {
+    EXPECT_TRUE(std::regex_search(rest, std::regex(R"(the lab ran at [0-9.]+ fps: the file plays [0-9.]+ times (faster|slower))")))
+        << out;
+  }
+  std::string probe;
+  if (run_capture("command -v ffprobe >/dev/null", probe) != 0) GTEST_SKIP() << "no ffprobe to read the MP4's rate";
+  probe.clear();
+  ASSERT_EQ(run_capture("ffprobe -v error -select_streams v:0 -show_entries stream=r_frame_rate -of csv=p=0 " +
+                            (dir / "lab-recording-001.mp4").string(), probe), 0) << probe;
+  EXPECT_EQ(probe.substr(0, probe.find_last_not_of("\n") + 1), std::to_string(tagged) + "/1") << out;
 }

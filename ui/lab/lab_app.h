@@ -1,6 +1,6 @@
 // The lab's frame loop, in a GLFW window or headless in an OSMesa frame: advance the lab, draw
 // the panel, render the scenes into their textures, draw ImGui, carry out the panel's export
-// requests, record the screen when asked.
+// requests (lab_export.h), record the screen when asked.
 #pragma once
 
 #include <filesystem>
