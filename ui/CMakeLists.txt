@@ -30,6 +30,7 @@ endif()
 if(CRAWLERLAB_BUILD_RENDER)
   # The interactive lab (ui/lab): its model, panel and frame loop, a library so tests drive it.
   add_library(crawlerlab_lab STATIC
+    lab/curve_plot.cpp
     lab/exploring_controller.cpp
     lab/greedy_speed.cpp
     lab/lab_app.cpp
@@ -40,6 +41,7 @@ if(CRAWLERLAB_BUILD_RENDER)
     lab/lab_style.cpp
     lab/lab_views.cpp
     lab/policy_table.cpp
+    lab/training_curves.cpp
     lab/training_panel.cpp
     lab/trainer_thread.cpp
     lab/view_layout.cpp

@@ -12,6 +12,7 @@
 #include "ui/field_options.h"
 #include "ui/lab/lab_app.h"
 #include "ui/lab/lab_state.h"
+#include "ui/picture_options.h"
 #include "ui/playback_options.h"
 #include "playback/video_spec.h"
 
@@ -41,6 +42,7 @@ struct UiOptions {
   int fail = 0;
   std::vector<int> fail_sucker;
   std::string out = "lab-out";
+  double font_scale = 1;
   bool frames_given = false;
 };
 
@@ -95,6 +97,8 @@ int run_ui(UiOptions o) {
   if (!(o.episode_rate >= 0) || !std::isfinite(o.episode_rate)) throw UsageError("--episode-rate: must be >= 0 (0: no limit)");
   if (o.steps_per_episode < 0 || o.steps_per_episode > kMaxStepsPerEpisode)
     throw UsageError("--steps-per-episode: must be in 0.." + std::to_string(kMaxStepsPerEpisode) + " (0: the paper's)");
+  check_font_scale_option(o.font_scale);
+  o.run.font_scale = static_cast<float>(o.font_scale);
   if (o.centers < 1 || o.centers > kMaxCenters) throw UsageError("--centers: must be in 1.." + std::to_string(kMaxCenters));
   require_distinct(o.fail_sucker, "--fail-sucker");
   // Output places before any frame is drawn: a screenshot is written only after rendering.
@@ -148,6 +152,7 @@ void add_ui_command(CLI::App& app, Action& action) {
                   "Training steps per episode (0: the paper's) [0.." + std::to_string(kMaxStepsPerEpisode) + "]");
   cmd->add_option("--episode-rate", o->episode_rate, "At most this many training episodes per second (0: no limit)")
       ->capture_default_str();
+  add_font_scale_option(cmd, o->font_scale);  // the lab's widgets grow with its text
   cmd->add_option("--seed", o->seed, "Seed of training and of random actions [0..2^64-1]")
       ->check(seed_text())
       ->capture_default_str();

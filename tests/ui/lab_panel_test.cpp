@@ -174,5 +174,59 @@ TEST(LabPanel, FixedPolicyComboAndDynamicsRadios) {
   EXPECT_TRUE(state.crawler().params().periodic);
 }
 
+TEST(LabPanel, TrainingPaneFoldsWhenNothingTrains) {
+  ImGuiSession session;
+  LabState state;
+  PanelDriver panel(state);
+  // A fixed policy: the training window is one line, and the crawler view has the room.
+  EXPECT_TRUE(panel.has("training_folded"));
+  EXPECT_FALSE(panel.has("training_open"));
+  EXPECT_FALSE(training_pane_open(state));
+  const int folded_room = panel.ui().kymograph_room_height;
+  // Train live chosen but not started: still folded, with the start button in its line.
+  panel.click("controller:2");
+  ASSERT_EQ(state.settings().controller, ControllerKind::train);
+  EXPECT_TRUE(panel.has("training_folded"));
+  ASSERT_TRUE(panel.has("train_start"));
+  panel.click("train_start");
+  ASSERT_TRUE(state.training()) << state.status();
+  EXPECT_TRUE(panel.has("training_open"));
+  EXPECT_TRUE(panel.has("plot_g") && panel.has("plot_speed") && panel.has("plot_epsilon") && panel.has("plot_alpha"));
+  EXPECT_LT(panel.ui().kymograph_room_height, folded_room) << "the open pane takes its share";
+  // Stopped, the curves stay; back to a fixed policy, the pane folds again.
+  ASSERT_TRUE(state.wait_for_episodes(1, 30.0));
+  panel.frame();
+  panel.click("train_stop");
+  EXPECT_TRUE(panel.has("training_open"));
+  panel.click("controller:0");
+  EXPECT_TRUE(panel.has("training_folded"));
+  EXPECT_EQ(panel.ui().kymograph_room_height, folded_room);
+}
+
+TEST(LabPanel, ShowSwitchAndEpisodeRate) {
+  ImGuiSession session;
+  LabSettings s;
+  s.controller = ControllerKind::train;
+  s.steps_per_episode = 600;
+  LabState state(s);
+  PanelDriver panel(state);
+  panel.click("train_start");
+  ASSERT_TRUE(state.training()) << state.status();
+  EXPECT_EQ(state.shown_policy(), ShownPolicy::greedy) << "the greedy policy by default";
+  EXPECT_EQ(state.episode_rate_limit(), LabState::kClassEpisodeRate);
+  ASSERT_TRUE(state.wait_for_episodes(1, 30.0));
+  panel.click("show:exploring");
+  EXPECT_EQ(state.shown_policy(), ShownPolicy::exploring);
+  EXPECT_NE(state.controller_name().find("exploring"), std::string::npos) << state.controller_name();
+  panel.click("show:greedy");
+  EXPECT_EQ(state.shown_policy(), ShownPolicy::greedy);
+  // The fastest is one click away, and the class pace one click back.
+  panel.click("rate_fastest");
+  EXPECT_EQ(state.episode_rate_limit(), 0.0);
+  panel.click("rate_class");
+  EXPECT_EQ(state.episode_rate_limit(), LabState::kClassEpisodeRate);
+  panel.click("train_stop");
+}
+
 }  // namespace
 }  // namespace crawlerlab::lab

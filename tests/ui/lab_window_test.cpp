@@ -60,7 +60,7 @@ long long count_colour(const Image& img, int x0, int y0, int x1, int y1, crawler
   return n;
 }
 
-// The lab's layout at 1280x820: control panel at x < 390, crawler view at the top right.
+// The lab's layout at 1280x820 (scale 820/720): control panel at x < 440, crawler view at the top right.
 void expect_lab_frame(const fs::path& png) {
   ASSERT_TRUE(fs::exists(png)) << png;
   const Image img = crawlerlab::render::read_png(png);
@@ -74,7 +74,7 @@ void expect_lab_frame(const fs::path& png) {
   EXPECT_GT(panel.size(), 30u) << "the control panel looks empty";
   EXPECT_GT(count_colour(img, 0, 0, 380, 800, pal.panel), 50000) << "no panel background";
   // The crawler view: anchored (orange) and free (grey) suckers, and the ground.
-  const int x0 = 400, y0 = 80, x1 = 1270, y1 = 320;
+  const int x0 = 460, y0 = 100, x1 = 1270, y1 = 360;
   EXPECT_GT(count_colour(img, x0, y0, x1, y1, pal.adhering), 50) << "no anchored sucker drawn";
   EXPECT_GT(count_colour(img, x0, y0, x1, y1, pal.idle), 200) << "no free sucker drawn";
   EXPECT_GT(count_colour(img, x0, y0, x1, y1, pal.ground), 5000) << "no ground drawn";

@@ -6,6 +6,10 @@
 #include <functional>
 #include <thread>
 
+#include <backends/imgui_impl_opengl3.h>
+#define GLFW_INCLUDE_NONE  // glad provides the GL declarations
+#include <GLFW/glfw3.h>
+
 #include "render/gl_context.h"
 #include "render/imgui_renderer.h"
 #include "render/png_sink.h"
@@ -30,8 +34,19 @@ struct Screen {
   int width = 0, height = 0;
 };
 
+// The display's content scale under the window (GLFW's; 1 headless or where GLFW has none).
+float content_scale(const render::WindowContext* window) {
+  if (!window) return 1.0f;
+  // The window's own context is current: its GLFW handle, without widening WindowContext.
+  GLFWwindow* w = glfwGetCurrentContext();
+  float x = 1, y = 1;
+  if (w) glfwGetWindowContentScale(w, &x, &y);
+  return std::max(x, y);
+}
+
 // The frame loop shared by the window and the headless frame.
-int loop(LabState& state, LabUi& ui, const LabRunOptions& opt, Screen& screen, render::WindowContext* window) {
+int loop(LabState& state, LabUi& ui, const LabRunOptions& opt, Screen& screen, render::WindowContext* window,
+         ImGuiSession& session) {
   render::ImGuiRenderer renderer;
   LabViews views;
   Exporter exporter(window == nullptr, static_cast<int>(opt.fps));
@@ -47,6 +62,13 @@ int loop(LabState& state, LabUi& ui, const LabRunOptions& opt, Screen& screen, r
       if (window->should_close()) break;
       screen.width = window->width();
       screen.height = window->height();
+    }
+    // Text and widgets follow the window's height and the display; a new font size needs its
+    // texture uploaded again (the first frame's upload happens in new_frame()).
+    if (session.set_scale(lab_scale(static_cast<float>(screen.height), content_scale(window), opt.font_scale)) &&
+        frame > 0) {
+      ImGui_ImplOpenGL3_DestroyFontsTexture();
+      ImGui_ImplOpenGL3_CreateFontsTexture();
     }
     state.frame();
     renderer.new_frame();
@@ -103,7 +125,7 @@ int loop(LabState& state, LabUi& ui, const LabRunOptions& opt, Screen& screen, r
 }  // namespace
 
 int run_lab(LabState& state, LabUi& ui, const LabRunOptions& opt) {
-  ImGuiSession session;
+  ImGuiSession session(lab_scale(static_cast<float>(opt.height), 1.0f, opt.font_scale));
   if (opt.headless) {
     render::GlContext context;
     render::RenderTarget target(opt.width, opt.height);
@@ -112,14 +134,14 @@ int run_lab(LabState& state, LabUi& ui, const LabRunOptions& opt) {
     screen.height = opt.height;
     screen.bind = [&] { target.bind(); };
     screen.read = [&] { return target.read_top_down(); };
-    return loop(state, ui, opt, screen, nullptr);
+    return loop(state, ui, opt, screen, nullptr, session);
   }
   render::WindowContext window(opt.width, opt.height, "CrawlerLab");
   window.attach_imgui();
   Screen screen;
   screen.bind = [&] { window.bind_framebuffer(); };
   screen.read = [&] { return window.read_back_buffer(); };
-  return loop(state, ui, opt, screen, &window);
+  return loop(state, ui, opt, screen, &window, session);
 }
 
 }  // namespace crawlerlab::lab

@@ -1,6 +1,6 @@
-// The lab's frame loop, in a GLFW window or headless in an OSMesa frame: advance the lab, draw
-// the panel, render the scenes into their textures, draw ImGui, carry out the panel's export
-// requests (lab_export.h), record the screen when asked.
+// The lab's frame loop, in a GLFW window or headless in an OSMesa frame: advance the lab, scale
+// text and widgets to the window (lab_style.h), draw the panel, render the scenes into their
+// textures, draw ImGui, carry out the panel's export requests, record the screen when asked.
 #pragma once
 
 #include <filesystem>
@@ -17,6 +17,7 @@ struct LabRunOptions {
   std::filesystem::path screenshot;  // if set, the last frame as a PNG
   bool headless = false;             // draw into an OSMesa frame instead of a window
   double fps = 60;                   // frame pacing (a window also waits for vsync)
+  float font_scale = 1;              // text and widgets, on top of the window's scale
   bool record = false;               // record an MP4 of every frame into the export folder
   bool export_at_end = false;        // on the last frame: view PNG, kymograph PNG, policy (if learned)
 };

@@ -8,13 +8,16 @@
 
 #include "learning/fixed_policies.h"
 #include "render/colors.h"
+#include "render/units.h"
 #include "ui/lab/panel_widgets.h"
 
 namespace crawlerlab::lab {
 
 namespace {
 
-constexpr float kTrainingHeightShare = 0.34f;  // of the window, under the crawler view
+// Of the window, under the crawler view, while the training window is open: room for the
+// curves with their axes and for the greedy policy's table.
+constexpr float kTrainingHeightShare = 0.42f;
 
 // Applies edited settings at once (the crawler restarts); shows the reason when it cannot.
 void apply_settings(LabState& state, const LabSettings& s) { state.apply(s); }
@@ -24,7 +27,7 @@ void apply_settings(LabState& state, const LabSettings& s) { state.apply(s); }
 void crawler_section(LabState& state, LabUi& ui) {
   LabSettings s = state.settings();
   bool changed = false;
-  ImGui::PushItemWidth(170);
+  ImGui::PushItemWidth(px(170));
   changed |= ImGui::SliderInt("suckers Ns", &s.suckers, 3, 30);
   probe(ui, "suckers");
   int n = s.wavelength;
@@ -36,13 +39,13 @@ void crawler_section(LabState& state, LabUi& ui) {
   ImGui::PopItemWidth();
   const auto& names = dynamics_names();
   for (int d = 0; d < static_cast<int>(names.size()); ++d) {
-    if (d % 2) ImGui::SameLine(190);
+    if (d % 2) ImGui::SameLine(px(190));
     if (radio(ui, names[static_cast<size_t>(d)], static_cast<int>(s.dynamics) == d, "dynamics:" + std::to_string(d))) {
       s.dynamics = static_cast<DynamicsKind>(d);
       changed = true;
     }
   }
-  ImGui::PushItemWidth(170);
+  ImGui::PushItemWidth(px(170));
   if (s.dynamics == DynamicsKind::damped) {
     float m = static_cast<float>(s.mass);
     if (ImGui::SliderFloat("mass m", &m, 0.05f, 20.f, "%.2f", ImGuiSliderFlags_Logarithmic)) {
@@ -75,7 +78,7 @@ void controller_section(LabState& state, LabUi& ui) {
       if (!changed) state.set_status("policy: type a policy file or run folder, then Load");
     }
   }
-  ImGui::PushItemWidth(200);
+  ImGui::PushItemWidth(px(200));
   switch (state.settings().controller) {
     case ControllerKind::fixed: {
       if (ImGui::BeginCombo("policy", s.fixed_policy.c_str())) {
@@ -130,13 +133,13 @@ void controller_section(LabState& state, LabUi& ui) {
 }
 
 void playback_section(LabState& state, LabUi& ui) {
-  if (button(ui, state.playing() ? "Pause" : "Play", "play", ImVec2(80, 0))) state.toggle_playing();
+  if (button(ui, state.playing() ? "Pause" : "Play", "play", ImVec2(px(80), 0))) state.toggle_playing();
   ImGui::SameLine();
-  if (button(ui, "Step", "step", ImVec2(60, 0))) state.step();
+  if (button(ui, "Step", "step", ImVec2(px(60), 0))) state.step();
   ImGui::SameLine();
-  if (button(ui, "Reset", "reset", ImVec2(60, 0))) state.reset();
+  if (button(ui, "Reset", "reset", ImVec2(px(60), 0))) state.reset();
   int spf = state.steps_per_frame();
-  ImGui::PushItemWidth(170);
+  ImGui::PushItemWidth(px(170));
   if (ImGui::SliderInt("steps / frame", &spf, 1, 2000, "%d", ImGuiSliderFlags_Logarithmic)) state.set_steps_per_frame(spf);
   probe(ui, "steps_per_frame");
   ImGui::PopItemWidth();
@@ -156,7 +159,7 @@ void intervene_section(LabState& state, LabUi& ui) {
   help_marker("What a click on a sucker in the crawler view does: force it to adhere, force it to release, "
               "mark it failing (random actions), or give it back to the controller. A second click with the "
               "same choice gives it back.");
-  ImGui::PushItemWidth(120);
+  ImGui::PushItemWidth(px(120));
   ImGui::SliderInt("##f", &ui.failures, 0, state.crawler().suckers());
   probe(ui, "failures");
   ImGui::PopItemWidth();
@@ -175,7 +178,7 @@ void intervene_section(LabState& state, LabUi& ui) {
 }
 
 void export_section(LabState& state, LabUi& ui) {
-  ImGui::PushItemWidth(250);
+  ImGui::PushItemWidth(px(250));
   ImGui::InputText("folder", ui.out_dir, sizeof ui.out_dir);
   ImGui::PopItemWidth();
   if (button(ui, "View PNG", "export_view")) ui.requests.view_png = true;
@@ -196,7 +199,7 @@ void export_section(LabState& state, LabUi& ui) {
 void help_section() {
   for (const auto& [key, what] : shortcuts()) {
     ImGui::BulletText("%s", key);
-    ImGui::SameLine(110);
+    ImGui::SameLine(px(110));
     ImGui::TextUnformatted(what);
   }
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
@@ -215,7 +218,7 @@ void status_line(LabState& state) {
 
 void control_panel(LabState& state, LabUi& ui, const ImVec2& display) {
   ImGui::SetNextWindowPos(ImVec2(0, 0));
-  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, display.y));
+  ImGui::SetNextWindowSize(ImVec2(panel_width(), display.y));
   ImGui::Begin("CrawlerLab", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   const auto open = ImGuiTreeNodeFlags_DefaultOpen;
   if (ImGui::CollapsingHeader("Crawler", open)) crawler_section(state, ui);
@@ -233,25 +236,45 @@ void control_panel(LabState& state, LabUi& ui, const ImVec2& display) {
 
 void crawler_view(LabState& state, LabUi& ui, const ImVec2& display, float height) {
   const render::Palette pal;
-  ImGui::SetNextWindowPos(ImVec2(kPanelWidth, 0));
-  ImGui::SetNextWindowSize(ImVec2(display.x - kPanelWidth, height));
+  ImGui::SetNextWindowPos(ImVec2(panel_width(), 0));
+  ImGui::SetNextWindowSize(ImVec2(display.x - panel_width(), height));
   ImGui::Begin("Crawler", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
   const Crawler& c = state.crawler();
+  // The one speed on screen, with what it measures: the crawler scene's own read-outs are off
+  // (lab_views.cpp), so no second, differently averaged speed stands beside it.
   const double v = state.recent_speed();
-  ImGui::TextColored(v > 0 ? to_vec4(pal.text) : to_vec4(pal.failing), "speed  vbar = %+.5f  x0 per unit time", v);
+  const double window_t = state.recent_speed_steps() * c.params().dt;
+  // Units as docs/model.md names them (render/units.h), as every picture says them.
+  ImGui::TextColored(v > 0 ? to_vec4(pal.text) : to_vec4(pal.failing), "speed %+.4f %s", v, render::kSpeedUnit);
+  probe(ui, "speed");
+  const bool speed_hovered = ImGui::IsItemHovered();
+  // Each further piece on the same line when it fits, else on the next: nothing is clipped.
+  const float right_edge = ImGui::GetWindowContentRegionMax().x;
+  auto same_line_if_fits = [&](const char* text) {
+    const float x = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + ImGui::GetStyle().ItemSpacing.x;
+    if (x + ImGui::CalcTextSize(text).x <= right_edge) ImGui::SameLine();
+  };
+  char definition[96];
+  std::snprintf(definition, sizeof definition, "(centre of mass over the last %.0f %s)", window_t, render::kTimeUnit);
+  same_line_if_fits(definition);
+  ImGui::TextDisabled("%s", definition);
+  if (speed_hovered || ImGui::IsItemHovered())
+    ImGui::SetTooltip("vbar = (CM now - CM %d steps ago) / (%.0f %s) / x0, with x0 = %.3g: the measure of\n"
+                      "docs/model.md, \"Crawling speed\", over a window short enough to follow an intervention.",
+                      state.recent_speed_steps(), window_t, render::kTimeUnit, length_scale(c.params()));
+  const char* play = state.playing() ? "PLAYING" : "PAUSED";
+  char right[128];
+  std::snprintf(right, sizeof right, "t = %.1f   Ns = %d, N = %d   %3.0f fps", c.time(), c.suckers(),
+                wavelength_of(c.params()), ImGui::GetIO().Framerate);
+  same_line_if_fits((std::string(right) + "   " + play).c_str());
+  ImGui::TextDisabled("%s", right);
   ImGui::SameLine();
-  ImGui::TextDisabled("(last %d steps)   Ns = %d, N = %d", std::min<int>(LabState::kSpeedWindow, static_cast<int>(state.history().size())),
-                      c.suckers(), wavelength_of(c.params()));
-  ImGui::SameLine(ImGui::GetWindowWidth() - 150);
-  ImGui::TextDisabled("%3.0f fps", ImGui::GetIO().Framerate);
-  ImGui::SameLine();
-  ImGui::TextColored(state.playing() ? ImVec4(0.1f, 0.55f, 0.2f, 1) : to_vec4(pal.muted_text), "%s",
-                     state.playing() ? "PLAYING" : "PAUSED");
+  ImGui::TextColored(state.playing() ? ImVec4(0.1f, 0.55f, 0.2f, 1) : to_vec4(pal.muted_text), "%s", play);
 
   const ImVec2 avail = ImGui::GetContentRegionAvail();
-  const float view_h = std::floor(std::clamp(avail.y * 0.44f, 120.f, 340.f));
+  const float view_h = std::floor(std::clamp(avail.y * 0.44f, px(110), px(340)));
   const float kymo_h = std::max(40.f, avail.y - view_h - ImGui::GetStyle().ItemSpacing.y);
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const render::Rect area{std::floor(origin.x), std::floor(origin.y), std::floor(avail.x), std::floor(view_h)};
@@ -319,13 +342,20 @@ void apply_shortcuts(LabState& state) {
   }
 }
 
+bool training_pane_open(const LabState& state) {
+  return state.settings().controller == ControllerKind::train &&
+         (state.training() || !state.train_snapshot().g.empty());
+}
+
 void draw_lab_panel(LabState& state, LabUi& ui) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ui.scale = ui_scale();
   apply_shortcuts(state);
   control_panel(state, ui, display);
-  const float train_top = std::floor(display.y * (1 - kTrainingHeightShare));
+  const float train_top = training_pane_open(state) ? std::floor(display.y * (1 - kTrainingHeightShare))
+                                                    : display.y - folded_training_height();
   crawler_view(state, ui, display, train_top);
-  draw_training_window(state, ui, ImVec2(kPanelWidth, train_top), ImVec2(display.x - kPanelWidth, display.y - train_top));
+  draw_training_window(state, ui, ImVec2(panel_width(), train_top), ImVec2(display.x - panel_width(), display.y - train_top));
 }
 
 }  // namespace crawlerlab::lab

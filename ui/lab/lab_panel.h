@@ -48,13 +48,18 @@ struct LabUi {
   long long recorded_frames = 0;        // set by the app
   std::string last_export;              // set by the app
   LabRequests requests;
-  bool show_help = true;
+  bool show_help = false;                // the keyboard help, folded: the panel fits a 16:10 screen
+  float scale = 1;                      // set by the panel: the lab's scale (lab_style.h), for the views' text
 
   WidgetRects* probe = nullptr;         // tests: filled with the rectangles of named widgets
 };
 
 // Draws every window of the lab for this ImGui frame (between ImGui::NewFrame and ImGui::Render).
 void draw_lab_panel(LabState& state, LabUi& ui);
+
+// True when the training window is open: a live run exists (training, paused, finished or
+// stopped with its curves); otherwise it folds to one line and the crawler view has the room.
+bool training_pane_open(const LabState& state);
 
 // Applies the keyboard shortcuts typed this frame (space play/pause, '.' step, 'r' reset),
 // unless a text field has the keyboard. Called by draw_lab_panel.

@@ -1,5 +1,8 @@
 #include "ui/lab/lab_style.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <imgui.h>
 
 #include "render/assets.h"
@@ -42,17 +45,36 @@ void apply_theme() {
 }
 }  // namespace
 
-ImGuiSession::ImGuiSession(float font_px) {
+float lab_scale(float height, float content_scale, float font_scale) {
+  const float floor = std::isfinite(content_scale) && content_scale > 0 ? content_scale : 1.0f;
+  return std::max(height / render::kReferenceHeight, floor) * (font_scale > 0 ? font_scale : 1.0f);
+}
+
+ImGuiSession::ImGuiSession(float scale) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;
   io.LogFilename = nullptr;
+  set_scale(scale);
+}
+
+bool ImGuiSession::set_scale(float scale) {
+  const int px = std::max(6, static_cast<int>(std::lround(kBaseFontPx * scale)));
+  if (px == font_px_) return false;
+  font_px_ = px;
+  // The style follows the font exactly, so that widths measured in text fit the text.
+  scale_ = static_cast<float>(px) / kBaseFontPx;
+  ImGuiIO& io = ImGui::GetIO();
+  io.Fonts->Clear();
   const std::string_view ttf = render::font_ttf();
   ImFontConfig cfg;
   cfg.FontDataOwnedByAtlas = false;  // the font is linked into the binary
-  io.Fonts->AddFontFromMemoryTTF(const_cast<char*>(ttf.data()), static_cast<int>(ttf.size()), font_px, &cfg);
+  io.Fonts->AddFontFromMemoryTTF(const_cast<char*>(ttf.data()), static_cast<int>(ttf.size()), static_cast<float>(px), &cfg);
+  ImGui::GetStyle() = ImGuiStyle();
   apply_theme();
+  ImGui::GetStyle().ScaleAllSizes(scale_);
+  return true;
 }
 
 ImGuiSession::~ImGuiSession() { ImGui::DestroyContext(); }

@@ -6,6 +6,7 @@
 #include "render/crawler_scene.h"
 #include "render/kymograph_scene.h"
 #include "render/render_target.h"
+#include "ui/lab/lab_style.h"
 
 namespace crawlerlab::lab {
 
@@ -43,6 +44,11 @@ void LabViews::render_crawler(const LabState& state, const LabUi& ui) {
   crawler_.bind();
   render::CrawlerSceneParams sp;
   sp.caption = state.controller_name();
+  // Time and speed are read out once, above the view (lab_panel.cpp), with the speed's definition.
+  sp.readouts = false;
+  // The picture at the lab's scale, its caption as large as the panel's text.
+  sp.theme.scale = ui.scale;
+  sp.text_size = std::round(kBaseFontPx * ui.scale);
   const render::Rect area{0, 0, static_cast<float>(w), static_cast<float>(h)};
   draw_.begin(w, h, sp.palette.background);
   render::draw_crawler(draw_, state.crawler(), &state.history(), area, ui.crawler_viewport.camera, sp);
@@ -56,20 +62,29 @@ void LabViews::render_kymograph(const LabState& state, LabUi& ui) {
     return;
   }
   const std::size_t steps = std::min<std::size_t>(h.size(), kKymographSteps);
-  const auto chans = channels(h, steps);
+  auto chans = channels(h, steps);
   render::KymographParams kp;
-  kp.text_size = 13;
+  kp.theme.scale = ui.scale;
+  kp.text_size = 13;  // at scale 1: a little under the panel's text, so the rows keep their room
   kp.dt = state.crawler().params().dt;
   kp.t0 = h.time()[h.size() - steps];
   // Whole pixels per column and per row, as large as the room allows.
   kp.cell_width = 1;
   kp.cell_height = 1;
+  auto fit_rows = [&] {
+    const render::KymographLayout probe = render::kymograph_layout(chans, kKymographSteps, kp);
+    int rows = 0;
+    for (const auto& c : chans) rows += c.count;
+    return (ui.kymograph_room_height - (probe.height - rows)) / std::max(1, rows);
+  };
   const render::KymographLayout probe = render::kymograph_layout(chans, kKymographSteps, kp);
   const int columns_room = ui.kymograph_room_width - (probe.width - probe.columns);
   kp.stride = std::max(1, static_cast<int>(std::ceil(static_cast<double>(kKymographSteps) / std::max(1, columns_room))));
-  const int rows = chans[0].count + chans[1].count;
-  const int fixed_h = probe.height - rows;
-  kp.cell_height = std::clamp((ui.kymograph_room_height - fixed_h) / std::max(1, rows), 2, 14);
+  // Rows thinner than this do not read from the back of a room: the adhesion (the gait) alone
+  // then gets the room (while the training window takes its share of the height).
+  constexpr int kMinReadableRow = 4;
+  if (fit_rows() < kMinReadableRow) chans.erase(chans.begin());
+  kp.cell_height = std::clamp(fit_rows(), 2, 14);
   const render::KymographLayout layout = render::kymograph_layout(chans, static_cast<int>(steps), kp);
   kymograph_.resize(layout.width, layout.height);
   kymograph_.bind();

@@ -1,0 +1,266 @@
+#include "ui/lab/curve_plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "render/plot.h"
+#include "ui/lab/panel_widgets.h"
+
+namespace crawlerlab::lab {
+
+namespace {
+
+// Screen mapping of the plotting area.
+struct Frame {
+  float x0, y0, x1, y1;
+  double xlo, xhi, ylo, yhi;
+  float px(double x) const { return x0 + static_cast<float>((x - xlo) / (xhi - xlo)) * (x1 - x0); }
+  float py(double y) const { return y1 - static_cast<float>((y - ylo) / (yhi - ylo)) * (y1 - y0); }
+};
+
+std::string formatted(const char* fmt, double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+std::string mark_label(const CurveMark& m) {
+  return m.phase == TrainPhase::exploration ? "exploration" : "attempt " + std::to_string(m.attempt);
+}
+
+// An episode tick's label: thousands as "k" ("1.5k"), so that labels stay short enough to
+// leave the axis name its room at the right end.
+std::string episode_label(double v) {
+  char buf[32];
+  if (v >= 1000) std::snprintf(buf, sizeof buf, "%gk", v / 1000);
+  else std::snprintf(buf, sizeof buf, "%.0f", v);
+  return buf;
+}
+
+// Episode ticks: whole episodes only, at least every episode, about `target` of them.
+AxisTicks episode_ticks(int episodes, int target) {
+  AxisTicks t;
+  t.lo = 1;
+  t.hi = std::max(2, episodes);
+  for (double v : render::nice_ticks(t.lo, t.hi, target))
+    if (v >= 1 && std::abs(v - std::round(v)) < 1e-9) t.ticks.push_back(std::round(v));
+  t.step = t.ticks.size() > 1 ? t.ticks[1] - t.ticks[0] : 1;
+  if (t.ticks.empty() || t.ticks.front() > 1) t.ticks.insert(t.ticks.begin(), 1);
+  return t;
+}
+
+// The marks' names in a lane of their own above the plotting area, so they hide no data: right
+// of their line, or left of it at the right edge; all in short ("#2", "expl.") where the full
+// names would run into each other, and a name that still has no room is left out.
+void draw_mark_labels(std::span<const CurveMark> marks, const Frame& f, float lane_y, float pad) {
+  const render::Palette pal;
+  struct Placed {
+    float x0, x1;
+    std::string text;
+  };
+  auto place = [&](bool brief, std::vector<Placed>& out) {
+    bool all = true;
+    for (const CurveMark& m : marks) {
+      const float x = std::round(f.px(m.episode + 1));
+      char shortname[16];
+      std::snprintf(shortname, sizeof shortname, m.phase == TrainPhase::exploration ? "expl." : "#%d", m.attempt);
+      const std::string label = brief ? std::string(shortname) : mark_label(m);
+      const float w = ImGui::CalcTextSize(label.c_str()).x;
+      const float x0 = x + pad * 0.5f + w <= f.x1 ? x + pad * 0.5f : x - pad * 0.5f - w;
+      bool free = x0 >= f.x0;
+      for (const Placed& p : out) free = free && (x0 + w + pad <= p.x0 || x0 >= p.x1 + pad);
+      if (free) out.push_back({x0, x0 + w, label});
+      all = all && free;
+    }
+    return all;
+  };
+  std::vector<Placed> placed;
+  if (!place(false, placed)) {
+    placed.clear();
+    place(true, placed);
+  }
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  for (const Placed& p : placed) {
+    const bool exploring = p.text.rfind("exp", 0) == 0;
+    dl->AddText(ImVec2(p.x0, lane_y), to_imgui(exploring ? pal.adhering : pal.failing), p.text.c_str());
+  }
+}
+
+// The regime of episode e (1-based) by the marks: "attempt 2", "policy exploration", or "".
+std::string regime_of(std::span<const CurveMark> marks, double e) {
+  std::string r;
+  for (const CurveMark& m : marks)
+    if (m.episode + 1 <= e) r = m.phase == TrainPhase::exploration ? "policy exploration" : "attempt " + std::to_string(m.attempt);
+  return r;
+}
+
+}  // namespace
+
+AxisTicks axis_ticks(double lo, double hi, int target) {
+  AxisTicks t;
+  if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi) lo = 0, hi = 1;
+  if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) {
+    const double pad = lo == 0 ? 1.0 : std::abs(lo) * 0.1;
+    lo -= pad;
+    hi += pad;
+  }
+  // The step of render::nice_ticks (1, 2 or 5 x 10^k), taken here because its ticks alone
+  // may be a single one inside a short range, which gives no step.
+  const double raw = (hi - lo) / std::max(1, target);
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  t.step = 10 * mag;
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * mag >= raw * (1 - 1e-9)) {
+      t.step = m * mag;
+      break;
+    }
+  // Whole steps beyond the data, so that the outermost ticks frame it.
+  t.lo = std::floor(lo / t.step + 1e-9) * t.step;
+  t.hi = std::ceil(hi / t.step - 1e-9) * t.step;
+  if (t.hi <= t.lo) t.hi = t.lo + t.step;
+  const int n = static_cast<int>(std::lround((t.hi - t.lo) / t.step));
+  for (int k = 0; k <= n; ++k) {
+    const double v = t.lo + k * t.step;
+    t.ticks.push_back(std::abs(v) < 1e-9 * t.step ? 0.0 : v);
+  }
+  return t;
+}
+
+std::vector<double> episode_numbers(std::size_t n) {
+  std::vector<double> x(n);
+  for (std::size_t i = 0; i < n; ++i) x[i] = static_cast<double>(i + 1);
+  return x;
+}
+
+bool curve_plot(const CurvePlotSpec& spec, ImVec2 size) {
+  const render::Palette pal;
+  ImGui::InvisibleButton(spec.id, size);
+  const bool hovered = ImGui::IsItemHovered();
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float font = ImGui::GetFontSize();
+  const float pad = std::round(font * 0.35f);
+  dl->AddRectFilled(a, b, to_imgui(pal.background));
+  dl->AddRect(a, b, to_imgui(pal.grid));
+
+  // Title on top: what and its unit on the left, the last value on the right.
+  double last = NAN;
+  for (std::size_t i = spec.y.size(); i-- > 0;)
+    if (std::isfinite(spec.y[i])) {
+      last = spec.y[i];
+      break;
+    }
+  // The title (and its unit) wins the room: the value, also under the mouse, goes when both do not fit.
+  const std::string value = std::isfinite(last) ? formatted(spec.value_format, last) : "-";
+  const float value_w = ImGui::CalcTextSize(value.c_str()).x;
+  const float title_w = ImGui::CalcTextSize(spec.title.c_str()).x;
+  const bool show_value = title_w + value_w + 4 * pad <= b.x - a.x;
+  dl->PushClipRect(a, ImVec2(b.x - pad, b.y), true);
+  dl->AddText(ImVec2(a.x + pad, a.y + pad * 0.5f), to_imgui(pal.text), spec.title.c_str());
+  dl->PopClipRect();
+  if (show_value) dl->AddText(ImVec2(b.x - pad - value_w, a.y + pad * 0.5f), to_imgui(pal.compressed), value.c_str());
+
+  // Value range and ticks; the y labels' width decides where the plotting area starts.
+  double lo = INFINITY, hi = -INFINITY;
+  for (double v : spec.y)
+    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  if (!(lo <= hi)) lo = 0, hi = 1;
+  if (spec.from_zero) lo = std::min(lo, 0.0);
+  // A lane for the marks' names under the title, when there are marks to name.
+  const bool lane = spec.mark_labels && !spec.marks.empty();
+  const float lane_y = a.y + font + pad;
+  const float top = a.y + font + pad * 1.5f + (lane ? font + pad * 0.3f : 0), bottom = b.y - font - pad * 1.2f;
+  const int y_target = std::clamp(static_cast<int>((bottom - top) / (font * 1.8f)), 1, 6);
+  const AxisTicks yt = axis_ticks(lo, hi, y_target);
+  float label_w = 0;
+  std::vector<std::string> ylabels;
+  for (double v : yt.ticks) {
+    ylabels.push_back(render::tick_label(v, yt.step));
+    label_w = std::max(label_w, ImGui::CalcTextSize(ylabels.back().c_str()).x);
+  }
+  Frame f{a.x + pad * 2 + label_w, top, b.x - pad * 2, bottom, 1, 2, yt.lo, yt.hi};
+  const int x_target = std::clamp(static_cast<int>((f.x1 - f.x0) / (font * 4.5f)), 1, 10);
+  const AxisTicks xt = episode_ticks(spec.episodes, x_target);
+  f.xlo = xt.lo;
+  f.xhi = xt.hi;
+  if (f.y1 - f.y0 < 4 || f.x1 - f.x0 < 4) return hovered;  // no room: the title alone
+
+  // Regimes first, under the grid: exploration shaded, a line where each attempt starts.
+  for (std::size_t k = 0; k < spec.marks.size(); ++k) {
+    const CurveMark& m = spec.marks[k];
+    const float x = std::round(f.px(m.episode + 1));
+    if (m.phase == TrainPhase::exploration) {
+      const float end = k + 1 < spec.marks.size() ? f.px(spec.marks[k + 1].episode + 1) : f.x1;
+      dl->AddRectFilled(ImVec2(x, f.y0), ImVec2(end, f.y1), to_imgui(pal.adhering, 40));
+    }
+    dl->AddLine(ImVec2(x, f.y0), ImVec2(x, f.y1), to_imgui(m.phase == TrainPhase::exploration ? pal.adhering : pal.failing), 1.5f);
+  }
+  // Grid and y ticks.
+  for (std::size_t k = 0; k < yt.ticks.size(); ++k) {
+    const float y = std::round(f.py(yt.ticks[k]));
+    dl->AddLine(ImVec2(f.x0, y), ImVec2(f.x1, y), to_imgui(pal.grid));
+    const ImVec2 ts = ImGui::CalcTextSize(ylabels[k].c_str());
+    dl->AddText(ImVec2(f.x0 - pad - ts.x, y - ts.y * 0.5f), to_imgui(pal.text), ylabels[k].c_str());
+  }
+  // x ticks, and the axis name at the right end of their row (ticks under it are left out).
+  const char* x_name = "episode";
+  const float name_w = ImGui::CalcTextSize(x_name).x;
+  dl->AddText(ImVec2(f.x1 - name_w, f.y1 + pad * 0.4f), to_imgui(pal.muted_text), x_name);
+  float next_free = -INFINITY;
+  for (double v : xt.ticks) {
+    const float x = std::round(f.px(v));
+    dl->AddLine(ImVec2(x, f.y1), ImVec2(x, f.y1 + pad), to_imgui(pal.text));
+    const std::string label = episode_label(v);
+    const float w = ImGui::CalcTextSize(label.c_str()).x;
+    const float lx = std::max(x - w * 0.5f, f.x0 - pad);
+    if (lx < next_free || lx + w > f.x1 - name_w - pad) continue;
+    dl->AddText(ImVec2(lx, f.y1 + pad * 0.4f), to_imgui(pal.text), label.c_str());
+    next_free = lx + w + pad;
+  }
+  dl->AddLine(ImVec2(f.x0, f.y1), ImVec2(f.x1, f.y1), to_imgui(pal.muted_text));
+  dl->AddLine(ImVec2(f.x0, f.y0), ImVec2(f.x0, f.y1), to_imgui(pal.muted_text));
+
+  // The curve, broken at gaps; one point alone is a dot.
+  dl->PushClipRect(ImVec2(f.x0, f.y0 - 1), ImVec2(f.x1 + 1, f.y1 + 1), true);
+  std::vector<ImVec2> run;
+  const float thickness = std::max(1.0f, font / 10.f);
+  auto flush = [&] {
+    if (run.size() == 1) dl->AddCircleFilled(run[0], thickness * 1.5f, to_imgui(pal.compressed));
+    else if (run.size() > 1) dl->AddPolyline(run.data(), static_cast<int>(run.size()), to_imgui(pal.compressed), 0, thickness);
+    run.clear();
+  };
+  const std::size_t n = std::min(spec.x.size(), spec.y.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(spec.y[i])) {
+      flush();
+      continue;
+    }
+    run.emplace_back(f.px(spec.x[i]), f.py(spec.y[i]));
+  }
+  flush();
+  dl->PopClipRect();
+  if (lane) draw_mark_labels(spec.marks, f, lane_y, pad);
+
+  if (hovered) {
+    // The point nearest the mouse in x, and what the curve is.
+    const float mx = ImGui::GetIO().MousePos.x;
+    std::size_t best = n;
+    float best_d = INFINITY;
+    for (std::size_t i = 0; i < n; ++i) {
+      const float d = std::abs(f.px(spec.x[i]) - mx);
+      if (d < best_d && std::isfinite(spec.y[i])) best = i, best_d = d;
+    }
+    ImGui::BeginTooltip();
+    ImGui::TextUnformatted(spec.hover.c_str());
+    if (best < n) {
+      const std::string regime = regime_of(spec.marks, spec.x[best]);
+      ImGui::TextDisabled("episode %.0f%s%s: %s", spec.x[best], regime.empty() ? "" : ", ", regime.c_str(),
+                          formatted(spec.value_format, spec.y[best]).c_str());
+    }
+    ImGui::EndTooltip();
+  }
+  return hovered;
+}
+
+}  // namespace crawlerlab::lab
