@@ -12,8 +12,14 @@ namespace crawlerlab::render {
 namespace {
 
 // The smallest factor a short panel shrinks the theme's sizes by; below it text would no
-// longer read, and the panel is simply too short.
+// longer read, and the panel is simply too short. Text a font scale enlarged may shrink by
+// that scale more: back to the frame's own sizes before these give way.
 constexpr float kMinFit = 0.5f;
+
+float min_fit(const Theme& t) { return kMinFit / std::max(1.0f, t.font_scale); }
+
+// Lengths (margins, markers) shrink with the text only once it is back to the frame's own size.
+float length_fit(const Theme& t, float f) { return std::clamp(f * std::max(1.0f, t.font_scale), kMinFit, 1.0f); }
 
 float screen_x(const Rect& area, const CrawlerView& v, double x) {
   return static_cast<float>(area.x + area.w * 0.5 + (x - v.center_x) * v.pixels_per_unit);
@@ -78,7 +84,7 @@ PanelLayout plan_panel(const Draw2D& d, const Rect& area, const CrawlerScenePara
                        bool cm_in_header, bool ruler_labels) {
   PanelLayout l;
   l.f = f;
-  l.u = sp.theme.scale * f;
+  l.u = sp.theme.scale * length_fit(sp.theme, f);
   l.caption = (sp.text_size > 0 ? sp.text_size : sp.theme.text(kCaptionText)) * f;
   l.small = l.caption * (kSmallText / kCaptionText);
   l.ruler_labels = ruler_labels;
@@ -180,7 +186,7 @@ void draw_crawler(Draw2D& d, const Crawler& c, const Recorder* history, const Re
   // numbers, smaller sizes (to kMinFit).
   PanelLayout l;
   bool done = false;
-  for (float f = 1; f >= kMinFit - 1e-6f && !done; f -= 0.05f)
+  for (float f = 1; f >= min_fit(sp.theme) - 1e-6f && !done; f -= 0.05f)
     for (const auto& [merge, labels] : {std::pair{false, true}, std::pair{true, true}, std::pair{true, false}}) {
       l = plan_panel(d, area, sp, pc, f, merge, labels);
       if (l.fits) {
@@ -375,9 +381,9 @@ void draw_space_time(Draw2D& d, const Recorder& h, const CrawlerParams& p, const
   // (not below kMinFit); a short one keeps its size with fewer labels.
   float f = 1, ts = base, lh = d.line_height(ts), u = sp.theme.scale;
   auto rows_for = [&](float lh_, float u_) { return area.h - 2 * 3 * u_ - lh_ * 2; };
-  while (f > kMinFit && rows_for(lh, u) < lh * 1.5f) {
+  while (f > min_fit(sp.theme) && rows_for(lh, u) < lh * 1.5f) {
     f -= 0.05f;
-    ts = base * f, lh = d.line_height(ts), u = sp.theme.scale * f;
+    ts = base * f, lh = d.line_height(ts), u = sp.theme.scale * length_fit(sp.theme, f);
   }
   d.set_clip(area);
   d.rect(area, pal.panel);

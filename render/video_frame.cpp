@@ -15,6 +15,8 @@ struct FrameLayout {
   GridParams grid;
   Theme theme;
   float title_size = 0;
+  std::vector<std::string> title;   // the title's lines, wrapped to the frame's width
+  float legend_text = 0;            // the key's text size
   Rect legend;
   std::vector<Rect> tops, bottoms;  // each panel's crawler and strip
   std::vector<Rect> panels;         // what the panels fill (a strip only where there is a history)
@@ -36,10 +38,22 @@ FrameLayout frame_layout(const Draw2D& d, const std::vector<VideoPanel>& panels,
   l.grid.columns = vp.columns;
   l.grid.margin = std::round(l.theme.px(12));
   l.grid.gap = std::round(l.theme.px(10));
-  l.grid.header = vp.title.empty() ? 0 : std::round(d.line_height(l.title_size) + l.theme.px(10));
-  // The key takes as many rows as the frame's width needs.
+  // The title and the key take at most a third of the frame: larger text (--font-scale) gives
+  // way, down to the frame's own sizes, where the panels would be left too little room.
   const float key_w = vp.width - 2 * l.grid.margin;
-  l.grid.footer = std::ceil(crawler_legend_height(d, key_w, legend_of(l, vp)));
+  for (float fs = std::max(1.0f, vp.font_scale);; fs = std::max(1.0f, fs - 0.1f)) {
+    const float k = fs / std::max(1.0f, vp.font_scale);
+    l.title_size = l.theme.text(kTitleText) * std::min(1.0f, k);
+    l.title = vp.title.empty() ? std::vector<std::string>{}
+                               : wrap_text(d, vp.title, l.title_size, vp.width - 2 * l.grid.margin - l.theme.px(4));
+    l.grid.header = l.title.empty() ? 0 : std::round(d.line_height(l.title_size) * l.title.size() + l.theme.px(10));
+    CrawlerLegend key = legend_of(l, vp);
+    key.text_size = l.theme.text(kLabelText) * std::min(1.0f, k);
+    // The key takes as many rows as the frame's width needs.
+    l.grid.footer = std::ceil(crawler_legend_height(d, key_w, key));
+    l.legend_text = key.text_size;
+    if (l.grid.header + l.grid.footer <= vp.height / 3.0f || fs <= 1.0f) break;
+  }
   l.legend = {l.grid.margin, std::round(vp.height - l.grid.footer - l.grid.margin * 0.5f), key_w, l.grid.footer};
   const std::vector<Rect> cells = grid_cells(vp.width, vp.height, static_cast<int>(panels.size()), l.grid);
   for (std::size_t i = 0; i < panels.size(); ++i) {
@@ -60,9 +74,14 @@ FrameLayout frame_layout(const Draw2D& d, const std::vector<VideoPanel>& panels,
 void draw_outside_panels(Draw2D& d, const FrameLayout& l, const VideoFrameParams& vp) {
   const Palette& pal = vp.palette;
   for (const Rect& r : l.outside) d.rect(r, pal.background);
-  if (!vp.title.empty())
-    d.text_centered_y(l.grid.margin + l.theme.px(2), (l.grid.header + l.grid.margin) * 0.5f, vp.title, l.title_size, pal.text);
-  draw_crawler_legend(d, l.legend, legend_of(l, vp));
+  // The title's lines centred in the band above the panels.
+  const float lh = d.line_height(l.title_size);
+  const float top = (l.grid.header + l.grid.margin) * 0.5f - lh * l.title.size() * 0.5f;
+  for (std::size_t i = 0; i < l.title.size(); ++i)
+    d.text(l.grid.margin + l.theme.px(2), top + lh * i, l.title[i], l.title_size, pal.text);
+  CrawlerLegend key = legend_of(l, vp);
+  key.text_size = l.legend_text;
+  draw_crawler_legend(d, l.legend, key);
 }
 
 void draw_panels(Draw2D& d, const FrameLayout& l, const std::vector<VideoPanel>& panels, const VideoFrameParams& vp) {
@@ -106,8 +125,9 @@ Rect video_title_box(const Draw2D& d, const VideoFrameParams& vp) {
   if (vp.title.empty()) return {};
   const FrameLayout l = frame_layout(d, {}, vp);
   const float h = d.line_height(l.title_size);
-  return {std::round(l.grid.margin + l.theme.px(2)), std::round((l.grid.header + l.grid.margin) * 0.5f - h * 0.5f),
-          d.text_width(vp.title, l.title_size), h};
+  return {std::round(l.grid.margin + l.theme.px(2)),
+          std::round((l.grid.header + l.grid.margin) * 0.5f - h * l.title.size() * 0.5f),
+          d.text_width(l.title.front(), l.title_size), h};
 }
 
 VideoFrameDrawer::VideoFrameDrawer(Draw2D& d, VideoFrameParams vp) : draw_(d), params_(std::move(vp)) {}

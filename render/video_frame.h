@@ -41,7 +41,8 @@ struct VideoFrameParams {
   float font_scale = 1;         // text only, on top of the frame's scale
 };
 
-// Where the title goes and how large it is, for tests: its text box in the frame.
+// Where the title goes and how large it is, for tests: its first line's text box in the frame
+// (a title wider than the frame is wrapped).
 Rect video_title_box(const Draw2D& d, const VideoFrameParams& vp);
 
 // Draws a whole frame into the bound framebuffer (begin/end included).

@@ -22,13 +22,13 @@ if(TARGET crawlerlab_playback_render)
 endif()
 
 # No overlaps in any picture (layout_test.cpp): videos, strips and kymographs drawn here, the
-# figures of `reproduce all --quick` by the command; about 40 s on 2 cores, most of it the
+# figures of `reproduce all --quick` by the command; about 35 s on 2 cores, most of it the
 # reproduce runs' training.
 if(TARGET crawlerlab_playback_render AND TARGET crawlerlab)
   crawlerlab_test(layout_tests
     SOURCES layout_test.cpp render_fixture.cpp
     LIBS crawlerlab_playback_render crawlerlab_learning
-    LABELS render layout)
+    LABELS render)
   target_compile_definitions(layout_tests PRIVATE
     CRAWLERLAB_EXE="$<TARGET_FILE:crawlerlab>"
     CRAWLERLAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"

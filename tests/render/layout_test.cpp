@@ -103,7 +103,8 @@ void check_frame(const std::string& name, const VideoSpec& spec, std::vector<std
   }
 }
 
-// Every spec of videos/, and one with failing suckers in two columns (the failing key).
+// Every spec of videos/, one with failing suckers in two columns (the failing key), and two at
+// --font-scale 2.
 std::vector<std::pair<std::string, VideoSpec>> specs() {
   std::vector<std::pair<std::string, VideoSpec>> out;
   for (const auto& e : fs::directory_iterator("videos"))
@@ -123,6 +124,15 @@ std::vector<std::pair<std::string, VideoSpec>> specs() {
   failing.crawlers[1].failures = {2, {}};
   failing.crawlers[1].caption = "pi_H, 2 random suckers failing each step";
   out.emplace_back("failing_two_columns", failing);
+  // Text twice as large (--font-scale 2) on one crawler and on five in a column.
+  for (const char* name : {"supplementary1_pulse", "supplementary3_architectures"})
+    for (const auto& [n, spec] : std::vector<std::pair<std::string, VideoSpec>>(out))
+      if (n == name) {
+        VideoSpec big = spec;
+        big.font_scale = 2;
+        big.seconds = 4;
+        out.emplace_back(n + "_font2", big);
+      }
   return out;
 }
 
