@@ -79,8 +79,6 @@ class Draw2D {
   // Attaches `r` (null: none): from the next begin() on, every text drawn and every box noted
   // is recorded in it, one LayoutPicture per begin() (see layout_record.h).
   void record_layout(LayoutRecord* r) { record_ = r; }
-  // Whether a record is attached (scenes skip working out boxes otherwise).
-  bool recording() const { return record_ != nullptr; }
   // Records a box that is not text (a crawler's body, a ruler, a panel's edge) in the record.
   void note(BoxKind kind, const Rect& box, std::string_view what, std::string_view group = {});
   // Sets the group of the texts drawn from now on ("" for none; begin() resets it): texts that
