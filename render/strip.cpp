@@ -74,7 +74,8 @@ Image render_strip(Draw2D& d, const std::vector<Crawler>& frames, const StripPar
     const float title_size = ts * 1.15f, line = d.line_height(title_size);
     const std::vector<std::string> lines = wrap_text(d, sp.title, title_size, sp.width - 2 * pad);
     const float key_h = crawler_legend_height(d, sp.width - 2 * pad, key);
-    const int header_h = static_cast<int>(std::ceil(pad * 0.75f + line * lines.size() + pad * 0.25f + key_h + pad * 0.25f)) + 1 & ~1;
+    // Even, as frames are.
+    const int header_h = (static_cast<int>(std::ceil(pad * 0.75f + line * lines.size() + pad * 0.5f + key_h)) + 1) & ~1;
     RenderTarget header(sp.width, header_h);
     header.bind();
     d.begin(sp.width, header_h, pal.background);
