@@ -50,40 +50,67 @@ AxisTicks episode_ticks(int episodes, int target) {
   return t;
 }
 
-// The marks' names in a lane of their own above the plotting area, so they hide no data: right
-// of their line, or left of it at the right edge; all in short ("#2", "expl.") where the full
-// names would run into each other, and a name that still has no room is left out.
+// The marks' names in a lane of their own above the plotting area, so they hide no data: each
+// right of its line (the regime it starts; the last one may sit left of it, at the right edge,
+// with an arrowhead pointing to its line), all in short ("#2", "expl.") where the full names do
+// not fit so, then the short ones on either side, and none where even those cannot.
 void draw_mark_labels(std::span<const CurveMark> marks, const Frame& f, float lane_y, float pad) {
   const render::Palette pal;
-  struct Placed {
-    float x0, x1;
-    std::string text;
-  };
-  auto place = [&](bool brief, std::vector<Placed>& out) {
-    bool all = true;
-    for (const CurveMark& m : marks) {
-      const float x = std::round(f.px(m.episode + 1));
+  const std::size_t n = std::min<std::size_t>(marks.size(), 12);  // 5 attempts and exploration at most
+  auto names = [&](bool brief) {
+    std::vector<std::string> v;
+    for (std::size_t k = 0; k < n; ++k) {
       char shortname[16];
-      std::snprintf(shortname, sizeof shortname, m.phase == TrainPhase::exploration ? "expl." : "#%d", m.attempt);
-      const std::string label = brief ? std::string(shortname) : mark_label(m);
-      const float w = ImGui::CalcTextSize(label.c_str()).x;
-      const float x0 = x + pad * 0.5f + w <= f.x1 ? x + pad * 0.5f : x - pad * 0.5f - w;
-      bool free = x0 >= f.x0;
-      for (const Placed& p : out) free = free && (x0 + w + pad <= p.x0 || x0 >= p.x1 + pad);
-      if (free) out.push_back({x0, x0 + w, label});
-      all = all && free;
+      std::snprintf(shortname, sizeof shortname, marks[k].phase == TrainPhase::exploration ? "expl." : "#%d",
+                    marks[k].attempt);
+      v.push_back(brief ? std::string(shortname) : mark_label(marks[k]));
     }
-    return all;
+    return v;
   };
-  std::vector<Placed> placed;
-  if (!place(false, placed)) {
-    placed.clear();
-    place(true, placed);
+  // Choices of sides (bit k: mark k's name left of its line), the fewest left first; `any`
+  // allows every choice, else only the last name may go left.
+  const float arrow = std::round(pad * 1.4f);  // an arrowhead's width, beside a name left of its line
+  std::vector<bool> left(n);
+  auto fit = [&](const std::vector<std::string>& text, std::vector<float>& at, bool any) {
+    int best = -1;
+    for (unsigned mask = 0; mask < (1u << n); ++mask) {
+      if (!any && (mask & ~(1u << (n - 1))) != 0) continue;
+      std::vector<float> x0(n), x1(n);
+      bool ok = true;
+      for (std::size_t k = 0; k < n && ok; ++k) {
+        const bool on_left = (mask >> k) & 1u;
+        const float x = std::round(f.px(marks[k].episode + 1));
+        const float w = ImGui::CalcTextSize(text[k].c_str()).x + (on_left ? arrow + pad * 0.3f : 0);
+        x0[k] = on_left ? x - pad * 0.5f - w : x + pad * 0.5f;
+        x1[k] = x0[k] + w;
+        ok = x0[k] >= f.x0 && x1[k] <= f.x1;
+        for (std::size_t j = 0; j < k && ok; ++j) ok = x1[j] + pad <= x0[k] || x1[k] + pad <= x0[j];
+      }
+      if (ok && (best < 0 || __builtin_popcount(mask) < __builtin_popcount(static_cast<unsigned>(best)))) {
+        best = static_cast<int>(mask);
+        at = x0;
+        for (std::size_t k = 0; k < n; ++k) left[k] = (mask >> k) & 1u;
+      }
+    }
+    return best >= 0;
+  };
+  if (n == 0) return;
+  std::vector<float> at;
+  std::vector<std::string> text = names(false);
+  if (!fit(text, at, false)) {
+    text = names(true);
+    if (!fit(text, at, false) && !fit(text, at, true)) return;
   }
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  for (const Placed& p : placed) {
-    const bool exploring = p.text.rfind("exp", 0) == 0;
-    dl->AddText(ImVec2(p.x0, lane_y), to_imgui(exploring ? pal.adhering : pal.failing), p.text.c_str());
+  const float font = ImGui::GetFontSize();
+  for (std::size_t k = 0; k < n; ++k) {
+    const ImU32 col = to_imgui(marks[k].phase == TrainPhase::exploration ? pal.adhering : pal.failing);
+    dl->AddText(ImVec2(at[k], lane_y), col, text[k].c_str());
+    if (!left[k]) continue;
+    // "attempt 3 >|": the name belongs to the regime right of the line it points at.
+    const float tip = std::round(f.px(marks[k].episode + 1)) - pad * 0.4f, mid = lane_y + font * 0.55f;
+    dl->AddTriangleFilled(ImVec2(tip - arrow, mid - arrow * 0.6f), ImVec2(tip, mid), ImVec2(tip - arrow, mid + arrow * 0.6f),
+                          col);
   }
 }
 

@@ -71,20 +71,23 @@ void LabViews::render_kymograph(const LabState& state, LabUi& ui) {
   // Whole pixels per column and per row, as large as the room allows.
   kp.cell_width = 1;
   kp.cell_height = 1;
-  auto fit_rows = [&] {
-    const render::KymographLayout probe = render::kymograph_layout(chans, kKymographSteps, kp);
-    int rows = 0;
-    for (const auto& c : chans) rows += c.count;
-    return (ui.kymograph_room_height - (probe.height - rows)) / std::max(1, rows);
-  };
   const render::KymographLayout probe = render::kymograph_layout(chans, kKymographSteps, kp);
   const int columns_room = ui.kymograph_room_width - (probe.width - probe.columns);
   kp.stride = std::max(1, static_cast<int>(std::ceil(static_cast<double>(kKymographSteps) / std::max(1, columns_room))));
+  // The tallest rows whose figure fits the room, tried one height at a time: the figure's
+  // labels and margins need not grow in step with its rows.
+  auto tallest_rows = [&] {
+    for (int cell = 14; cell > 1; --cell) {
+      kp.cell_height = cell;
+      if (render::kymograph_layout(chans, kKymographSteps, kp).height <= ui.kymograph_room_height) return cell;
+    }
+    return 1;
+  };
   // Rows thinner than this do not read from the back of a room: the adhesion (the gait) alone
   // then gets the room (while the training window takes its share of the height).
   constexpr int kMinReadableRow = 4;
-  if (fit_rows() < kMinReadableRow) chans.erase(chans.begin());
-  kp.cell_height = std::clamp(fit_rows(), 2, 14);
+  if (tallest_rows() < kMinReadableRow) chans.erase(chans.begin());
+  kp.cell_height = std::max(2, tallest_rows());
   const render::KymographLayout layout = render::kymograph_layout(chans, static_cast<int>(steps), kp);
   kymograph_.resize(layout.width, layout.height);
   kymograph_.bind();
