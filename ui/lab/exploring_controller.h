@@ -21,8 +21,11 @@ class ExploringController : public Controller {
   ExploringController(GreedyPolicy policy, double epsilon);
   // Observes as the architecture does; each agent explores with probability epsilon.
   void act(const Crawler& c, Rng& rng, std::span<std::uint8_t> adhesion) override;
+  // "hive exploring (epsilon 0.62)".
   std::string name() const override;
+  // The greedy policy under the random actions.
   const GreedyPolicy& policy() const { return policy_; }
+  // The exploration rate it plays with.
   double epsilon() const { return epsilon_; }
 
  private:

@@ -48,7 +48,9 @@ class LabRecording {
 
   // Adds the frame drawn at `seconds` (a steady clock); any size, cropped to the recording's.
   void push(render::Image frame, double seconds);
+  // Frames pushed so far.
   long long frames() const { return frames_; }
+  // Where the file goes.
   const std::filesystem::path& path() const { return path_; }
   // Encodes what is left, closes the file and says what it holds.
   RecordingSummary finish();

@@ -127,6 +127,7 @@ class LabState {
   double episode_rate_limit() const { return rate_limit_; }
   // Which policy the crawler on screen plays while training (from the next frame on).
   void set_shown_policy(ShownPolicy s);
+  // Which policy the crawler on screen plays while training (greedy by default).
   ShownPolicy shown_policy() const { return shown_; }
   // The trainer's snapshot as of the last frame().
   const TrainSnapshot& train_snapshot() const { return snapshot_; }
