@@ -104,8 +104,9 @@ py::array_t<std::uint8_t> render_frame(const Crawler& c, int width, int height, 
 // `crawlerlab kymograph` of `steps` steps, failing suckers as simulate() takes them.
 py::array_t<std::uint8_t> kymograph(const std::string& policy, int suckers, long long steps, const std::string& channel,
                                     std::uint64_t seed, const py::object& out, int fail, const std::vector<int>& fail_suckers,
-                                    const py::kwargs& kw) {
+                                    double font_scale, const py::kwargs& kw) {
   if (steps < 1 || steps > 15000) throw py::value_error("steps: must be in 1..15000 (one pixel column per step)");
+  if (auto err = render::check_font_scale(font_scale); !err.empty()) throw py::value_error("font_scale: " + err);
   if (channel != "springs" && channel != "adhesion" && channel != "both")
     throw py::value_error("channel: springs, adhesion or both, got '" + channel + "'");
   PlaybackSpec spec;
@@ -118,6 +119,7 @@ py::array_t<std::uint8_t> kymograph(const std::string& policy, int suckers, long
   for (long long s = 0; s < steps; ++s) play.step();
   const Recorder& r = play.recorder();
   render::KymographParams kp;
+  kp.theme = render::kymograph_theme(kp.cell_height, static_cast<float>(font_scale));
   std::vector<render::KymographChannel> channels;
   if (channel != "adhesion") channels.push_back(render::spring_channel(r, kp.palette));
   if (channel != "springs") channels.push_back(render::adhesion_channel(r, kp.palette));
@@ -139,7 +141,7 @@ py::array_t<std::uint8_t> kymograph(const std::string& policy, int suckers, long
 // and bytes. Returns the codec.
 std::string write_video(const std::string& out, const std::string& policy, int suckers, double seconds, int fps,
                         int width, int height, int steps_per_frame, std::uint64_t seed, const std::string& title,
-                        const py::kwargs& kw) {
+                        double font_scale, const py::kwargs& kw) {
   VideoSpec s;
   s.out = out;
   s.seconds = seconds;
@@ -148,6 +150,7 @@ std::string write_video(const std::string& out, const std::string& policy, int s
   s.height = height;
   s.steps_per_frame = steps_per_frame;
   s.title = title;
+  s.font_scale = font_scale;
   PlaybackSpec c;
   c.params = crawler_params(suckers, kw);
   c.policy = policy;
@@ -165,7 +168,7 @@ std::string write_video(const std::string& out, const std::string& policy, int s
 // `crawlerlab strip --policy ... --out out`: the same frames, title and pixels.
 py::array_t<std::uint8_t> strip(const std::string& policy, int suckers, int frames, double interval, int width,
                                 int panel_height, std::uint64_t seed, const std::string& title, const py::object& out,
-                                const py::kwargs& kw) {
+                                double font_scale, const py::kwargs& kw) {
   PlaybackSpec c;
   c.params = crawler_params(suckers, kw);
   c.policy = policy;
@@ -177,6 +180,7 @@ py::array_t<std::uint8_t> strip(const std::string& policy, int suckers, int fram
   s.strip.width = width;
   s.strip.panel_height = panel_height;
   s.strip.title = title;
+  s.strip.font_scale = static_cast<float>(font_scale);
   validate_for_python([&] { validate_strip_spec(s, c.params.dt, ""); });
   Playback play(c, "");
   Gl& g = gl();
@@ -211,20 +215,22 @@ void bind_render(py::module_& m) {
         "The crawler as the video draws it: an (height, width, 3) uint8 array (OSMesa, the same bytes every run)");
   m.def("kymograph", &kymograph, py::arg("policy") = "reference-hive", py::arg("suckers") = 12, py::arg("steps") = 1200,
         py::arg("channel") = "both", py::arg("seed") = 1, py::arg("out") = py::none(), py::arg("fail") = 0,
-        py::arg("fail_suckers") = std::vector<int>{},
-        "kymograph(policy, suckers=12, steps=1200, channel='both', seed=1, out=None, fail=0, fail_suckers=(), **params): "
-        "spring bits and adhesion over time as `crawlerlab kymograph` draws them, an (h, w, 3) uint8 array; out: also a "
-        "PNG there; fail, fail_suckers: failing suckers as simulate() takes them");
+        py::arg("fail_suckers") = std::vector<int>{}, py::arg("font_scale") = 1.0,
+        "kymograph(policy, suckers=12, steps=1200, channel='both', seed=1, out=None, fail=0, fail_suckers=(), font_scale=1, "
+        "**params): spring bits and adhesion over time as `crawlerlab kymograph` draws them, an (h, w, 3) uint8 array; out: "
+        "also a PNG there; fail, fail_suckers: failing suckers as simulate() takes them; font_scale: as --font-scale");
   m.def("write_video", &write_video, py::arg("out"), py::arg("policy") = "reference-hive", py::arg("suckers") = 12,
         py::arg("seconds") = 10.0, py::arg("fps") = 30, py::arg("width") = 1280, py::arg("height") = 720,
-        py::arg("steps_per_frame") = 5, py::arg("seed") = 1, py::arg("title") = "",
+        py::arg("steps_per_frame") = 5, py::arg("seed") = 1, py::arg("title") = "", py::arg("font_scale") = 1.0,
         "write_video(out, policy='reference-hive', suckers=12, seconds=10, fps=30, width=1280, height=720, "
-        "steps_per_frame=5, seed=1, title='', **params) -> codec: the MP4 `crawlerlab video` writes for these options");
+        "steps_per_frame=5, seed=1, title='', font_scale=1, **params) -> codec: the MP4 `crawlerlab video` writes for these "
+        "options");
   m.def("strip", &strip, py::arg("policy") = "reference-hive", py::arg("suckers") = 12, py::arg("frames") = 6,
-        py::arg("interval") = 10.0, py::arg("width") = 1200, py::arg("panel_height") = 120, py::arg("seed") = 1,
-        py::arg("title") = "", py::arg("out") = py::none(),
-        "strip(policy='reference-hive', suckers=12, frames=6, interval=10, width=1200, panel_height=120, seed=1, "
-        "title='', out=None, **params): `crawlerlab strip`'s filmstrip, an (h, w, 3) uint8 array; out: also its PNG");
+        py::arg("interval") = 0.0, py::arg("width") = 1200, py::arg("panel_height") = 120, py::arg("seed") = 1,
+        py::arg("title") = "", py::arg("out") = py::none(), py::arg("font_scale") = 1.0,
+        "strip(policy='reference-hive', suckers=12, frames=6, interval=0, width=1200, panel_height=120, seed=1, "
+        "title='', out=None, font_scale=1, **params): `crawlerlab strip`'s filmstrip, an (h, w, 3) uint8 array (interval "
+        "in zeta0/kappa, 0: one CPG period); out: also its PNG");
   m.def("png_bytes", &png_of, py::arg("image"),
         "The bytes of a PNG of an (h, w, 3) uint8 array, e.g. for IPython.display.Image(data=...)");
   m.attr("has_render") = true;

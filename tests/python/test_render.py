@@ -87,3 +87,20 @@ def test_bad_picture_arguments_are_named_as_python_keywords(call, kwargs, field,
         getattr(crawlerlab, call)(**kwargs)
     assert str(e.value).startswith(field) and "-" not in str(e.value).split(":")[0]
     assert not list(tmp_path.iterdir()), "nothing written"
+
+
+@pytest.mark.skipif(not crawlerlab.has_render, reason="built without the renderer")
+def test_font_scale_and_the_default_interval_are_the_clis(cli, tmp_path):
+    img = crawlerlab.strip("reference-hive", 8, frames=3, width=600, font_scale=2, out=str(tmp_path / "py.png"))
+    cli("strip", "--policy", "reference-hive", "--suckers", "8", "--frames", "3", "--width", "600", "--font-scale", "2",
+        "--out", str(tmp_path / "cli.png"))
+    assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
+    assert img.shape[1] == 600
+    crawlerlab.kymograph("reference-hive", 8, steps=300, font_scale=1.5, out=str(tmp_path / "pk.png"))
+    cli("kymograph", "--policy", "reference-hive", "--suckers", "8", "--steps", "300", "--font-scale", "1.5",
+        "--out", str(tmp_path / "ck.png"))
+    assert (tmp_path / "pk.png").read_bytes() == (tmp_path / "ck.png").read_bytes()
+    with pytest.raises(ValueError, match="^font_scale:"):
+        crawlerlab.strip(font_scale=9)
+    with pytest.raises(ValueError, match="^font_scale:"):
+        crawlerlab.kymograph(font_scale=0.1)
