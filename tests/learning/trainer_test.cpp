@@ -233,6 +233,19 @@ void expect_same_tables(const Trainer& a, const Trainer& b) {
   }
 }
 
+// Loads into `to` what `from` saves in `format`, through a file as a run folder's checkpoint.
+void reload(const Trainer& from, Trainer& to, int format = Trainer::kStateFormat) {
+  BinaryWriter w;
+  const auto tables = from.save(w, format);
+  std::string bytes = w.bytes();
+  for (const auto& q : tables) bytes.append(reinterpret_cast<const char*>(q.data()), q.size() * sizeof(double));
+  const auto path = std::filesystem::temp_directory_path() / ("crawlerlab_trainer_reload_" + std::to_string(::getpid()));
+  write_file_atomic(path, bytes);
+  BinaryReader reader(path);
+  to.load(reader, format);
+  std::filesystem::remove(path);
+}
+
 void expect_saved_inside_an_episode_finishes_bit_for_bit(const TrainParams& p) {
   Trainer whole(p);
   run_to_end(whole);
@@ -244,16 +257,8 @@ void expect_saved_inside_an_episode_finishes_bit_for_bit(const TrainParams& p) {
   while (!r.paused && !first.done());
   ASSERT_TRUE(r.paused) << "the run ended before its fourth poll";
   ASSERT_GT(first.episode_progress(), 0);
-  BinaryWriter w;
-  const auto tables = first.save(w);
-  std::string bytes = w.bytes();
-  for (const auto& q : tables) bytes.append(reinterpret_cast<const char*>(q.data()), q.size() * sizeof(double));
-  const auto path = std::filesystem::temp_directory_path() / ("crawlerlab_trainer_mid_" + std::to_string(::getpid()));
-  write_file_atomic(path, bytes);
   Trainer second(p);
-  BinaryReader reader(path);
-  second.load(reader);
-  std::filesystem::remove(path);
+  reload(first, second);
   EXPECT_EQ(second.episode_progress(), first.episode_progress());
   run_to_end(second);
   ASSERT_EQ(second.curve().size(), whole.curve().size());
@@ -303,16 +308,8 @@ TEST(Trainer, ResumesAFormatFiveCheckpointWithoutItsSequence) {
   while (!(first.phase() == TrainPhase::exploration && first.curve().back().phase == TrainPhase::exploration &&
            first.curve().back().episode == 2))
     first.advance();
-  BinaryWriter w;
-  const auto tables = first.save(w, 5);
-  std::string bytes = w.bytes();
-  for (const auto& q : tables) bytes.append(reinterpret_cast<const char*>(q.data()), q.size() * sizeof(double));
-  const auto path = std::filesystem::temp_directory_path() / ("crawlerlab_trainer_v5_" + std::to_string(::getpid()));
-  write_file_atomic(path, bytes);
   Trainer second(p);
-  BinaryReader reader(path);
-  second.load(reader, 5);
-  std::filesystem::remove(path);
+  reload(first, second, 5);
   run_to_end(second);
   expect_same_tables(whole, second);
   ASSERT_EQ(second.policies().total(), whole.policies().total());
