@@ -54,6 +54,7 @@ add_library(crawlerlab_render STATIC
   crawler_scene.cpp
   draw2d.cpp
   font.cpp
+  gl.cpp
   gl_context.cpp
   image.cpp
   layout.cpp

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "render/assets.h"
-#include "render/gl_context.h"
+#include "render/gl.h"
 
 namespace crawlerlab::render {
 
@@ -17,9 +17,10 @@ constexpr std::size_t kBatchVertices = 6 * 16384;
 
 GLuint compile(GLenum type, std::string_view source, const char* what) {
   GLuint s = glCreateShader(type);
-  const char* src = source.data();
-  const GLint len = static_cast<GLint>(source.size());
-  glShaderSource(s, 1, &src, &len);
+  // The platform's version line, then the source (assets/shaders/ have none of their own).
+  const char* src[2] = {glsl_prelude(), source.data()};
+  const GLint len[2] = {-1, static_cast<GLint>(source.size())};
+  glShaderSource(s, 2, src, len);
   glCompileShader(s);
   GLint ok = 0;
   glGetShaderiv(s, GL_COMPILE_STATUS, &ok);

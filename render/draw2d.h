@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include <glad/gl.h>
+#include "render/gl.h"
 
 #include "render/colors.h"
 #include "render/font.h"

@@ -2,29 +2,12 @@
 
 #include <GL/osmesa.h>
 
-#include <cctype>
-
 #include "render/shared_library.h"
 
 namespace crawlerlab::render {
 
 void load_gl(GLADloadfunc loader) {
   if (gladLoadGL(loader) == 0) throw GlError("glad could not load the OpenGL entry points");
-}
-
-std::string renderer_string() {
-  const auto* s = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  return s ? s : "unknown";
-}
-
-std::string sanitized_renderer(const std::string& renderer) {
-  std::string out;
-  for (char c : renderer) {
-    if (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') out += c;
-    else if (!out.empty() && out.back() != '_') out += '_';
-  }
-  while (!out.empty() && out.back() == '_') out.pop_back();
-  return out.empty() ? "unknown" : out;
 }
 
 namespace {

@@ -5,28 +5,16 @@
 // load_gl(glfwGetProcAddress) and then uses the same scenes.
 #pragma once
 
-#include <stdexcept>
 #include <string>
 
-#include <glad/gl.h>
+#include "render/gl.h"
 
 struct osmesa_context;
 
 namespace crawlerlab::render {
 
-// Thrown when no usable GL context can be created or loaded.
-class GlError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 // Loads the GL entry points of the current context through `loader` (OSMesa's or GLFW's).
 void load_gl(GLADloadfunc loader);
-
-// Returns GL_RENDERER of the current context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
-std::string renderer_string();
-// Returns a file-name-safe form of a renderer string ("llvmpipe_LLVM_15.0.6_256_bits").
-std::string sanitized_renderer(const std::string& renderer);
 
 class GlContext {
  public:

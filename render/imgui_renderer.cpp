@@ -4,15 +4,14 @@
 #include <cstdint>
 #include <string>
 
-#include <glad/gl.h>
+#include "render/gl.h"
 
-#include "render/gl_context.h"
 #include <imgui_impl_opengl3.h>
 
 namespace crawlerlab::render {
 
 ImGuiRenderer::ImGuiRenderer() {
-  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) throw GlError("ImGui OpenGL3 backend: cannot start");
+  if (!ImGui_ImplOpenGL3_Init(glsl_version())) throw GlError("ImGui OpenGL3 backend: cannot start");
 }
 
 ImGuiRenderer::~ImGuiRenderer() { ImGui_ImplOpenGL3_Shutdown(); }

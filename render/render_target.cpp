@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/gl_context.h"
+#include "render/gl.h"
 
 namespace crawlerlab::render {
 

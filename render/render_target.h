@@ -2,7 +2,7 @@
 // reads back into an Image.
 #pragma once
 
-#include <glad/gl.h>
+#include "render/gl.h"
 
 #include "render/image.h"
 #include "render/yuv.h"

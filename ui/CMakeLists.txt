@@ -35,6 +35,7 @@ if(CRAWLERLAB_BUILD_RENDER)
     lab/greedy_speed.cpp
     lab/lab_app.cpp
     lab/lab_export.cpp
+    lab/lab_frame.cpp
     lab/lab_panel.cpp
     lab/lab_recording.cpp
     lab/lab_state.cpp

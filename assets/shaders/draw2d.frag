@@ -1,7 +1,7 @@
-#version 330 core
 // draw2d: glyphs (v_radius == 0) sample the font atlas; solid shapes (v_radius < 0) skip the
 // texture fetch, the costliest part on llvmpipe; discs (v_radius > 0, v_uv in [-1, 1]) get an
-// antialiased edge one pixel wide.
+// antialiased edge one pixel wide. No #version line: render/draw2d.cpp puts the
+// platform's first.
 in vec2 v_uv;
 in vec4 v_color;
 in float v_radius;

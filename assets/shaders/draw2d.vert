@@ -1,5 +1,5 @@
-#version 330 core
-// draw2d: pixel coordinates (origin top-left, y down) to clip space.
+// draw2d: pixel coordinates (origin top-left, y down) to clip space. No #version line:
+// render/draw2d.cpp puts the platform's first (GLSL 3.30 natively, ES 3.00 in the browser).
 layout(location = 0) in vec2 a_pos;
 layout(location = 1) in vec2 a_uv;
 layout(location = 2) in vec4 a_color;

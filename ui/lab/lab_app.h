@@ -1,6 +1,5 @@
-// The lab's frame loop, in a GLFW window or headless in an OSMesa frame: advance the lab, scale
-// text and widgets to the window (lab_style.h), draw the panel, render the scenes into their
-// textures, draw ImGui, carry out the panel's export requests, record the screen when asked.
+// The lab's native frame loop, in a GLFW window or headless in an OSMesa frame: one LabFrame
+// (lab_frame.h) per frame, paced, with the command line's screenshot, recording and exports.
 #pragma once
 
 #include <filesystem>
