@@ -4,9 +4,11 @@
 // measures what crawlerlab eval would.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <mutex>
+#include <thread>
 
 #include "learning/evaluation.h"
 #include "learning/fixed_policies.h"
@@ -75,6 +77,45 @@ TEST(LabTraining, GreedySpeedCurveGetsPoints) {
     }
   }
   state.stop_training();
+}
+
+// Without threads (the browser), the frame loop pumps the run: the same episodes, the same
+// greedy policies and G as on a thread, the demo pace as at most one episode per pump, no
+// progress while paused, and speed points measured in the pumps.
+TEST(LabTraining, FrameSlicesTrainAsTheThreadDoes) {
+  const TrainParams tp = train_params(hive_settings());
+  ASSERT_TRUE(validate(tp).message.empty());
+  constexpr int kEpisodes = 12;
+  TrainerThread threaded(tp, WorkerMode::threads);
+  ASSERT_TRUE(threaded.wait_for_episodes(kEpisodes, 60.0));
+  threaded.pause();
+  TrainerThread sliced(tp, WorkerMode::frame_slices);
+  EXPECT_EQ(sliced.version(), 0) << "nothing runs before the first pump";
+  ASSERT_TRUE(sliced.wait_for_episodes(kEpisodes, 60.0));
+  const TrainSnapshot a = threaded.snapshot(), b = sliced.snapshot();
+  ASSERT_GE(a.g.size(), static_cast<std::size_t>(kEpisodes));
+  ASSERT_GE(b.g.size(), static_cast<std::size_t>(kEpisodes));
+  for (int e = 0; e < kEpisodes; ++e) {
+    EXPECT_EQ(a.g[static_cast<std::size_t>(e)], b.g[static_cast<std::size_t>(e)]) << "episode " << e;
+    EXPECT_EQ(a.epsilon[static_cast<std::size_t>(e)], b.epsilon[static_cast<std::size_t>(e)]) << "episode " << e;
+  }
+  ASSERT_TRUE(sliced.wait_for_speed_points(2, 60.0)) << "the speed curve is measured in the pumps";
+
+  sliced.pause();
+  const std::size_t held = sliced.snapshot().g.size();
+  for (int k = 0; k < 5; ++k) sliced.pump(0.01);
+  EXPECT_EQ(sliced.snapshot().g.size(), held) << "paused: no episode";
+  sliced.resume();
+  sliced.set_episode_rate_limit(1e-3);  // the next episode is due in a quarter of an hour
+  for (int k = 0; k < 5; ++k) sliced.pump(0.01);
+  EXPECT_EQ(sliced.snapshot().g.size(), held) << "under a slow pace the next episode is not due yet";
+  sliced.set_episode_rate_limit(100);  // due again after 10 ms, and paced: one episode per pump
+  for (int k = 0; k < 3; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    sliced.pump(0.05);
+  }
+  EXPECT_EQ(sliced.snapshot().g.size(), held + 3) << "one episode per pump under a pace";
+  threaded.resume();
 }
 
 TEST(LabTraining, SpeedEvaluatorMeasuresWhatEvalReports) {

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#ifdef __linux__
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
+#endif
 
 #include "engine/crawler_lanes.h"
 #include "learning/lane_evaluation.h"
@@ -17,9 +19,9 @@ namespace {
 constexpr std::size_t kCacheSize = 64;
 }  // namespace
 
-GreedySpeedEvaluator::GreedySpeedEvaluator(const CrawlerParams& p, Publish publish)
-    : params_(p), publish_(std::move(publish)) {
-  worker_ = std::thread([this] { work(); });
+GreedySpeedEvaluator::GreedySpeedEvaluator(const CrawlerParams& p, Publish publish, WorkerMode mode)
+    : params_(p), publish_(std::move(publish)), mode_(mode) {
+  if (mode_ == WorkerMode::threads) worker_ = std::thread([this] { work(); });
 }
 
 GreedySpeedEvaluator::~GreedySpeedEvaluator() {
@@ -40,6 +42,18 @@ void GreedySpeedEvaluator::submit(int episode, GreedyPolicy policy) {
   cv_.notify_all();
 }
 
+bool GreedySpeedEvaluator::pump() {
+  if (mode_ == WorkerMode::threads) return false;
+  std::deque<std::pair<int, GreedyPolicy>> batch;
+  {
+    std::lock_guard lock(mu_);
+    batch.swap(pending_);
+  }
+  if (batch.empty()) return false;
+  measure(batch);
+  return true;
+}
+
 const double* GreedySpeedEvaluator::cached(const GreedyPolicy& p) const {
   for (const auto& [policy, v] : cache_)
     if (policy == p) return &v;
@@ -51,7 +65,6 @@ void GreedySpeedEvaluator::work() {
   // As low a priority as the trainer's (trainer_thread.cpp): the window keeps its frame rate.
   setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
 #endif
-  constexpr int L = CrawlerLanes::kLanes;
   for (;;) {
     std::deque<std::pair<int, GreedyPolicy>> batch;
     {
@@ -60,40 +73,45 @@ void GreedySpeedEvaluator::work() {
       if (stop_) return;
       batch.swap(pending_);
     }
-    std::vector<SpeedPoint> points;
-    // New policies to play, newest first, at most one lane group: older ones are skipped.
-    std::vector<std::pair<int, const GreedyPolicy*>> fresh;
-    for (auto it = batch.rbegin(); it != batch.rend(); ++it) {
-      if (const double* v = cached(it->second)) {
-        points.push_back({it->first, *v});
-        continue;
-      }
-      bool duplicate = false;
-      for (auto& [e, p] : fresh) duplicate = duplicate || *p == it->second;
-      if (!duplicate && static_cast<int>(fresh.size()) < L) fresh.emplace_back(it->first, &it->second);
-    }
-    if (!fresh.empty()) {
-      std::vector<const GreedyPolicy*> ptrs;
-      for (auto& [e, p] : fresh) ptrs.push_back(p);
-      std::vector<double> v(ptrs.size(), std::numeric_limits<double>::quiet_NaN());
-      try {
-        v = evaluate_greedy_lanes(params_, ptrs, kSteps);
-      } catch (const std::exception&) {
-        // An unstable crawler (damped, large mass): the point shows as a gap, not as a speed.
-      }
-      for (std::size_t k = 0; k < ptrs.size(); ++k) {
-        cache_.emplace_back(*ptrs[k], v[k]);
-        if (cache_.size() > kCacheSize) cache_.pop_front();
-      }
-      // Episodes of the batch equal to a freshly played policy share its speed.
-      for (auto& [e, p] : batch) {
-        if (std::any_of(points.begin(), points.end(), [&](const SpeedPoint& q) { return q.episode == e; })) continue;
-        if (const double* c = cached(p)) points.push_back({e, *c});
-      }
-    }
-    std::sort(points.begin(), points.end(), [](const SpeedPoint& a, const SpeedPoint& b) { return a.episode < b.episode; });
-    if (!points.empty()) publish_(std::move(points));
+    measure(batch);
   }
+}
+
+void GreedySpeedEvaluator::measure(const std::deque<std::pair<int, GreedyPolicy>>& batch) {
+  constexpr int L = CrawlerLanes::kLanes;
+  std::vector<SpeedPoint> points;
+  // New policies to play, newest first, at most one lane group: older ones are skipped.
+  std::vector<std::pair<int, const GreedyPolicy*>> fresh;
+  for (auto it = batch.rbegin(); it != batch.rend(); ++it) {
+    if (const double* v = cached(it->second)) {
+      points.push_back({it->first, *v});
+      continue;
+    }
+    bool duplicate = false;
+    for (auto& [e, p] : fresh) duplicate = duplicate || *p == it->second;
+    if (!duplicate && static_cast<int>(fresh.size()) < L) fresh.emplace_back(it->first, &it->second);
+  }
+  if (!fresh.empty()) {
+    std::vector<const GreedyPolicy*> ptrs;
+    for (auto& [e, p] : fresh) ptrs.push_back(p);
+    std::vector<double> v(ptrs.size(), std::numeric_limits<double>::quiet_NaN());
+    try {
+      v = evaluate_greedy_lanes(params_, ptrs, kSteps);
+    } catch (const std::exception&) {
+      // An unstable crawler (damped, large mass): the point shows as a gap, not as a speed.
+    }
+    for (std::size_t k = 0; k < ptrs.size(); ++k) {
+      cache_.emplace_back(*ptrs[k], v[k]);
+      if (cache_.size() > kCacheSize) cache_.pop_front();
+    }
+    // Episodes of the batch equal to a freshly played policy share its speed.
+    for (auto& [e, p] : batch) {
+      if (std::any_of(points.begin(), points.end(), [&](const SpeedPoint& q) { return q.episode == e; })) continue;
+      if (const double* c = cached(p)) points.push_back({e, *c});
+    }
+  }
+  std::sort(points.begin(), points.end(), [](const SpeedPoint& a, const SpeedPoint& b) { return a.episode < b.episode; });
+  if (!points.empty()) publish_(std::move(points));
 }
 
 }  // namespace crawlerlab::lab

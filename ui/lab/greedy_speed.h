@@ -1,7 +1,8 @@
 // The speed curve of a live training run: the greedy policy of each episode played on a fresh
 // crawler by the evaluation protocol (docs/model.md, "Crawling speed": 1000 idle steps, then
 // 20000 greedy steps), eight policies at a time in SIMD lanes (learning/lane_evaluation.h), on
-// a worker thread of its own so that neither training nor the window waits for it. A greedy
+// a worker thread of its own so that neither training nor the window waits for it (or, without
+// threads, one batch per frame: workers.h). A greedy
 // policy draws no random numbers, so an unchanged policy keeps its speed and is not played
 // again; when episodes come faster than it measures, it measures the newest and skips the rest.
 #pragma once
@@ -16,6 +17,7 @@
 
 #include "engine/params.h"
 #include "learning/greedy_policy.h"
+#include "ui/lab/workers.h"
 
 namespace crawlerlab::lab {
 
@@ -33,11 +35,12 @@ class GreedySpeedEvaluator {
   // Policies waiting beyond this are dropped, oldest first.
   static constexpr int kMaxPending = 16;
 
-  // Receives each batch of new points, in episode order, on the worker thread.
+  // Receives each batch of new points, in episode order, on the worker thread (or in pump()).
   using Publish = std::function<void(std::vector<SpeedPoint>)>;
 
-  // Measures greedy policies of crawlers `p`, handing the points to `publish`.
-  GreedySpeedEvaluator(const CrawlerParams& p, Publish publish);
+  // Measures greedy policies of crawlers `p`, handing the points to `publish`, on a thread of
+  // its own or, in WorkerMode::frame_slices, when pump() is called.
+  GreedySpeedEvaluator(const CrawlerParams& p, Publish publish, WorkerMode mode = platform_worker_mode());
   // Stops the worker after the batch it is measuring.
   ~GreedySpeedEvaluator();
   GreedySpeedEvaluator(const GreedySpeedEvaluator&) = delete;
@@ -45,14 +48,20 @@ class GreedySpeedEvaluator {
 
   // Queues the greedy policy at the end of episode `episode`.
   void submit(int episode, GreedyPolicy policy);
+  // Without a thread: measures what is queued (one lane group at most); true if it measured.
+  // Does nothing with a thread.
+  bool pump();
 
  private:
   void work();
+  // Measures a batch taken off the queue and publishes its points.
+  void measure(const std::deque<std::pair<int, GreedyPolicy>>& batch);
   // The speed of an already measured policy equal to `p`, if any.
   const double* cached(const GreedyPolicy& p) const;
 
   CrawlerParams params_;
   Publish publish_;
+  WorkerMode mode_;
   std::mutex mu_;
   std::condition_variable cv_;
   std::deque<std::pair<int, GreedyPolicy>> pending_;

@@ -145,6 +145,7 @@ void LabState::step() {
 }
 
 void LabState::frame() {
+  if (trainer_) trainer_->pump(kTrainSliceSeconds);
   take_snapshot();
   if (!playing_) return;
   try {

@@ -71,6 +71,8 @@ class LabState {
   // The episode rate training starts with: a few a second, so that a class sees the greedy
   // policy settle between changes (the panel's "fastest" lifts the limit).
   static constexpr double kClassEpisodeRate = 3;
+  // Where training has no thread (workers.h): the part of each frame it gets, in seconds.
+  static constexpr double kTrainSliceSeconds = 0.010;
 
   // A lab showing the settings `s` (throws std::invalid_argument when they cannot be applied).
   explicit LabState(const LabSettings& s = {});
@@ -94,7 +96,8 @@ class LabState {
   void set_steps_per_frame(int n);
   // Advances the crawler by one display step.
   void step();
-  // Once per rendered frame: takes the trainer's latest snapshot, then advances
+  // Once per rendered frame: gives training its slice where it has no thread, takes the
+  // trainer's latest snapshot, then advances
   // steps_per_frame() steps when playing.
   void frame();
   // Restarts the crawler (initial condition, then the equilibration steps), clears history,

@@ -1,9 +1,11 @@
 #include "ui/lab/trainer_thread.h"
 
 #include <chrono>
+#ifdef __linux__
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
+#endif
 
 #include "io/clock.h"
 
@@ -11,11 +13,10 @@ namespace crawlerlab::lab {
 
 namespace fs = std::filesystem;
 
-TrainerThread::TrainerThread(const TrainParams& p) : params_(p) {
-  speed_ = std::make_unique<GreedySpeedEvaluator>(p.crawler, [this](std::vector<SpeedPoint> points) {
-    add_speed(std::move(points));
-  });
-  worker_ = std::thread([this] { work(); });
+TrainerThread::TrainerThread(const TrainParams& p, WorkerMode mode) : params_(p), mode_(mode) {
+  speed_ = std::make_unique<GreedySpeedEvaluator>(
+      p.crawler, [this](std::vector<SpeedPoint> points) { add_speed(std::move(points)); }, mode);
+  if (mode_ == WorkerMode::threads) worker_ = std::thread([this] { work(); });
 }
 
 TrainerThread::~TrainerThread() {
@@ -44,13 +45,31 @@ TrainSnapshot TrainerThread::snapshot() const {
   return snap_;
 }
 
+bool TrainerThread::pump_until(const std::function<bool()>& done, double timeout_s) {
+  const double end = now_seconds() + timeout_s;
+  for (;;) {
+    {
+      std::lock_guard lock(mu_);
+      if (done()) return true;
+    }
+    if (now_seconds() > end) return false;
+    pump(0.01);
+  }
+}
+
 bool TrainerThread::wait_for_episodes(int episodes, double timeout_s) const {
+  if (mode_ == WorkerMode::frame_slices)
+    return const_cast<TrainerThread*>(this)->pump_until(
+        [&] { return snap_.finished || static_cast<int>(snap_.g.size()) >= episodes; }, timeout_s);
   std::unique_lock lock(mu_);
   return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
                       [&] { return snap_.finished || static_cast<int>(snap_.g.size()) >= episodes; });
 }
 
 bool TrainerThread::wait_for_speed_points(int points, double timeout_s) const {
+  if (mode_ == WorkerMode::frame_slices)
+    return const_cast<TrainerThread*>(this)->pump_until(
+        [&] { return static_cast<int>(snap_.speed.size()) >= points; }, timeout_s);
   std::unique_lock lock(mu_);
   return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
                       [&] { return static_cast<int>(snap_.speed.size()) >= points; });
@@ -67,7 +86,10 @@ void TrainerThread::add_speed(std::vector<SpeedPoint> points) {
   cv_.notify_all();
 }
 
-bool TrainerThread::on_episode(const Trainer& trainer, const EpisodeReport& report, double steps_per_second) {
+void TrainerThread::publish(const Trainer& trainer, const EpisodeReport& report) {
+  const double t = now_seconds();
+  const double steps_per_second =
+      t > start_time_ ? static_cast<double>(trainer.learning_steps()) / (t - start_time_) : 0.0;
   const CurveRow& row = *report.row;
   double g = 0;
   for (double v : row.g) g += v;
@@ -93,7 +115,10 @@ bool TrainerThread::on_episode(const Trainer& trainer, const EpisodeReport& repo
     snap_.version = ++version_;
   }
   cv_.notify_all();
+}
 
+bool TrainerThread::on_episode(const Trainer& trainer, const EpisodeReport& report) {
+  publish(trainer, report);
   // Demo pacing, then the pause point; both wake up at once when the lab stops the run.
   const double limit = rate_limit_;
   if (limit > 0) {
@@ -118,24 +143,58 @@ void TrainerThread::work() {
   try {
     // The lab drives the trainer in memory, one episode at a time: no folder, nothing to clean.
     Trainer trainer(params_);
-    const double start = now_seconds();
-    last_episode_time_ = start;
-    while (!trainer.done() && !stop_) {
-      const EpisodeReport report = trainer.advance();
-      const double t = now_seconds();
-      const double sps = t > start ? static_cast<double>(trainer.learning_steps()) / (t - start) : 0.0;
-      if (!on_episode(trainer, report, sps)) break;
-    }
+    start_time_ = last_episode_time_ = now_seconds();
+    while (!trainer.done() && !stop_)
+      if (!on_episode(trainer, trainer.advance())) break;
   } catch (const std::exception& e) {
-    std::lock_guard lock(mu_);
-    snap_.error = e.what();
+    finish(e.what());
+    return;
   }
+  finish("");
+}
+
+void TrainerThread::finish(const std::string& error) {
   {
     std::lock_guard lock(mu_);
+    if (!error.empty()) snap_.error = error;
     snap_.finished = true;
     snap_.version = ++version_;
   }
   cv_.notify_all();
+}
+
+void TrainerThread::pump(double seconds) {
+  if (mode_ == WorkerMode::threads) return;
+  const double deadline = now_seconds() + seconds;
+  bool finished = false;
+  {
+    std::lock_guard lock(mu_);
+    finished = snap_.finished;
+  }
+  if (!finished && !paused_) {
+    try {
+      if (!sliced_) {
+        sliced_ = std::make_unique<Trainer>(params_);
+        start_time_ = now_seconds();
+        last_episode_time_ = start_time_ - 1e9;  // the first episode starts at once, as on a thread
+      }
+      // Whole episodes while the slice lasts, the last one in chunks that stop at the deadline
+      // (and go on at the next pump); at most one episode per pump under a demo's rate limit.
+      const double limit = rate_limit_;
+      while (!sliced_->done() && !paused_) {
+        if (limit > 0 && now_seconds() < last_episode_time_ + 1.0 / limit) break;
+        const EpisodeReport report = sliced_->advance([&] { return now_seconds() > deadline; });
+        if (report.paused) break;
+        publish(*sliced_, report);
+        last_episode_time_ = now_seconds();
+        if (limit > 0 || now_seconds() > deadline) break;
+      }
+      if (sliced_->done()) finish("");
+    } catch (const std::exception& e) {
+      finish(e.what());
+    }
+  }
+  speed_->pump();
 }
 
 }  // namespace crawlerlab::lab

@@ -3,11 +3,13 @@
 // snapshot (curve of G, epsilon, alpha, where attempts and exploration begin, the current greedy
 // policy) under a mutex and hands the greedy policy to a GreedySpeedEvaluator, whose points join
 // the snapshot as they come; the render thread copies it when its version changes. Pausing
-// holds the worker at the next episode boundary.
+// holds the worker at the next episode boundary. Without threads (workers.h), pump() plays the
+// protocol in slices of the frame loop instead, with the same snapshots.
 #pragma once
 
 #include <atomic>
 #include <condition_variable>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -19,6 +21,7 @@
 #include "learning/train_params.h"
 #include "learning/trainer.h"
 #include "ui/lab/greedy_speed.h"
+#include "ui/lab/workers.h"
 
 namespace crawlerlab::lab {
 
@@ -49,8 +52,9 @@ struct TrainSnapshot {
 
 class TrainerThread {
  public:
-  // Starts training with resolved, validated parameters `p`, in memory.
-  explicit TrainerThread(const TrainParams& p);
+  // Starts training with resolved, validated parameters `p`, in memory: on a worker thread, or
+  // in WorkerMode::frame_slices at the first pump().
+  explicit TrainerThread(const TrainParams& p, WorkerMode mode = platform_worker_mode());
   // Stops the worker at its next episode boundary.
   ~TrainerThread();
   TrainerThread(const TrainerThread&) = delete;
@@ -64,13 +68,19 @@ class TrainerThread {
   // Slows training to at most this many episodes per second (0: as fast as it goes), for demos.
   void set_episode_rate_limit(double per_second) { rate_limit_ = per_second; }
 
+  // Without a thread: trains for about `seconds` (whole chunks of an episode, so a little more),
+  // then measures one batch of the speed curve. Does nothing with a thread.
+  void pump(double seconds);
+  WorkerMode mode() const { return mode_; }
+
   // Version of the latest snapshot (cheap; no lock).
   int version() const { return version_; }
   // Copies the latest snapshot.
   TrainSnapshot snapshot() const;
-  // Blocks until `episodes` episodes are done (or the worker finished), at most `timeout_s`; for tests.
+  // Blocks (or, without a thread, pumps) until `episodes` episodes are done (or the run
+  // finished), at most `timeout_s`; for tests.
   bool wait_for_episodes(int episodes, double timeout_s) const;
-  // Blocks until the speed curve has `points` points, at most `timeout_s`; for tests.
+  // Blocks (or pumps) until the speed curve has `points` points, at most `timeout_s`; for tests.
   bool wait_for_speed_points(int points, double timeout_s) const;
 
   const TrainParams& params() const { return params_; }
@@ -79,10 +89,17 @@ class TrainerThread {
   void work();
   // Adds the evaluator's points to the snapshot.
   void add_speed(std::vector<SpeedPoint> points);
+  // Adds the episode to the snapshot and hands its greedy policy to the speed curve.
+  void publish(const Trainer& trainer, const EpisodeReport& report);
   // Publishes the episode, then waits out the pacing and any pause; false when told to stop.
-  bool on_episode(const Trainer& trainer, const EpisodeReport& report, double steps_per_second);
+  bool on_episode(const Trainer& trainer, const EpisodeReport& report);
+  // Marks the run finished, with `error` if it failed.
+  void finish(const std::string& error);
+  // Pumps until `done` holds or `timeout_s` passes (frame_slices); true if it held.
+  bool pump_until(const std::function<bool()>& done, double timeout_s);
 
   TrainParams params_;
+  WorkerMode mode_;
   mutable std::mutex mu_;
   mutable std::condition_variable cv_;
   TrainSnapshot snap_;
@@ -90,6 +107,8 @@ class TrainerThread {
   std::atomic<bool> paused_{false}, stop_{false};
   std::atomic<double> rate_limit_{0};
   double last_episode_time_ = 0;
+  double start_time_ = 0;
+  std::unique_ptr<Trainer> sliced_;  // frame_slices: the run, between pumps
   std::unique_ptr<GreedySpeedEvaluator> speed_;  // outlives the worker, which feeds it
   std::thread worker_;
 };
