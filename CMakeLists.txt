@@ -73,6 +73,15 @@ if(CRAWLERLAB_FUZZ)
   add_link_options(${CRAWLERLAB_SANITIZER_FLAGS})
 endif()
 
+# The browser build (emcmake, scripts/build-web.sh): the lab alone, in web/ --------
+if(EMSCRIPTEN)
+  # The code reports errors by exceptions; emscripten leaves catching them off by default.
+  add_compile_options(-fexceptions)
+  add_link_options(-fexceptions)
+  add_subdirectory(web)
+  return()
+endif()
+
 # Dependencies (Debian packages, see scripts/install-deps.sh) -----------------
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)

@@ -47,23 +47,11 @@ configure_file(embedded_assets.S.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.S PROPERTIES
   OBJECT_DEPENDS "${CRAWLERLAB_EMBEDDED_ASSETS}")
 
+include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
 add_library(crawlerlab_render STATIC
+  ${CRAWLERLAB_RENDER_PORTABLE_SOURCES}
   assets.cpp
-  category_plot.cpp
-  colors.cpp
-  crawler_scene.cpp
-  draw2d.cpp
-  font.cpp
-  gl.cpp
   gl_context.cpp
-  image.cpp
-  layout.cpp
-  layout_record.cpp
-  crawler_legend.cpp
-  plot.cpp
-  kymograph_scene.cpp
-  png_sink.cpp
-  render_target.cpp
   strip.cpp
   video_frame.cpp
   yuv.cpp
@@ -100,7 +88,7 @@ find_package(glfw3 REQUIRED)
 include(${PROJECT_SOURCE_DIR}/cmake/imgui_backends.cmake)
 crawlerlab_imgui_backend_sources(imgui_backend_sources opengl3)
 add_library(crawlerlab_render_lab STATIC
-  imgui_renderer.cpp
+  ${CRAWLERLAB_RENDER_IMGUI_SOURCES}
   window_context.cpp
   ${imgui_backend_sources}
 )

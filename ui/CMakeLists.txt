@@ -29,23 +29,11 @@ endif()
 
 if(CRAWLERLAB_BUILD_RENDER)
   # The interactive lab (ui/lab): its model, panel and frame loop, a library so tests drive it.
+  include(${CMAKE_CURRENT_SOURCE_DIR}/lab/sources.cmake)
   add_library(crawlerlab_lab STATIC
-    lab/curve_plot.cpp
-    lab/exploring_controller.cpp
-    lab/greedy_speed.cpp
+    ${CRAWLERLAB_LAB_PORTABLE_SOURCES}
     lab/lab_app.cpp
-    lab/lab_export.cpp
-    lab/lab_frame.cpp
-    lab/lab_panel.cpp
     lab/lab_recording.cpp
-    lab/lab_state.cpp
-    lab/lab_style.cpp
-    lab/lab_views.cpp
-    lab/policy_table.cpp
-    lab/training_curves.cpp
-    lab/training_panel.cpp
-    lab/trainer_thread.cpp
-    lab/view_layout.cpp
   )
   target_link_libraries(crawlerlab_lab PUBLIC crawlerlab_cli crawlerlab_render_lab Threads::Threads)
 

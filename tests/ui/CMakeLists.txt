@@ -2,7 +2,7 @@
 # and the same frame headless), and the panel logic driven through ImGui with no window.
 if(TARGET crawlerlab_lab)
   crawlerlab_test(lab_panel_tests
-    SOURCES lab_panel_test.cpp lab_state_test.cpp lab_training_test.cpp curve_plot_test.cpp
+    SOURCES lab_panel_test.cpp lab_state_test.cpp lab_training_test.cpp curve_plot_test.cpp lab_link_test.cpp
     LIBS crawlerlab_lab
     LABELS ui)
 

@@ -34,17 +34,18 @@ std::string bytes_text(const fs::path& path) {
   return buf;
 }
 
-// Says what was written, on stdout and in the panel.
-void done(LabUi& ui, LabState& state, const char* what, const std::string& line) {
+// Says what was written, on stdout and in the panel, and hands the file to the platform.
+void done(LabUi& ui, LabState& state, const char* what, const std::string& line, const fs::path& path) {
   std::printf("%s\n", line.c_str());
   std::fflush(stdout);
   ui.last_export = std::string(what) + ": " + line;
   state.set_status(line);
+  if (ui.deliver) ui.deliver(path);
 }
 
 void write_image(LabUi& ui, LabState& state, const char* what, const fs::path& path, const render::Image& img) {
   render::write_png(path, img);
-  done(ui, state, what, "wrote " + path.string() + " (" + image_file_text(path, img) + ")");
+  done(ui, state, what, "wrote " + path.string() + " (" + image_file_text(path, img) + ")", path);
 }
 
 }  // namespace
@@ -71,6 +72,7 @@ void Exporter::run(LabState& state, LabUi& ui, LabViews& views, int width, int h
       if (k.width == 0) state.set_status("kymograph: play a few steps first");
       else write_image(ui, state, "kymograph", next_path(dir, "lab-kymograph", "png"), k);
     }
+    if (req.screen_png) write_image(ui, state, "screen", next_path(dir, "lab-screen", "png"), read_screen());
     if (req.save_policy) save_policy(state, ui, dir);
     if (req.toggle_recording) {
       if (recording_) {
@@ -100,7 +102,7 @@ void Exporter::stop(LabState& state, LabUi& ui) {
   const RecordingSummary s = recording_->finish();
   recording_.reset();
   ui.recording = false;
-  done(ui, state, "video", describe(s));
+  done(ui, state, "video", describe(s), s.path);
 }
 
 void Exporter::save_policy(LabState& state, LabUi& ui, const fs::path& dir) {
@@ -112,7 +114,7 @@ void Exporter::save_policy(LabState& state, LabUi& ui, const fs::path& dir) {
   const fs::path path = next_path(dir, "lab-policy", "json");
   // No velocity: the lab's read-out is not the evaluation protocol (`crawlerlab eval` measures it).
   cli::write_json(path, policy_json(*p, std::nullopt, &state.crawler().params()));
-  done(ui, state, "policy", "wrote " + path.string() + " (policy file, " + bytes_text(path) + ")");
+  done(ui, state, "policy", "wrote " + path.string() + " (policy file, " + bytes_text(path) + ")", path);
 }
 
 }  // namespace crawlerlab::lab

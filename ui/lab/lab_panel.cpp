@@ -96,6 +96,13 @@ void controller_section(LabState& state, LabUi& ui) {
       break;
     }
     case ControllerKind::file: {
+      if (ui.downloads) {
+        // The browser has no paths to type: the file picker, or a file dropped on the page.
+        if (button(ui, "Open policy file...", "open_policy")) ui.requests.open_policy = true;
+        ImGui::SameLine();
+        ImGui::TextDisabled("%s", *ui.policy_path ? ui.policy_path : "or drop a .json on the page");
+        break;
+      }
       ImGui::InputText("##path", ui.policy_path, sizeof ui.policy_path);
       probe(ui, "policy_path");
       ImGui::SameLine();
@@ -178,14 +185,20 @@ void intervene_section(LabState& state, LabUi& ui) {
 }
 
 void export_section(LabState& state, LabUi& ui) {
-  ImGui::PushItemWidth(px(250));
-  ImGui::InputText("folder", ui.out_dir, sizeof ui.out_dir);
-  ImGui::PopItemWidth();
+  if (!ui.downloads) {
+    ImGui::PushItemWidth(px(250));
+    ImGui::InputText("folder", ui.out_dir, sizeof ui.out_dir);
+    ImGui::PopItemWidth();
+  }
   if (button(ui, "View PNG", "export_view")) ui.requests.view_png = true;
   ImGui::SameLine();
   if (button(ui, "Kymograph PNG", "export_kymograph")) ui.requests.kymograph_png = true;
   ImGui::SameLine();
-  if (button(ui, ui.recording ? "Stop MP4" : "Record MP4", "record")) ui.requests.toggle_recording = true;
+  if (ui.downloads) {
+    if (button(ui, "Screen PNG", "export_screen")) ui.requests.screen_png = true;
+  } else if (button(ui, ui.recording ? "Stop MP4" : "Record MP4", "record")) {
+    ui.requests.toggle_recording = true;
+  }
   ImGui::BeginDisabled(state.played_policy() == nullptr);
   if (button(ui, "Save policy", "save_policy")) ui.requests.save_policy = true;
   ImGui::EndDisabled();

@@ -4,6 +4,8 @@
 // out after rendering; they make no GL call, so tests draw them with ImGui's null backend.
 #pragma once
 
+#include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -26,6 +28,8 @@ struct LabRequests {
   bool kymograph_png = false;   // kymograph of the recent history
   bool toggle_recording = false;  // start or stop the MP4 of the window
   bool save_policy = false;     // the played learned policy, as a policy file
+  bool screen_png = false;      // PNG of the whole screen (the browser's panel offers it)
+  bool open_policy = false;     // the platform's file picker for a policy file (the browser)
 };
 
 // The state of the widgets that is not the lab's model.
@@ -49,6 +53,11 @@ struct LabUi {
   std::string last_export;              // set by the app
   LabRequests requests;
   bool show_help = false;                // the keyboard help, folded: the panel fits a 16:10 screen
+  // The browser: exports are downloads (no folder to type, no MP4: libav is native) and a
+  // policy file comes from the file picker or a drop. Set by the platform before the first frame.
+  bool downloads = false;
+  // Called with every file an export wrote (the browser hands it to the user as a download).
+  std::function<void(const std::filesystem::path&)> deliver;
   float scale = 1;                      // set by the panel: the lab's scale (lab_style.h), for the views' text
 
   WidgetRects* probe = nullptr;         // tests: filled with the rectangles of named widgets
