@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <type_traits>
 
 #include "engine/fields.h"
@@ -17,8 +19,17 @@ std::string number_text(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   char buf[64];
   // Shortest text that reads back as the same double: 0.1 stays "0.1" in names and keys.
+#if defined(__cpp_lib_to_chars)
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
+#else
+  // libc++ 14 (the browser build's) has no floating-point to_chars: the fewest %g digits that
+  // read back; the browser lab names no runs, so its names need not match the native ones.
+  for (int digits = 1;; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (digits >= 17 || std::strtod(buf, nullptr) == v) return buf;
+  }
+#endif
 }
 
 // The CPG periodicity as names and seeds see it: 0 for N = Ns, the default crawler.

@@ -10,6 +10,7 @@
 #endif
 
 #include "engine/crawler_lanes.h"
+#include "io/clock.h"
 #include "learning/lane_evaluation.h"
 
 namespace crawlerlab::lab {
@@ -43,7 +44,7 @@ void GreedySpeedEvaluator::submit(int episode, GreedyPolicy policy) {
 }
 
 bool GreedySpeedEvaluator::pump() {
-  if (mode_ == WorkerMode::threads) return false;
+  if (mode_ == WorkerMode::threads || now_seconds() - last_pump_ < kPumpInterval) return false;
   std::deque<std::pair<int, GreedyPolicy>> batch;
   {
     std::lock_guard lock(mu_);
@@ -51,6 +52,7 @@ bool GreedySpeedEvaluator::pump() {
   }
   if (batch.empty()) return false;
   measure(batch);
+  last_pump_ = now_seconds();
   return true;
 }
 
@@ -105,7 +107,10 @@ void GreedySpeedEvaluator::measure(const std::deque<std::pair<int, GreedyPolicy>
       if (cache_.size() > kCacheSize) cache_.pop_front();
     }
     // Episodes of the batch equal to a freshly played policy share its speed.
-    for (auto& [e, p] : batch) {
+    for (const auto& item : batch) {
+      // Not a structured binding: clang before 16 cannot capture one in the lambda.
+      const int e = item.first;
+      const GreedyPolicy& p = item.second;
       if (std::any_of(points.begin(), points.end(), [&](const SpeedPoint& q) { return q.episode == e; })) continue;
       if (const double* c = cached(p)) points.push_back({e, *c});
     }

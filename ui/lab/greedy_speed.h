@@ -34,6 +34,9 @@ class GreedySpeedEvaluator {
   static constexpr long long kSteps = 20000;
   // Policies waiting beyond this are dropped, oldest first.
   static constexpr int kMaxPending = 16;
+  // Without a thread: at most one batch (a lane group's 21000 steps, milliseconds) per this many
+  // seconds, so that the frames keep their rate while a run trains.
+  static constexpr double kPumpInterval = 0.25;
 
   // Receives each batch of new points, in episode order, on the worker thread (or in pump()).
   using Publish = std::function<void(std::vector<SpeedPoint>)>;
@@ -48,8 +51,8 @@ class GreedySpeedEvaluator {
 
   // Queues the greedy policy at the end of episode `episode`.
   void submit(int episode, GreedyPolicy policy);
-  // Without a thread: measures what is queued (one lane group at most); true if it measured.
-  // Does nothing with a thread.
+  // Without a thread: measures what is queued (one lane group at most), unless it measured less
+  // than kPumpInterval ago; true if it measured. Does nothing with a thread.
   bool pump();
 
  private:
@@ -62,6 +65,7 @@ class GreedySpeedEvaluator {
   CrawlerParams params_;
   Publish publish_;
   WorkerMode mode_;
+  double last_pump_ = -1e9;  // frame_slices: when pump() last measured
   std::mutex mu_;
   std::condition_variable cv_;
   std::deque<std::pair<int, GreedyPolicy>> pending_;
