@@ -257,14 +257,38 @@ bool curve_plot(const CurvePlotSpec& spec, ImVec2 size) {
     else if (run.size() > 1) dl->AddPolyline(run.data(), static_cast<int>(run.size()), to_imgui(pal.compressed), 0, thickness);
     run.clear();
   };
+  // Points less than a pixel apart in x share a column, which keeps its first, lowest, highest
+  // and last point in their order: thousands of episodes draw as the envelope they make, with a
+  // few vertices per column (curves with a pixel per point are drawn point by point).
   const std::size_t n = std::min(spec.x.size(), spec.y.size());
+  std::size_t col_first = n, col_low = n, col_high = n, col_last = n;
+  float column_x = 0;
+  auto emit_column = [&] {
+    if (col_first == n) return;
+    std::size_t keep[4] = {col_first, col_low, col_high, col_last};
+    std::sort(keep, keep + 4);
+    for (std::size_t k = 0; k < 4; ++k)
+      if (k == 0 || keep[k] != keep[k - 1]) run.emplace_back(f.px(spec.x[keep[k]]), f.py(spec.y[keep[k]]));
+    col_first = n;
+  };
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(spec.y[i])) {
+      emit_column();
       flush();
       continue;
     }
-    run.emplace_back(f.px(spec.x[i]), f.py(spec.y[i]));
+    const float x = f.px(spec.x[i]);
+    if (col_first == n || x >= column_x + 1.0f) {
+      emit_column();
+      col_first = col_low = col_high = col_last = i;
+      column_x = x;
+      continue;
+    }
+    if (spec.y[i] < spec.y[col_low]) col_low = i;
+    if (spec.y[i] > spec.y[col_high]) col_high = i;
+    col_last = i;
   }
+  emit_column();
   flush();
   dl->PopClipRect();
   if (lane) draw_mark_labels(spec.marks, f, lane_y, pad);
