@@ -3,7 +3,8 @@
 # virtual X display for the window tests). This is the README's test command and CI's.
 # Stages: the build without the renderer, the fuzz targets (scripts/fuzz.sh), the whole suite
 # under ASan + UBSan and without the x86-64 SIMD kernels, then the Release build with the Python
-# tests (pytest) and, last, its CTest suite, so the log ends with CTest's summary.
+# tests (pytest), the browser build and its tests in headless Chromium and, last, the Release
+# CTest suite, so the log ends with CTest's summary.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh >/tmp/crawlerlab-install.log 2>&1 || { cat /tmp/crawlerlab-install.log; exit 1; }
@@ -54,6 +55,11 @@ else
   echo "pytest: no Python module in this build (pybind11 or Python's development files missing)"
   exit 1
 fi
+# The lab in a browser: the site built by emscripten (scripts/build-web.sh), then its tests in
+# headless Chromium (tests/web), against the native build's numbers; before CTest, too.
+bash scripts/build-web.sh
+CRAWLERLAB_BUILD_DIR="$PWD/build" CRAWLERLAB_WEB_SITE="$PWD/build-web/site" \
+  "$python" -m pytest -q -p no:cacheprovider tests/web
 cd build
 # No label summary: the run ends with CTest's "N% tests passed" line and its total time.
 exec xvfb-run -a ctest --output-on-failure --no-label-summary -j"$(nproc)"

@@ -179,17 +179,18 @@ def test_budgets(browser, server, site, native, web_report):
     finally:
         page.close()
 
-    # The engine: steps=200000 in the page, then natively in the same sitting (best of 3).
+    # The engine: steps=2000000 (a tenth of a second or more) in the page, then natively in the
+    # same sitting (best of 3).
     page = browser.new_page()
     try:
-        open_lab(page, server, "policy=reference-hive&suckers=12&steps=200000")
+        open_lab(page, server, "policy=reference-hive&suckers=12&steps=2000000")
         status = page.wait_for_status(lambda s: "velocity" in s, timeout=120)
         assert_no_errors(page)
     finally:
         page.close()
     page_sps = status["steps"] / status["sim_seconds"] if status.get("sim_seconds") else float("inf")
     native_sps = max(run_native(native, "simulate", "--policy", "reference-hive", "--suckers", "12",
-                                "--steps", "200000", "--json")["steps_per_second"] for _ in range(3))
+                                "--steps", "2000000", "--json")["steps_per_second"] for _ in range(3))
     budgets.update(page_steps=status["steps"], page_sim_seconds=status.get("sim_seconds"),
                    page_steps_per_second=page_sps, native_steps_per_second=native_sps,
                    page_over_native=page_sps / native_sps)
