@@ -9,6 +9,7 @@
 #include <imgui_impl_glfw.h>
 
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <string>
 
@@ -43,6 +44,7 @@ struct Page {
   lab::Screen screen;
   lab::FrameInput input;
   lab::FrameCounters counters;
+  lab::WidgetRects widgets;  // where the named widgets are, for scripts that click them
   std::string error;
   int fail = 0;
   double start_ms = 0, fps_since_ms = 0, status_ms = -1e9;
@@ -68,7 +70,7 @@ void write_status(Page& p, bool force) {
   const double now = emscripten_get_now();
   if (!force && p.counters.frames > 10 && now - p.status_ms < kStatusPeriodMs) return;
   p.status_ms = now;
-  set_status_text(lab::lab_status(*p.state, p.counters, p.run.get(), p.error).dump());
+  set_status_text(lab::lab_status(*p.state, &p.ui, p.counters, p.run.get(), p.error).dump());
 }
 
 void draw_frame() {
@@ -94,11 +96,11 @@ void draw_frame() {
       std::printf("%s\n", line);
     }
   }
+  p.frame->draw(p.screen, p.input, emscripten_get_now() / 1000.0);
   if (p.ui.requests.open_policy) {
     p.ui.requests.open_policy = false;
     open_file_picker();
   }
-  p.frame->draw(p.screen, p.input, emscripten_get_now() / 1000.0);
 
   const double now = emscripten_get_now();
   ++p.counters.frames;
@@ -157,6 +159,20 @@ void open_policy(const char* path) {
   lab::LabSettings s = page->state->settings();
   s.controller = lab::ControllerKind::file;
   s.policy_path = path;
+  // A file dropped on the page plays on the crawler it was made for: its suckers and wavelength
+  // (the native lab asks for --suckers instead); what is not a policy file fails in apply().
+  try {
+    std::ifstream in(path);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    if (j.contains("suckers") && j["suckers"].is_number_integer()) s.suckers = j["suckers"].get<int>();
+    const auto crawler = j.find("crawler");
+    if (crawler != j.end() && crawler->is_object() && crawler->contains("wavelength") &&
+        (*crawler)["wavelength"].is_number_integer()) {
+      const int n = (*crawler)["wavelength"].get<int>();
+      s.wavelength = n == s.suckers ? 0 : n;
+    }
+  } catch (const std::exception&) {
+  }
   const std::string why = page->state->apply(s);
   if (!why.empty()) {
     page->state->set_status("policy file: " + why);
@@ -173,6 +189,7 @@ int run() {
   p.start_ms = emscripten_get_now();
   start_lab(p, location_search());
   p.ui.downloads = true;
+  p.ui.probe = &p.widgets;
   std::snprintf(p.ui.out_dir, sizeof p.ui.out_dir, "%s", "/downloads");
   p.ui.deliver = [](const std::filesystem::path& file) { offer_download(file.string()); };
 

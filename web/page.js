@@ -42,6 +42,23 @@ Module.preRun.push(function () {
       input.value = '';
     });
   }
+  // Touches: emscripten's GLFW presses the mouse button on a touch but leaves the cursor where
+  // the mouse last was (Browser.calculateMouseEvent reads no position from a touch event), so a
+  // tap would click somewhere else. Before its listeners (capturing, registered earlier), the
+  // touch moves the cursor to where the finger is; and the browser's own mouse events that
+  // follow a tap are cancelled, or they would click a second time and undo the first.
+  var canvas = Module.canvas;
+  ['touchstart', 'touchmove'].forEach(function (type) {
+    canvas.addEventListener(type, function (e) {
+      var t = e.changedTouches[0];
+      if (t) canvas.dispatchEvent(new MouseEvent('mousemove', { clientX: t.clientX, clientY: t.clientY,
+                                                               screenX: t.screenX, screenY: t.screenY }));
+      e.preventDefault();
+    }, { capture: true, passive: false });
+  });
+  ['touchend', 'touchcancel'].forEach(function (type) {
+    canvas.addEventListener(type, function (e) { e.preventDefault(); }, { capture: true, passive: false });
+  });
   window.addEventListener('dragover', function (e) { e.preventDefault(); });
   window.addEventListener('drop', function (e) {
     e.preventDefault();

@@ -11,6 +11,7 @@
 #include "ui/lab/lab_link.h"
 #include "ui/lab/lab_status.h"
 #include "ui/lab/speed_run.h"
+#include "ui/lab/view_layout.h"
 
 namespace crawlerlab::lab {
 namespace {
@@ -62,37 +63,43 @@ TEST(LabLink, RefusesBadParametersNamingThem) {
   }
 }
 
-// The steps=S link measures what `crawlerlab simulate --steps S` reports: same crawler, same
-// equilibration, same steps, the same bits.
+// The steps=S link measures what `crawlerlab simulate --steps S [--fail F]` reports: same
+// crawler, equilibration, policy, failures and seed; the same bits.
 TEST(LabLink, SpeedRunMeasuresWhatSimulateReports) {
-  LabSettings s;
-  s.suckers = 12;
-  s.fixed_policy = "reference-hive";
-  LabState state(s);
-  SpeedRun run(state, 20000);
-  EXPECT_FALSE(run.done());
-  int slices = 0;
-  while (!run.advance(state, 0.0005)) ++slices;
-  EXPECT_EQ(run.steps_done(), 20000);
-  EXPECT_GT(slices, 0) << "played in slices";
-  auto policy = make_fixed_policy("reference-hive", crawler_params(s));
-  EvalOptions eo;
-  eo.steps = 20000;
-  const EvalResult r = evaluate(crawler_params(s), *policy, eo);
-  EXPECT_EQ(run.velocity(), r.velocity);
-  EXPECT_GT(run.seconds(), 0);
+  for (int fail : {0, 3}) {
+    LabSettings s;
+    s.suckers = 12;
+    s.fixed_policy = "reference-hive";
+    SpeedRun run(s, fail, 20000);
+    EXPECT_FALSE(run.done());
+    int slices = 0;
+    while (!run.advance(0.0)) ++slices;
+    EXPECT_EQ(run.steps_done(), 20000);
+    EXPECT_GT(slices, 0) << "played in slices";
+    auto policy = make_fixed_policy("reference-hive", crawler_params(s));
+    EvalOptions eo;
+    eo.steps = 20000;
+    eo.seed = SpeedRun::kSeed;
+    eo.failures.random_count = fail;
+    const EvalResult r = evaluate(crawler_params(s), *policy, eo);
+    EXPECT_EQ(run.velocity(), r.velocity) << "fail=" << fail;
+    EXPECT_GT(run.seconds(), 0);
+  }
+  LabSettings t;
+  t.controller = ControllerKind::train;
+  EXPECT_THROW(SpeedRun(t, 0, 100), InputError) << "a training run has no policy to measure";
 }
 
 TEST(LabLink, StatusSaysWhatPlaysAndWhatTrainingLearned) {
   LabSettings s;
   s.fixed_policy = "reference-hive";
   LabState state(s);
-  SpeedRun run(state, 300);
+  SpeedRun run(s, 0, 300);
   FrameCounters f;
   f.frames = 7;
   f.width = 1280;
   f.height = 800;
-  nlohmann::json j = lab_status(state, f, &run, "");
+  nlohmann::json j = lab_status(state, nullptr, f, &run, "");
   EXPECT_EQ(j["frames"], 7);
   EXPECT_EQ(j["width"], 1280);
   EXPECT_EQ(j["policy"], "reference-hive");
@@ -100,12 +107,24 @@ TEST(LabLink, StatusSaysWhatPlaysAndWhatTrainingLearned) {
   EXPECT_EQ(j["steps"], 0);
   EXPECT_FALSE(j.contains("velocity")) << "no velocity before the steps are done";
   EXPECT_FALSE(j.contains("error"));
-  while (!run.advance(state, 1.0)) {
+  while (!run.advance(1.0)) {
   }
-  j = lab_status(state, f, &run, "suckers=1: bad");
+  j = lab_status(state, nullptr, f, &run, "suckers=1: bad");
   EXPECT_EQ(j["velocity"], run.velocity());
   EXPECT_EQ(j["error"], "suckers=1: bad");
   EXPECT_GT(j["t"].get<double>(), 0);
+  EXPECT_FALSE(j.contains("view")) << "no panel, no view";
+  state.set_override(4, SuckerOverride::fail);
+  state.set_override(6, SuckerOverride::adhere);
+  LabUi ui;
+  ui.crawler_viewport = follow_crawler(state.crawler(), render::Rect{100, 50, 800, 200});
+  j = lab_status(state, &ui, f, nullptr, "");
+  EXPECT_EQ(j["overrides"]["fail"], 1);
+  EXPECT_EQ(j["overrides"]["adhere"], 1);
+  EXPECT_EQ(j["overrides"]["release"], 0);
+  ASSERT_EQ(j["view"]["sucker_x"].size(), 12u);
+  EXPECT_EQ(sucker_at(ui.crawler_viewport, state.crawler(), j["view"]["sucker_x"][4].get<float>(), 150.f), 4)
+      << "the x the status gives is where a click finds the sucker";
 
   LabSettings t;
   t.controller = ControllerKind::train;
@@ -116,7 +135,7 @@ TEST(LabLink, StatusSaysWhatPlaysAndWhatTrainingLearned) {
   ASSERT_EQ(training.start_training(), "");
   ASSERT_TRUE(training.wait_for_episodes(3, 30.0));
   training.frame();
-  j = lab_status(training, f, nullptr, "");
+  j = lab_status(training, nullptr, f, nullptr, "");
   EXPECT_EQ(j["arch"], "hive");
   EXPECT_GE(j["episode"].get<int>(), 3);
   EXPECT_EQ(j["phase"], "training");

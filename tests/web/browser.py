@@ -303,6 +303,7 @@ class Page:
         self.target_id = target_id
         self.session_id = session_id
         self.errors = []                 # console errors and uncaught exceptions, as text
+        self.other_events = []           # (method, params) of every other event, e.g. Page.fileChooserOpened
         self.console = collections.deque(maxlen=200)  # every console message (for failure reports)
         self._events = []                # (method, params) of the page's load events
         self._cond = threading.Condition()
@@ -348,6 +349,10 @@ class Page:
         if method in ("Page.loadEventFired", "Page.lifecycleEvent", "Page.frameNavigated"):
             with self._cond:
                 self._events.append((method, params))
+                self._cond.notify_all()
+        elif text is None:
+            with self._cond:
+                self.other_events.append((method, params))
                 self._cond.notify_all()
 
     def set_viewport(self, width, height):

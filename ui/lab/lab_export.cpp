@@ -57,7 +57,9 @@ std::string image_file_text(const fs::path& path, const render::Image& img) {
 void Exporter::run(LabState& state, LabUi& ui, LabViews& views, int width, int height,
                    const std::function<render::Image()>& read_screen, double seconds) {
   LabRequests req = ui.requests;
-  ui.requests = {};
+  // What the exporter does; the platform's own requests (the file picker) stay for it.
+  ui.requests.view_png = ui.requests.kymograph_png = ui.requests.toggle_recording = false;
+  ui.requests.save_policy = ui.requests.screen_png = false;
   try {
     const fs::path dir = ui.out_dir;
     // Exports are plain files beside others, never inside a run's, sweep's or reproduce's

@@ -75,7 +75,13 @@ void controller_section(LabState& state, LabUi& ui) {
       s.controller = static_cast<ControllerKind>(k);
       if (s.controller == ControllerKind::file) s.policy_path = ui.policy_path;
       changed = s.controller != ControllerKind::file || !s.policy_path.empty();
-      if (!changed) state.set_status("policy: type a policy file or run folder, then Load");
+      if (!changed && ui.downloads) {
+        // The browser: straight to the file picker (or a file dropped on the page).
+        ui.requests.open_policy = true;
+        state.set_status("policy: choose a policy file, or drop one on the page");
+      } else if (!changed) {
+        state.set_status("policy: type a policy file or run folder, then Load");
+      }
     }
   }
   ImGui::PushItemWidth(px(200));

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "learning/fixed_policies.h"
+#include "ui/lab/view_layout.h"
 
 namespace crawlerlab::lab {
 
@@ -27,7 +28,7 @@ bool is_pi_h(const GreedyPolicy& g) {
 
 }  // namespace
 
-nlohmann::json lab_status(const LabState& state, const FrameCounters& frames, const SpeedRun* run,
+nlohmann::json lab_status(const LabState& state, const LabUi* ui, const FrameCounters& frames, const SpeedRun* run,
                           const std::string& error) {
   const LabSettings& s = state.settings();
   nlohmann::json j = {
@@ -39,6 +40,7 @@ nlohmann::json lab_status(const LabState& state, const FrameCounters& frames, co
       {"t", state.crawler().time()},
       {"suckers", state.crawler().suckers()},
       {"playing", state.playing()},
+      {"message", state.status()},
       {"policy", nullptr},
       {"arch", nullptr},
   };
@@ -55,6 +57,21 @@ nlohmann::json lab_status(const LabState& state, const FrameCounters& frames, co
       j["greedy_policy"] = flatten(*snap.greedy);
       j["greedy_name"] = is_pi_h(*snap.greedy) ? nlohmann::json("pi_H") : nlohmann::json(nullptr);
     }
+  }
+  j["overrides"] = {{"adhere", state.override_count(SuckerOverride::adhere)},
+                    {"release", state.override_count(SuckerOverride::release)},
+                    {"fail", state.override_count(SuckerOverride::fail)},
+                    {"random", state.random_failures()}};
+  if (ui && ui->crawler_viewport.area.w > 0) {
+    const render::Rect& a = ui->crawler_viewport.area;
+    std::vector<double> xs;
+    for (int i = 0; i < state.crawler().suckers(); ++i) xs.push_back(sucker_screen_x(ui->crawler_viewport, state.crawler(), i));
+    j["view"] = {{"x", a.x}, {"y", a.y}, {"w", a.w}, {"h", a.h}, {"sucker_x", xs}};
+  }
+  if (ui && ui->probe) {
+    nlohmann::json w = nlohmann::json::object();
+    for (const auto& [name, r] : *ui->probe) w[name] = {r.x, r.y, r.z, r.w};
+    j["widgets"] = w;
   }
   if (run) {
     j["steps"] = run->steps_done();

@@ -1,21 +1,28 @@
-// `crawlerlab simulate`'s protocol played by the lab on the crawler it shows: from a reset
-// (initial condition, then the equilibration), S steps of the lab's controller, then vbar over
-// them (engine/speed.h). Stepped in slices so that the screen keeps drawing while it runs; the
-// browser's steps=S link uses it to compare the page's engine with the native one.
+// `crawlerlab simulate`'s protocol for what the lab is set to play: a fresh crawler of the lab's
+// settings, the equilibration, then S steps of the same policy (and random failures) as
+// `simulate --policy P --suckers N --steps S [--fail F]` with its default seed, and vbar over
+// them (learning/evaluation.h). Stepped in slices, so that a page keeps drawing while it runs as
+// fast as the engine goes; the browser's steps=S link compares the page's engine with the native one.
 #pragma once
 
+#include <memory>
+
+#include "learning/rollout.h"
 #include "ui/lab/lab_state.h"
 
 namespace crawlerlab::lab {
 
 class SpeedRun {
  public:
-  // Measures `steps` steps of `state`, which it resets now (failures and forced suckers set
-  // after this constructor play along).
-  SpeedRun(LabState& state, long long steps);
+  // simulate's default seed (random policies and failures).
+  static constexpr std::uint64_t kSeed = 1;
+
+  // Measures `steps` steps of the fixed policy or policy file that `s` plays, with `fail`
+  // random failing suckers; throws InputError for a training controller or a bad policy.
+  SpeedRun(const LabSettings& s, int fail, long long steps);
 
   // Plays on for about `seconds` of wall time (whole blocks of steps); true once all are played.
-  bool advance(LabState& state, double seconds);
+  bool advance(double seconds);
 
   bool done() const { return done_ == steps_; }
   long long steps() const { return steps_; }
@@ -25,6 +32,9 @@ class SpeedRun {
   double seconds() const { return seconds_; }
 
  private:
+  CrawlerParams params_;
+  std::unique_ptr<Controller> controller_;
+  std::unique_ptr<Rollout> rollout_;
   long long steps_, done_ = 0;
   double cm_start_ = 0, velocity_ = 0, seconds_ = 0;
 };
