@@ -24,12 +24,18 @@ fi
 # apt-get source needs a deb-src line: the one of the machine's own Debian mirror.
 if ! apt-get source --print-uris imgui >/dev/null 2>&1 ||
    [ -z "$(apt-get source --print-uris -qq imgui 2>/dev/null)" ]; then
-  mirror="$(grep -rhoE '^(deb|URIs:)[^#]*https?://[^ ]+' /etc/apt/sources.list /etc/apt/sources.list.d/ 2>/dev/null |
-            grep -oE 'https?://[^ ]+' | head -1)"
-  suite="$(. /etc/os-release && echo "$VERSION_CODENAME")"
+  # The mirror and suite that libimgui-dev itself comes from, e.g. "500 http://... bookworm/main ...".
+  origin="$(apt-cache policy libimgui-dev | awk '/ https?:\/\// {print $2, $3; exit}')"
+  mirror="${origin%% *}"
+  suite="${origin#* }"
+  suite="${suite%%/*}"
+  if [ -z "$mirror" ] || [ -z "$suite" ]; then
+    mirror="http://deb.debian.org/debian"
+    suite="$(. /etc/os-release && echo "$VERSION_CODENAME")"
+  fi
   echo "build-web: adding deb-src for $suite from the machine's mirror"
   printf 'Types: deb-src\nURIs: %s\nSuites: %s\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' \
-    "${mirror:-http://deb.debian.org/debian}" "$suite" | $SUDO tee /etc/apt/sources.list.d/crawlerlab-src.sources >/dev/null
+    "$mirror" "$suite" | $SUDO tee /etc/apt/sources.list.d/crawlerlab-src.sources >/dev/null
   $SUDO apt-get update -q
 fi
 
