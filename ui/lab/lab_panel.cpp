@@ -132,12 +132,15 @@ void controller_section(LabState& state, LabUi& ui) {
         if (ImGui::SliderInt("centres K", &s.centers, 1, s.suckers)) changed = true;
         help_marker("K must divide Ns; each centre controls Ns/K suckers.");
       }
-      int spe = static_cast<int>(s.steps_per_episode);
+      // The value in use: the paper's for the architecture until one is typed.
+      const long long in_use = s.steps_per_episode > 0 ? s.steps_per_episode : train_params(s).steps_per_episode;
+      int spe = static_cast<int>(in_use);
       if (ImGui::InputInt("steps / episode", &spe, 1000, 10000)) {
         s.steps_per_episode = std::max(0, spe);
         changed = true;
       }
-      help_marker("0: the paper's value for the architecture (hive 6000, distributed 54000, ...).");
+      help_marker("Starts at the paper's value for the architecture (hive 6000, distributed 54000, ...); "
+                  "0 goes back to it.");
       break;
     }
   }
