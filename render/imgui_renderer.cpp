@@ -26,6 +26,21 @@ void ImGuiRenderer::clear(int width, int height, Color c) {
 
 void ImGuiRenderer::render() { ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData()); }
 
+Image read_screen(int width, int height) {
+  Image img;
+  img.width = width;
+  img.height = height;
+  img.bottom_up = true;
+  img.rgba.resize(static_cast<std::size_t>(width) * height * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+  // The default framebuffer's alpha channel need not be opaque; a screenshot is.
+  for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+  return top_down(img);
+}
+
 ImGuiTexture::ImGuiTexture(int width, int height) : width_(width), height_(height) { allocate(); }
 
 ImGuiTexture::~ImGuiTexture() { release(); }

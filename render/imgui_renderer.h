@@ -29,6 +29,10 @@ class ImGuiRenderer {
   void render();
 };
 
+// Reads width x height pixels of the default framebuffer (a window's back buffer, a canvas)
+// top-down and opaque, as a screenshot: before the frame is shown.
+Image read_screen(int width, int height);
+
 // A colour texture with its own framebuffer: scenes draw into it after bind(), ImGui shows it
 // with ImGui::Image(texture.id(), ...).
 class ImGuiTexture {

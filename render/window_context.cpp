@@ -9,6 +9,7 @@
 #include <backends/imgui_impl_glfw.h>
 
 #include "render/gl_context.h"
+#include "render/imgui_renderer.h"
 
 namespace crawlerlab::render {
 
@@ -82,20 +83,7 @@ void WindowContext::bind_framebuffer() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
 
 void WindowContext::swap_buffers() { glfwSwapBuffers(window_); }
 
-Image WindowContext::read_back_buffer() {
-  Image img;
-  img.width = width();
-  img.height = height();
-  img.bottom_up = true;
-  img.rgba.resize(static_cast<std::size_t>(img.width) * img.height * 4);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  glReadBuffer(GL_BACK);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, img.width, img.height, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
-  // The window's alpha channel need not be opaque; a screenshot is.
-  for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
-  return top_down(img);
-}
+Image WindowContext::read_back_buffer() { return read_screen(width(), height()); }
 
 int WindowContext::width() const {
   int w = 0, h = 0;

@@ -4,18 +4,18 @@
 // state goes into <pre id="status"> (ui/lab/lab_status.h); exports become downloads and policy
 // files come from the file picker or a drop (web_page.h, page.js).
 #include <emscripten.h>
-#define GLFW_INCLUDE_NONE  // render/gl.h provides the GL declarations
+#define GLFW_INCLUDE_NONE  // render/gl.h (through the render headers) declares GL
 #include <GLFW/glfw3.h>
 #include <imgui_impl_glfw.h>
 
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
-#include "render/gl.h"
+#include "render/imgui_renderer.h"
+#include "store/policy_file.h"
 #include "ui/lab/lab_frame.h"
 #include "ui/lab/lab_link.h"
 #include "ui/lab/lab_status.h"
@@ -52,19 +52,6 @@ struct Page {
 };
 
 Page* page = nullptr;
-
-render::Image read_canvas(int width, int height) {
-  render::Image img;
-  img.width = width;
-  img.height = height;
-  img.bottom_up = true;
-  img.rgba.resize(static_cast<std::size_t>(width) * height * 4);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
-  for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;  // a screenshot is opaque
-  return render::top_down(img);
-}
 
 void write_status(Page& p, bool force) {
   const double now = emscripten_get_now();
@@ -162,14 +149,9 @@ void open_policy(const char* path) {
   // A file dropped on the page plays on the crawler it was made for: its suckers and wavelength
   // (the native lab asks for --suckers instead); what is not a policy file fails in apply().
   try {
-    std::ifstream in(path);
-    const nlohmann::json j = nlohmann::json::parse(in);
-    if (j.contains("suckers") && j["suckers"].is_number_integer()) s.suckers = j["suckers"].get<int>();
-    const auto crawler = j.find("crawler");
-    if (crawler != j.end() && crawler->is_object() && crawler->contains("wavelength") &&
-        (*crawler)["wavelength"].is_number_integer()) {
-      const int n = (*crawler)["wavelength"].get<int>();
-      s.wavelength = n == s.suckers ? 0 : n;
+    if (const auto crawler = load_policy_file(path, "policy file").crawler) {
+      s.suckers = crawler->suckers;
+      s.wavelength = crawler->wavelength == crawler->suckers ? 0 : crawler->wavelength;
     }
   } catch (const std::exception&) {
   }
@@ -215,8 +197,8 @@ int run() {
     set_status_text(nlohmann::json{{"error", e.what()}}.dump());
     return 1;
   }
-  p.screen.bind = [] { glBindFramebuffer(GL_FRAMEBUFFER, 0); };
-  p.screen.read = [] { return read_canvas(page->screen.width, page->screen.height); };
+  p.screen.bind = [] { render::ImGuiTexture::unbind(); };
+  p.screen.read = [] { return render::read_screen(page->screen.width, page->screen.height); };
   p.input.imgui_new_frame = [] { ImGui_ImplGlfw_NewFrame(); };
   emscripten_set_main_loop(draw_frame, 0, false);
   return 0;

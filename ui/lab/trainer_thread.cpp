@@ -57,18 +57,18 @@ bool TrainerThread::pump_until(const std::function<bool()>& done, double timeout
   }
 }
 
-bool TrainerThread::wait_for_episodes(int episodes, double timeout_s) const {
+bool TrainerThread::wait_for_episodes(int episodes, double timeout_s) {
   if (mode_ == WorkerMode::frame_slices)
-    return const_cast<TrainerThread*>(this)->pump_until(
+    return pump_until(
         [&] { return snap_.finished || static_cast<int>(snap_.g.size()) >= episodes; }, timeout_s);
   std::unique_lock lock(mu_);
   return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
                       [&] { return snap_.finished || static_cast<int>(snap_.g.size()) >= episodes; });
 }
 
-bool TrainerThread::wait_for_speed_points(int points, double timeout_s) const {
+bool TrainerThread::wait_for_speed_points(int points, double timeout_s) {
   if (mode_ == WorkerMode::frame_slices)
-    return const_cast<TrainerThread*>(this)->pump_until(
+    return pump_until(
         [&] { return static_cast<int>(snap_.speed.size()) >= points; }, timeout_s);
   std::unique_lock lock(mu_);
   return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),

@@ -79,9 +79,9 @@ class TrainerThread {
   TrainSnapshot snapshot() const;
   // Blocks (or, without a thread, pumps) until `episodes` episodes are done (or the run
   // finished), at most `timeout_s`; for tests.
-  bool wait_for_episodes(int episodes, double timeout_s) const;
+  bool wait_for_episodes(int episodes, double timeout_s);
   // Blocks (or pumps) until the speed curve has `points` points, at most `timeout_s`; for tests.
-  bool wait_for_speed_points(int points, double timeout_s) const;
+  bool wait_for_speed_points(int points, double timeout_s);
 
   const TrainParams& params() const { return params_; }
 
