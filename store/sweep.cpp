@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cmath>
+
 #include "io/atomic_file.h"
 #include "io/csv.h"
 #include "io/file_lock.h"
@@ -269,7 +271,8 @@ SweepCounts write_sweep_summary(const fs::path& dir, const SweepGrid& g) {
   std::vector<std::string> header = {"name", "status"};
   header.insert(header.end(), g.columns.begin(), g.columns.end());
   for (const char* h : {"seed_index", "seed", "best_velocity", "best_half_mean", "best_half_std", "unique_policies",
-                        "converged_episode", "attempts", "learning_steps", "error", "wall_seconds", "peak_memory_mb"})
+                        "converged_episode", "attempts", "learning_steps", "training_policy_velocity",
+                        "collapse_episode", "error", "wall_seconds", "peak_memory_mb"})
     header.emplace_back(h);
   CsvWriter csv(header);
   const nlohmann::json doc = sweep_summary_json(dir, g);
@@ -284,9 +287,15 @@ SweepCounts write_sweep_summary(const fs::path& dir, const SweepGrid& g) {
       csv.field(s.best_velocity).field(s.best_half_mean).field(s.best_half_std).field(s.unique_policies);
       if (s.converged_episode > 0) csv.field(s.converged_episode);
       else csv.field("");
-      csv.field(s.attempts).field(s.learning_steps).field("").field(s.wall_seconds);
+      csv.field(s.attempts).field(s.learning_steps);
+      // Empty where not recorded: runs stored before the field, or a collapse that never came.
+      if (std::isnan(s.training_policy_velocity)) csv.field("");
+      else csv.field(s.training_policy_velocity);
+      if (s.collapse_episode > 0) csv.field(s.collapse_episode);
+      else csv.field("");
+      csv.field("").field(s.wall_seconds);
     } else {
-      for (int k = 0; k < 7; ++k) csv.field("");
+      for (int k = 0; k < 9; ++k) csv.field("");
       csv.field(j["error"].is_null() ? "" : j["error"].get<std::string>()).field("");
     }
     const nlohmann::json& mem = j["peak_memory_bytes"];

@@ -91,6 +91,7 @@ SweepGrid parse_sweep_grid(std::string_view text, const std::string& name) {
   }
 
   SweepGrid grid;
+  std::set<std::string> common;                    // common_seeds: fields left out of the seeds
   std::vector<Given> scalars;                      // [sweep] scalars: every point
   std::vector<std::pair<std::string, std::vector<const toml::node*>>> axes;  // [sweep] lists
   std::vector<std::vector<Given>> explicit_points; // runs = [...]
@@ -105,6 +106,19 @@ SweepGrid parse_sweep_grid(std::string_view text, const std::string& name) {
       grid.base_seed = toml_value<std::uint64_t>(node, where);
     } else if (k == "seed") {
       throw InputError(where + ": not in a sweep (use seeds = S and base_seed: each run's seed derives from them and its point)");
+    } else if (k == "common_seeds") {
+      const toml::array* a = node.as_array();
+      if (!a) throw InputError(where + ": expected a list of field names, e.g. common_seeds = [\"exploration_alpha\"]");
+      for (size_t i = 0; i < a->size(); ++i) {
+        const std::string at = where + "[" + std::to_string(i) + "]";
+        const auto* f = (*a)[i].as_string();
+        if (!f) throw InputError(at + ": expected a field name");
+        const std::string field = f->get();
+        if (!is_grid_field(field)) throw InputError(at + ": " + field + ": unknown field");
+        if (field == "arch" || field == "suckers" || field == "centers" || field == "wavelength")
+          throw InputError(at + ": " + field + " is always part of a run's seed");
+        if (!common.insert(field).second) throw InputError(at + ": " + field + " is given twice");
+      }
     } else if (k == "runs") {
       const toml::array* a = node.as_array();
       if (!a) throw InputError(where + ": expected a list of points, e.g. runs = [{arch = \"hive\", suckers = 12}]");
@@ -187,7 +201,7 @@ SweepGrid parse_sweep_grid(std::string_view text, const std::string& name) {
     return table + field;
   };
 
-  std::set<std::string> seen, extra_columns;
+  std::set<std::string> seen, extra_columns, varied_anywhere;
   int point_index = 0;
   for (const auto& entry : explicit_points) {
     std::vector<size_t> odometer(axes.size(), 0);
@@ -247,6 +261,10 @@ SweepGrid parse_sweep_grid(std::string_view text, const std::string& name) {
       for (const auto& f : keyed) key += f + "=" + sweep_value_text(p, f) + "\n";
       if (seen.insert(key).second) {
         const std::vector<std::string> varied(keyed.begin(), keyed.end());
+        std::vector<std::string> seeded;
+        for (const auto& f : varied)
+          if (!common.count(f)) seeded.push_back(f);
+        varied_anywhere.insert(keyed.begin(), keyed.end());
         for (const auto& f : keyed)
           if (f != "arch" && f != "suckers" && f != "centers") extra_columns.insert(f);
         for (int s = 0; s < grid.seeds; ++s) {
@@ -255,7 +273,7 @@ SweepGrid parse_sweep_grid(std::string_view text, const std::string& name) {
           r.seed_index = s;
           r.varied = varied;
           r.params = resolved;
-          r.params.seed = run_seed(grid.base_seed, resolved, varied, s);
+          r.params.seed = run_seed(grid.base_seed, resolved, seeded, s);
           r.name = run_name(r.params, varied);
           r.error = error;
           r.cost = error.empty() ? run_cost(r.params) : 0.0;
@@ -274,6 +292,11 @@ SweepGrid parse_sweep_grid(std::string_view text, const std::string& name) {
       }
     }
   }
+  // Only the fields a point varies enter its seed: leaving out another would mean nothing.
+  for (const auto& f : common)
+    if (!varied_anywhere.count(f))
+      throw InputError("sweep.common_seeds: " + f + " is not varied by the grid (only the fields its points set enter a seed)");
+  grid.common_seeds.assign(common.begin(), common.end());
   grid.columns = {"arch", "suckers", "centers"};
   grid.columns.insert(grid.columns.end(), extra_columns.begin(), extra_columns.end());
   return grid;

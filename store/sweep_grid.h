@@ -10,6 +10,8 @@
 //   centers = 2                 # a scalar: every point (applies to cc, cc-hive only)
 //   seeds = 2                   # runs per point (default 1)
 //   base_seed = 1               # default 1
+//   common_seeds = ["mass"]     # varied fields left out of the seeds (default none): points that
+//                               # differ only in them share their seeds, so their runs pair up
 //   [training]
 //   max_episodes = 1500
 #pragma once
@@ -33,7 +35,8 @@ struct SweepRun {
   int point = 0;      // index of its point in the grid
   int seed_index = 0; // 0 .. seeds-1
   std::vector<std::string> varied;  // the fields its point sets (arch, suckers, centers and the grid's others)
-  TrainParams params;     // resolved and validated, its seed run_seed(base_seed, point, seed_index)
+  TrainParams params;     // resolved and validated, its seed run_seed(base_seed, point, the varied
+                          // fields but common_seeds, seed_index)
   std::string error;      // not empty: the run can never train (e.g. its tables exceed max_table_gb)
   double cost = 0;        // expected work, in arbitrary units: orders and balances runs
 };
@@ -41,6 +44,7 @@ struct SweepRun {
 struct SweepGrid {
   int seeds = 1;
   std::uint64_t base_seed = 1;
+  std::vector<std::string> common_seeds;  // varied fields no run's seed depends on (sorted)
   std::vector<std::string> columns;  // the fields a summary shows per run: arch, suckers, centers, then the varied ones
   std::vector<SweepRun> runs;        // point-major, seed-minor
 };

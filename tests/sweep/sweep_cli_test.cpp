@@ -1,13 +1,14 @@
 // `crawlerlab sweep` through the binary: the same tiny grid run four ways (--jobs 1, --jobs 2,
 // mpirun -np 2, two shards then merge) gives byte-identical summaries and policies; a sweep
 // killed at five points in turn and run again ends with the same results and no temporaries; two sweeps at
-// once never train a run twice; a failing run is recorded and the others go on; bad grids
-// exit 2 naming the field and write nothing.
+// once never train a run twice; a failing run is recorded and the others go on; common seeds
+// train alike; bad grids exit 2 naming the field and write nothing.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -337,6 +338,58 @@ TEST_F(SweepCli, AChoiceAxisIsWrittenByName) {
   EXPECT_EQ(inits, (std::set<std::string>{"shared", "independent"}));
   const std::string csv = slurp(dir / "summary.csv");
   EXPECT_NE(csv.find(",independent,"), std::string::npos) << csv;
+}
+
+// The training rows of a learning_curve.csv: what two runs that differ only in their
+// exploration must share.
+std::string training_rows(const fs::path& run) {
+  std::istringstream in(slurp(run / "learning_curve.csv"));
+  std::string out;
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("training,", 0) == 0) out += line + "\n";
+  return out;
+}
+
+TEST_F(SweepCli, CommonSeedsTrainAlikeAndTheSummaryShowsWhatTrainingLearned) {
+  const std::string text = std::string("[sweep]\narch = \"distributed\"\nsuckers = 5\nexploration_alpha = [0.005, 0.001]\n"
+                                       "seeds = 2\ncommon_seeds = [\"exploration_alpha\"]\n") + kTinyTraining;
+  const fs::path grid = write_grid(root_, text);
+  const fs::path dir = root_ / "out";
+  const CliResult r = run_cli("sweep " + grid.string() + " --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const SweepGrid g = parse_sweep_grid(text, "grid.toml");
+  ASSERT_EQ(g.runs.size(), 4u);
+  for (int s = 0; s < 2; ++s) {
+    std::vector<fs::path> pair;
+    for (const auto& run : g.runs)
+      if (run.seed_index == s) pair.push_back(dir / "runs" / run.name);
+    ASSERT_EQ(pair.size(), 2u);
+    EXPECT_NE(pair[0], pair[1]);
+    EXPECT_FALSE(training_rows(pair[0]).empty());
+    EXPECT_EQ(training_rows(pair[0]), training_rows(pair[1])) << "seed index " << s;
+    EXPECT_EQ(slurp(pair[0] / "training_policy.json"), slurp(pair[1] / "training_policy.json")) << "seed index " << s;
+  }
+  // summary.csv's new columns hold each run's own summary.json values.
+  std::istringstream in(slurp(dir / "summary.csv"));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::istringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+  const auto at = [&](const char* name) { return std::find(header.begin(), header.end(), name) - header.begin(); };
+  const auto velocity_col = at("training_policy_velocity"), collapse_col = at("collapse_episode"), name_col = at("name");
+  ASSERT_LT(static_cast<size_t>(velocity_col), header.size());
+  ASSERT_LT(static_cast<size_t>(collapse_col), header.size());
+  int rows = 0;
+  for (std::string row; std::getline(in, row); ++rows) {
+    std::vector<std::string> f;
+    for (std::istringstream c(row + ","); std::getline(c, line, ',');) f.push_back(line);
+    const auto sum = nlohmann::json::parse(slurp(dir / "runs" / f[static_cast<size_t>(name_col)] / "summary.json"));
+    EXPECT_EQ(std::stod(f[static_cast<size_t>(velocity_col)]), sum.at("training_policy_velocity").get<double>()) << row;
+    const std::string collapse = f[static_cast<size_t>(collapse_col)];
+    if (sum.at("collapse_episode").is_null()) EXPECT_EQ(collapse, "") << row;
+    else EXPECT_EQ(collapse, std::to_string(sum.at("collapse_episode").get<int>())) << row;
+  }
+  EXPECT_EQ(rows, 4);
 }
 
 TEST_F(SweepCli, BadGridsExit2NamingTheFieldAndWriteNothing) {

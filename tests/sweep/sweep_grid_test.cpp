@@ -1,6 +1,7 @@
 // Sweep grids: a grid expands to the cartesian product of its lists (crossed with explicit
 // points), each run is seeded and named by the one scheme of store/run_naming.h (its seed
-// depends on its own point and seed index only, as reproduce's runs), a folder of the former
+// depends on its own point and seed index only, as reproduce's runs; common_seeds leaves fields
+// out of it), a folder of the former
 // scheme is recognised, bad grids fail naming the field, and shards split the runs without
 // overlap, balanced by expected cost.
 #include "store/sweep_grid.h"
@@ -103,6 +104,31 @@ TEST(SweepGrid, AddingAPointOrASeedChangesNoOtherRunsSeed) {
   EXPECT_EQ(grown.runs.size(), 27u);
 }
 
+TEST(SweepGrid, CommonSeedsPairThePointsThatDifferOnlyInThoseFields) {
+  const SweepGrid g = parse("[sweep]\narch = \"hive\"\nsuckers = [4, 6]\nexploration_alpha = [0.01, 0.002]\n"
+                            "mass = [0, 0.5]\nseeds = 2\ncommon_seeds = [\"exploration_alpha\"]\n");
+  ASSERT_EQ(g.runs.size(), 16u);
+  EXPECT_EQ(g.common_seeds, std::vector<std::string>{"exploration_alpha"});
+  std::set<std::string> all_names;
+  for (const auto& r : g.runs) {
+    all_names.insert(r.name);
+    // The seed leaves exploration_alpha out but keeps mass, the other varied field.
+    EXPECT_EQ(r.params.seed, run_seed(1, r.params, {"mass"}, r.seed_index)) << r.name;
+    EXPECT_EQ(r.params.seed, rule_seed(1, ArchKind::hive, r.params.crawler.suckers, 1, r.seed_index,
+                                       {"mass=" + sweep_value_text(r.params, "mass")})) << r.name;
+    EXPECT_NE(r.name.find("exploration_alpha"), std::string::npos) << r.name;
+  }
+  EXPECT_EQ(all_names.size(), g.runs.size());  // names still tell the runs apart
+  // Without common_seeds, the same grid seeds every run of its own.
+  const SweepGrid apart = parse("[sweep]\narch = \"hive\"\nsuckers = [4, 6]\nexploration_alpha = [0.01, 0.002]\n"
+                                "mass = [0, 0.5]\nseeds = 2\n");
+  std::set<std::uint64_t> paired, distinct;
+  for (const auto& r : g.runs) paired.insert(r.params.seed);
+  for (const auto& r : apart.runs) distinct.insert(r.params.seed);
+  EXPECT_EQ(paired.size(), 8u);
+  EXPECT_EQ(distinct.size(), 16u);
+}
+
 TEST(SweepGrid, CentresApplyOnlyWhereThereAreCentres) {
   const SweepGrid g = parse("[sweep]\narch = [\"hive\", \"cc\", \"central\"]\ncenters = [2, 3]\nsuckers = 6\n");
   EXPECT_EQ(names(g), (std::vector<std::string>{rule_name("hive-ns6", rule_seed(1, ArchKind::hive, 6, 1, 0)),
@@ -193,6 +219,12 @@ TEST(SweepGrid, BadGridsNameTheField) {
       {"[sweep]\narch = \"hive\"\nseeds = 1e3\n", "sweep.seeds: expected an integer"},
       {"[sweep]\narch = \"hive\"\nbase_seed = -1\n", "sweep.base_seed: expected an integer >= 0"},
       {"[sweep]\narch = \"hive\"\nmass = {a = 1}\n", "sweep.mass: expected a value or a list"},
+      {"[sweep]\narch = \"hive\"\nmass = [0, 1]\ncommon_seeds = \"mass\"\n", "sweep.common_seeds: expected a list of field names"},
+      {"[sweep]\narch = \"hive\"\nmass = [0, 1]\ncommon_seeds = [1]\n", "sweep.common_seeds[0]: expected a field name"},
+      {"[sweep]\narch = \"hive\"\nmass = [0, 1]\ncommon_seeds = [\"masss\"]\n", "sweep.common_seeds[0]: masss: unknown field"},
+      {"[sweep]\narch = \"hive\"\nsuckers = [4, 6]\ncommon_seeds = [\"suckers\"]\n", "sweep.common_seeds[0]: suckers is always part"},
+      {"[sweep]\narch = \"hive\"\nmass = [0, 1]\ncommon_seeds = [\"mass\", \"mass\"]\n", "sweep.common_seeds[1]: mass is given twice"},
+      {"[sweep]\narch = \"hive\"\nmass = [0, 1]\ncommon_seeds = [\"kappa\"]\n", "sweep.common_seeds: kappa is not varied"},
       {"[sweep]\narch = \"hive\"\nomega = [nan]\n", "sweep.omega: omega must be"},
       {"[sweep]\narch = \"hive\"\nsuckers = [3,4,5,6,7,8,9,10,11,12,13]\nomega = [1,2,3,4,5,6,7,8,9,10]\n"
        "mass = [1,2,3,4,5,6,7,8,9,10]\nkappa = [1,2,3,4,5,6,7,8,9,10]\nzeta0 = [1,2,3,4,5,6,7,8,9,10]\n",
