@@ -3,6 +3,7 @@
 add_library(crawlerlab_learning STATIC
   architecture.cpp
   evaluation.cpp
+  exploring_controller.cpp
   fixed_policies.cpp
   greedy_policy.cpp
   lane_evaluation.cpp

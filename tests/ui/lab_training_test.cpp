@@ -12,7 +12,7 @@
 
 #include "learning/evaluation.h"
 #include "learning/fixed_policies.h"
-#include "ui/lab/exploring_controller.h"
+#include "learning/exploring_controller.h"
 #include "ui/lab/greedy_speed.h"
 #include "ui/lab/lab_state.h"
 

@@ -9,7 +9,7 @@
 #include "engine/speed.h"
 #include "learning/fixed_policies.h"
 #include "store/policy_arg.h"
-#include "ui/lab/exploring_controller.h"
+#include "learning/exploring_controller.h"
 
 namespace crawlerlab::lab {
 

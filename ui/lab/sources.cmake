@@ -4,7 +4,6 @@
 set(CRAWLERLAB_LAB_PORTABLE_SOURCES)
 foreach(file
     curve_plot.cpp
-    exploring_controller.cpp
     greedy_speed.cpp
     lab_export.cpp
     lab_frame.cpp

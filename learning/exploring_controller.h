@@ -12,7 +12,7 @@
 #include "learning/controller.h"
 #include "learning/greedy_policy.h"
 
-namespace crawlerlab::lab {
+namespace crawlerlab {
 
 class ExploringController : public Controller {
  public:
@@ -35,4 +35,4 @@ class ExploringController : public Controller {
   std::vector<std::uint32_t> state_, action_;
 };
 
-}  // namespace crawlerlab::lab
+}  // namespace crawlerlab

@@ -1,10 +1,10 @@
-#include "ui/lab/exploring_controller.h"
+#include "learning/exploring_controller.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
-namespace crawlerlab::lab {
+namespace crawlerlab {
 
 ExploringController::ExploringController(GreedyPolicy policy, double epsilon)
     : policy_(std::move(policy)), epsilon_(std::clamp(epsilon, 0.0, 1.0)) {
@@ -32,4 +32,4 @@ std::string ExploringController::name() const {
   return std::string(arch_name(policy_.spec.kind)) + " exploring (epsilon " + eps + ")";
 }
 
-}  // namespace crawlerlab::lab
+}  // namespace crawlerlab
