@@ -32,6 +32,24 @@ TEST(CurvePlot, AxisTicksCoverTheData) {
   EXPECT_GE(flat.ticks.size(), 2u);
 }
 
+TEST(CurvePlot, ANarrowPlotDropsTheUnitThenCutsTheTitle) {
+  const auto ten_per_char = [](const std::string& t) { return 10.0f * static_cast<float>(t.size()); };
+  const std::string title = "G, learned value (reward units)";  // 31 characters
+  EXPECT_EQ(fit_title(title, 310, ten_per_char), title);
+  EXPECT_EQ(fit_title(title, 309, ten_per_char), "G, learned value");
+  EXPECT_EQ(fit_title(title, 160, ten_per_char), "G, learned value");
+  EXPECT_EQ(fit_title(title, 159, ten_per_char), "G, learned v...");
+  // No trailing space or comma before the dots.
+  EXPECT_EQ(fit_title(title, 50, ten_per_char), "G...");
+  EXPECT_EQ(fit_title(title, 30, ten_per_char), "...");
+  EXPECT_EQ(fit_title(title, 29, ten_per_char), "");
+  // A title without a unit is cut directly; one with a unit elsewhere keeps it.
+  EXPECT_EQ(fit_title("epsilon", 60, ten_per_char), "eps...");
+  EXPECT_EQ(fit_title("a (b) c", 60, ten_per_char), "a (...");
+  // A multi-byte character is never cut in half.
+  EXPECT_EQ(fit_title("v\xce\xb6\xce\xb6", 40, ten_per_char), "v...");
+}
+
 TEST(LabStyle, ScaleFollowsHeightContentScaleAndFontScale) {
   EXPECT_FLOAT_EQ(lab_scale(720, 1, 1), 1.0f);
   EXPECT_FLOAT_EQ(lab_scale(1080, 1, 1), 1.5f);

@@ -160,6 +160,22 @@ std::vector<double> episode_numbers(std::size_t n) {
   return x;
 }
 
+std::string fit_title(const std::string& title, float room, const std::function<float(const std::string&)>& width) {
+  if (width(title) <= room) return title;
+  std::string base = title;
+  if (const std::size_t open = title.rfind(" ("); open != std::string::npos && !title.empty() && title.back() == ')')
+    base = title.substr(0, open);
+  if (width(base) <= room) return base;
+  // Cut at a character boundary (UTF-8 continuation bytes are 10xxxxxx) until it fits.
+  while (!base.empty()) {
+    while (!base.empty() && (static_cast<unsigned char>(base.back()) & 0xC0) == 0x80) base.pop_back();
+    if (!base.empty()) base.pop_back();  // the character's first byte
+    while (!base.empty() && (base.back() == ' ' || base.back() == ',')) base.pop_back();
+    if (width(base + "...") <= room) return base + "...";
+  }
+  return width("...") <= room ? "..." : "";
+}
+
 bool curve_plot(const CurvePlotSpec& spec, ImVec2 size) {
   const render::Palette pal;
   ImGui::InvisibleButton(spec.id, size);
@@ -181,10 +197,12 @@ bool curve_plot(const CurvePlotSpec& spec, ImVec2 size) {
   // The title (and its unit) wins the room: the value, also under the mouse, goes when both do not fit.
   const std::string value = std::isfinite(last) ? formatted(spec.value_format, last) : "-";
   const float value_w = ImGui::CalcTextSize(value.c_str()).x;
-  const float title_w = ImGui::CalcTextSize(spec.title.c_str()).x;
-  const bool show_value = title_w + value_w + 4 * pad <= b.x - a.x;
+  const auto text_width = [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; };
+  // A narrow plot (a wide policy table beside it) drops the unit rather than cut the title.
+  const std::string title = fit_title(spec.title, b.x - a.x - 2 * pad, text_width);
+  const bool show_value = text_width(title) + value_w + 4 * pad <= b.x - a.x;
   dl->PushClipRect(a, ImVec2(b.x - pad, b.y), true);
-  dl->AddText(ImVec2(a.x + pad, a.y + pad * 0.5f), to_imgui(pal.text), spec.title.c_str());
+  dl->AddText(ImVec2(a.x + pad, a.y + pad * 0.5f), to_imgui(pal.text), title.c_str());
   dl->PopClipRect();
   if (show_value) dl->AddText(ImVec2(b.x - pad - value_w, a.y + pad * 0.5f), to_imgui(pal.compressed), value.c_str());
 

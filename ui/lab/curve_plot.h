@@ -4,6 +4,7 @@
 // and the value under the mouse. The panel's G, speed, epsilon and alpha plots are all one.
 #pragma once
 
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -24,6 +25,11 @@ struct AxisTicks {
 // Ticks for data in [lo, hi] with about `target` steps; the range grows to whole steps, and a
 // flat or empty range gets a span around its value.
 AxisTicks axis_ticks(double lo, double hi, int target);
+
+// The title a plot shows in `room` pixels, `width` measuring a text: the whole title when it
+// fits; else the title without its unit (a trailing " (...)", which the hover text still
+// gives); else that cut short with "..."; "" when not even "..." fits.
+std::string fit_title(const std::string& title, float room, const std::function<float(const std::string&)>& width);
 
 // What one plot shows.
 struct CurvePlotSpec {
