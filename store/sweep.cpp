@@ -263,6 +263,8 @@ nlohmann::json sweep_summary_json(const fs::path& dir, const SweepGrid& g) {
   s["runs_missing"] = c.missing;
   s["seeds"] = g.seeds;
   s["base_seed"] = g.base_seed;
+  // Only where the grid names some, so that other sweeps' summaries keep their bytes.
+  if (!g.common_seeds.empty()) s["common_seeds"] = g.common_seeds;
   s["runs"] = std::move(runs);
   return s;
 }

@@ -333,6 +333,7 @@ TEST_F(SweepCli, AChoiceAxisIsWrittenByName) {
   const CliResult r = run_cli("sweep " + grid.string() + " --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_FALSE(j.contains("common_seeds")) << "a grid without common_seeds writes no such key";
   std::set<std::string> inits;
   for (const auto& run : j.at("runs")) inits.insert(run.at("values").at("init").get<std::string>());
   EXPECT_EQ(inits, (std::set<std::string>{"shared", "independent"}));
@@ -369,6 +370,8 @@ TEST_F(SweepCli, CommonSeedsTrainAlikeAndTheSummaryShowsWhatTrainingLearned) {
     EXPECT_EQ(training_rows(pair[0]), training_rows(pair[1])) << "seed index " << s;
     EXPECT_EQ(slurp(pair[0] / "training_policy.json"), slurp(pair[1] / "training_policy.json")) << "seed index " << s;
   }
+  const auto doc = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_EQ(doc.at("common_seeds"), nlohmann::json::array({"exploration_alpha"}));
   // summary.csv's new columns hold each run's own summary.json values.
   std::istringstream in(slurp(dir / "summary.csv"));
   std::string line;
