@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "io/npy.h"
 #include "render/png_sink.h"
 #include "run_cli.h"
@@ -248,6 +250,32 @@ TEST(ReproduceQuick, Fig3OverThreeSeeds) {
   int folders = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(out / "runs")) ++folders;
   EXPECT_EQ(folders, static_cast<int>(rows.size()));
+
+  // Every seed's row keeps what training learned (its run's summary), and that speed is what
+  // simulate measures of the run's training_policy.json (checked on one run per architecture).
+  std::map<std::string, fs::path> run_of;  // "arch/centers/suckers/seed" -> run folder
+  for (const auto& e : fs::directory_iterator(out / "runs")) {
+    const auto sum = nlohmann::json::parse(read_file(e.path() / "summary.json"));
+    run_of[sum.at("arch").get<std::string>() + "/" + std::to_string(sum.at("centers").get<int>()) + "/" +
+           std::to_string(sum.at("suckers").get<int>()) + "/" + std::to_string(sum.at("seed").get<std::uint64_t>())] = e.path();
+  }
+  std::set<std::string> simulated;
+  for (const auto& row : rows) {
+    const std::string key = row.at("arch") + "/" + row.at("centers") + "/" + row.at("suckers") + "/" + row.at("seed");
+    ASSERT_TRUE(run_of.count(key)) << key;
+    const auto sum = nlohmann::json::parse(read_file(run_of[key] / "summary.json"));
+    ASSERT_FALSE(row.at("training_policy_velocity").empty()) << key;
+    EXPECT_EQ(std::stod(row.at("training_policy_velocity")), sum.at("training_policy_velocity").get<double>()) << key;
+    // fig3.csv writes -1 where the summary has null (no collapse), as for converged_episode.
+    const std::string collapse = sum.at("collapse_episode").is_null() ? "-1" : std::to_string(sum.at("collapse_episode").get<int>());
+    EXPECT_EQ(row.at("collapse_episode"), collapse) << key;
+    if (!simulated.insert(row.at("arch")).second) continue;
+    const auto sim = run_cli("simulate --steps 20000 --json --suckers " + row.at("suckers") + " --policy " +
+                             (run_of[key] / "training_policy.json").string());
+    ASSERT_EQ(sim.exit_code, 0) << sim.err;
+    EXPECT_EQ(nlohmann::json::parse(sim.out).at("velocity").get<double>(), sum.at("training_policy_velocity").get<double>()) << key;
+  }
+  EXPECT_EQ(simulated.size(), 5u) << "hive, distributed, cc, cc-hive and central";
 
   // Figs. 4 and 5 over the same seeds read Fig. 3's Ns = 12 runs: every seed's value, strip
   // plots, the claims as k of 3; nothing new is trained.
