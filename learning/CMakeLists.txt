@@ -12,6 +12,7 @@ add_library(crawlerlab_learning STATIC
   policy_controller.cpp
   policy_set.cpp
   q_learner.cpp
+  q_learner_lanes.cpp
   q_table.cpp
   redundancy.cpp
   robustness.cpp

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine/crawler.h"
+#include "engine/crawler_lanes.h"
 #include "engine/random.h"
 #include "learning/architecture.h"
 #include "learning/q_table.h"
@@ -63,6 +64,12 @@ class QLearner {
 
   // Runs `steps` training steps of crawler c, drawing exploration from rng.
   void train(Crawler& c, Rng& rng, long long steps);
+  // Runs `steps` training steps of up to CrawlerLanes::kLanes sucker-agent learners (hive or
+  // distributed, one per lane, with the lanes' number of suckers) at once: learner l on lane l
+  // of `lanes`, drawing from rngs[l]. Each lane is bit for bit train() on a Crawler in that
+  // lane's state; lanes beyond the group step idle. Throws std::invalid_argument for another
+  // architecture, a group too large or rngs of another size.
+  static void train_lanes(std::span<QLearner* const> group, CrawlerLanes& lanes, std::span<Rng> rngs, long long steps);
 
   // Training throws TableMemoryError once the tables hold more than `bytes`.
   void set_memory_limit(double bytes) { memory_limit_ = bytes; }

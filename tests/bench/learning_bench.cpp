@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <utility>
 #include <vector>
 
 #include "engine/crawler.h"
+#include "engine/crawler_lanes.h"
 #include "learning/evaluation.h"
 #include "learning/greedy_policy.h"
 #include "learning/lane_evaluation.h"
@@ -33,12 +35,42 @@ void train_bench(benchmark::State& state, ArchKind kind, int centers) {
       benchmark::Counter(static_cast<double>(state.iterations()) * kBatch, benchmark::Counter::kIsRate);
 }
 
+// Eight learners of one architecture in lanes (QLearner::train_lanes), their own seeds and the
+// same mid-schedule rates: crawler-steps a second over the eight, against train_bench's one.
+void train_lanes_bench(benchmark::State& state, ArchKind kind) {
+  CrawlerParams p;
+  p.suckers = static_cast<int>(state.range(0));
+  constexpr int L = CrawlerLanes::kLanes;
+  std::vector<std::unique_ptr<Architecture>> archs;
+  std::vector<std::unique_ptr<QLearner>> learners;
+  std::vector<QLearner*> group;
+  std::vector<Rng> rngs;
+  for (int l = 0; l < L; ++l) {
+    archs.push_back(make_architecture({kind, p.suckers, 0}));
+    learners.push_back(std::make_unique<QLearner>(*archs.back()));
+    rngs.emplace_back(1 + static_cast<std::uint64_t>(l));
+    learners.back()->randomize(rngs.back());
+    learners.back()->set_rates(0.05, 0.1);
+    group.push_back(learners.back().get());
+  }
+  CrawlerLanes lanes(p);
+  constexpr long long kBatch = 10000;
+  for (auto _ : state) QLearner::train_lanes(group, lanes, rngs, kBatch);
+  benchmark::DoNotOptimize(lanes.center_of_mass(0));
+  state.counters["steps_per_second"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kBatch * L, benchmark::Counter::kIsRate);
+}
+
 void BM_TrainHive(benchmark::State& s) { train_bench(s, ArchKind::hive, 0); }
+void BM_TrainHiveLanes(benchmark::State& s) { train_lanes_bench(s, ArchKind::hive); }
+void BM_TrainDistributedLanes(benchmark::State& s) { train_lanes_bench(s, ArchKind::distributed); }
 void BM_TrainDistributed(benchmark::State& s) { train_bench(s, ArchKind::distributed, 0); }
 void BM_TrainCc2(benchmark::State& s) { train_bench(s, ArchKind::cc, 2); }
 void BM_TrainCcHive2(benchmark::State& s) { train_bench(s, ArchKind::cc_hive, 2); }
 void BM_TrainCentral(benchmark::State& s) { train_bench(s, ArchKind::central, 1); }
 BENCHMARK(BM_TrainHive)->Arg(12);
+BENCHMARK(BM_TrainHiveLanes)->Arg(12);
+BENCHMARK(BM_TrainDistributedLanes)->Arg(12);
 BENCHMARK(BM_TrainDistributed)->Arg(12);
 BENCHMARK(BM_TrainCc2)->Arg(12);
 BENCHMARK(BM_TrainCcHive2)->Arg(12);
