@@ -23,6 +23,6 @@ add_library(crawlerlab_learning STATIC
 )
 # The AVX-512 training loops (CRAWLERLAB_SIMD; q_learner.cpp runs the scalar loop without them).
 if(CRAWLERLAB_SIMD)
-  target_sources(crawlerlab_learning PRIVATE q_learner_avx512.cpp q_learner_hive_avx512.cpp)
+  target_sources(crawlerlab_learning PRIVATE q_learner_avx512.cpp q_learner_hive_avx512.cpp q_learner_lanes_avx512.cpp)
 endif()
 target_link_libraries(crawlerlab_learning PUBLIC crawlerlab_engine crawlerlab_io)

@@ -67,8 +67,10 @@ class QLearner {
   // Runs `steps` training steps of up to CrawlerLanes::kLanes sucker-agent learners (hive or
   // distributed, one per lane, with the lanes' number of suckers) at once: learner l on lane l
   // of `lanes`, drawing from rngs[l]. Each lane is bit for bit train() on a Crawler in that
-  // lane's state; lanes beyond the group step idle. Throws std::invalid_argument for another
-  // architecture, a group too large or rngs of another size.
+  // lane's state; lanes beyond the group step idle. Lanes stepped eight doubles a register
+  // (CrawlerLanes::simd_width) train with the AVX-512 kernel, others with the scalar loops: the
+  // same bits. Throws std::invalid_argument for another architecture, a group too large or
+  // rngs of another size.
   static void train_lanes(std::span<QLearner* const> group, CrawlerLanes& lanes, std::span<Rng> rngs, long long steps);
 
   // Training throws TableMemoryError once the tables hold more than `bytes`.
@@ -87,7 +89,7 @@ class QLearner {
   template <bool kSuckers, bool kBinary>
   void train_loop(Crawler& c, Rng& rng, long long steps);
   // The distributed architecture's loop on AVX-512, the same bits (q_learner_avx512.cpp): where
-  // the crawler runs the AVX-512 step (which implies the CPU has it). These four are defined
+  // the crawler runs the AVX-512 step (which implies the CPU has it). These six are defined
   // only in builds with CRAWLERLAB_SIMD.
   bool distributed_vector_available(const Crawler& c) const;
   void train_distributed_avx512(Crawler& c, Rng& rng, long long steps);
@@ -95,6 +97,11 @@ class QLearner {
   // runs the AVX-512 step.
   bool hive_vector_available(const Crawler& c) const;
   void train_hive_avx512(Crawler& c, Rng& rng, long long steps);
+  // train_lanes with eight lanes a register (q_learner_lanes_avx512.cpp): where the lanes step
+  // eight doubles a register, the CPU has the crawler's AVX-512 step, and every lane has the
+  // same architecture.
+  static bool lanes_vector_available(std::span<QLearner* const> group, const CrawlerLanes& lanes);
+  static void train_lanes_avx512(std::span<QLearner* const> group, CrawlerLanes& lanes, std::span<Rng> rngs, long long steps);
   void set_thresholds();
   void check_memory() const;
 

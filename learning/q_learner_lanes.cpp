@@ -9,10 +9,9 @@
 // chains of dependent updates (a shared hive table is updated twelve times a step) interleave
 // instead of following each other.
 //
-// These scalar loops are the lanes' reference: what a kernel that draws, chooses and updates
-// eight lanes a register must give, bit for bit (tests/learning/train_lanes_test.cpp). They
-// are no faster than one crawler's AVX-512 loops (docs/performance.md, "Training loops"), so
-// training does not use them yet.
+// These scalar loops are the lanes' reference and the path without AVX-512; the kernel of
+// q_learner_lanes_avx512.cpp, eight lanes a register, gives the same bits
+// (tests/learning/train_lanes_test.cpp runs both).
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -37,6 +36,9 @@ void QLearner::train_lanes(std::span<QLearner* const> group, CrawlerLanes& lanes
     if ((kind != ArchKind::hive && kind != ArchKind::distributed) || q->arch_.agents() != ns)
       throw std::invalid_argument("train_lanes: hive or distributed learners of the lanes' " + std::to_string(ns) + " suckers");
   }
+#ifdef CRAWLERLAB_SIMD
+  if (lanes_vector_available(group, lanes)) return train_lanes_avx512(group, lanes, rngs, steps);
+#endif
   // Per lane and agent ([lane * ns + agent]): the table's values, its learning rate (0 when
   // frozen, an exact no-op as in train_loop) and the exploration threshold.
   std::vector<double*> base(static_cast<size_t>(n * ns));

@@ -1,11 +1,13 @@
 // QLearner::train_lanes: up to eight hive or distributed learners trained together in lanes
 // are, lane by lane, bit for bit what train() does on one crawler: the same tables, the same
 // generator state, the same crawler positions and bits, for every number of learners, over
-// calls of any length, with frozen tables and per-lane rates.
+// calls of any length, with frozen tables and per-lane rates, with the AVX-512 kernel and the
+// scalar loops alike.
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <memory>
+#include <string>
 #include <stdexcept>
 #include <vector>
 
@@ -38,8 +40,10 @@ Seat seat(ArchKind kind, int ns, int l) {
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-// Trains `count` learners both ways, in `chunks` calls, and compares every lane.
-void expect_lanes_match(ArchKind kind, int ns, int count, std::vector<long long> chunks) {
+// Trains `count` learners both ways, in `chunks` calls, the lanes stepped `width` doubles a
+// register (8: the AVX-512 kernel; less: the scalar loops), and compares every lane.
+void expect_lanes_match_at(ArchKind kind, int ns, int count, std::vector<long long> chunks, int width) {
+  SCOPED_TRACE("lanes of width " + std::to_string(width));
   CrawlerParams p;
   p.suckers = ns;
   std::vector<Seat> alone, together;
@@ -50,6 +54,7 @@ void expect_lanes_match(ArchKind kind, int ns, int count, std::vector<long long>
     crawlers.emplace_back(p);
   }
   CrawlerLanes lanes(p);
+  lanes.use_simd_width(width);
   std::vector<QLearner*> group;
   std::vector<Rng> rngs;
   for (auto& s : together) group.push_back(s.learner.get()), rngs.push_back(s.rng);
@@ -73,6 +78,11 @@ void expect_lanes_match(ArchKind kind, int ns, int count, std::vector<long long>
     for (int k = 0; k < ns - 1; ++k)
       EXPECT_EQ(crawlers[l].spring_bits()[k], lanes.spring_bits()[k * CrawlerLanes::kLanes + l]) << "lane " << l << " spring " << k;
   }
+}
+
+// At every width this CPU steps lanes with.
+void expect_lanes_match(ArchKind kind, int ns, int count, std::vector<long long> chunks) {
+  for (int width : CrawlerLanes::simd_widths()) expect_lanes_match_at(kind, ns, count, chunks, width);
 }
 
 TEST(TrainLanes, EightHiveLearnersAreEachTheTrainingAlone) { expect_lanes_match(ArchKind::hive, 12, 8, {5000}); }
