@@ -93,15 +93,25 @@ class Architecture {
 // Builds the architecture; throws std::invalid_argument with validate()'s message.
 std::unique_ptr<Architecture> make_architecture(const ArchSpec& spec);
 
+// Sucker architectures' observation over accessors, written once for every lane type W (one
+// crawler's state, or a register of lanes' states): bit(k) is spring k's bit, set(i, state)
+// stores sucker i's state; the tail's row is offset by `tail_row`, the head's by `head_row`.
+template <class W, class Bit, class Set>
+[[gnu::always_inline]] inline void sucker_states_over(int suckers, W tail_row, W head_row, Bit&& bit, Set&& set) {
+  set(0, end_state<W>(tail_row, bit(0)));
+  for (int i = 1; i < suckers - 1; ++i) set(i, inner_state<W>(bit(i - 1), bit(i)));
+  set(suckers - 1, end_state<W>(head_row, bit(suckers - 2)));
+}
+
 // Sucker architectures' observation: the local state of every sucker from the spring bits
 // (engine/local_state.h), the tail's row offset by `tail_row` and the head's by `head_row`.
 // Inline: the training loop calls it every step.
 inline void sucker_states(const std::uint8_t* bits, int suckers, std::uint32_t tail_row, std::uint32_t head_row,
                           std::uint32_t* states) {
   using W = std::uint32_t;
-  states[0] = end_state<W>(tail_row, bits[0]);
-  for (int i = 1; i < suckers - 1; ++i) states[i] = inner_state<W>(bits[i - 1], bits[i]);
-  states[suckers - 1] = end_state<W>(head_row, bits[suckers - 2]);
+  sucker_states_over<W>(
+      suckers, tail_row, head_row, [bits](int k) __attribute__((always_inline)) { return static_cast<W>(bits[k]); },
+      [states](int i, W s) __attribute__((always_inline)) { states[i] = s; });
 }
 
 // Control-centre architectures' observation (cc, cc-hive, central): centre c's state reads

@@ -71,11 +71,10 @@ void QLearner::train_lanes(std::span<QLearner* const> group, CrawlerLanes& lanes
   auto observe = [&](std::uint32_t* states) {
     const std::int64_t* bits = lanes.spring_bits();
     for (int l = 0; l < n; ++l) {
-      const auto bit = [&](int k) { return static_cast<std::uint32_t>(bits[k * L + l]); };
       std::uint32_t* st = states + l * ns;
-      st[0] = end_state<std::uint32_t>(tail_row[static_cast<size_t>(l)], bit(0));
-      for (int i = 1; i < ns - 1; ++i) st[i] = inner_state<std::uint32_t>(bit(i - 1), bit(i));
-      st[ns - 1] = end_state<std::uint32_t>(head_row[static_cast<size_t>(l)], bit(ns - 2));
+      sucker_states_over<std::uint32_t>(
+          ns, tail_row[static_cast<size_t>(l)], head_row[static_cast<size_t>(l)],
+          [&](int k) { return static_cast<std::uint32_t>(bits[k * L + l]); }, [st](int i, std::uint32_t v) { st[i] = v; });
     }
   };
   observe(s.data());

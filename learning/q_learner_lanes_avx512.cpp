@@ -19,7 +19,7 @@
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
-// The registers never cross a call that is not inlined (local_state.h's maps are always
+// The registers never cross a call that is not inlined (the observation's maps are always
 // inlined), so the warning that their ABI differs between targets does not apply.
 #if defined(__GNUC__)
 #pragma GCC diagnostic ignored "-Wpsabi"
@@ -152,10 +152,9 @@ CRAWLERLAB_AVX512 void QLearner::train_lanes_avx512(std::span<QLearner* const> g
   // sucker_states over the lanes' bit words: each agent's row in every lane.
   auto observe = [&](__m512i* st) CRAWLERLAB_AVX512 {
     const std::int64_t* bits = lanes.spring_bits();
-    auto bit = [&](int k) CRAWLERLAB_AVX512 { return _mm512_loadu_si512(bits + k * L); };
-    st[0] = end_state<__m512i>(tail_row, bit(0));
-    for (int g = 1; g < ns - 1; ++g) st[static_cast<size_t>(g)] = inner_state<__m512i>(bit(g - 1), bit(g));
-    st[static_cast<size_t>(ns - 1)] = end_state<__m512i>(head_row, bit(ns - 2));
+    sucker_states_over<__m512i>(
+        ns, tail_row, head_row, [bits](int k) CRAWLERLAB_AVX512 { return _mm512_loadu_si512(bits + k * L); },
+        [st](int g, __m512i v) CRAWLERLAB_AVX512 { st[g] = v; });
   };
   // The block index of entry 2 row + action of agent g's table in every lane.
   auto entry = [&](int g, __m512i row, __m512i action) CRAWLERLAB_AVX512 {
