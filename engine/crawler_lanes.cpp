@@ -62,6 +62,52 @@ void CrawlerLanes::reset() {
   std::fill(bits_.begin(), bits_.end(), 1);  // every spring at rest: elongated, as Crawler
 }
 
+void CrawlerLanes::restore_clock(double t, long long steps) {
+  t_ = t;
+  steps_ = steps;
+  cpg_.set_time(t);
+}
+
+void CrawlerLanes::restore_lane(int l, std::span<const double> x, std::span<const double> v,
+                                std::span<const std::uint8_t> bits) {
+  const int ns = p_.suckers;
+  if (l < 0 || l >= L || x.size() != static_cast<size_t>(ns) || v.size() != x.size() ||
+      bits.size() != static_cast<size_t>(springs_))
+    throw std::invalid_argument("CrawlerLanes::restore_lane: a lane of " + std::to_string(ns) + " suckers");
+  std::vector<double> e(static_cast<size_t>(springs_ + 2), 0.0);
+  physics::observe_extensions(x.data(), ns, p_.periodic, ring_offset_, e.data() + 1);
+  for (int i = 0; i < ns; ++i) {
+    x_[i * L + l] = x[static_cast<size_t>(i)];
+    v_[i * L + l] = v[static_cast<size_t>(i)];
+  }
+  for (int k = 0; k < springs_ + 2; ++k) ext_[k * L + l] = e[static_cast<size_t>(k)];
+  for (int k = 0; k < springs_; ++k) bits_[k * L + l] = bits[static_cast<size_t>(k)];
+  sum_[l] = prev_sum_[l] = physics::position_sum(x.data(), ns);  // velocity 0, as Crawler::restore
+}
+
+void CrawlerLanes::lane_state(int l, std::vector<double>& x, std::vector<double>& v, std::vector<std::uint8_t>& bits) const {
+  const int ns = p_.suckers;
+  x.resize(static_cast<size_t>(ns));
+  v.resize(x.size());
+  bits.resize(static_cast<size_t>(springs_));
+  for (int i = 0; i < ns; ++i) {
+    x[static_cast<size_t>(i)] = x_[i * L + l];
+    v[static_cast<size_t>(i)] = v_[i * L + l];
+  }
+  for (int k = 0; k < springs_; ++k) bits[static_cast<size_t>(k)] = static_cast<std::uint8_t>(bits_[k * L + l]);
+}
+
+void CrawlerLanes::copy_lane(int from, int to) {
+  for (int i = 0; i < p_.suckers; ++i) {
+    x_[i * L + to] = x_[i * L + from];
+    v_[i * L + to] = v_[i * L + from];
+  }
+  for (int k = 0; k < springs_ + 2; ++k) ext_[k * L + to] = ext_[k * L + from];
+  for (int k = 0; k < springs_; ++k) bits_[k * L + to] = bits_[k * L + from];
+  sum_[to] = sum_[from];
+  prev_sum_[to] = prev_sum_[from];
+}
+
 // One step of all lanes: Crawler::step_choosing's pass (physics::sucker_pass), each lane's
 // operations in its order. Arrays are [index][lane]; e points at spring 0's row of the padded
 // extensions.

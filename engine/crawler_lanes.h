@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "engine/cpg.h"
@@ -40,6 +41,18 @@ class CrawlerLanes {
 
   // Returns every lane to the initial condition.
   void reset();
+  // Sets the lanes' shared clock to time t after `steps` steps, as Crawler::restore does: only
+  // on a re-synchronisation of the CPG (steps a multiple of Cpg::kResync) do the lanes then go
+  // on bit for bit as a crawler that played those steps.
+  void restore_clock(double t, long long steps);
+  // Puts a crawler's state into lane l, as Crawler::restore takes it (positions, velocities,
+  // spring bits; extensions and sums follow from the positions). Lanes whose crawlers carry
+  // these states at this clock then step as those crawlers would.
+  void restore_lane(int l, std::span<const double> x, std::span<const double> v, std::span<const std::uint8_t> bits);
+  // Lane l's positions, velocities and spring bits, as Crawler::restore takes them.
+  void lane_state(int l, std::vector<double>& x, std::vector<double>& v, std::vector<std::uint8_t>& bits) const;
+  // Makes lane `to` a copy of lane `from`: every array and sum of the lane.
+  void copy_lane(int from, int to);
   // Advances one step; adhesion[i * kLanes + l] in {0, 1} is sucker i of lane l. Bits and
   // adhesion are 64-bit words, one per lane, so that each is a vector element like a position.
   void step(const std::int64_t* adhesion);

@@ -19,6 +19,7 @@ add_library(crawlerlab_learning STATIC
   rollout.cpp
   train_params.cpp
   trainer.cpp
+  trainer_lanes.cpp
   visits.cpp
 )
 # The AVX-512 training loops (CRAWLERLAB_SIMD; q_learner.cpp runs the scalar loop without them).

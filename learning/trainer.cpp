@@ -83,16 +83,19 @@ double Trainer::steps_left_at_best() const {
   return left + static_cast<double>(expl_left) * static_cast<double>(p_.exploration_steps);
 }
 
-void Trainer::train_steps(long long steps) {
-  const double t0 = now_seconds();
-  learner_->train(crawler_, rng_, steps);
-  const double seconds = now_seconds() - t0;
+void Trainer::account(long long steps, double seconds) {
   learning_steps_ += steps;
   learning_seconds_ += seconds;
   if (phase_ == TrainPhase::exploration) {
     exploration_steps_ += steps;
     exploration_seconds_ += seconds;
   }
+}
+
+void Trainer::train_steps(long long steps) {
+  const double t0 = now_seconds();
+  learner_->train(crawler_, rng_, steps);
+  account(steps, now_seconds() - t0);
 }
 
 long long Trainer::peak_rss_bytes() const {
@@ -117,19 +120,36 @@ bool Trainer::play_episode(long long total, const std::function<bool()>& pause) 
   return true;
 }
 
+long long Trainer::begin_episode() {
+  if (phase_ == TrainPhase::training) {
+    const int e = episode_ + 1;
+    learner_->set_rates(alpha_.at(e), epsilon_.at(e));
+    return steps_per_episode_;
+  }
+  learner_->set_rates(p_.exploration_alpha, p_.exploration_epsilon);
+  return p_.exploration_steps;
+}
+
 EpisodeReport Trainer::advance(const std::function<bool()>& pause) {
+  EpisodeReport report;
+  report.tables = static_cast<int>(arch_->tables().size());
+  if (phase_ == TrainPhase::done) return report;  // nothing left to play
+  if (!play_episode(begin_episode(), pause)) {
+    if (phase_ == TrainPhase::training)
+      for (int k = 0; k < report.tables; ++k) report.frozen_tables += learner_->frozen(k);
+    report.paused = true;
+    return report;
+  }
+  return end_episode();
+}
+
+EpisodeReport Trainer::end_episode() {
   EpisodeReport report;
   const int tables = static_cast<int>(arch_->tables().size());
   report.tables = tables;
   if (phase_ == TrainPhase::training) {
     const int e = episode_ + 1;
     const double eps = epsilon_.at(e), alpha = alpha_.at(e);
-    learner_->set_rates(alpha, eps);
-    if (!play_episode(steps_per_episode_, pause)) {
-      for (int k = 0; k < tables; ++k) report.frozen_tables += learner_->frozen(k);
-      report.paused = true;
-      return report;
-    }
     episode_ = e;
     curve_.push_back(episode_row(eps, alpha, steps_per_episode_));
     for (int k = 0; k < tables; ++k) g_[static_cast<size_t>(k)].push_back(curve_.back().g[static_cast<size_t>(k)]);
@@ -163,17 +183,10 @@ EpisodeReport Trainer::advance(const std::function<bool()>& pause) {
         start_exploration();  // no plateau in any attempt: explore the last one anyway
       }
     }
-  } else if (phase_ == TrainPhase::exploration) {
-    learner_->set_rates(p_.exploration_alpha, p_.exploration_epsilon);
-    if (!play_episode(p_.exploration_steps, pause)) {
-      report.paused = true;
-      return report;
-    }
+  } else {
     ++episode_;
     curve_.push_back(episode_row(p_.exploration_epsilon, p_.exploration_alpha, p_.exploration_steps));
     policies_.add(greedy_policy(*learner_), episode_);
-  } else {
-    return report;  // done: nothing left to play
   }
   report.row = &curve_.back();
   if (phase_ == TrainPhase::exploration && episode_ >= p_.exploration_episodes) {

@@ -103,6 +103,16 @@ class Trainer {
   double eval_seconds() const { return eval_seconds_; }
 
  private:
+  // TrainerLanes (learning/trainer_lanes.h) plays the episodes of several trainers in lanes:
+  // the same begin, steps and end as advance(), on its own crawlers.
+  friend class TrainerLanes;
+  // Sets the rates of the episode about to be played (or resumed); returns its length in steps.
+  long long begin_episode();
+  // What ends the episode just played: its row of the curve, the plateau test, the next attempt
+  // or phase, and after the last exploration episode the evaluation of the stored policies.
+  EpisodeReport end_episode();
+  // Counts `steps` learning steps that took `seconds` of wall time.
+  void account(long long steps, double seconds);
   // A new attempt: schedule from its start, every agent learning, new tables unless told not to.
   void start_attempt(bool new_tables = true);
   void start_exploration();

@@ -1,0 +1,120 @@
+#include "learning/trainer_lanes.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "io/clock.h"
+
+namespace crawlerlab {
+
+namespace {
+
+// The parameters with the seed taken out, compared field by field: lanes share one crawler
+// model and one clock, and their members must retry and end attempts at the same episodes.
+bool same_but_seed(const TrainParams& a, const TrainParams& b) {
+  const CrawlerParams &ca = a.crawler, &cb = b.crawler;
+  const bool crawler = ca.suckers == cb.suckers && ca.wavelength == cb.wavelength && ca.omega == cb.omega &&
+                       ca.amplitude_fraction == cb.amplitude_fraction && ca.kappa == cb.kappa && ca.zeta0 == cb.zeta0 &&
+                       ca.dt == cb.dt && ca.equilibration_steps == cb.equilibration_steps && ca.mass == cb.mass &&
+                       ca.adhesion_eps == cb.adhesion_eps && ca.periodic == cb.periodic;
+  return crawler && a.arch == b.arch && a.centers == b.centers && a.steps_per_episode == b.steps_per_episode &&
+         a.retry_extra_steps == b.retry_extra_steps && a.max_episodes == b.max_episodes &&
+         a.max_attempts == b.max_attempts;
+}
+
+}  // namespace
+
+bool TrainerLanes::can_enter(const Trainer& t) {
+  const ArchKind k = t.p_.arch;
+  return (k == ArchKind::hive || k == ArchKind::distributed) && t.phase_ == TrainPhase::training &&
+         t.crawler_.step_count() % Cpg::kResync == 0;
+}
+
+bool TrainerLanes::can_share(const Trainer& a, const Trainer& b) {
+  return can_enter(a) && can_enter(b) && same_but_seed(a.p_, b.p_) && a.attempt_ == b.attempt_ &&
+         a.episode_ == b.episode_ && a.episode_done_ == b.episode_done_ && a.steps_per_episode_ == b.steps_per_episode_ &&
+         a.crawler_.step_count() == b.crawler_.step_count() && a.crawler_.time() == b.crawler_.time();
+}
+
+TrainerLanes::TrainerLanes(std::vector<Trainer*> members) : members_(std::move(members)) {
+  if (members_.empty() || members_.size() > static_cast<size_t>(CrawlerLanes::kLanes))
+    throw std::invalid_argument("TrainerLanes: 1 to 8 trainers");
+  const Trainer& first = *members_.front();
+  for (const Trainer* t : members_)
+    if (!can_share(first, *t)) throw std::invalid_argument("TrainerLanes: trainers that cannot share lanes");
+  lanes_ = std::make_unique<CrawlerLanes>(first.p_.crawler);
+  lanes_->restore_clock(first.crawler_.time(), first.crawler_.step_count());
+  for (size_t l = 0; l < members_.size(); ++l) {
+    const Crawler& c = members_[l]->crawler_;
+    lanes_->restore_lane(static_cast<int>(l), c.positions(), c.velocities(), c.spring_bits());
+  }
+}
+
+void TrainerLanes::write_back() {
+  std::vector<double> x, v;
+  std::vector<std::uint8_t> bits;
+  for (size_t l = 0; l < members_.size(); ++l) {
+    lanes_->lane_state(static_cast<int>(l), x, v, bits);
+    members_[l]->crawler_.restore(x, v, bits, lanes_->time(), lanes_->step_count());
+  }
+}
+
+std::vector<EpisodeReport> TrainerLanes::advance(const std::function<bool()>& pause) {
+  // The chunks of Trainer::play_episode: they end where the CPG re-synchronises.
+  constexpr long long kChunk = 256LL * Cpg::kResync;
+  const size_t n = members_.size();
+  std::vector<EpisodeReport> reports(n);
+  if (n == 0) return reports;
+  long long total = 0;
+  for (Trainer* t : members_) total = t->begin_episode();  // the same length for every member
+  std::vector<QLearner*> learners;
+  std::vector<Rng> rngs;
+  for (Trainer* t : members_) learners.push_back(t->learner_.get()), rngs.push_back(t->rng_);
+  long long done = members_.front()->episode_done_;
+  while (done < total) {
+    long long steps = total - done;
+    if (pause) {
+      const long long at = lanes_->step_count();
+      steps = std::min(steps, (at + kChunk) / Cpg::kResync * Cpg::kResync - at);
+    }
+    const double t0 = now_seconds();
+    try {
+      QLearner::train_lanes(learners, *lanes_, rngs, steps);
+    } catch (...) {
+      for (size_t l = 0; l < n; ++l) members_[l]->rng_ = rngs[l];
+      throw;
+    }
+    // The lanes' wall time, shared equally: each run's steps per second is its share of them.
+    const double seconds = (now_seconds() - t0) / static_cast<double>(n);
+    done += steps;
+    for (size_t l = 0; l < n; ++l) {
+      members_[l]->rng_ = rngs[l];
+      members_[l]->account(steps, seconds);
+      members_[l]->episode_done_ = done;
+    }
+    if (pause && done < total && pause()) {
+      write_back();
+      for (size_t l = 0; l < n; ++l) {
+        reports[l].tables = static_cast<int>(members_[l]->arch_->tables().size());
+        for (int k = 0; k < reports[l].tables; ++k) reports[l].frozen_tables += members_[l]->learner_->frozen(k);
+        reports[l].paused = true;
+      }
+      return reports;
+    }
+  }
+  for (size_t l = 0; l < n; ++l) {
+    members_[l]->episode_done_ = 0;
+    reports[l] = members_[l]->end_episode();
+  }
+  // Those whose training ended leave; the others move down to fill lanes 0 .. n' - 1.
+  std::vector<Trainer*> staying;
+  for (size_t l = 0; l < n; ++l) {
+    if (members_[l]->phase_ != TrainPhase::training) continue;
+    if (staying.size() != l) lanes_->copy_lane(static_cast<int>(l), static_cast<int>(staying.size()));
+    staying.push_back(members_[l]);
+  }
+  members_ = std::move(staying);
+  return reports;
+}
+
+}  // namespace crawlerlab

@@ -1,0 +1,54 @@
+// The training phase of several runs of one point (the same parameters but the seed) played
+// together in the lanes of one CrawlerLanes (QLearner::train_lanes), each lane bit for bit the
+// run it would be alone: the same curve, tables, generator and crawler states, so that a run's
+// results and checkpoints do not depend on the runs it shared lanes with.
+//
+// The runs of one point play episodes of the same lengths on the same clock: they start
+// together, retry together (every attempt has the same number of episodes) and end training
+// at different episodes. A run leaves the lanes when its training ends; its exploration
+// restarts the crawler and plays alone (Trainer::advance). While in the lanes a run's state is
+// in the lanes, not in its Trainer's crawler: a pause writes it back there, on a
+// re-synchronisation of the CPG, so that save() can be taken.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "engine/crawler_lanes.h"
+#include "learning/trainer.h"
+
+namespace crawlerlab {
+
+class TrainerLanes {
+ public:
+  // Whether `t` can train in lanes: a hive or distributed run in its training phase, on a
+  // re-synchronisation of the CPG (where its crawler can be loaded into a lane).
+  static bool can_enter(const Trainer& t);
+  // Whether `a` and `b` can share lanes now: both can enter, their parameters differ in the
+  // seed alone, and they are at the same step of the same episode.
+  static bool can_share(const Trainer& a, const Trainer& b);
+
+  // Loads up to CrawlerLanes::kLanes trainers, each of which can share lanes with the first,
+  // into lanes; throws std::invalid_argument otherwise. They must outlive this object.
+  explicit TrainerLanes(std::vector<Trainer*> members);
+
+  // Plays every member's next training episode, or the rest of a paused one, as advance()
+  // would one member after another, and returns their reports in the order of members() as it
+  // was. With `pause`, the episode is played in chunks as advance() plays it, and once pause()
+  // says so between two chunks, every member's state is written back to it and the reports
+  // are paused: save() can be taken. The members whose training ended leave the lanes.
+  std::vector<EpisodeReport> advance(const std::function<bool()>& pause = {});
+  // The trainers in the lanes, lane 0 first.
+  const std::vector<Trainer*>& members() const { return members_; }
+  bool empty() const { return members_.empty(); }
+
+ private:
+  // Writes lane l's crawler into members_[l]'s crawler (on a re-synchronisation of the CPG).
+  void write_back();
+
+  std::vector<Trainer*> members_;
+  std::unique_ptr<CrawlerLanes> lanes_;
+};
+
+}  // namespace crawlerlab

@@ -1,0 +1,185 @@
+// TrainerLanes: the training phase of eight runs of one point played in lanes gives each run
+// bit for bit what it gives alone: the same learning curve, Q tables, stored policies and
+// generator, with members leaving the lanes at different episodes and attempts, with pauses
+// inside episodes that save and reload every run into new trainers, and for hive and
+// distributed alike.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <set>
+#include <string>
+#include <unistd.h>
+#include <utility>
+#include <vector>
+
+#include "io/atomic_file.h"
+#include "io/binary.h"
+#include "learning/trainer.h"
+#include "learning/trainer_lanes.h"
+#include "short_protocol.h"
+
+namespace crawlerlab {
+namespace {
+
+constexpr int kRuns = 8;
+
+// The short protocol with episodes that end off the CPG's re-synchronisations (600 steps), so
+// that the lanes carry their crawlers across episode ends, and a plateau test that some seeds
+// pass in the first attempt and others do not.
+// With `long_episodes`, episodes longer than the chunks a pause falls between (70 000 steps),
+// and few of them.
+TrainParams lane_params(ArchKind kind, std::uint64_t seed, bool long_episodes = false) {
+  TrainParams p = testing::short_protocol(kind, kind == ArchKind::distributed ? 6 : 7, 0);
+  p.steps_per_episode = 600;
+  p.retry_extra_steps = 300;
+  p.plateau.start = 40;
+  p.plateau.window = 10;
+  p.plateau.threshold = 0.05;
+  if (long_episodes) {
+    p.steps_per_episode = 70000;
+    p.retry_extra_steps = 3000;
+    p.schedule.episodes = 3;
+    p.max_episodes = 5;
+    p.plateau.start = 3;
+    p.plateau.window = 2;
+  }
+  p.exploration_episodes = 6;
+  p.seed = seed;
+  return resolve(p);
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void expect_same_run(const Trainer& a, const Trainer& b, int run) {
+  SCOPED_TRACE("run " + std::to_string(run));
+  ASSERT_TRUE(a.done() && b.done());
+  EXPECT_EQ(a.attempts(), b.attempts());
+  EXPECT_EQ(a.converged_episode(), b.converged_episode());
+  EXPECT_EQ(a.learning_steps(), b.learning_steps());
+  ASSERT_EQ(a.curve().size(), b.curve().size());
+  for (size_t i = 0; i < a.curve().size(); ++i) {
+    const CurveRow &x = a.curve()[i], &y = b.curve()[i];
+    ASSERT_EQ(x.phase, y.phase) << "row " << i;
+    ASSERT_EQ(x.attempt, y.attempt) << "row " << i;
+    ASSERT_EQ(x.episode, y.episode) << "row " << i;
+    ASSERT_EQ(x.steps, y.steps) << "row " << i;
+    ASSERT_EQ(x.g.size(), y.g.size());
+    for (size_t k = 0; k < x.g.size(); ++k) ASSERT_TRUE(same_bits(x.g[k], y.g[k])) << "row " << i << " G_" << k;
+  }
+  const auto &ta = a.learner().tables(), &tb = b.learner().tables();
+  ASSERT_EQ(ta.size(), tb.size());
+  for (size_t t = 0; t < ta.size(); ++t) {
+    const auto va = ta[t].values(), vb = tb[t].values();
+    ASSERT_EQ(va.size(), vb.size());
+    for (size_t k = 0; k < va.size(); ++k) ASSERT_TRUE(same_bits(va[k], vb[k])) << "table " << t << " entry " << k;
+  }
+  const auto &pa = a.policies().policies(), &pb = b.policies().policies();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (size_t i = 0; i < pa.size(); ++i) {
+    EXPECT_EQ(flatten(pa[i].policy), flatten(pb[i].policy)) << "policy " << i;
+    EXPECT_EQ(pa[i].multiplicity, pb[i].multiplicity) << "policy " << i;
+    EXPECT_TRUE(same_bits(pa[i].velocity, pb[i].velocity)) << "policy " << i;
+  }
+  EXPECT_EQ(a.policies().sequence(), b.policies().sequence());
+}
+
+// What `from` saves, loaded into a new trainer of its parameters, as a checkpoint is.
+std::unique_ptr<Trainer> reloaded(const Trainer& from) {
+  BinaryWriter w;
+  const auto tables = from.save(w);
+  std::string bytes = w.bytes();
+  for (const auto& q : tables) bytes.append(reinterpret_cast<const char*>(q.data()), q.size() * sizeof(double));
+  const auto path = std::filesystem::temp_directory_path() / ("crawlerlab_trainer_lanes_" + std::to_string(::getpid()));
+  write_file_atomic(path, bytes);
+  BinaryReader reader(path);
+  auto to = std::make_unique<Trainer>(from.params());
+  to->load(reader);
+  std::filesystem::remove(path);
+  return to;
+}
+
+// Trains `kRuns` seeds of `kind` alone and in lanes and compares each run. With
+// `reload_every`, the lanes pause every third chunk, and at every `reload_every`-th pause each
+// run is saved and loaded into a new trainer, and new lanes take those (long episodes).
+void expect_lanes_match_alone(ArchKind kind, int reload_every) {
+  std::vector<std::unique_ptr<Trainer>> alone, lanes;
+  for (int r = 0; r < kRuns; ++r) {
+    const TrainParams p = lane_params(kind, 100 + static_cast<std::uint64_t>(r), reload_every > 0);
+    alone.push_back(std::make_unique<Trainer>(p));
+    lanes.push_back(std::make_unique<Trainer>(p));
+  }
+  for (auto& t : alone)
+    while (!t->done()) t->advance();
+
+  std::vector<Trainer*> members;
+  for (auto& t : lanes) members.push_back(t.get());
+  for (size_t i = 1; i < members.size(); ++i) ASSERT_TRUE(TrainerLanes::can_share(*members[0], *members[i]));
+  auto group = std::make_unique<TrainerLanes>(members);
+  std::set<std::pair<int, int>> left_at;  // (attempt, episode) where runs left the lanes
+  int polls = 0, pauses = 0;
+  while (!group->empty()) {
+    const std::vector<Trainer*> before = group->members();
+    const auto reports = group->advance(reload_every ? std::function<bool()>([&] { return ++polls % 3 == 0; })
+                                                     : std::function<bool()>());
+    ASSERT_EQ(reports.size(), before.size());
+    if (reports.front().paused) {
+      for (const auto& r : reports) ASSERT_TRUE(r.paused);
+      if (++pauses % reload_every != 0) continue;
+      // Every member saved and loaded into a new trainer, and new lanes from those.
+      std::vector<Trainer*> again;
+      for (Trainer* t : before) {
+        for (auto& owned : lanes) {
+          if (owned.get() != t) continue;
+          owned = reloaded(*t);
+          ASSERT_TRUE(TrainerLanes::can_enter(*owned));
+          again.push_back(owned.get());
+        }
+      }
+      group = std::make_unique<TrainerLanes>(again);
+      continue;
+    }
+    for (size_t i = 0; i < before.size(); ++i) {
+      ASSERT_FALSE(reports[i].paused);
+      ASSERT_NE(reports[i].row, nullptr);
+      if (before[i]->phase() != TrainPhase::training) left_at.insert({reports[i].row->attempt, reports[i].row->episode});
+    }
+  }
+  for (auto& t : lanes)
+    while (!t->done()) t->advance();
+  for (int r = 0; r < kRuns; ++r) expect_same_run(*alone[static_cast<size_t>(r)], *lanes[static_cast<size_t>(r)], r);
+  if (reload_every) {
+    EXPECT_GE(pauses, reload_every);  // at least one reload
+  } else {
+    // The runs left the lanes at different episodes: the lanes shrank while others trained on.
+    EXPECT_GT(left_at.size(), 1u);
+  }
+}
+
+TEST(TrainerLanes, HiveRunsTrainInLanesBitForBitAsAlone) { expect_lanes_match_alone(ArchKind::hive, 0); }
+
+TEST(TrainerLanes, DistributedRunsTrainInLanesBitForBitAsAlone) { expect_lanes_match_alone(ArchKind::distributed, 0); }
+
+TEST(TrainerLanes, PausedSavedAndReloadedTheyStillMatch) {
+  expect_lanes_match_alone(ArchKind::hive, 2);
+  expect_lanes_match_alone(ArchKind::distributed, 3);
+}
+
+TEST(TrainerLanes, RefusesRunsThatCannotShareLanes) {
+  Trainer hive(lane_params(ArchKind::hive, 1)), other_seed(lane_params(ArchKind::hive, 2));
+  EXPECT_TRUE(TrainerLanes::can_share(hive, other_seed));
+  TrainParams longer = lane_params(ArchKind::hive, 3);
+  longer.steps_per_episode = 900;
+  Trainer longer_episodes(longer);
+  EXPECT_FALSE(TrainerLanes::can_share(hive, longer_episodes));
+  Trainer central(testing::short_protocol(ArchKind::central, 5, 1));
+  EXPECT_FALSE(TrainerLanes::can_enter(central));
+  EXPECT_THROW(TrainerLanes({&hive, &longer_episodes}), std::invalid_argument);
+  // One episode on: the two no longer stand at the same step.
+  other_seed.advance();
+  EXPECT_FALSE(TrainerLanes::can_share(hive, other_seed));
+}
+
+}  // namespace
+}  // namespace crawlerlab
