@@ -59,6 +59,16 @@ void TrainerLanes::write_back() {
   }
 }
 
+void TrainerLanes::sync() {
+  if (!checkpointable()) throw std::logic_error("TrainerLanes: not on a re-synchronisation of the CPG");
+  write_back();
+}
+
+void TrainerLanes::release() {
+  sync();
+  members_.clear();
+}
+
 std::vector<EpisodeReport> TrainerLanes::advance(const std::function<bool()>& pause) {
   // The chunks of Trainer::play_episode: they end where the CPG re-synchronises.
   constexpr long long kChunk = 256LL * Cpg::kResync;

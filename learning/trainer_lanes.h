@@ -29,6 +29,11 @@ class TrainerLanes {
   // seed alone, and they are at the same step of the same episode.
   static bool can_share(const Trainer& a, const Trainer& b);
 
+  // The fewest runs of architecture `k` for which lanes are faster than playing them one after
+  // another: eight lanes step in the time of about 3.8 hive or 5.5 distributed steps alone
+  // (docs/performance.md, "Eight learners in lanes").
+  static int members_worth_lanes(ArchKind k) { return k == ArchKind::hive ? 4 : 6; }
+
   // Loads up to CrawlerLanes::kLanes trainers, each of which can share lanes with the first,
   // into lanes; throws std::invalid_argument otherwise. They must outlive this object.
   explicit TrainerLanes(std::vector<Trainer*> members);
@@ -39,6 +44,15 @@ class TrainerLanes {
   // says so between two chunks, every member's state is written back to it and the reports
   // are paused: save() can be taken. The members whose training ended leave the lanes.
   std::vector<EpisodeReport> advance(const std::function<bool()>& pause = {});
+  // Writes every member's state back to it, so that save() can be taken, and plays on. Only on
+  // a re-synchronisation of the CPG; throws std::logic_error elsewhere.
+  void sync();
+  // sync(), and empties the lanes, so that each goes on alone
+  // (advance() plays the rest of its episode). Only on a re-synchronisation of the CPG, where
+  // a paused advance() stops (or an episode that ends there); throws std::logic_error elsewhere.
+  void release();
+  // Whether the lanes stand on a re-synchronisation of the CPG (release() and save() can be taken).
+  bool checkpointable() const { return lanes_->step_count() % Cpg::kResync == 0; }
   // The trainers in the lanes, lane 0 first.
   const std::vector<Trainer*>& members() const { return members_; }
   bool empty() const { return members_.empty(); }

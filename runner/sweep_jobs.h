@@ -1,5 +1,5 @@
-// A sweep's runs trained on this machine, each in a child process of its own, up to `--jobs`
-// at once: a crash loses that run only, and each run's peak memory is its own.
+// A sweep's runs trained on this machine in child processes, up to `--jobs` at once, each
+// process one run or the seeds of one point in lanes: a crash loses that process's runs only.
 #pragma once
 
 #include <filesystem>
@@ -18,11 +18,12 @@ struct SweepHooks {
   std::function<void(int run, const RunOutcome&)> on_outcome;
 };
 
-// Trains the runs `order` (indices into g.runs, in that order) with up to `jobs` runs at once,
-// each in a child process of its own (a crash loses that run only; its peak memory is its own).
-// A run another invocation holds is retried after the others, waiting for its lock. Returns
-// false when stopped by should_stop.
+// Trains the runs `order` (indices into g.runs, in that order) with up to `jobs` child processes
+// at once, each training one batch (lane_batches: the seeds of a hive or distributed point up
+// to `lanes` together in lanes, every other run alone). A crash loses that process's runs only,
+// and each process's peak memory is its runs' own. A run another invocation holds is retried
+// alone after the others, waiting for its lock. Returns false when stopped by should_stop.
 bool run_sweep_local(const std::filesystem::path& dir, const SweepGrid& g, const std::vector<int>& order, int jobs,
-                     const SweepHooks& hooks);
+                     const SweepHooks& hooks, int lanes = 1);
 
 }  // namespace crawlerlab

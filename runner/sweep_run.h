@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "store/sweep_grid.h"
 
@@ -26,5 +27,15 @@ struct RunOutcome {
 // failing run: the failure is the outcome.
 RunOutcome execute_sweep_run(const std::filesystem::path& dir, const SweepRun& r, bool wait_for_lock,
                              const std::function<bool()>& should_stop);
+// execute_sweep_run for several runs in one process, their outcomes in the order of `runs`:
+// the runs of one point train up to `lanes` at a time in lanes (store/run_folder.h,
+// train_runs), each bit for bit as alone. Each trained run records this process's peak memory.
+std::vector<RunOutcome> execute_sweep_runs(const std::filesystem::path& dir, const std::vector<const SweepRun*>& runs,
+                                           bool wait_for_lock, const std::function<bool()>& should_stop, int lanes);
+// The runs `order` (indices into g.runs) as the batches one process trains: first the runs of
+// one hive or distributed configuration but the seed, up to `lanes` a batch, where a batch
+// has enough of them to be worth lanes (TrainerLanes::members_worth_lanes); then every other
+// run alone, in `order`.
+std::vector<std::vector<int>> lane_batches(const SweepGrid& g, const std::vector<int>& order, int lanes);
 
 }  // namespace crawlerlab

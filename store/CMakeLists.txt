@@ -9,6 +9,7 @@ add_library(crawlerlab_store STATIC
   policy_file.cpp
   recording.cpp
   run_folder.cpp
+  run_lanes.cpp
   run_naming.cpp
   run_summary.cpp
   sweep.cpp

@@ -35,9 +35,6 @@ namespace {
 // an older version Trainer::load still reads is resumed, any other refused.
 constexpr char kMagicPrefix[6] = {'C', 'R', 'L', 'B', 'C', 'K'};
 constexpr std::size_t kChecksumBytes = sizeof(std::uint32_t);
-// The first checkpoint comes early, so that a run killed in its first minute, or a disk that is
-// full, is known within seconds; later ones every checkpoint_seconds.
-constexpr double kFirstCheckpointSeconds = 2;
 constexpr const char* kIncompleteMarker = "INCOMPLETE";
 
 // Whether anything is at `p`, a dangling link too.
@@ -432,43 +429,22 @@ std::unique_ptr<Trainer> RunFolder::resume() const {
 }
 
 TrainStatus RunFolder::train(Trainer& t, const TrainHooks& hooks) const {
-  const double start = now_seconds();
-  const long long steps0 = t.learning_steps();
-  double next_checkpoint = start + std::min(kFirstCheckpointSeconds, params_.checkpoint_seconds);
-  // Latched: once asked to stop, the run stops, whatever the hook says when asked again.
-  bool stop_requested = false;
-  const auto stopping = [&] { return stop_requested = stop_requested || (hooks.should_stop && hooks.should_stop()); };
-  // Asked between chunks of an episode: a stop or a due checkpoint does not wait for its end.
-  const auto pause = [&] { return stopping() || now_seconds() >= next_checkpoint; };
-  while (!t.done()) {
-    const EpisodeReport report = t.advance(pause);
-    if (report.paused) {
-      write_checkpoint(t);
-      next_checkpoint = now_seconds() + params_.checkpoint_seconds;
-      if (stopping()) return TrainStatus::interrupted;
-      continue;
-    }
-    const double now = now_seconds();
-    if (hooks.on_episode) {
-      EpisodeInfo info;
-      info.report = &report;
-      info.steps_per_second = now > start ? static_cast<double>(t.learning_steps() - steps0) / (now - start) : 0.0;
-      info.eta_seconds = info.steps_per_second > 0 ? t.steps_left_at_best() / info.steps_per_second : 0.0;
-      hooks.on_episode(info);
-    }
-    if (t.done() || !t.checkpointable()) continue;
-    const bool stop = stopping();
-    if (stop || now >= next_checkpoint) {
-      write_checkpoint(t);
-      next_checkpoint = now_seconds() + params_.checkpoint_seconds;
-    }
-    if (stop) return TrainStatus::interrupted;
-  }
-  write_results(t, now_seconds() - start);
+  std::vector<RunJob> jobs(1);
+  jobs[0].folder = this;
+  jobs[0].trainer = &t;
+  RunsHooks h;
+  h.should_stop = hooks.should_stop;
+  if (hooks.on_episode) h.on_episode = [&](int, const EpisodeInfo& info) { hooks.on_episode(info); };
+  train_runs(jobs, 1, h);
+  if (jobs[0].error) std::rethrow_exception(jobs[0].error);
+  return jobs[0].status;
+}
+
+void RunFolder::complete_run(const Trainer& t, double wall_seconds) const {
+  write_results(t, wall_seconds);
   std::error_code ec;
   fs::remove(dir_ / "checkpoint.bin", ec);
   fs::remove(dir_ / kIncompleteMarker, ec);
-  return TrainStatus::done;
 }
 
 // Results --------------------------------------------------------------------------------------

@@ -25,6 +25,7 @@
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <exception>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,6 +54,33 @@ struct TrainHooks {
 
 enum class TrainStatus { done, interrupted };
 
+class RunFolder;
+
+// One run of train_runs(): its folder and its trainer (new, or resumed from the folder).
+struct RunJob {
+  const RunFolder* folder = nullptr;
+  Trainer* trainer = nullptr;
+  // A trainer train_runs() made in place of the one given (trainer points at it): a run whose
+  // lanes failed starts again alone from its last checkpoint.
+  std::unique_ptr<Trainer> replaced;
+  TrainStatus status = TrainStatus::interrupted;
+  std::exception_ptr error;  // what ended the run when it failed; null otherwise
+};
+
+// How train_runs() reports and asks.
+struct RunsHooks {
+  std::function<void(int job, const EpisodeInfo&)> on_episode;  // after every episode of a run
+  std::function<bool()> should_stop;                            // polled every few milliseconds
+};
+
+// Trains every job to its end, as RunFolder::train trains one: checkpoints, stops, results.
+// Runs of one point (the same parameters but the seed, hive or distributed, at the same step of
+// training) play their training phase up to `lanes` at a time in the lanes of one CrawlerLanes
+// (learning/trainer_lanes.h), each bit for bit what it is alone; every other episode plays
+// alone. A run that throws fails alone (its error is kept, the others go on); where lanes throw,
+// each of their runs starts again alone from its last checkpoint. Returns false when stopped.
+bool train_runs(std::vector<RunJob>& jobs, int lanes, const RunsHooks& hooks = {});
+
 class RunFolder {
  public:
   // Starts a new run in `dir` (created, with parents): refuses a folder that already holds a
@@ -78,7 +106,7 @@ class RunFolder {
 
   // Trains `t` (fresh, or resumed from this folder) to its end, checkpointing every
   // checkpoint_seconds and when hooks.should_stop() says so (within an episode too: it is polled
-  // every few milliseconds); writes every result at the end.
+  // every few milliseconds); writes every result at the end. Rethrows what training throws.
   TrainStatus train(Trainer& t, const TrainHooks& hooks = {}) const;
   // The trainer at this folder's checkpoint; throws FileError when it is missing, corrupt or
   // of another configuration, and leaves the file as it is.
@@ -91,7 +119,13 @@ class RunFolder {
 
  private:
   RunFolder(std::filesystem::path dir, TrainParams p) : dir_(std::move(dir)), params_(std::move(p)) {}
+  friend bool train_runs(std::vector<RunJob>& jobs, int lanes, const RunsHooks& hooks);
+  // The first checkpoint comes early, so that a run killed in its first minute, or a disk that
+  // is full, is known within seconds; later ones every checkpoint_seconds.
+  static constexpr double kFirstCheckpointSeconds = 2;
   void write_checkpoint(const Trainer& t) const;
+  // Writes every result of the finished `t`, then removes the checkpoint and INCOMPLETE.
+  void complete_run(const Trainer& t, double wall_seconds) const;
   void write_curve(const Trainer& t) const;
   void write_results(const Trainer& t, double wall_seconds) const;
 

@@ -21,6 +21,7 @@
 #include "store/sweep.h"
 #include "ui/cli.h"
 #include "playback/video_spec.h"
+#include "engine/crawler_lanes.h"
 #include "ui/field_options.h"
 #include "ui/picture_options.h"
 #include "ui/reproduce/plan.h"
@@ -44,6 +45,8 @@ struct ReproduceArgs {
   bool quick = false, merge = false, jobs_given = false;
   bool seeds_rest_given = false, seeds_big_given = false, max_table_gb_given = false;
   int jobs = 0, seeds = 1, seeds_rest = -1, seeds_big = -1;  // -1: as many as the tier above
+  int lanes = CrawlerLanes::kLanes;
+  bool lanes_given = false;
   std::uint64_t seed = 1;
   double max_table_gb = 0;  // 0: reproduce_memory_gb()
   std::string size;         // every plot's WxH; empty: each figure's own
@@ -105,7 +108,7 @@ int reproduce_ranks(const ReproduceArgs& a, const ReproduceOptions& o, const std
 #ifdef CRAWLERLAB_WITH_MPI
     if (mpi) mpi->barrier();  // the folders exist before any rank trains
 #endif
-    const SweepTraining t = train_sweep_runs(o.out, g, mine, o.jobs, mpi, root, false);
+    const SweepTraining t = train_sweep_runs(o.out, g, mine, o.jobs, mpi, root, false, a.lanes);
     if (!t.completed) return t.stopped_exit_code();
     if (!root) return kExitOk;     // rank 0 alone makes the figures
   }
@@ -146,6 +149,8 @@ int run_reproduce(const ReproduceArgs& a) {
     throw UsageError("--seeds: must be in 1.." + std::to_string(kMaxSeeds) + " (got " + std::to_string(a.seeds) + ")");
   if (a.merge && !a.shard.empty()) throw UsageError("--merge: not with --shard (merge once every shard is done)");
   if (a.merge && a.jobs_given) throw UsageError("--jobs: not with --merge (it trains nothing)");
+  check_lanes_option(a.lanes);
+  if (a.merge && a.lanes_given) throw UsageError("--lanes: not with --merge (it trains nothing)");
   const std::pair<int, int> shard = a.shard.empty() ? std::pair<int, int>{0, 1} : parse_shard(a.shard);
   ReproduceOptions o;
   o.out = a.out;
@@ -201,6 +206,7 @@ void add_reproduce_command(CLI::App& app, Action& action) {
                                     std::to_string(kMaxJobs) + "]");
   sub->add_option("--shard", a->shard, "Train only shard I of N (0-based) of the runs, e.g. $SLURM_ARRAY_TASK_ID/N; no figure")
       ->type_name("I/N");
+  add_lanes_option(sub, a->lanes, a->lanes_given);
   sub->add_flag("--merge", a->merge, "Make the figures from the runs the shards trained (trains nothing)");
   sub->add_option("--seed", a->seed, "Base seed; each run derives its own [0..2^64-1]")
       ->check(seed_text())

@@ -14,7 +14,9 @@
 #include "store/folder_kind.h"
 #include "store/sweep.h"
 #include "store/sweep_grid.h"
+#include "engine/crawler_lanes.h"
 #include "ui/cli.h"
+#include "ui/field_options.h"
 #include "ui/sweep_runner.h"
 
 namespace crawlerlab::cli {
@@ -25,8 +27,8 @@ namespace {
 
 struct SweepOptions {
   std::string grid, out, shard, merge_dir;
-  int jobs = 1;
-  bool jobs_given = false, json = false;
+  int jobs = 1, lanes = CrawlerLanes::kLanes;
+  bool jobs_given = false, json = false, lanes_given = false;
 };
 
 int finish(const fs::path& dir, const SweepCounts& c, bool json, const SweepGrid& g) {
@@ -57,7 +59,7 @@ int sweep_ranks(const SweepOptions& o, const SweepGrid& g, const std::string& te
   if (mpi) mpi->barrier();  // the folders exist before any rank trains
 #endif
 
-  const SweepTraining t = train_sweep_runs(dir, g, mine, o.jobs, mpi, root, o.json);
+  const SweepTraining t = train_sweep_runs(dir, g, mine, o.jobs, mpi, root, o.json, o.lanes);
   if (!t.completed) return t.stopped_exit_code();
   int code = kExitOk;
   const bool grid_errors = std::any_of(g.runs.begin(), g.runs.end(), [](const SweepRun& r) { return !r.error.empty(); });
@@ -92,6 +94,7 @@ int run_sweep(const SweepOptions& o) {
   if (o.grid.empty()) throw UsageError("GRID: required (a grid file), or `sweep merge DIR`");
   if (o.out.empty()) throw UsageError("--out: required (the sweep's folder), and not empty");
   if (o.jobs < 1 || o.jobs > kMaxJobs) throw UsageError("--jobs: must be in 1.." + std::to_string(kMaxJobs));
+  check_lanes_option(o.lanes);
   const bool sharded = !o.shard.empty();
   const std::pair<int, int> shard = sharded ? parse_shard(o.shard) : std::pair<int, int>{0, 1};
   const std::string text = read_input_file(o.grid, "GRID");
@@ -123,13 +126,14 @@ void add_sweep_command(CLI::App& app, Action& action) {
   sub->add_option_function<int>("--jobs,-j", [o](int j) { o->jobs = j; o->jobs_given = true; },
                                 "Runs trained at once on this machine, 1..1024 (default 1)");
   sub->add_option("--shard", o->shard, "Train only shard I of N (0-based), e.g. $SLURM_ARRAY_TASK_ID/N");
+  add_lanes_option(sub, o->lanes, o->lanes_given);
   sub->add_flag("--json", o->json, "Print summary.json on stdout");
   auto* merge = sub->add_subcommand("merge", "Write DIR/summary.csv and summary.json from the runs there (after --shard jobs)");
   merge->add_option("dir", o->merge_dir, "The sweep's folder")->required();
   merge->add_flag("--json", o->json, "Print summary.json on stdout");
   sub->callback([o, &action, merge] {
     if (merge->parsed()) {
-      if (!o->grid.empty() || !o->out.empty() || !o->shard.empty() || o->jobs_given)
+      if (!o->grid.empty() || !o->out.empty() || !o->shard.empty() || o->jobs_given || o->lanes_given)
         throw UsageError("merge: takes only DIR (and --json)");
       action = [o] { return run_merge(*o); };
     } else {

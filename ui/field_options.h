@@ -116,6 +116,19 @@ inline CLI::Validator non_empty_path() {
   return CLI::Validator([](std::string& text) -> std::string { return text.empty() ? "must not be empty" : ""; }, "");
 }
 
+// --lanes L of the commands that train several seeds of one configuration (sweep, reproduce,
+// train --seeds): up to L of them train together in lanes (learning/trainer_lanes.h), 1 none.
+inline void add_lanes_option(CLI::App* sub, int& lanes, bool& given) {
+  sub->add_option_function<int>("--lanes", [&lanes, &given](int l) { lanes = l; given = true; },
+                                "Seeds of one hive or distributed configuration trained together in SIMD lanes, each "
+                                "bit for bit as alone; 1 trains every run alone [1..8] (default 8)");
+}
+
+// Throws UsageError naming --lanes unless 1 <= lanes <= 8.
+inline void check_lanes_option(int lanes) {
+  if (lanes < 1 || lanes > 8) throw UsageError("--lanes: must be in 1..8 (got " + std::to_string(lanes) + ")");
+}
+
 // Throws UsageError naming `option` when a value appears twice in `values` (a repeated sucker
 // index is a typo, never two failures).
 inline void require_distinct(const std::vector<int>& values, const std::string& option) {

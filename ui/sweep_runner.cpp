@@ -71,7 +71,7 @@ int on_this_rank([[maybe_unused]] Mpi* mpi, const std::function<int()>& body) {
 }
 
 SweepTraining train_sweep_runs(const fs::path& dir, const SweepGrid& g, const std::vector<int>& mine, int jobs,
-                               [[maybe_unused]] Mpi* mpi, bool root, bool sparse) {
+                               [[maybe_unused]] Mpi* mpi, bool root, bool sparse, int lanes) {
   const std::vector<int> order = longest_first(g, mine);
   SweepTally tally(g, mine);
   Progress progress(!root, sparse);
@@ -97,9 +97,9 @@ SweepTraining train_sweep_runs(const fs::path& dir, const SweepGrid& g, const st
     const StopSignals signals;
 #ifdef CRAWLERLAB_WITH_MPI
     if (mpi) t.completed = run_sweep_mpi(*mpi, dir, g, order, hooks);
-    else t.completed = run_sweep_local(dir, g, order, jobs, hooks);
+    else t.completed = run_sweep_local(dir, g, order, jobs, hooks, lanes);
 #else
-    t.completed = run_sweep_local(dir, g, order, jobs, hooks);
+    t.completed = run_sweep_local(dir, g, order, jobs, hooks, lanes);
 #endif
   }
 #ifdef CRAWLERLAB_WITH_MPI

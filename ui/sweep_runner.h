@@ -55,6 +55,6 @@ struct SweepTraining {
 // across the ranks of `mpi` when given (call it on every rank), else `jobs` at a time here.
 // Progress and failures go to stderr from the root rank (a line every few seconds with `sparse`).
 SweepTraining train_sweep_runs(const std::filesystem::path& dir, const SweepGrid& g, const std::vector<int>& mine,
-                               int jobs, Mpi* mpi, bool root, bool sparse);
+                               int jobs, Mpi* mpi, bool root, bool sparse, int lanes = 1);
 
 }  // namespace crawlerlab::cli

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -291,6 +292,121 @@ TEST_F(SweepCli, KilledMidRunThenRerunGivesTheSameResultsAndNoTemporaries) {
   EXPECT_EQ(trained_in(r.err), 0) << r.err;
   EXPECT_EQ(fs::last_write_time(killed / "runs" / hive5 / "policies.csv"), before);
   expect_same_results(ref, killed);
+}
+
+// Eight seeds of each of hive and distributed at Ns = 6: one lane batch each.
+const char* const kLaneGrid = "[sweep]\narch = [\"hive\", \"distributed\"]\nsuckers = 6\nseeds = 8\n";
+
+// summary.json without what measures time or memory: the rest must not depend on the lanes.
+std::string summary_results(const fs::path& file) {
+  nlohmann::json j = nlohmann::json::parse(slurp(file));
+  const std::function<void(nlohmann::json&)> strip = [&](nlohmann::json& v) {
+    if (!v.is_object() && !v.is_array()) return;
+    if (v.is_object())
+      for (auto it = v.begin(); it != v.end();) {
+        const std::string& k = it.key();
+        if (k.find("second") != std::string::npos || k == "peak_rss_bytes") it = v.erase(it);
+        else strip(*it++);
+      }
+    else
+      for (auto& e : v) strip(e);
+  };
+  strip(j);
+  return j.dump(1);
+}
+
+// Fails unless every file of every run of sweep `b` is the same bytes as in `a` (summary.json
+// without its times and memory), and at least `least` files were compared.
+void expect_same_run_files(const fs::path& a, const fs::path& b, int least) {
+  int files = 0;
+  for (const auto& run : fs::directory_iterator(a / "runs")) {
+    const fs::path other = b / "runs" / run.path().filename();
+    ASSERT_TRUE(fs::is_directory(other)) << other;
+    std::set<std::string> here, there;
+    for (const auto& f : fs::directory_iterator(run.path())) here.insert(f.path().filename().string());
+    for (const auto& f : fs::directory_iterator(other)) there.insert(f.path().filename().string());
+    EXPECT_EQ(here, there) << run.path().filename();
+    for (const auto& name : here) {
+      if (name == ".lock") continue;
+      ++files;
+      if (name == "summary.json") {
+        EXPECT_EQ(summary_results(run.path() / name), summary_results(other / name)) << run.path().filename() << "/" << name;
+      } else {
+        EXPECT_EQ(slurp(run.path() / name), slurp(other / name)) << run.path().filename() << "/" << name << " differs";
+      }
+    }
+  }
+  EXPECT_GE(files, least) << "every run's files compared";
+}
+
+TEST_F(SweepCli, SeedsInLanesGiveTheSameFilesAsAlone) {
+  const fs::path grid = write_grid(root_, std::string(kLaneGrid) + kTinyTraining);
+  CliResult r = run_cli("sweep " + grid.string() + " --out " + (root_ / "alone").string() + " --lanes 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_cli("sweep " + grid.string() + " --out " + (root_ / "lanes").string() + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count_rows(root_ / "lanes", "done"), 16);
+  expect_same_results(root_ / "alone", root_ / "lanes");
+  expect_same_run_files(root_ / "alone", root_ / "lanes", 16 * 9);
+  // Each batch of eight trained in one process: its runs record that process's id.
+  std::map<std::string, int> per_pid;
+  const std::regex re("\"pid\": (\\d+)");
+  for (const auto& e : fs::directory_iterator(root_ / "lanes" / "status")) {
+    std::smatch m;
+    const std::string st = slurp(e.path());
+    if (std::regex_search(st, m, re)) ++per_pid[m[1]];
+  }
+  EXPECT_EQ(per_pid.size(), 2u) << "two processes, one a batch";
+  for (const auto& [pid, n] : per_pid) EXPECT_EQ(n, 8) << "process " << pid;
+
+  r = run_cli("sweep " + grid.string() + " --out " + (root_ / "bad").string() + " --lanes 9");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--lanes: must be in 1..8"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(root_ / "bad"));
+}
+
+// The most rows of learning_curve.csv (written with each checkpoint) among a sweep's runs.
+int most_curve_rows(const fs::path& sweep) {
+  int most = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(sweep / "runs", ec)) {
+    std::istringstream in(slurp(e.path() / "learning_curve.csv"));
+    int rows = -1;
+    for (std::string line; std::getline(in, line);) ++rows;
+    most = std::max(most, rows);
+  }
+  return most;
+}
+
+TEST_F(SweepCli, ALaneSweepKilledAndRunAgainGivesTheSameFiles) {
+  // Eight hive seeds whose episodes (100 CPG re-synchronisations) checkpoint at every end,
+  // killed twice mid-training, then run again to the end.
+  const std::string text = std::string("[sweep]\narch = \"hive\"\nsuckers = 12\nseeds = 8\n") +
+                           "[training]\nsteps_per_episode = 25600\nschedule_episodes = 40\nplateau_start = 40\n"
+                           "max_episodes = 60\nmax_attempts = 1\nexploration_episodes = 10\nexploration_steps = 2560\n"
+                           "eval_steps = 2000\nbest_count = 3\ncheckpoint_seconds = 0\n";
+  const fs::path grid = write_grid(root_, text);
+  const fs::path ref = root_ / "ref", killed = root_ / "killed";
+  CliResult r = run_cli("sweep " + grid.string() + " --out " + ref.string() + " --lanes 1 --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const int rows : {10, 30}) {
+    const pid_t pid = spawn({"sweep", grid.string(), "--out", killed.string()}, root_ / "killed.log");
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (most_curve_rows(killed) < rows && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    ::kill(pid, SIGKILL);
+    wait_exit(pid);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // its children die with it
+    ASSERT_GE(most_curve_rows(killed), rows) << slurp(root_ / "killed.log");
+    ASSERT_EQ(count_files(killed / "runs", "summary.json"), 0) << "the kill at " << rows << " rows came too late";
+    EXPECT_EQ(count_files(killed / "runs", "checkpoint.bin"), 8);
+  }
+  r = run_cli("sweep " + grid.string() + " --out " + killed.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(trained_in(r.err), 8) << r.err;
+  expect_same_results(ref, killed);
+  expect_same_run_files(ref, killed, 8 * 9);
+  EXPECT_EQ(count_files(killed / "runs", "checkpoint.bin"), 0);
 }
 
 TEST_F(SweepCli, TwoSweepsAtOnceNeverTrainARunTwice) {
