@@ -333,6 +333,59 @@ TEST(TrainCli, KeepsWhatTrainingLearnedApartFromWhatExplorationStored) {
   fs::remove_all(dir);
 }
 
+// `train --seeds 8`: eight run folders under --out, each file (summary.json but its times) the
+// bytes `train --seed S` writes alone, in lanes and with --lanes 1; the same command again
+// trains nothing; and its refusals.
+TEST(TrainCli, SeedsTrainTogetherAndEachRunIsItsSeedAlone) {
+  const fs::path dir = testing::fresh_temp_dir("train_seeds");
+  const std::string args = "train --arch distributed --suckers 6" + tiny_training() + " --seed 5";
+  auto r = run_cli(args + " --seeds 8 --out " + (dir / "lanes").string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json all = json::parse(r.out);
+  ASSERT_TRUE(all.is_array());
+  ASSERT_EQ(all.size(), 8u);
+  r = run_cli(args + " --seeds 8 --lanes 1 --out " + (dir / "alone").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(lines(r.out).size(), 8u) << r.out;
+  const auto without_times = [](const fs::path& f) {
+    json j = json::parse(read_file(f));
+    for (const char* k : {"wall_seconds", "learning_seconds", "eval_seconds", "steps_per_second", "peak_rss_bytes", "phases"})
+      j.erase(k);
+    return j.dump();
+  };
+  for (int seed = 5; seed < 13; ++seed) {
+    const std::string name = "distributed-ns6-seed" + std::to_string(seed);
+    const fs::path single = dir / "single" / name;
+    r = run_cli("train --arch distributed --suckers 6" + tiny_training() + " --seed " + std::to_string(seed) + " --out " +
+                single.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(all[static_cast<size_t>(seed - 5)].at("seed"), seed);
+    for (const auto& e : fs::directory_iterator(single)) {
+      const std::string f = e.path().filename().string();
+      if (f == ".lock") continue;
+      for (const char* way : {"lanes", "alone"}) {
+        const fs::path other = dir / way / name / f;
+        ASSERT_TRUE(fs::exists(other)) << other;
+        if (f == "summary.json") EXPECT_EQ(without_times(e.path()), without_times(other)) << way << " " << name;
+        else EXPECT_EQ(read_file(e.path()), read_file(other)) << way << " " << name << "/" << f;
+      }
+    }
+  }
+  // Again: every run is complete, nothing is trained or rewritten.
+  const auto before = fs::last_write_time(dir / "lanes" / "distributed-ns6-seed5" / "policies.csv");
+  r = run_cli(args + " --seeds 8 --out " + (dir / "lanes").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(fs::last_write_time(dir / "lanes" / "distributed-ns6-seed5" / "policies.csv"), before);
+  // Refusals name the option and write nothing.
+  for (const std::string bad : {" --seeds 0", " --seeds 2 --lanes 0", " --lanes 2", " --seeds 2 --resume x"}) {
+    r = run_cli(args + bad + " --out " + (dir / "refused").string());
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
+    EXPECT_FALSE(fs::exists(dir / "refused")) << bad;
+  }
+  EXPECT_NE(run_cli(args + " --lanes 2").err.find("--lanes: only with --seeds"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(EvalCli, BadTargetExitsWithTwo) {
   const fs::path dir = testing::fresh_temp_dir("eval_bad");
   write_file_atomic(dir / "broken.json", "{");
