@@ -171,7 +171,12 @@ class QTable {
 
   // Keeps row s's greedy action after Q(s, a) changed from `old` (r = row(s)).
   void rewrite(std::uint32_t s, std::size_t r, std::uint32_t a, double old) {
-    if (actions_ > kScanActions) return repair(r, a);
+    if (actions_ > kScanActions) {
+      // The row's greedy action did not fall: it still wins every node on its way up (it won
+      // them all before, and `>=` and `<` keep a value that rose), so no node changes.
+      if (q_[r + a] >= old && tree_[r + 1] == a) return;
+      return repair(r, a);
+    }
     if (actions_ <= 2) return;
     // The greedy action is the lowest of those with the largest value, as the tree's `>=` has
     // it. A write to another action takes its place when it passes it or ties from below; the
