@@ -11,13 +11,23 @@ With --paired, each benchmark of a round is instead run in a call of its own tog
 baseline (one call, the two adjacent in time): where the machine's speed swings within the
 seconds a round takes, a ratio of two figures measured far apart in the round swings with it.
 
+With --ensembles, it times whole `train` processes instead, the paper's full protocol at
+Ns = 12 on one core, alternated in each round: one seed, `--seeds 8` (the seeds in lanes) and
+`--seeds 8 --lanes 1` (one after another), for hive and distributed, and prints each one's
+median wall time and its median ratio to one seed's in the same round.
+
     python3 scripts/speed-table.py [--exe build/ui/crawlerlab] [--rounds 5] [--min-time 0.3] [--paired]
+    python3 scripts/speed-table.py --ensembles [--rounds 3] [--archs hive,distributed]
 """
 import argparse
 import json
+import os
+import shutil
 import statistics
 import subprocess
 import sys
+import tempfile
+import time
 
 FILTER = ("BM_(EngineStep|SimulateStep|LanesStep|StraightforwardStep)/(5|12|30)$|BM_Train[A-Za-z0-9]+/(12|15)$"
           "|BM_HiveUpdates/12$|BM_EvalPolicies[A-Za-z]+/12$")
@@ -32,6 +42,37 @@ def figure(b):
     raise KeyError(f"{b['name']}: no rate counter")
 
 
+def ensembles(exe, rounds, archs):
+    """The --ensembles table: whole trainings timed, alternated within each round."""
+    ways = [("one seed", []), ("8 seeds in lanes", ["--seeds", "8"]), ("8 seeds alone", ["--seeds", "8", "--lanes", "1"])]
+    walls = {}  # (arch, way) -> wall seconds per round
+    peaks = {}  # (arch, way) -> peak resident kB per round
+    for r in range(rounds):
+        for arch in archs:
+            for name, extra in ways:
+                print(f"round {r + 1}/{rounds}: {arch}, {name}", file=sys.stderr)
+                out = tempfile.mkdtemp(prefix="crawlerlab-ensemble-")
+                try:
+                    cmd = ["taskset", "-c", "0", exe, "train", "--arch", arch, "--suckers", "12", "--seed", "1",
+                           "--out", os.path.join(out, "run" if not extra else "runs")] + extra
+                    t0 = time.monotonic()
+                    res = subprocess.run(["/usr/bin/time", "-f", "%M"] + cmd, capture_output=True, text=True, check=True)
+                    walls.setdefault((arch, name), []).append(time.monotonic() - t0)
+                    peaks.setdefault((arch, name), []).append(int(res.stderr.strip().splitlines()[-1]))
+                finally:
+                    shutil.rmtree(out, ignore_errors=True)
+    print("| training, Ns = 12, full protocol, one core | median wall time (range) | / one seed, same round | peak memory |")
+    print("|---|---|---|---|")
+    for arch in archs:
+        one = walls[(arch, "one seed")]
+        for name, _ in ways:
+            w = walls[(arch, name)]
+            ratio = statistics.median(x / o for x, o in zip(w, one))
+            print(f"| {arch}, {name} | {statistics.median(w):.1f} s ({min(w):.1f}-{max(w):.1f}) | {ratio:.2f}x | "
+                  f"{statistics.median(peaks[(arch, name)]) / 1024:.0f} MB |")
+    print(f"\n{rounds} rounds of `{exe} train` under taskset -c 0", file=sys.stderr)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--exe", default="build/ui/crawlerlab", help="the crawlerlab program")
@@ -41,9 +82,18 @@ def main():
     ap.add_argument("--json", action="store_true", help="print the rounds' figures as JSON instead")
     ap.add_argument("--paired", action="store_true",
                     help="run each benchmark in a call of its own beside its baseline (slower, steadier ratios)")
+    ap.add_argument("--ensembles", action="store_true",
+                    help="time whole trainings of one seed and of 8 seeds (in lanes and alone) instead")
+    ap.add_argument("--archs", default="hive,distributed", help="with --ensembles: the architectures (default hive,distributed)")
     a = ap.parse_args()
     if a.rounds < 1:
         ap.error("--rounds: must be >= 1")
+    if a.ensembles:
+        archs = [x for x in a.archs.split(",") if x]
+        if not archs or any(x not in ("hive", "distributed") for x in archs):
+            ap.error("--archs: hive and/or distributed, comma-separated")
+        ensembles(a.exe, a.rounds, archs)
+        return
 
     def bench(flt):
         out = subprocess.run([a.exe, "bench", "--json", "--min-time", a.min_time, "--filter", flt],
