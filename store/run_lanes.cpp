@@ -111,19 +111,23 @@ bool train_runs(std::vector<RunJob>& jobs, int lanes, const RunsHooks& hooks) {
         g = leave();
         continue;
       }
+      // On a re-synchronisation of the CPG: a due checkpoint (or a stop) of every member, then
+      // the lanes' end if too few are left; true when the group is gone (g moved past it).
+      const auto at_resync = [&] {
+        if (stopping() || now_seconds() >= g->next_checkpoint) {
+          g->lanes->sync();  // the states into the trainers, for their checkpoints
+          if (checkpoint_all()) {
+            g = groups.erase(g);
+            return true;
+          }
+        }
+        if (!g->dissolving) return false;
+        g->lanes->release();
+        g = leave();
+        return true;
+      };
       if (reports.front().paused) {
-        // Every member's state is back in its trainer.
-        const bool due = stopping() || now_seconds() >= g->next_checkpoint;
-        if (due && checkpoint_all()) {
-          g = groups.erase(g);
-          continue;
-        }
-        if (g->dissolving) {
-          g->lanes->release();
-          g = leave();
-          continue;
-        }
-        ++g;
+        if (!at_resync()) ++g;
         continue;
       }
       const std::vector<int> members = g->jobs;
@@ -143,21 +147,8 @@ bool train_runs(std::vector<RunJob>& jobs, int lanes, const RunsHooks& hooks) {
       }
       const ArchKind kind = jobs[static_cast<size_t>(g->jobs.front())].trainer->params().arch;
       g->dissolving = static_cast<int>(g->jobs.size()) < TrainerLanes::members_worth_lanes(kind);
-      // At an episode's end on a re-synchronisation.
-      if (g->lanes->checkpointable()) {
-        if (stopping() || now_seconds() >= g->next_checkpoint) {
-          g->lanes->sync();  // the states into the trainers, for their checkpoints
-          if (checkpoint_all()) {
-            g = groups.erase(g);
-            continue;
-          }
-        }
-        if (g->dissolving) {
-          g->lanes->release();
-          g = leave();
-          continue;
-        }
-      }
+      // An episode's end can fall on a re-synchronisation too.
+      if (g->lanes->checkpointable() && at_resync()) continue;
       ++g;
     }
 

@@ -6,19 +6,16 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
-#include <filesystem>
 #include <memory>
 #include <set>
 #include <string>
-#include <unistd.h>
 #include <utility>
 #include <vector>
 
-#include "io/atomic_file.h"
-#include "io/binary.h"
 #include "learning/trainer.h"
 #include "learning/trainer_lanes.h"
 #include "short_protocol.h"
+#include "trainer_reload.h"
 
 namespace crawlerlab {
 namespace {
@@ -87,16 +84,8 @@ void expect_same_run(const Trainer& a, const Trainer& b, int run) {
 
 // What `from` saves, loaded into a new trainer of its parameters, as a checkpoint is.
 std::unique_ptr<Trainer> reloaded(const Trainer& from) {
-  BinaryWriter w;
-  const auto tables = from.save(w);
-  std::string bytes = w.bytes();
-  for (const auto& q : tables) bytes.append(reinterpret_cast<const char*>(q.data()), q.size() * sizeof(double));
-  const auto path = std::filesystem::temp_directory_path() / ("crawlerlab_trainer_lanes_" + std::to_string(::getpid()));
-  write_file_atomic(path, bytes);
-  BinaryReader reader(path);
   auto to = std::make_unique<Trainer>(from.params());
-  to->load(reader);
-  std::filesystem::remove(path);
+  testing::reload(from, *to);
   return to;
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/learning/short_protocol.h"
+#include "tests/learning/trainer_reload.h"
 
 #include <climits>
 #include <cmath>
@@ -233,18 +234,7 @@ void expect_same_tables(const Trainer& a, const Trainer& b) {
   }
 }
 
-// Loads into `to` what `from` saves in `format`, through a file as a run folder's checkpoint.
-void reload(const Trainer& from, Trainer& to, int format = Trainer::kStateFormat) {
-  BinaryWriter w;
-  const auto tables = from.save(w, format);
-  std::string bytes = w.bytes();
-  for (const auto& q : tables) bytes.append(reinterpret_cast<const char*>(q.data()), q.size() * sizeof(double));
-  const auto path = std::filesystem::temp_directory_path() / ("crawlerlab_trainer_reload_" + std::to_string(::getpid()));
-  write_file_atomic(path, bytes);
-  BinaryReader reader(path);
-  to.load(reader, format);
-  std::filesystem::remove(path);
-}
+using testing::reload;
 
 void expect_saved_inside_an_episode_finishes_bit_for_bit(const TrainParams& p) {
   Trainer whole(p);
