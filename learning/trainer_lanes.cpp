@@ -9,9 +9,9 @@ namespace crawlerlab {
 
 namespace {
 
-// The parameters with the seed taken out, compared field by field: lanes share one crawler
-// model and one clock, and their members must retry and end attempts at the same episodes.
-bool same_but_seed(const TrainParams& a, const TrainParams& b) {
+// What keeps runs on one clock, compared field by field: lanes share one crawler model, and
+// their members must play episodes of the same lengths and retry at the same episodes.
+bool same_clock(const TrainParams& a, const TrainParams& b) {
   const CrawlerParams &ca = a.crawler, &cb = b.crawler;
   const bool crawler = ca.suckers == cb.suckers && ca.wavelength == cb.wavelength && ca.omega == cb.omega &&
                        ca.amplitude_fraction == cb.amplitude_fraction && ca.kappa == cb.kappa && ca.zeta0 == cb.zeta0 &&
@@ -31,7 +31,7 @@ bool TrainerLanes::can_enter(const Trainer& t) {
 }
 
 bool TrainerLanes::can_share(const Trainer& a, const Trainer& b) {
-  return can_enter(a) && can_enter(b) && same_but_seed(a.p_, b.p_) && a.attempt_ == b.attempt_ &&
+  return can_enter(a) && can_enter(b) && same_clock(a.p_, b.p_) && a.attempt_ == b.attempt_ &&
          a.episode_ == b.episode_ && a.episode_done_ == b.episode_done_ && a.steps_per_episode_ == b.steps_per_episode_ &&
          a.crawler_.step_count() == b.crawler_.step_count() && a.crawler_.time() == b.crawler_.time();
 }

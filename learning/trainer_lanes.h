@@ -25,8 +25,10 @@ class TrainerLanes {
   // Whether `t` can train in lanes: a hive or distributed run in its training phase, on a
   // re-synchronisation of the CPG (where its crawler can be loaded into a lane).
   static bool can_enter(const Trainer& t);
-  // Whether `a` and `b` can share lanes now: both can enter, their parameters differ in the
-  // seed alone, and they are at the same step of the same episode.
+  // Whether `a` and `b` can share lanes now: both can enter, they have the same crawler, the
+  // same architecture and the same episodes and attempts (what keeps them on one clock; the
+  // runs of one point, which differ in the seed alone, do), and they are at the same step of
+  // the same episode.
   static bool can_share(const Trainer& a, const Trainer& b);
 
   // The fewest runs of architecture `k` for which lanes are faster than playing them one after
