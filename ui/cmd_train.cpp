@@ -146,7 +146,13 @@ int run_train_seeds(const TrainOptions& o) {
     p.seed = base.seed + static_cast<std::uint64_t>(i);
     params.push_back(p);
   }
-  for (const auto& p : params) held.push_back(HeldRun::hold(parent / run_name(p), &p, RunUse::carry_on, "--out"));
+  try {
+    for (const auto& p : params) held.push_back(HeldRun::hold(parent / run_name(p), &p, RunUse::carry_on, "--out"));
+  } catch (...) {
+    for (const auto& h : held)
+      if (h.state() == RunState::fresh) h.discard();  // what this command made, before the refusal
+    throw;
+  }
   std::vector<std::unique_ptr<Trainer>> trainers;
   std::vector<RunJob> jobs;
   std::vector<size_t> job_run;

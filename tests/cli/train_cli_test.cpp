@@ -383,6 +383,15 @@ TEST(TrainCli, SeedsTrainTogetherAndEachRunIsItsSeedAlone) {
     EXPECT_FALSE(fs::exists(dir / "refused")) << bad;
   }
   EXPECT_NE(run_cli(args + " --lanes 2").err.find("--lanes: only with --seeds"), std::string::npos);
+  // A folder among them that holds another configuration refuses the command whole: the runs
+  // before it in the set are not left behind.
+  r = run_cli(args + " --seeds 1 --gamma 0.99 --out " + (dir / "mixed" / "distributed-ns6-seed6").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_cli(args + " --seeds 3 --out " + (dir / "mixed").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("distributed-ns6-seed6"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "mixed" / "distributed-ns6-seed5"));
+  EXPECT_FALSE(fs::exists(dir / "mixed" / "distributed-ns6-seed7"));
   fs::remove_all(dir);
 }
 
