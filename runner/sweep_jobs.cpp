@@ -66,7 +66,12 @@ bool run_sweep_local(const std::filesystem::path& dir, const SweepGrid& g, const
       std::fflush(stdout);
       std::fflush(stderr);
       const pid_t pid = ::fork();
-      if (pid < 0) throw FileError(std::string("fork: ") + std::strerror(errno));
+      if (pid < 0) {
+        const int err = errno;
+        ::close(fds[0]);
+        ::close(fds[1]);
+        throw FileError(std::string("fork: ") + std::strerror(err));
+      }
       if (pid == 0) {
         // The child dies with the sweep: a killed sweep leaves no orphan training on.
         ::prctl(PR_SET_PDEATHSIG, SIGKILL);
