@@ -27,6 +27,8 @@ struct CrawlerParams {
   double mass = 0.0;             // 0 = overdamped, > 0 = damped
   double adhesion_eps = std::numeric_limits<double>::infinity();  // zeta = zeta0 (1 + eps); eps > 0, inf = infinite
   bool periodic = false;         // ring crawler of paper Appendix A
+
+  bool operator==(const CrawlerParams&) const = default;
 };
 
 // Returns N, the CPG periodicity in suckers (Ns when wavelength is 0).

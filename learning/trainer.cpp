@@ -130,16 +130,22 @@ long long Trainer::begin_episode() {
   return p_.exploration_steps;
 }
 
-EpisodeReport Trainer::advance(const std::function<bool()>& pause) {
+EpisodeReport Trainer::paused_report() const {
   EpisodeReport report;
   report.tables = static_cast<int>(arch_->tables().size());
-  if (phase_ == TrainPhase::done) return report;  // nothing left to play
-  if (!play_episode(begin_episode(), pause)) {
-    if (phase_ == TrainPhase::training)
-      for (int k = 0; k < report.tables; ++k) report.frozen_tables += learner_->frozen(k);
-    report.paused = true;
+  if (phase_ == TrainPhase::training)
+    for (int k = 0; k < report.tables; ++k) report.frozen_tables += learner_->frozen(k);
+  report.paused = true;
+  return report;
+}
+
+EpisodeReport Trainer::advance(const std::function<bool()>& pause) {
+  if (phase_ == TrainPhase::done) {  // nothing left to play
+    EpisodeReport report;
+    report.tables = static_cast<int>(arch_->tables().size());
     return report;
   }
+  if (!play_episode(begin_episode(), pause)) return paused_report();
   return end_episode();
 }
 

@@ -111,6 +111,8 @@ class Trainer {
   // What ends the episode just played: its row of the curve, the plateau test, the next attempt
   // or phase, and after the last exploration episode the evaluation of the stored policies.
   EpisodeReport end_episode();
+  // The report of an episode stopped inside by a pause (frozen tables counted while training).
+  EpisodeReport paused_report() const;
   // Counts `steps` learning steps that took `seconds` of wall time.
   void account(long long steps, double seconds);
   // A new attempt: schedule from its start, every agent learning, new tables unless told not to.

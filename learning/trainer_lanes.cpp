@@ -12,14 +12,9 @@ namespace {
 // What keeps runs on one clock, compared field by field: lanes share one crawler model, and
 // their members must play episodes of the same lengths and retry at the same episodes.
 bool same_clock(const TrainParams& a, const TrainParams& b) {
-  const CrawlerParams &ca = a.crawler, &cb = b.crawler;
-  const bool crawler = ca.suckers == cb.suckers && ca.wavelength == cb.wavelength && ca.omega == cb.omega &&
-                       ca.amplitude_fraction == cb.amplitude_fraction && ca.kappa == cb.kappa && ca.zeta0 == cb.zeta0 &&
-                       ca.dt == cb.dt && ca.equilibration_steps == cb.equilibration_steps && ca.mass == cb.mass &&
-                       ca.adhesion_eps == cb.adhesion_eps && ca.periodic == cb.periodic;
-  return crawler && a.arch == b.arch && a.centers == b.centers && a.steps_per_episode == b.steps_per_episode &&
-         a.retry_extra_steps == b.retry_extra_steps && a.max_episodes == b.max_episodes &&
-         a.max_attempts == b.max_attempts;
+  return a.crawler == b.crawler && a.arch == b.arch && a.centers == b.centers &&
+         a.steps_per_episode == b.steps_per_episode && a.retry_extra_steps == b.retry_extra_steps &&
+         a.max_episodes == b.max_episodes && a.max_attempts == b.max_attempts;
 }
 
 }  // namespace
@@ -104,11 +99,7 @@ std::vector<EpisodeReport> TrainerLanes::advance(const std::function<bool()>& pa
     }
     if (pause && done < total && pause()) {
       write_back();
-      for (size_t l = 0; l < n; ++l) {
-        reports[l].tables = static_cast<int>(members_[l]->arch_->tables().size());
-        for (int k = 0; k < reports[l].tables; ++k) reports[l].frozen_tables += members_[l]->learner_->frozen(k);
-        reports[l].paused = true;
-      }
+      for (size_t l = 0; l < n; ++l) reports[l] = members_[l]->paused_report();
       return reports;
     }
   }
