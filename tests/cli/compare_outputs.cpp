@@ -30,6 +30,10 @@ std::map<std::string, std::string> comparable(const fs::path& dir) {
     const std::string name = e.path().filename().string();
     if (name == "timings.csv" || e.path().extension() == ".md") {
       m[rel] = "(wall times)";
+    } else if (name == ".lock") {
+      // The writer's pid while it holds the folder, empty once released: a kill after the last
+      // result but before the exit leaves it written.
+      m[rel] = "(a lock)";
     } else if (e.path().extension() == ".json") {
       nlohmann::json j = nlohmann::json::parse(read_file(e.path()));
       scrub(j);

@@ -267,8 +267,11 @@ TEST_F(SweepCli, KilledMidRunThenRerunGivesTheSameResultsAndNoTemporaries) {
   EXPECT_GE(kills, 3) << "too few kills landed mid-sweep";
   // What a kill in the middle of a write leaves (AtomicFile's temporary name), planted so that
   // the check below does not depend on where this kill happened to land.
+  // Only where the run's marker is: it is written before any checkpoint, and a kill can land
+  // between a fresh folder's lock file and its marker.
   for (const auto& e : fs::directory_iterator(killed / "runs"))
-    if (!fs::exists(e.path() / "summary.json")) std::ofstream(e.path() / ".checkpoint.bin.tmp999999-0") << "partial";
+    if (fs::exists(e.path() / ".crawlerlab-run") && !fs::exists(e.path() / "summary.json"))
+      std::ofstream(e.path() / ".checkpoint.bin.tmp999999-0") << "partial";
   std::ofstream(killed / "status" / ("." + run_named(kSlowGrid, ArchKind::hive, 7) + ".json.tmp999999-0")) << "partial";
   // A kill between a run's summary.json and its status file: the run is complete all the same.
   for (const auto& e : fs::directory_iterator(killed / "runs"))
