@@ -96,7 +96,7 @@ SweepTraining train_sweep_runs(const fs::path& dir, const SweepGrid& g, const st
   {
     const StopSignals signals;
 #ifdef CRAWLERLAB_WITH_MPI
-    if (mpi) t.completed = run_sweep_mpi(*mpi, dir, g, order, hooks);
+    if (mpi) t.completed = run_sweep_mpi(*mpi, dir, g, order, hooks, lanes);
     else t.completed = run_sweep_local(dir, g, order, jobs, hooks, lanes);
 #else
     t.completed = run_sweep_local(dir, g, order, jobs, hooks, lanes);

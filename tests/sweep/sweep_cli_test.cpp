@@ -368,6 +368,34 @@ TEST_F(SweepCli, SeedsInLanesGiveTheSameFilesAsAlone) {
   EXPECT_FALSE(fs::exists(root_ / "bad"));
 }
 
+// Under MPI, rank 0 hands out the same batches: each trains in lanes on one rank.
+TEST_F(SweepCli, SeedsInLanesOverMpiGiveTheSameFilesAsAlone) {
+  if (!have_mpirun()) GTEST_SKIP() << "built without MPI (CRAWLERLAB_MPI) or no mpirun on PATH";
+#ifdef CRAWLERLAB_SANITIZED
+  GTEST_SKIP() << "Open MPI under LeakSanitizer: its unloaded plugins' leaks cannot be suppressed by name";
+#endif
+  const fs::path grid = write_grid(root_, std::string(kLaneGrid) + kTinyTraining);
+  CliResult r = run_cli("sweep " + grid.string() + " --out " + (root_ / "alone").string() + " --lanes 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path mpi = root_ / "mpi";
+  r = run_shell(mpirun() + " " + CRAWLERLAB_EXE + " sweep " + grid.string() + " --out " + mpi.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count_rows(mpi, "done"), 16);
+  expect_same_results(root_ / "alone", mpi);
+  expect_same_run_files(root_ / "alone", mpi, 16 * 9);
+  // Each batch's eight runs in one rank's process; the hive's and the distributed point's apart.
+  std::map<std::string, std::set<std::string>> pids_of;  // architecture => its runs' process ids
+  const std::regex re("\"pid\": (\\d+)");
+  for (const auto& e : fs::directory_iterator(mpi / "status")) {
+    std::smatch m;
+    const std::string st = slurp(e.path());
+    ASSERT_TRUE(std::regex_search(st, m, re)) << e.path();
+    pids_of[e.path().filename().string().rfind("hive", 0) == 0 ? "hive" : "distributed"].insert(m[1]);
+  }
+  ASSERT_EQ(pids_of.size(), 2u);
+  for (const auto& [arch, pids] : pids_of) EXPECT_EQ(pids.size(), 1u) << arch << ": its eight seeds in one process";
+}
+
 // The most rows of learning_curve.csv (written with each checkpoint) among a sweep's runs.
 int most_curve_rows(const fs::path& sweep) {
   int most = 0;
