@@ -1,5 +1,6 @@
-// Sucker-agent training in lanes: QLearner::train_loop<true, true>'s steps (hive and
-// distributed) for up to eight learners at once, one per lane of a CrawlerLanes.
+// Sucker-agent training in lanes: QLearner::train_loop's steps for two-action agents of one
+// sucker each (hive, distributed; cc and cc-hive with K = Ns) for up to eight learners at
+// once, one per lane of a CrawlerLanes.
 //
 // Each lane does what the one-crawler loop does, in its order: the same draws from its own
 // generator (half a 64-bit draw per agent, agents 2j and 2j + 1 sharing draw j), the same
@@ -32,9 +33,9 @@ void QLearner::train_lanes(std::span<QLearner* const> group, CrawlerLanes& lanes
   if (rngs.size() != group.size()) throw std::invalid_argument("train_lanes: one generator per learner");
   const int ns = lanes.suckers();
   for (const QLearner* q : group) {
-    const ArchKind kind = q->arch_.spec().kind;
-    if ((kind != ArchKind::hive && kind != ArchKind::distributed) || q->arch_.agents() != ns)
-      throw std::invalid_argument("train_lanes: hive or distributed learners of the lanes' " + std::to_string(ns) + " suckers");
+    if (!one_sucker_agents(q->arch_.spec()) || q->arch_.agents() != ns || q->arch_.spec().kind != group[0]->arch_.spec().kind)
+      throw std::invalid_argument("train_lanes: learners of one architecture, one two-action agent a sucker, on the lanes' " +
+                                  std::to_string(ns) + " suckers");
   }
 #ifdef CRAWLERLAB_SIMD
   if (lanes_vector_available(group, lanes)) return train_lanes_avx512(group, lanes, rngs, steps);
@@ -46,6 +47,8 @@ void QLearner::train_lanes(std::span<QLearner* const> group, CrawlerLanes& lanes
   std::vector<std::uint64_t> thr(static_cast<size_t>(n * ns));
   std::array<double, L> gamma{};
   std::array<std::uint32_t, L> tail_row{}, head_row{};
+  // Centres of one sucker see no spring: every state is 0, as centre_states gives it.
+  const bool suckers = sucker_view(group[0]->arch_.spec().kind);
   for (int l = 0; l < n; ++l) {
     QLearner& q = *group[static_cast<size_t>(l)];
     const int* table_of = q.arch_.tables_of_agents().data();
@@ -56,6 +59,7 @@ void QLearner::train_lanes(std::span<QLearner* const> group, CrawlerLanes& lanes
       thr[at] = q.threshold_[static_cast<size_t>(g)];
     }
     gamma[static_cast<size_t>(l)] = q.gamma_;
+    if (!suckers) continue;
     tail_row[static_cast<size_t>(l)] = sucker_row(q.arch_.spec().kind, ns, 0, kTailPush);
     head_row[static_cast<size_t>(l)] = sucker_row(q.arch_.spec().kind, ns, ns - 1, kHeadPush);
   }
@@ -69,6 +73,7 @@ void QLearner::train_lanes(std::span<QLearner* const> group, CrawlerLanes& lanes
   std::array<double, L> reward{};
   // sucker_states over the lanes' bit words: spring k of lane l is bits[k * L + l].
   auto observe = [&](std::uint32_t* states) {
+    if (!suckers) return;  // the states stay 0
     const std::int64_t* bits = lanes.spring_bits();
     for (int l = 0; l < n; ++l) {
       std::uint32_t* st = states + l * ns;

@@ -1,4 +1,4 @@
-// Sucker-agent training in lanes on AVX-512: QLearner::train_lanes with eight lanes a register.
+// One-sucker-agent training in lanes on AVX-512: QLearner::train_lanes with eight lanes a register.
 //
 // Lane l of every register is learner l: its generator (xoshiro256**, Rng::next's operations
 // on 64-bit lanes), its rows, draws and choices, in the scalar loop's order. The learners'
@@ -149,8 +149,11 @@ CRAWLERLAB_AVX512 void QLearner::train_lanes_avx512(std::span<QLearner* const> g
   Lines<std::int64_t> adhesion_lines(static_cast<size_t>(ns) * L);
   std::int64_t* adhesion = adhesion_lines.data();
   alignas(64) double reward[L];
-  // sucker_states over the lanes' bit words: each agent's row in every lane.
+  // sucker_states over the lanes' bit words: each agent's row in every lane. Centres of one
+  // sucker see no spring: their states stay 0.
+  const bool suckers = sucker_view(first.arch_.spec().kind);
   auto observe = [&](__m512i* st) CRAWLERLAB_AVX512 {
+    if (!suckers) return;
     const std::int64_t* bits = lanes.spring_bits();
     sucker_states_over<__m512i>(
         ns, tail_row, head_row, [bits](int k) CRAWLERLAB_AVX512 { return _mm512_loadu_si512(bits + k * L); },

@@ -20,8 +20,7 @@ bool same_clock(const TrainParams& a, const TrainParams& b) {
 }  // namespace
 
 bool TrainerLanes::can_enter(const Trainer& t) {
-  const ArchKind k = t.p_.arch;
-  return (k == ArchKind::hive || k == ArchKind::distributed) && t.phase_ == TrainPhase::training &&
+  return one_sucker_agents(t.p_.spec()) && t.phase_ == TrainPhase::training &&
          t.crawler_.step_count() % Cpg::kResync == 0;
 }
 

@@ -22,8 +22,9 @@ namespace crawlerlab {
 
 class TrainerLanes {
  public:
-  // Whether `t` can train in lanes: a hive or distributed run in its training phase, on a
-  // re-synchronisation of the CPG (where its crawler can be loaded into a lane).
+  // Whether `t` can train in lanes: a run of one-sucker agents (one_sucker_agents: hive,
+  // distributed, cc and cc-hive with K = Ns) in its training phase, on a re-synchronisation of
+  // the CPG (where its crawler can be loaded into a lane).
   static bool can_enter(const Trainer& t);
   // Whether `a` and `b` can share lanes now: both can enter, they have the same crawler, the
   // same architecture and the same episodes and attempts (what keeps them on one clock; the
@@ -32,9 +33,16 @@ class TrainerLanes {
   static bool can_share(const Trainer& a, const Trainer& b);
 
   // The fewest runs of architecture `k` for which lanes are faster than playing them one after
-  // another: eight lanes step in the time of about 3.8 hive or 5.5 distributed steps alone
-  // (docs/performance.md, "Eight learners in lanes").
-  static int members_worth_lanes(ArchKind k) { return k == ArchKind::hive ? 4 : 6; }
+  // another: eight lanes step in the time of about 3.8 hive, 5.5 distributed, 2.7 cc or 1.3
+  // cc-hive steps alone (one sucker per centre; docs/performance.md, "Eight learners in lanes").
+  static int members_worth_lanes(ArchKind k) {
+    switch (k) {
+      case ArchKind::hive: return 4;
+      case ArchKind::cc: return 3;
+      case ArchKind::cc_hive: return 2;
+      default: return 6;
+    }
+  }
 
   // Loads up to CrawlerLanes::kLanes trainers, each of which can share lanes with the first,
   // into lanes; throws std::invalid_argument otherwise. They must outlive this object.

@@ -19,7 +19,7 @@ struct SweepHooks {
 };
 
 // Trains the runs `order` (indices into g.runs, in that order) with up to `jobs` child processes
-// at once, each training one batch (lane_batches: the seeds of a hive or distributed point up
+// at once, each training one batch (lane_batches: the seeds of a point of one-sucker agents up
 // to `lanes` together in lanes, every other run alone). A crash loses that process's runs only,
 // and each process's peak memory is its runs' own. A run another invocation holds is retried
 // alone after the others, waiting for its lock. Returns false when stopped by should_stop.

@@ -106,7 +106,7 @@ std::vector<std::vector<int>> lane_batches(const SweepGrid& g, const std::vector
     return toml_text(train_config_document(p));
   };
   const auto capable = [&](const SweepRun& r) {
-    return lanes > 1 && r.error.empty() && (r.params.arch == ArchKind::hive || r.params.arch == ArchKind::distributed);
+    return lanes > 1 && r.error.empty() && one_sucker_agents(r.params.spec());
   };
   // The lane-capable runs of each configuration, cut into batches of up to `lanes`.
   std::map<std::string, std::vector<std::vector<int>>> by_key;

@@ -37,6 +37,7 @@ void train_bench(benchmark::State& state, ArchKind kind, int centers) {
 
 // Eight learners of one architecture in lanes (QLearner::train_lanes), their own seeds and the
 // same mid-schedule rates: crawler-steps a second over the eight, against train_bench's one.
+// Centre architectures with one sucker per centre (K = Ns), the ones that train in lanes.
 void train_lanes_bench(benchmark::State& state, ArchKind kind) {
   CrawlerParams p;
   p.suckers = static_cast<int>(state.range(0));
@@ -46,7 +47,7 @@ void train_lanes_bench(benchmark::State& state, ArchKind kind) {
   std::vector<QLearner*> group;
   std::vector<Rng> rngs;
   for (int l = 0; l < L; ++l) {
-    archs.push_back(make_architecture({kind, p.suckers, 0}));
+    archs.push_back(make_architecture({kind, p.suckers, has_centers(kind) ? p.suckers : 0}));
     learners.push_back(std::make_unique<QLearner>(*archs.back()));
     rngs.emplace_back(1 + static_cast<std::uint64_t>(l));
     learners.back()->randomize(rngs.back());
@@ -66,6 +67,11 @@ void BM_TrainHiveLanes(benchmark::State& s) { train_lanes_bench(s, ArchKind::hiv
 void BM_TrainDistributedLanes(benchmark::State& s) { train_lanes_bench(s, ArchKind::distributed); }
 void BM_TrainDistributed(benchmark::State& s) { train_bench(s, ArchKind::distributed, 0); }
 void BM_TrainCc2(benchmark::State& s) { train_bench(s, ArchKind::cc, 2); }
+// One sucker per centre (K = Ns), alone and eight in lanes.
+void BM_TrainCcPerSucker(benchmark::State& s) { train_bench(s, ArchKind::cc, static_cast<int>(s.range(0))); }
+void BM_TrainCcPerSuckerLanes(benchmark::State& s) { train_lanes_bench(s, ArchKind::cc); }
+void BM_TrainCcHivePerSucker(benchmark::State& s) { train_bench(s, ArchKind::cc_hive, static_cast<int>(s.range(0))); }
+void BM_TrainCcHivePerSuckerLanes(benchmark::State& s) { train_lanes_bench(s, ArchKind::cc_hive); }
 void BM_TrainCcHive2(benchmark::State& s) { train_bench(s, ArchKind::cc_hive, 2); }
 void BM_TrainCentral(benchmark::State& s) { train_bench(s, ArchKind::central, 1); }
 BENCHMARK(BM_TrainHive)->Arg(12);
@@ -73,6 +79,10 @@ BENCHMARK(BM_TrainHiveLanes)->Arg(12);
 BENCHMARK(BM_TrainDistributedLanes)->Arg(12);
 BENCHMARK(BM_TrainDistributed)->Arg(12);
 BENCHMARK(BM_TrainCc2)->Arg(12);
+BENCHMARK(BM_TrainCcPerSucker)->Arg(12);
+BENCHMARK(BM_TrainCcPerSuckerLanes)->Arg(12);
+BENCHMARK(BM_TrainCcHivePerSucker)->Arg(12);
+BENCHMARK(BM_TrainCcHivePerSuckerLanes)->Arg(12);
 BENCHMARK(BM_TrainCcHive2)->Arg(12);
 BENCHMARK(BM_TrainCentral)->Arg(12)->Arg(15);
 

@@ -27,7 +27,8 @@ struct Seat {
 
 // Learner l of a group: its own seed, rates and (distributed) a frozen table or two.
 Seat seat(ArchKind kind, int ns, int l) {
-  Seat s{make_architecture({kind, ns, 0}), nullptr, Rng(1000 + static_cast<std::uint64_t>(l))};
+  // Control centres of one sucker each: the centre architectures that train in lanes.
+  Seat s{make_architecture({kind, ns, has_centers(kind) ? ns : 0}), nullptr, Rng(1000 + static_cast<std::uint64_t>(l))};
   s.learner = std::make_unique<QLearner>(*s.arch);
   s.learner->randomize(s.rng);
   s.learner->set_rates(0.02 + 0.01 * l, 0.05 + 0.1 * l);
@@ -91,6 +92,11 @@ TEST(TrainLanes, EightDistributedLearnersWithFrozenTablesAreEachTheTrainingAlone
   expect_lanes_match(ArchKind::distributed, 12, 8, {5000});
 }
 
+TEST(TrainLanes, CentresOfOneSuckerAreEachTheTrainingAlone) {
+  expect_lanes_match(ArchKind::cc, 12, 8, {5000});
+  expect_lanes_match(ArchKind::cc_hive, 7, 5, {300, 2700});
+}
+
 TEST(TrainLanes, FewerLearnersThanLanesAndOddSuckerCountsAndChunks) {
   expect_lanes_match(ArchKind::hive, 5, 3, {1, 999, 2000});
   expect_lanes_match(ArchKind::distributed, 15, 1, {700, 1300});
@@ -115,6 +121,10 @@ TEST(TrainLanes, RefusesOtherArchitecturesAndBadGroups) {
   group = {&h};
   std::vector<Rng> two(2);
   EXPECT_THROW(QLearner::train_lanes(group, lanes, two, 10), std::invalid_argument);
+  auto distributed6 = make_architecture({ArchKind::distributed, 6, 0});
+  QLearner d(*distributed6);
+  std::vector<QLearner*> mixed{&h, &d};
+  EXPECT_THROW(QLearner::train_lanes(mixed, lanes, two, 10), std::invalid_argument) << "two architectures in one set of lanes";
   std::vector<QLearner*> nine(9, &h);
   std::vector<Rng> nine_rngs(9);
   EXPECT_THROW(QLearner::train_lanes(nine, lanes, nine_rngs, 10), std::invalid_argument);

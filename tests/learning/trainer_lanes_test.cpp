@@ -1,8 +1,8 @@
 // TrainerLanes: the training phase of eight runs of one point played in lanes gives each run
 // bit for bit what it gives alone: the same learning curve, Q tables, stored policies and
 // generator, with members leaving the lanes at different episodes and attempts, with pauses
-// inside episodes that save and reload every run into new trainers, and for hive and
-// distributed alike.
+// inside episodes that save and reload every run into new trainers, and for every
+// architecture of one-sucker agents: hive, distributed, cc and cc-hive with K = Ns.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -28,12 +28,15 @@ constexpr int kRuns = 8;
 // With `long_episodes`, episodes longer than the chunks a pause falls between (70 000 steps),
 // and few of them.
 TrainParams lane_params(ArchKind kind, std::uint64_t seed, bool long_episodes = false) {
-  TrainParams p = testing::short_protocol(kind, kind == ArchKind::distributed ? 6 : 7, 0);
+  const int ns = kind == ArchKind::distributed || kind == ArchKind::cc ? 6 : 7;
+  TrainParams p = testing::short_protocol(kind, ns, has_centers(kind) ? ns : 0);
   p.steps_per_episode = 600;
   p.retry_extra_steps = 300;
   p.plateau.start = 40;
   p.plateau.window = 10;
-  p.plateau.threshold = 0.05;
+  // Blind centres (cc with K = Ns) earn almost nothing: a finer plateau, which they pass at
+  // different episodes.
+  p.plateau.threshold = kind == ArchKind::cc ? 0.02 : 0.05;
   if (long_episodes) {
     p.steps_per_episode = 70000;
     p.retry_extra_steps = 3000;
@@ -150,6 +153,11 @@ TEST(TrainerLanes, HiveRunsTrainInLanesBitForBitAsAlone) { expect_lanes_match_al
 
 TEST(TrainerLanes, DistributedRunsTrainInLanesBitForBitAsAlone) { expect_lanes_match_alone(ArchKind::distributed, 0); }
 
+TEST(TrainerLanes, CentresOfOneSuckerTrainInLanesBitForBitAsAlone) {
+  expect_lanes_match_alone(ArchKind::cc, 0);
+  expect_lanes_match_alone(ArchKind::cc_hive, 0);
+}
+
 TEST(TrainerLanes, PausedSavedAndReloadedTheyStillMatch) {
   expect_lanes_match_alone(ArchKind::hive, 2);
   expect_lanes_match_alone(ArchKind::distributed, 3);
@@ -164,6 +172,8 @@ TEST(TrainerLanes, RefusesRunsThatCannotShareLanes) {
   EXPECT_FALSE(TrainerLanes::can_share(hive, longer_episodes));
   Trainer central(testing::short_protocol(ArchKind::central, 5, 1));
   EXPECT_FALSE(TrainerLanes::can_enter(central));
+  Trainer cc_of_two(testing::short_protocol(ArchKind::cc, 6, 3));
+  EXPECT_FALSE(TrainerLanes::can_enter(cc_of_two)) << "centres of two suckers have four actions";
   EXPECT_THROW(TrainerLanes({&hive, &longer_episodes}), std::invalid_argument);
   // One episode on: the two no longer stand at the same step.
   other_seed.advance();

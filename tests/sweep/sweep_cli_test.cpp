@@ -298,7 +298,10 @@ TEST_F(SweepCli, KilledMidRunThenRerunGivesTheSameResultsAndNoTemporaries) {
 }
 
 // Eight seeds of each of hive and distributed at Ns = 6: one lane batch each.
-const char* const kLaneGrid = "[sweep]\narch = [\"hive\", \"distributed\"]\nsuckers = 6\nseeds = 8\n";
+// Every architecture that trains in lanes: hive, distributed, and cc and cc-hive with one sucker
+// per centre (centers is a field of these two alone).
+const char* const kLaneGrid =
+    "[sweep]\narch = [\"hive\", \"distributed\", \"cc\", \"cc-hive\"]\nsuckers = 6\ncenters = 6\nseeds = 8\n";
 
 // summary.json without what measures time or memory: the rest must not depend on the lanes.
 std::string summary_results(const fs::path& file) {
@@ -348,9 +351,9 @@ TEST_F(SweepCli, SeedsInLanesGiveTheSameFilesAsAlone) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = run_cli("sweep " + grid.string() + " --out " + (root_ / "lanes").string() + " --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(count_rows(root_ / "lanes", "done"), 16);
+  EXPECT_EQ(count_rows(root_ / "lanes", "done"), 32);
   expect_same_results(root_ / "alone", root_ / "lanes");
-  expect_same_run_files(root_ / "alone", root_ / "lanes", 16 * 9);
+  expect_same_run_files(root_ / "alone", root_ / "lanes", 32 * 9);
   // Each batch of eight trained in one process: its runs record that process's id.
   std::map<std::string, int> per_pid;
   const std::regex re("\"pid\": (\\d+)");
@@ -359,7 +362,7 @@ TEST_F(SweepCli, SeedsInLanesGiveTheSameFilesAsAlone) {
     const std::string st = slurp(e.path());
     if (std::regex_search(st, m, re)) ++per_pid[m[1]];
   }
-  EXPECT_EQ(per_pid.size(), 2u) << "two processes, one a batch";
+  EXPECT_EQ(per_pid.size(), 4u) << "four processes, one a batch";
   for (const auto& [pid, n] : per_pid) EXPECT_EQ(n, 8) << "process " << pid;
 
   r = run_cli("sweep " + grid.string() + " --out " + (root_ / "bad").string() + " --lanes 9");
@@ -380,19 +383,20 @@ TEST_F(SweepCli, SeedsInLanesOverMpiGiveTheSameFilesAsAlone) {
   const fs::path mpi = root_ / "mpi";
   r = run_shell(mpirun() + " " + CRAWLERLAB_EXE + " sweep " + grid.string() + " --out " + mpi.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(count_rows(mpi, "done"), 16);
+  EXPECT_EQ(count_rows(mpi, "done"), 32);
   expect_same_results(root_ / "alone", mpi);
-  expect_same_run_files(root_ / "alone", mpi, 16 * 9);
-  // Each batch's eight runs in one rank's process; the hive's and the distributed point's apart.
+  expect_same_run_files(root_ / "alone", mpi, 32 * 9);
+  // Each batch's eight runs in one rank's process.
   std::map<std::string, std::set<std::string>> pids_of;  // architecture => its runs' process ids
   const std::regex re("\"pid\": (\\d+)");
   for (const auto& e : fs::directory_iterator(mpi / "status")) {
     std::smatch m;
     const std::string st = slurp(e.path());
     ASSERT_TRUE(std::regex_search(st, m, re)) << e.path();
-    pids_of[e.path().filename().string().rfind("hive", 0) == 0 ? "hive" : "distributed"].insert(m[1]);
+    const std::string name = e.path().filename().string();
+    pids_of[name.substr(0, name.find("-ns"))].insert(m[1]);
   }
-  ASSERT_EQ(pids_of.size(), 2u);
+  ASSERT_EQ(pids_of.size(), 4u);
   for (const auto& [arch, pids] : pids_of) EXPECT_EQ(pids.size(), 1u) << arch << ": its eight seeds in one process";
 }
 
