@@ -13,11 +13,12 @@ seconds a round takes, a ratio of two figures measured far apart in the round sw
 
 With --ensembles, it times whole `train` processes instead, the paper's full protocol at
 Ns = 12 on one core, alternated in each round: one seed, `--seeds 8` (the seeds in lanes) and
-`--seeds 8 --lanes 1` (one after another), for hive and distributed, and prints each one's
-median wall time and its median ratio to one seed's in the same round.
+`--seeds 8 --lanes 1` (one after another), for hive and distributed (and, with --archs, cc and
+cc-hive with one sucker per centre, --centers 12), and prints each one's median wall time and
+its median ratio to one seed's in the same round.
 
     python3 scripts/speed-table.py [--exe build/ui/crawlerlab] [--rounds 5] [--min-time 0.3] [--paired]
-    python3 scripts/speed-table.py --ensembles [--rounds 3] [--archs hive,distributed]
+    python3 scripts/speed-table.py --ensembles [--rounds 3] [--archs hive,distributed,cc,cc-hive]
 """
 import argparse
 import json
@@ -53,8 +54,9 @@ def ensembles(exe, rounds, archs):
                 print(f"round {r + 1}/{rounds}: {arch}, {name}", file=sys.stderr)
                 out = tempfile.mkdtemp(prefix="crawlerlab-ensemble-")
                 try:
+                    centres = ["--centers", "12"] if arch in ("cc", "cc-hive") else []
                     cmd = ["taskset", "-c", "0", exe, "train", "--arch", arch, "--suckers", "12", "--seed", "1",
-                           "--out", os.path.join(out, "run" if not extra else "runs")] + extra
+                           "--out", os.path.join(out, "run" if not extra else "runs")] + centres + extra
                     t0 = time.monotonic()
                     res = subprocess.run(["/usr/bin/time", "-f", "%M"] + cmd, capture_output=True, text=True, check=True)
                     walls.setdefault((arch, name), []).append(time.monotonic() - t0)
@@ -68,7 +70,8 @@ def ensembles(exe, rounds, archs):
         for name, _ in ways:
             w = walls[(arch, name)]
             ratio = statistics.median(x / o for x, o in zip(w, one))
-            print(f"| {arch}, {name} | {statistics.median(w):.1f} s ({min(w):.1f}-{max(w):.1f}) | {ratio:.2f}x | "
+            label = f"{arch} K = 12" if arch in ("cc", "cc-hive") else arch
+            print(f"| {label}, {name} | {statistics.median(w):.1f} s ({min(w):.1f}-{max(w):.1f}) | {ratio:.2f}x | "
                   f"{statistics.median(peaks[(arch, name)]) / 1024:.0f} MB |")
     print(f"\n{rounds} rounds of `{exe} train` under taskset -c 0", file=sys.stderr)
 
@@ -84,14 +87,16 @@ def main():
                     help="run each benchmark in a call of its own beside its baseline (slower, steadier ratios)")
     ap.add_argument("--ensembles", action="store_true",
                     help="time whole trainings of one seed and of 8 seeds (in lanes and alone) instead")
-    ap.add_argument("--archs", default="hive,distributed", help="with --ensembles: the architectures (default hive,distributed)")
+    ap.add_argument("--archs", default="hive,distributed",
+                    help="with --ensembles: the architectures, of hive, distributed, cc, cc-hive (the last two with "
+                         "one sucker per centre; default hive,distributed)")
     a = ap.parse_args()
     if a.rounds < 1:
         ap.error("--rounds: must be >= 1")
     if a.ensembles:
         archs = [x for x in a.archs.split(",") if x]
-        if not archs or any(x not in ("hive", "distributed") for x in archs):
-            ap.error("--archs: hive and/or distributed, comma-separated")
+        if not archs or any(x not in ("hive", "distributed", "cc", "cc-hive") for x in archs):
+            ap.error("--archs: some of hive, distributed, cc and cc-hive, comma-separated")
         ensembles(a.exe, a.rounds, archs)
         return
 

@@ -1,8 +1,8 @@
-// QLearner::train_lanes: up to eight hive or distributed learners trained together in lanes
-// are, lane by lane, bit for bit what train() does on one crawler: the same tables, the same
-// generator state, the same crawler positions and bits, for every number of learners, over
-// calls of any length, with frozen tables and per-lane rates, with the AVX-512 kernel and the
-// scalar loops alike.
+// QLearner::train_lanes: up to eight learners of one-sucker agents (hive, distributed, cc and
+// cc-hive with K = Ns) trained together in lanes are, lane by lane, bit for bit what train()
+// does on one crawler: the same tables, the same generator state, the same crawler positions
+// and bits, for every number of learners, over calls of any length, with frozen tables and
+// per-lane rates, with the AVX-512 kernel and the scalar loops alike.
 #include <gtest/gtest.h>
 
 #include <cstring>

@@ -297,9 +297,9 @@ TEST_F(SweepCli, KilledMidRunThenRerunGivesTheSameResultsAndNoTemporaries) {
   expect_same_results(ref, killed);
 }
 
-// Eight seeds of each of hive and distributed at Ns = 6: one lane batch each.
-// Every architecture that trains in lanes: hive, distributed, and cc and cc-hive with one sucker
-// per centre (centers is a field of these two alone).
+// Eight seeds of each architecture that trains in lanes at Ns = 6, one lane batch each: hive,
+// distributed, and cc and cc-hive with one sucker per centre (centers is a field of these two
+// alone).
 const char* const kLaneGrid =
     "[sweep]\narch = [\"hive\", \"distributed\", \"cc\", \"cc-hive\"]\nsuckers = 6\ncenters = 6\nseeds = 8\n";
 
