@@ -186,7 +186,9 @@ void QLearner::train_loop(Crawler& c, Rng& rng_out, long long steps) {
           }
         }
         centre_adhesion(a, agents, per_centre, adhesion);
-        c.step_choosing([adhesion](int i) { return static_cast<std::uint32_t>(adhesion[i]); });
+        // Every action is chosen before the step: the crawler's vector pass where it has one
+        // (the same bits as the scalar pass).
+        c.step(std::span<const std::uint8_t>(adhesion, static_cast<size_t>(ns)));
       }
       const double reward = c.reward();
       observe(s2);
