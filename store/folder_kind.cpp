@@ -1,5 +1,7 @@
 #include "store/folder_kind.h"
 
+#include <string_view>
+
 #include "io/atomic_file.h"
 
 namespace crawlerlab {
@@ -32,6 +34,17 @@ const char* marker_of(FolderKind k) {
   }
 }
 
+// An AtomicFile temporary of a marker (".MARKER.tmp<pid>-<n>"): what a kill during
+// write_marker leaves in a folder CrawlerLab was making, never the user's.
+bool is_marker_temporary(const std::string& name) {
+  if (name.empty() || name[0] != '.') return false;
+  for (FolderKind k : {FolderKind::run, FolderKind::sweep, FolderKind::reproduce}) {
+    const std::string_view m = marker_of(k);
+    if (name.compare(1, m.size(), m) == 0 && name.compare(1 + m.size(), 4, ".tmp") == 0) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 FolderInfo folder_kind(const fs::path& path) {
@@ -53,7 +66,7 @@ FolderInfo folder_kind(const fs::path& path) {
   if (ec) return {FolderKind::unreadable, ec.message()};
   for (; it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
-    if (name != kLockFile) return {FolderKind::foreign, name};
+    if (name != kLockFile && !is_marker_temporary(name)) return {FolderKind::foreign, name};
   }
   if (ec) return {FolderKind::unreadable, ec.message()};
   return {FolderKind::empty, ""};

@@ -306,6 +306,13 @@ HeldRun HeldRun::hold(const fs::path& dir, const TrainParams* p, RunUse use, con
         stale.push_back(it->path());
     }
     for (const auto& f : stale) fs::remove(f, ec);
+    // A complete run (its summary.json is written last) that still holds a checkpoint or the
+    // INCOMPLETE marker: a kill came between the summary and complete_run()'s removals, which
+    // are done here instead.
+    if (r.state == RunState::complete) {
+      fs::remove(dir / "checkpoint.bin", ec);
+      fs::remove(dir / kIncompleteMarker, ec);
+    }
   }
   if (r.state == RunState::fresh || r.state == RunState::unstarted) {
     // Nothing of an unstarted run is worth keeping: its files go, the folder and others stay.

@@ -125,6 +125,49 @@ TEST(RunLifecycle, EveryUseRefusesWhatItDoesNotTakeAndWritesNothing) {
   fs::remove_all(d);
 }
 
+TEST(RunLifecycle, AFolderKilledWhileItsMarkerWasWrittenIsFresh) {
+  const fs::path d = scratch("marker");
+  const TrainParams p = tiny();
+  // What a kill inside write_marker leaves: the lock and the marker's temporary.
+  fs::create_directories(d / "run");
+  std::ofstream(d / "run" / ".lock") << "";
+  std::ofstream(d / "run" / "..crawlerlab-run.tmp4242-1") << "CrawlerLab: this folder";
+  EXPECT_EQ(folder_kind(d / "run").kind, FolderKind::empty);
+  EXPECT_EQ(inspect_run(d / "run", &p).state, RunState::fresh);
+  {
+    const HeldRun h = HeldRun::hold(d / "run", &p, RunUse::carry_on, "sweep");
+    EXPECT_EQ(h.state(), RunState::fresh);
+  }
+  EXPECT_FALSE(fs::exists(d / "run" / "..crawlerlab-run.tmp4242-1"));
+  EXPECT_EQ(folder_kind(d / "run").kind, FolderKind::run);
+  // Another file beside it is still the user's: the folder is refused.
+  fs::create_directories(d / "notes");
+  std::ofstream(d / "notes" / "..crawlerlab-run.tmp4242-1") << "x";
+  std::ofstream(d / "notes" / "notes.txt") << "mine";
+  EXPECT_EQ(folder_kind(d / "notes").kind, FolderKind::foreign);
+  EXPECT_THROW(HeldRun::hold(d / "notes", &p, RunUse::carry_on, "sweep"), InputError);
+  fs::remove_all(d);
+}
+
+TEST(RunLifecycle, ACompleteRunKilledBeforeItsCheckpointWentIsTidiedWhenTaken) {
+  const fs::path d = scratch("tidy");
+  const TrainParams p = tiny();
+  complete_run(d / "done", p);
+  // What a kill between summary.json and the removals that follow it leaves.
+  std::ofstream(d / "done" / "checkpoint.bin") << "the last checkpoint";
+  std::ofstream(d / "done" / "INCOMPLETE") << "marker";
+  const auto before = listing(d);
+  EXPECT_THROW(HeldRun::hold(d / "done", &p, RunUse::start, "--out"), InputError);
+  EXPECT_THROW(HeldRun::hold(d / "done", nullptr, RunUse::resume, "--resume"), InputError);
+  EXPECT_EQ(listing(d), before) << "a refusal changed the folder";
+  EXPECT_EQ(HeldRun::hold(d / "done", &p, RunUse::carry_on, "sweep").state(), RunState::complete);
+  EXPECT_FALSE(fs::exists(d / "done" / "checkpoint.bin"));
+  EXPECT_FALSE(fs::exists(d / "done" / "INCOMPLETE"));
+  EXPECT_TRUE(fs::exists(d / "done" / "summary.json"));
+  EXPECT_TRUE(fs::exists(d / "done" / "policies.csv"));
+  fs::remove_all(d);
+}
+
 TEST(RunLifecycle, AFolderAnotherProcessHoldsIsBusyWithItsPid) {
   const fs::path d = scratch("busy");
   const TrainParams p = tiny();
