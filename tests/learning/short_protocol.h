@@ -27,4 +27,16 @@ inline TrainParams short_protocol(ArchKind kind, int suckers, int centers) {
   return resolve(p);
 }
 
+// Episodes longer than the chunks a training pauses between (70 000 steps, > 256 CPG
+// re-synchronisations), and few of them: a pause, and the stop hook it polls, falls inside an
+// episode. resolve() the parameters after.
+inline void long_episodes(TrainParams& p) {
+  p.steps_per_episode = 70000;
+  p.retry_extra_steps = 3000;
+  p.schedule.episodes = 3;
+  p.max_episodes = 5;
+  p.plateau.start = 3;
+  p.plateau.window = 2;
+}
+
 }  // namespace crawlerlab::testing

@@ -37,14 +37,7 @@ TrainParams lane_params(ArchKind kind, std::uint64_t seed, bool long_episodes = 
   // Blind centres (cc with K = Ns) earn almost nothing: a finer plateau, which they pass at
   // different episodes.
   p.plateau.threshold = kind == ArchKind::cc ? 0.02 : 0.05;
-  if (long_episodes) {
-    p.steps_per_episode = 70000;
-    p.retry_extra_steps = 3000;
-    p.schedule.episodes = 3;
-    p.max_episodes = 5;
-    p.plateau.start = 3;
-    p.plateau.window = 2;
-  }
+  if (long_episodes) testing::long_episodes(p);
   p.exploration_episodes = 6;
   p.seed = seed;
   return resolve(p);

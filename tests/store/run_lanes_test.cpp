@@ -28,16 +28,11 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-// Hive runs whose episodes (70 000 steps) are longer than the chunks lanes pause between, so
-// that a pause, and the stop hook it polls, falls inside an episode played in lanes.
+// Hive runs whose episodes are longer than the chunks lanes pause between, so that a pause,
+// and the stop hook it polls, falls inside an episode played in lanes.
 TrainParams params(int run) {
   TrainParams p = testing::short_protocol(ArchKind::hive, 7, 0);
-  p.steps_per_episode = 70000;
-  p.retry_extra_steps = 3000;
-  p.schedule.episodes = 3;
-  p.max_episodes = 5;
-  p.plateau.start = 3;
-  p.plateau.window = 2;
+  testing::long_episodes(p);
   p.exploration_episodes = 6;
   p.seed = 200 + static_cast<std::uint64_t>(run);
   return resolve(p);
