@@ -47,10 +47,6 @@ struct ArchSpec {
 inline bool one_sucker_agents(const ArchSpec& s) {
   return s.kind == ArchKind::hive || s.kind == ArchKind::distributed || (takes_centers(s.kind) && s.centers == s.suckers);
 }
-// True when the agents see the crawler as suckers (engine/local_state.h: hive, distributed),
-// false when as control centres.
-inline bool sucker_view(ArchKind k) { return k == ArchKind::hive || k == ArchKind::distributed; }
-
 // Shape of one Q table.
 struct TableShape {
   std::uint32_t states = 0, actions = 0;

@@ -48,7 +48,7 @@ void QLearner::train_lanes(std::span<QLearner* const> group, CrawlerLanes& lanes
   std::array<double, L> gamma{};
   std::array<std::uint32_t, L> tail_row{}, head_row{};
   // Centres of one sucker see no spring: every state is 0, as centre_states gives it.
-  const bool suckers = sucker_view(group[0]->arch_.spec().kind);
+  const bool suckers = !has_centers(group[0]->arch_.spec().kind);
   for (int l = 0; l < n; ++l) {
     QLearner& q = *group[static_cast<size_t>(l)];
     const int* table_of = q.arch_.tables_of_agents().data();

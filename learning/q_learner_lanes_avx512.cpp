@@ -151,7 +151,7 @@ CRAWLERLAB_AVX512 void QLearner::train_lanes_avx512(std::span<QLearner* const> g
   alignas(64) double reward[L];
   // sucker_states over the lanes' bit words: each agent's row in every lane. Centres of one
   // sucker see no spring: their states stay 0.
-  const bool suckers = sucker_view(first.arch_.spec().kind);
+  const bool suckers = !has_centers(first.arch_.spec().kind);
   auto observe = [&](__m512i* st) CRAWLERLAB_AVX512 {
     if (!suckers) return;
     const std::int64_t* bits = lanes.spring_bits();
