@@ -3,7 +3,10 @@
 // bits; the Q-learning itself (learning/q_learner.h) is the same for all of them.
 #pragma once
 
+#include <algorithm>
+#include <bit>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <optional>
 #include <span>
@@ -144,6 +147,46 @@ inline void centre_states(const std::uint8_t* bits, int centres, int n, std::uin
 inline void centre_adhesion(const std::uint32_t* actions, int centres, int n, std::uint8_t* adhesion) {
   for (int c = 0; c < centres; ++c)
     centre_action_adhesion(actions[c], c, n, [adhesion](int i, std::uint32_t b) { adhesion[i] = static_cast<std::uint8_t>(b); });
+}
+
+// The training loop's centre_states and centre_adhesion, eight bytes at a time: the same words
+// and bytes. `bits` is the crawler's spring_bit_words() (zeros for eight bytes past the last
+// sucker); `adhesion` holds padded_lanes(suckers) bytes, of which those past the suckers are
+// written with zeros. A multiply gathers eight 0/1 bytes into a byte, the first byte highest,
+// and spreads one back: a step's loops of single bytes took a tenth of central's loop. Centres
+// of one sucker (two actions) keep the byte loops, which cost them less (BM_TrainCcPerSucker).
+inline std::uint64_t load_word(const std::uint8_t* p) {
+  std::uint64_t w;
+  std::memcpy(&w, p, sizeof w);
+  return w;
+}
+inline void centre_states_words(const std::uint8_t* bits, int centres, int n, std::uint32_t* states) {
+  if constexpr (std::endian::native != std::endian::little) return centre_states(bits, centres, n, states);
+  constexpr std::uint64_t kGather = 0x8040201008040201ull;
+  for (int c = 0; c < centres; ++c) {
+    const std::uint8_t* b = bits + c * n;
+    std::uint32_t w = 0;
+    int j = 0;
+    for (; j + 8 <= n - 1; j += 8) w = (w << 8) | static_cast<std::uint32_t>((load_word(b + j) * kGather) >> 56);
+    if (const int k = n - 1 - j; k > 0) {
+      const std::uint64_t part = load_word(b + j) & ((std::uint64_t{1} << (8 * k)) - 1);
+      w = (w << k) | static_cast<std::uint32_t>(((part * kGather) >> 56) >> (8 - k));
+    }
+    states[c] = w;
+  }
+}
+inline void centre_adhesion_words(const std::uint32_t* actions, int centres, int n, std::uint8_t* adhesion) {
+  if constexpr (std::endian::native != std::endian::little) return centre_adhesion(actions, centres, n, adhesion);
+  for (int c = 0; c < centres; ++c) {
+    std::uint8_t* out = adhesion + c * n;
+    // In order: each word's bytes past its centre are written again by what follows.
+    for (int j = 0; j < n; j += 8) {
+      const int k = std::min(8, n - j);
+      const std::uint64_t y = ((actions[c] >> (n - j - k)) & ((1u << k) - 1)) << (8 - k);
+      const std::uint64_t bytes = ((y * 0x8040201008040201ull) >> 7) & 0x0101010101010101ull;
+      std::memcpy(out + j, &bytes, sizeof bytes);
+    }
+  }
 }
 
 // Sucker architectures: the table row of sucker i in named state s (engine/local_state.h).

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "engine/local_state.h"
+#include "engine/params.h"
 
 namespace crawlerlab {
 
@@ -19,7 +20,8 @@ QLearner::QLearner(const Architecture& arch, double gamma) : arch_(arch), gamma_
   state_.assign(static_cast<size_t>(arch.agents()), 0);
   next_ = action_ = state_;
   threshold_.assign(static_cast<size_t>(arch.agents()), 0);
-  adhesion_.assign(static_cast<size_t>(arch.spec().suckers), 0);
+  // Padded: centre_adhesion_words writes whole words.
+  adhesion_.assign(static_cast<size_t>(padded_lanes(arch.spec().suckers)), 0);
 }
 
 std::span<const std::string_view> q_init_names() {
@@ -145,7 +147,8 @@ void QLearner::train_loop(Crawler& c, Rng& rng_out, long long steps) {
   // The states are a function of the crawler's bits, so a checkpoint needs no learner state.
   auto observe = [&](std::uint32_t* states) {
     if constexpr (kSuckers) sucker_states(c.spring_bits().data(), ns, tail_row, head_row, states);
-    else centre_states(c.spring_bits().data(), agents, per_centre, states);
+    else if constexpr (kBinary) centre_states(c.spring_bits().data(), agents, per_centre, states);
+    else centre_states_words(c.spring_bit_words(), agents, per_centre, states);
   };
   // Two-action agents: half a 64-bit draw each, agents 2j and 2j+1 sharing draw j.
   auto binary_action = [&](int g, std::uint64_t& r) {
@@ -185,7 +188,8 @@ void QLearner::train_loop(Crawler& c, Rng& rng_out, long long steps) {
             a[g] = (r >> (64 - kWideBits)) < thr[g] ? random : q.greedy_live(s[g]);
           }
         }
-        centre_adhesion(a, agents, per_centre, adhesion);
+        if constexpr (kBinary) centre_adhesion(a, agents, per_centre, adhesion);
+        else centre_adhesion_words(a, agents, per_centre, adhesion);
         // Every action is chosen before the step: the crawler's vector pass where it has one
         // (the same bits as the scalar pass).
         c.step(std::span<const std::uint8_t>(adhesion, static_cast<size_t>(ns)));

@@ -7,6 +7,8 @@
 
 #include "engine/crawler.h"
 #include "engine/local_state.h"
+#include "engine/params.h"
+#include "engine/random.h"
 #include "learning/architecture.h"
 #include "learning/q_learner.h"
 #include "learning/train_params.h"
@@ -50,6 +52,35 @@ TEST(Architecture, CentresUseFirstSpringAndFirstSuckerAsMostSignificantBits) {
   a->actuate(act, adh);
   EXPECT_EQ(adh, (std::vector<std::uint8_t>{1, 0, 0, 0, 1, 1}));
   EXPECT_EQ(make_architecture({ArchKind::cc_hive, 6, 2})->tables().size(), 1u);
+}
+
+// The training loop's word-at-a-time observation and actuation give centre_states' words and
+// centre_adhesion's bytes for every centre size up to central at Ns = 16, and write nothing
+// but zeros past the suckers.
+TEST(Architecture, CentreWordsAreTheBytewiseStatesAndAdhesion) {
+  Rng rng(7);
+  for (int ns = 1; ns <= 16; ++ns) {
+    for (int n = 1; n <= ns; ++n) {
+      if (ns % n != 0) continue;
+      const int centres = ns / n;
+      for (int trial = 0; trial < 50; ++trial) {
+        std::vector<std::uint8_t> bits(static_cast<size_t>(padded_lanes(ns)), 0);
+        for (int k = 0; k < ns - 1; ++k) bits[static_cast<size_t>(k)] = static_cast<std::uint8_t>(rng.next() & 1u);
+        std::vector<std::uint32_t> plain(static_cast<size_t>(centres)), words(plain.size()), actions(plain.size());
+        centre_states(bits.data(), centres, n, plain.data());
+        centre_states_words(bits.data(), centres, n, words.data());
+        ASSERT_EQ(words, plain) << "ns " << ns << ", n " << n;
+        for (auto& x : actions) x = static_cast<std::uint32_t>(rng.next() & ((1u << n) - 1));
+        std::vector<std::uint8_t> bytewise(static_cast<size_t>(padded_lanes(ns)), 0), wordwise(bytewise.size(), 0xff);
+        centre_adhesion(actions.data(), centres, n, bytewise.data());
+        centre_adhesion_words(actions.data(), centres, n, wordwise.data());
+        ASSERT_TRUE(std::equal(bytewise.begin(), bytewise.begin() + ns, wordwise.begin())) << "ns " << ns << ", n " << n;
+        // Past the suckers: zeros where a word reached, the buffer's own bytes beyond.
+        for (size_t i = static_cast<size_t>(ns); i < wordwise.size(); ++i)
+          ASSERT_TRUE(wordwise[i] == 0 || wordwise[i] == 0xff) << i;
+      }
+    }
+  }
 }
 
 // Messages list the architectures from the one list that arch_from_name reads.
