@@ -17,8 +17,17 @@ Ns = 12 on one core, alternated in each round: one seed, `--seeds 8` (the seeds 
 cc-hive with one sucker per centre, --centers 12), and prints each one's median wall time and
 its median ratio to one seed's in the same round.
 
+With --processes, it times the whole processes the speed targets name, each right after
+BM_StraightforwardStep/12 in a call of its own: `simulate --policy reference-hive --suckers 12`
+(its measured and idle steps over the process's wall time) and `train --arch hive --suckers 12`
+(its learning steps, from summary.json, over the process's wall time, start, exploration and
+evaluation included). It prints every round's ratios, then each one's median and range and
+whether it met its target (simulate >= 8.8x, hive training >= 3.1x) in every round. The video's
+target has a script of its own, scripts/video-ratio.py.
+
     python3 scripts/speed-table.py [--exe build/ui/crawlerlab] [--rounds 5] [--min-time 0.3] [--paired]
     python3 scripts/speed-table.py --ensembles [--rounds 3] [--archs hive,distributed,cc,cc-hive]
+    python3 scripts/speed-table.py --processes [--rounds 5] [--simulate-steps 50000000]
 """
 import argparse
 import json
@@ -76,6 +85,50 @@ def ensembles(exe, rounds, archs):
     print(f"\n{rounds} rounds of `{exe} train` under taskset -c 0", file=sys.stderr)
 
 
+# The whole-process targets: (name, minimum ratio to the baseline).
+PROCESS_TARGETS = {"simulate": 8.8, "train hive": 3.1}
+
+
+def processes(exe, rounds, min_time, simulate_steps):
+    """The --processes table: whole processes against the baseline measured just before each."""
+    def base_rate():
+        out = subprocess.run([exe, "bench", "--json", "--min-time", min_time, "--filter", f"^{BASE}$"],
+                             capture_output=True, text=True, check=True).stdout
+        return figure(json.loads(out)["benchmarks"][0])[1]
+
+    def timed(cmd):
+        t0 = time.monotonic()
+        subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, check=True)
+        return time.monotonic() - t0
+
+    ratios = {name: [] for name in PROCESS_TARGETS}
+    for r in range(rounds):
+        base = base_rate()
+        # `simulate` idles 1000 steps before the measured ones: both are engine steps.
+        wall = timed([exe, "simulate", "--policy", "reference-hive", "--suckers", "12",
+                      "--steps", str(simulate_steps)])
+        ratios["simulate"].append((simulate_steps + 1000) / wall / base)
+        base_train = base_rate()
+        out = tempfile.mkdtemp(prefix="crawlerlab-processes-")
+        try:
+            wall = timed([exe, "train", "--arch", "hive", "--suckers", "12", "--seed", "1",
+                          "--out", os.path.join(out, "run")])
+            with open(os.path.join(out, "run", "summary.json")) as f:
+                steps = json.load(f)["learning_steps"]
+        finally:
+            shutil.rmtree(out, ignore_errors=True)
+        ratios["train hive"].append(steps / wall / base_train)
+        print(f"round {r + 1}/{rounds}: simulate {ratios['simulate'][-1]:.2f}x, "
+              f"train hive {ratios['train hive'][-1]:.2f}x", file=sys.stderr)
+    print(f"| process, Ns = 12 | / `{BASE}` just before: median (range) | target | met in every round |")
+    print("|---|---|---|---|")
+    for name, target in PROCESS_TARGETS.items():
+        x = ratios[name]
+        met = "yes" if min(x) >= target else f"no ({sum(v < target for v in x)} of {len(x)} below)"
+        print(f"| {name} | {statistics.median(x):.2f}x ({min(x):.2f}-{max(x):.2f}) | >= {target}x | {met} |")
+    print(f"\n{rounds} rounds; simulate --steps {simulate_steps}", file=sys.stderr)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--exe", default="build/ui/crawlerlab", help="the crawlerlab program")
@@ -90,9 +143,20 @@ def main():
     ap.add_argument("--archs", default="hive,distributed",
                     help="with --ensembles: the architectures, of hive, distributed, cc, cc-hive (the last two with "
                          "one sucker per centre; default hive,distributed)")
+    ap.add_argument("--processes", action="store_true",
+                    help="time the whole simulate and hive train processes the speed targets name instead")
+    ap.add_argument("--simulate-steps", type=int, default=50_000_000,
+                    help="with --processes: simulate's measured steps (default 50000000)")
     a = ap.parse_args()
     if a.rounds < 1:
         ap.error("--rounds: must be >= 1")
+    if a.simulate_steps < 1:
+        ap.error("--simulate-steps: must be >= 1")
+    if a.ensembles and a.processes:
+        ap.error("--ensembles and --processes: choose one")
+    if a.processes:
+        processes(a.exe, a.rounds, a.min_time, a.simulate_steps)
+        return
     if a.ensembles:
         archs = [x for x in a.archs.split(",") if x]
         if not archs or any(x not in ("hive", "distributed", "cc", "cc-hive") for x in archs):
