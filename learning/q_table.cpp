@@ -6,6 +6,10 @@
 #if defined(CRAWLERLAB_SIMD) && defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(CRAWLERLAB_SIMD) && defined(__x86_64__)
+#include <immintrin.h>
+#define CRAWLERLAB_SCAN_AVX512 1
+#endif
 
 #include <algorithm>
 #include <cstdlib>
@@ -16,6 +20,39 @@ namespace crawlerlab {
 
 namespace {
 constexpr std::size_t kMappedBytes = std::size_t{1} << 20;
+
+#ifdef CRAWLERLAB_SCAN_AVX512
+// QTable::scan of a row of 8 to 64 actions (a multiple of 8) on AVX-512: the largest value
+// by two chains of eight lanes, then the first action holding it from one 64-bit mask of
+// the row's equal values, without a branch on where it lies (which the SSE2 scan's loop
+// takes: a misprediction a scan).
+// GCC 12's AVX-512 reductions pass undefined registers as ignored merge sources, which
+// -Wmaybe-uninitialized reports (learning/q_learner_hive_avx512.cpp says the same).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+__attribute__((target("avx512f"))) std::uint32_t scan_avx512(const double* q, std::uint32_t actions) {
+  __m512d m0 = _mm512_loadu_pd(q), m1 = m0;
+  for (std::uint32_t a = 8; a < actions; a += 16) {
+    m0 = _mm512_max_pd(_mm512_loadu_pd(q + a), m0);
+    if (a + 8 < actions) m1 = _mm512_max_pd(_mm512_loadu_pd(q + a + 8), m1);
+  }
+  const __m512d top = _mm512_set1_pd(_mm512_reduce_max_pd(_mm512_max_pd(m0, m1)));
+  std::uint64_t hits = 0;
+  for (std::uint32_t a = 0; a < actions; a += 8)
+    hits |= static_cast<std::uint64_t>(_mm512_cmp_pd_mask(_mm512_loadu_pd(q + a), top, _CMP_EQ_OQ)) << a;
+  return hits ? static_cast<std::uint32_t>(__builtin_ctzll(hits)) : 0;  // 0 only were a value NaN
+}
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+// Initialised before main, so the CPU's features are read here first.
+const bool kScanAvx512 = [] {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512f") != 0;
+}();
+#endif
 }  // namespace
 
 template <class T>
@@ -53,6 +90,9 @@ QTable::QTable(std::uint32_t states, std::uint32_t actions)
 
 std::uint32_t QTable::scan(std::size_t r) const {
   const double* q = q_.data() + r;
+#ifdef CRAWLERLAB_SCAN_AVX512
+  if (kScanAvx512 && actions_ >= 8 && actions_ <= 64) return scan_avx512(q, actions_);
+#endif
 #if defined(CRAWLERLAB_SIMD) && defined(__SSE2__)
   if (actions_ >= 8) {
     // The largest value by four independent chains of two lanes (a maximum of finite values
