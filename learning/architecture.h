@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
-#include <cstring>
 #include <memory>
 #include <optional>
 #include <span>
@@ -14,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/byte_words.h"
 #include "engine/local_state.h"
 #include "engine/fields.h"
 
@@ -153,13 +153,10 @@ inline void centre_adhesion(const std::uint32_t* actions, int centres, int n, st
 // and bytes. `bits` is the crawler's spring_bit_words() (zeros for eight bytes past the last
 // sucker); `adhesion` holds padded_lanes(suckers) bytes, of which those past the suckers are
 // written with zeros. A multiply gathers eight 0/1 bytes into a byte, the first byte highest,
-// and spreads one back: a step's loops of single bytes took a tenth of central's loop. Centres
-// of one sucker (two actions) keep the byte loops, which cost them less (BM_TrainCcPerSucker).
-inline std::uint64_t load_word(const std::uint8_t* p) {
-  std::uint64_t w;
-  std::memcpy(&w, p, sizeof w);
-  return w;
-}
+// and spreads one back: a step's loops of single bytes took a tenth of central's loop. Whole
+// words, masked, cost less than load_bytes' and store_bytes' exact accesses
+// (BM_TrainCentral). Centres of one sucker (two actions) keep the byte loops, which cost them
+// less (BM_TrainCcPerSucker).
 inline void centre_states_words(const std::uint8_t* bits, int centres, int n, std::uint32_t* states) {
   if constexpr (std::endian::native != std::endian::little) return centre_states(bits, centres, n, states);
   constexpr std::uint64_t kGather = 0x8040201008040201ull;
@@ -167,9 +164,9 @@ inline void centre_states_words(const std::uint8_t* bits, int centres, int n, st
     const std::uint8_t* b = bits + c * n;
     std::uint32_t w = 0;
     int j = 0;
-    for (; j + 8 <= n - 1; j += 8) w = (w << 8) | static_cast<std::uint32_t>((load_word(b + j) * kGather) >> 56);
+    for (; j + 8 <= n - 1; j += 8) w = (w << 8) | static_cast<std::uint32_t>((load_bytes(b + j, 8) * kGather) >> 56);
     if (const int k = n - 1 - j; k > 0) {
-      const std::uint64_t part = load_word(b + j) & ((std::uint64_t{1} << (8 * k)) - 1);
+      const std::uint64_t part = load_bytes(b + j, 8) & ((std::uint64_t{1} << (8 * k)) - 1);
       w = (w << k) | static_cast<std::uint32_t>(((part * kGather) >> 56) >> (8 - k));
     }
     states[c] = w;
@@ -183,8 +180,7 @@ inline void centre_adhesion_words(const std::uint32_t* actions, int centres, int
     for (int j = 0; j < n; j += 8) {
       const int k = std::min(8, n - j);
       const std::uint64_t y = ((actions[c] >> (n - j - k)) & ((1u << k) - 1)) << (8 - k);
-      const std::uint64_t bytes = ((y * 0x8040201008040201ull) >> 7) & 0x0101010101010101ull;
-      std::memcpy(out + j, &bytes, sizeof bytes);
+      store_bytes(out + j, 8, ((y * 0x8040201008040201ull) >> 7) & kByteOnes);
     }
   }
 }
