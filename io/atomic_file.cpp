@@ -89,10 +89,12 @@ extern "C" void remove_temporaries_and_die(int sig) {
 }
 
 // The process id in ".NAME.tmp<pid>-<n>", or 0 when `entry` is not a temporary of `name`.
-long temp_owner(const std::string& entry, const std::string& name) {
-  const std::string prefix = "." + name + ".tmp";
-  if (entry.size() <= prefix.size() || entry.compare(0, prefix.size(), prefix) != 0) return 0;
-  std::size_t i = prefix.size(), digits = 0;
+long temp_owner(std::string_view entry, std::string_view name) {
+  if (entry.size() < name.size() + 5 || entry[0] != '.' || entry.compare(1, name.size(), name) != 0 ||
+      entry.compare(1 + name.size(), 4, ".tmp") != 0)
+    return 0;
+  const std::size_t prefix_size = name.size() + 5;
+  std::size_t i = prefix_size, digits = 0;
   long pid = 0;
   for (; i < entry.size() && entry[i] >= '0' && entry[i] <= '9' && digits < 10; ++i, ++digits) pid = pid * 10 + (entry[i] - '0');
   if (digits == 0 || pid > std::numeric_limits<pid_t>::max() || i >= entry.size() || entry[i] != '-' || i + 1 == entry.size()) return 0;
@@ -124,6 +126,14 @@ std::string make_folders(const fs::path& existing, const fs::path& dir, std::siz
 }
 
 }  // namespace
+
+std::string temporary_target(std::string_view entry) {
+  // The suffix holds no ".tmp", so only the last one can end NAME.
+  const std::size_t at = entry.rfind(".tmp");
+  if (at == std::string_view::npos || at < 2) return "";
+  const std::string_view name = entry.substr(1, at - 1);
+  return temp_owner(entry, name) != 0 ? std::string(name) : "";
+}
 
 fs::path deepest_present(const fs::path& path) {
   std::error_code ec;

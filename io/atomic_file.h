@@ -91,6 +91,10 @@ class NewFiles {
 // alone; a handler installed later (train's SIGINT checkpoint) wins while it is installed.
 void remove_temporaries_on_signals();
 
+// NAME, when `entry` is the name of an AtomicFile temporary ".NAME.tmp<pid>-<n>"; "" otherwise.
+// The one place that knows the form: whoever clears what a killed writer left asks it.
+std::string temporary_target(std::string_view entry);
+
 // Removes the temporaries of `target` (".NAME.tmp<pid>-<n>" beside it) whose process no
 // longer runs: what a SIGKILL leaves. Returns how many it removed.
 int remove_stale_temporaries(const std::filesystem::path& target);

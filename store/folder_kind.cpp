@@ -37,11 +37,9 @@ const char* marker_of(FolderKind k) {
 // An AtomicFile temporary of a marker (".MARKER.tmp<pid>-<n>"): what a kill during
 // write_marker leaves in a folder CrawlerLab was making, never the user's.
 bool is_marker_temporary(const std::string& name) {
-  if (name.empty() || name[0] != '.') return false;
-  for (FolderKind k : {FolderKind::run, FolderKind::sweep, FolderKind::reproduce}) {
-    const std::string_view m = marker_of(k);
-    if (name.compare(1, m.size(), m) == 0 && name.compare(1 + m.size(), 4, ".tmp") == 0) return true;
-  }
+  const std::string target = temporary_target(name);
+  for (FolderKind k : {FolderKind::run, FolderKind::sweep, FolderKind::reproduce})
+    if (target == marker_of(k)) return true;
   return false;
 }
 

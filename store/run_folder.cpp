@@ -119,12 +119,9 @@ bool is_run_entry(const std::string& name) {
   for (const char* f : kFiles)
     if (name == f) return true;
   if (name.rfind("q_table_", 0) == 0 && name.size() > 4 && name.compare(name.size() - 4, 4, ".npy") == 0) return true;
-  // An AtomicFile temporary of one of them (".NAME.tmp<pid>-<n>").
-  if (name.size() > 1 && name[0] == '.') {
-    const auto at = name.find(".tmp", 1);
-    if (at != std::string::npos) return is_run_entry(name.substr(1, at - 1));
-  }
-  return false;
+  // An AtomicFile temporary of one of them.
+  const std::string target = temporary_target(name);
+  return !target.empty() && is_run_entry(target);
 }
 
 // One node's text in a TOML document: how a value reads in a message.
@@ -301,8 +298,7 @@ HeldRun HeldRun::hold(const fs::path& dir, const TrainParams* p, RunUse use, con
     std::vector<fs::path> stale;
     for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
       const std::string name = it->path().filename().string();
-      if (name.size() > 1 && name[0] == '.' && name.find(".tmp", 1) != std::string::npos && is_run_entry(name) &&
-          fs::is_regular_file(it->symlink_status()))
+      if (!temporary_target(name).empty() && is_run_entry(name) && fs::is_regular_file(it->symlink_status()))
         stale.push_back(it->path());
     }
     for (const auto& f : stale) fs::remove(f, ec);

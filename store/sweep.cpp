@@ -27,9 +27,8 @@ fs::path sweep_lock_path(const fs::path& dir) { return dir / kLockFile; }
 void remove_temporaries(const fs::path& dir, const std::string& prefix = "") {
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
-    const std::string f = e.path().filename().string();
-    if (f.size() > 1 && f[0] == '.' && f.compare(1, prefix.size(), prefix) == 0 && f.find(".tmp", 1 + prefix.size()) != std::string::npos)
-      fs::remove(e.path(), ec);
+    const std::string target = temporary_target(e.path().filename().string());
+    if (!target.empty() && target.compare(0, prefix.size(), prefix) == 0) fs::remove(e.path(), ec);
   }
 }
 

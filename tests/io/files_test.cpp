@@ -107,6 +107,18 @@ pid_t dead_pid() {
   return pid;
 }
 
+TEST(AtomicWrite, TemporaryTargetReadsOnlyTheTemporariesForm) {
+  const fs::path d = temp_dir();
+  AtomicFile open(d / "summary.json");
+  EXPECT_EQ(temporary_target(open.temp_path().filename().string()), "summary.json");
+  EXPECT_EQ(temporary_target(".x.tmp.tmp12-0"), "x.tmp");
+  EXPECT_EQ(temporary_target("..crawlerlab-run.tmp4242-1"), ".crawlerlab-run");
+  for (const char* not_one : {"summary.json", ".summary.json", "summary.json.tmp12-0", ".summary.json.tmp12", ".summary.json.tmp-0",
+                              ".summary.json.tmp12-", ".summary.json.tmp12-0b", ".summary.json.tmpx12-0", "..tmp12-0", ".tmp12-0", ""})
+    EXPECT_EQ(temporary_target(not_one), "") << not_one;
+  fs::remove_all(d);
+}
+
 TEST(AtomicWrite, TheNextWriteRemovesTemporariesOfDeadProcesses) {
   const fs::path d = temp_dir();
   const std::string dead = std::to_string(dead_pid()), live = std::to_string(::getppid()),
