@@ -17,17 +17,36 @@ bool same_clock(const TrainParams& a, const TrainParams& b) {
          a.max_episodes == b.max_episodes && a.max_attempts == b.max_attempts;
 }
 
+// The same for exploration, whose crawler restarts and whose episodes have their own length:
+// runs that trained for different attempts and episodes explore on one clock.
+bool same_exploration_clock(const TrainParams& a, const TrainParams& b) {
+  return a.crawler == b.crawler && a.arch == b.arch && a.centers == b.centers &&
+         a.exploration_steps == b.exploration_steps && a.exploration_episodes == b.exploration_episodes;
+}
+
 }  // namespace
 
 bool TrainerLanes::can_enter(const Trainer& t) {
-  return one_sucker_agents(t.p_.spec()) && t.phase_ == TrainPhase::training &&
+  return one_sucker_agents(t.p_.spec()) && (t.phase_ == TrainPhase::training || t.phase_ == TrainPhase::exploration) &&
          t.crawler_.step_count() % Cpg::kResync == 0;
 }
 
 bool TrainerLanes::can_share(const Trainer& a, const Trainer& b) {
-  return can_enter(a) && can_enter(b) && same_clock(a.p_, b.p_) && a.attempt_ == b.attempt_ &&
-         a.episode_ == b.episode_ && a.episode_done_ == b.episode_done_ && a.steps_per_episode_ == b.steps_per_episode_ &&
-         a.crawler_.step_count() == b.crawler_.step_count() && a.crawler_.time() == b.crawler_.time();
+  if (!can_enter(a) || !can_enter(b) || a.phase_ != b.phase_ || a.episode_ != b.episode_ ||
+      a.episode_done_ != b.episode_done_ || a.crawler_.step_count() != b.crawler_.step_count() ||
+      a.crawler_.time() != b.crawler_.time())
+    return false;
+  if (a.phase_ == TrainPhase::exploration) return same_exploration_clock(a.p_, b.p_);
+  return same_clock(a.p_, b.p_) && a.attempt_ == b.attempt_ && a.steps_per_episode_ == b.steps_per_episode_;
+}
+
+bool TrainerLanes::waits_to_explore(const Trainer& t) {
+  return can_enter(t) && t.phase_ == TrainPhase::exploration && t.episode_ == 0 && t.episode_done_ == 0;
+}
+
+bool TrainerLanes::may_explore_with(const Trainer& waiting, const Trainer& other) {
+  return other.phase_ == TrainPhase::training && one_sucker_agents(other.p_.spec()) &&
+         same_exploration_clock(waiting.p_, other.p_);
 }
 
 TrainerLanes::TrainerLanes(std::vector<Trainer*> members) : members_(std::move(members)) {
@@ -36,6 +55,7 @@ TrainerLanes::TrainerLanes(std::vector<Trainer*> members) : members_(std::move(m
   const Trainer& first = *members_.front();
   for (const Trainer* t : members_)
     if (!can_share(first, *t)) throw std::invalid_argument("TrainerLanes: trainers that cannot share lanes");
+  phase_ = first.phase_;
   lanes_ = std::make_unique<CrawlerLanes>(first.p_.crawler);
   lanes_->restore_clock(first.crawler_.time(), first.crawler_.step_count());
   for (size_t l = 0; l < members_.size(); ++l) {
@@ -106,10 +126,10 @@ std::vector<EpisodeReport> TrainerLanes::advance(const std::function<bool()>& pa
     members_[l]->episode_done_ = 0;
     reports[l] = members_[l]->end_episode();
   }
-  // Those whose training ended leave; the others move down to fill lanes 0 .. n' - 1.
+  // Those whose phase ended leave; the others move down to fill lanes 0 .. n' - 1.
   std::vector<Trainer*> staying;
   for (size_t l = 0; l < n; ++l) {
-    if (members_[l]->phase_ != TrainPhase::training) continue;
+    if (members_[l]->phase_ != phase_) continue;
     if (staying.size() != l) lanes_->copy_lane(static_cast<int>(l), static_cast<int>(staying.size()));
     staying.push_back(members_[l]);
   }

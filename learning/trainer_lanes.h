@@ -5,8 +5,9 @@
 //
 // The runs of one point play episodes of the same lengths on the same clock: they start
 // together, retry together (every attempt has the same number of episodes) and end training
-// at different episodes. A run leaves the lanes when its training ends; its exploration
-// restarts the crawler and plays alone (Trainer::advance). While in the lanes a run's state is
+// at different episodes. A run leaves the lanes when its phase ends. Exploration restarts the
+// crawler, so runs that ended training at different episodes, even attempts, explore on one
+// clock again: in lanes of their own, once they have all reached it. While in the lanes a run's state is
 // in the lanes, not in its Trainer's crawler: a pause writes it back there, on a
 // re-synchronisation of the CPG, so that save() can be taken.
 #pragma once
@@ -23,14 +24,19 @@ namespace crawlerlab {
 class TrainerLanes {
  public:
   // Whether `t` can train in lanes: a run of one-sucker agents (one_sucker_agents: hive,
-  // distributed, cc and cc-hive with K = Ns) in its training phase, on a re-synchronisation of
-  // the CPG (where its crawler can be loaded into a lane).
+  // distributed, cc and cc-hive with K = Ns) in its training or exploration phase, on a
+  // re-synchronisation of the CPG (where its crawler can be loaded into a lane).
   static bool can_enter(const Trainer& t);
-  // Whether `a` and `b` can share lanes now: both can enter, they have the same crawler, the
-  // same architecture and the same episodes and attempts (what keeps them on one clock; the
-  // runs of one point, which differ in the seed alone, do), and they are at the same step of
-  // the same episode.
+  // Whether `a` and `b` can share lanes now: both can enter, they are in the same phase, they
+  // have the same crawler, the same architecture and the same episodes (and in training the
+  // same attempts: what keeps them on one clock; the runs of one point, which differ in the
+  // seed alone, do), and they are at the same step of the same episode.
   static bool can_share(const Trainer& a, const Trainer& b);
+  // Whether `t` stands at the start of its exploration, where runs that ended training apart
+  // meet on one clock.
+  static bool waits_to_explore(const Trainer& t);
+  // Whether `other`, still training, may reach the start of exploration on `waiting`'s clock.
+  static bool may_explore_with(const Trainer& waiting, const Trainer& other);
 
   // The fewest runs of architecture `k` for which lanes are faster than playing them one after
   // another: eight lanes step in the time of about 3.8 hive, 5.5 distributed, 2.7 cc or 1.3
@@ -52,7 +58,7 @@ class TrainerLanes {
   // would one member after another, and returns their reports in the order of members() as it
   // was. With `pause`, the episode is played in chunks as advance() plays it, and once pause()
   // says so between two chunks, every member's state is written back to it and the reports
-  // are paused: save() can be taken. The members whose training ended leave the lanes.
+  // are paused: save() can be taken. The members whose phase ended leave the lanes.
   std::vector<EpisodeReport> advance(const std::function<bool()>& pause = {});
   // Writes every member's state back to it, so that save() can be taken, and plays on. Only on
   // a re-synchronisation of the CPG; throws std::logic_error elsewhere.
@@ -72,6 +78,8 @@ class TrainerLanes {
   void write_back();
 
   std::vector<Trainer*> members_;
+  // The phase the members play: a member leaves when it ends.
+  TrainPhase phase_ = TrainPhase::training;
   std::unique_ptr<CrawlerLanes> lanes_;
 };
 

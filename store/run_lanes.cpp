@@ -42,19 +42,30 @@ bool train_runs(std::vector<RunJob>& jobs, int lanes, const RunsHooks& hooks) {
     session[static_cast<size_t>(j)] = {now_seconds(), first_checkpoint(j), jobs[static_cast<size_t>(j)].trainer->learning_steps()};
     jobs[static_cast<size_t>(j)].status = TrainStatus::interrupted;
   }
-  // Runs that can share lanes, up to `lanes` a group, each group led by its first run.
+  // Of `candidates`, the runs that can share lanes, up to `lanes` a group, each group led by
+  // its first run.
   std::vector<LaneGroup> groups;
-  for (int j = 0; j < n && lanes > 1; ++j) {
-    Trainer& t = *jobs[static_cast<size_t>(j)].trainer;
-    if (in_lanes[static_cast<size_t>(j)] || t.done() || !TrainerLanes::can_enter(t)) continue;
-    std::vector<int> members{j};
-    for (int k = j + 1; k < n && static_cast<int>(members.size()) < std::min(lanes, CrawlerLanes::kLanes); ++k)
-      if (!in_lanes[static_cast<size_t>(k)] && TrainerLanes::can_share(t, *jobs[static_cast<size_t>(k)].trainer))
-        members.push_back(k);
-    if (static_cast<int>(members.size()) < std::max(2, TrainerLanes::members_worth_lanes(t.params().arch))) continue;
-    std::vector<Trainer*> trainers;
-    for (int k : members) trainers.push_back(jobs[static_cast<size_t>(k)].trainer), in_lanes[static_cast<size_t>(k)] = 1;
-    groups.push_back({std::make_unique<TrainerLanes>(trainers), members, first_checkpoint(j)});
+  const auto form_groups = [&](const std::vector<int>& candidates) {
+    for (size_t i = 0; i < candidates.size() && lanes > 1; ++i) {
+      const int j = candidates[i];
+      Trainer& t = *jobs[static_cast<size_t>(j)].trainer;
+      if (in_lanes[static_cast<size_t>(j)] || t.done() || !TrainerLanes::can_enter(t)) continue;
+      std::vector<int> members{j};
+      for (size_t c = i + 1; c < candidates.size() && static_cast<int>(members.size()) < std::min(lanes, CrawlerLanes::kLanes); ++c) {
+        const int k = candidates[c];
+        if (!in_lanes[static_cast<size_t>(k)] && TrainerLanes::can_share(t, *jobs[static_cast<size_t>(k)].trainer))
+          members.push_back(k);
+      }
+      if (static_cast<int>(members.size()) < std::max(2, TrainerLanes::members_worth_lanes(t.params().arch))) continue;
+      std::vector<Trainer*> trainers;
+      for (int k : members) trainers.push_back(jobs[static_cast<size_t>(k)].trainer), in_lanes[static_cast<size_t>(k)] = 1;
+      groups.push_back({std::make_unique<TrainerLanes>(trainers), members, first_checkpoint(j)});
+    }
+  };
+  {
+    std::vector<int> all(static_cast<size_t>(n));
+    for (int j = 0; j < n; ++j) all[static_cast<size_t>(j)] = j;
+    form_groups(all);
   }
 
   const auto checkpoint = [&](int j) {
@@ -62,13 +73,14 @@ bool train_runs(std::vector<RunJob>& jobs, int lanes, const RunsHooks& hooks) {
     session[static_cast<size_t>(j)].next_checkpoint =
         now_seconds() + jobs[static_cast<size_t>(j)].folder->params().checkpoint_seconds;
   };
-  const auto report = [&](int j, const EpisodeReport& r) {
+  const auto report = [&](int j, const EpisodeReport& r, int together = 1) {
     if (!hooks.on_episode) return;
     const Trainer& t = *jobs[static_cast<size_t>(j)].trainer;
     const Session& s = session[static_cast<size_t>(j)];
     const double now = now_seconds();
     EpisodeInfo info;
     info.report = &r;
+    info.lanes = together;
     info.steps_per_second = now > s.start ? static_cast<double>(t.learning_steps() - s.steps0) / (now - s.start) : 0.0;
     info.eta_seconds = info.steps_per_second > 0 ? t.steps_left_at_best() / info.steps_per_second : 0.0;
     hooks.on_episode(j, info);
@@ -131,8 +143,8 @@ bool train_runs(std::vector<RunJob>& jobs, int lanes, const RunsHooks& hooks) {
         continue;
       }
       const std::vector<int> members = g->jobs;
-      for (size_t i = 0; i < members.size(); ++i) report(members[i], reports[i]);
-      // Those whose training ended go on alone.
+      for (size_t i = 0; i < members.size(); ++i) report(members[i], reports[i], static_cast<int>(members.size()));
+      // Those whose phase ended go on alone, or wait to explore in lanes again.
       g->jobs.clear();
       for (int j : members) {
         const Trainer* t = jobs[static_cast<size_t>(j)].trainer;
@@ -152,12 +164,43 @@ bool train_runs(std::vector<RunJob>& jobs, int lanes, const RunsHooks& hooks) {
       ++g;
     }
 
+    // A run at the start of its exploration waits there while a run that may join it is still
+    // training (on one core the wait costs nothing: the others' steps fill it); once none is,
+    // the runs waiting explore together in lanes, those too few for lanes alone.
+    std::vector<char> waiting(static_cast<size_t>(n), 0);
+    if (lanes > 1) {
+      std::vector<int> ready;
+      for (int j = 0; j < n; ++j) {
+        if (!running[static_cast<size_t>(j)] || in_lanes[static_cast<size_t>(j)]) continue;
+        const Trainer& t = *jobs[static_cast<size_t>(j)].trainer;
+        if (!TrainerLanes::waits_to_explore(t)) continue;
+        bool wait = false;
+        for (int k = 0; k < n && !wait; ++k)
+          wait = k != j && running[static_cast<size_t>(k)] &&
+                 TrainerLanes::may_explore_with(t, *jobs[static_cast<size_t>(k)].trainer);
+        if (wait) waiting[static_cast<size_t>(j)] = 1;
+        else ready.push_back(j);
+      }
+      if (ready.size() > 1) form_groups(ready);
+    }
+
     // Every run not in lanes plays one episode (or what a pause leaves of it) alone.
     for (int j = 0; j < n; ++j) {
       if (!running[static_cast<size_t>(j)] || in_lanes[static_cast<size_t>(j)]) continue;
       RunJob& job = jobs[static_cast<size_t>(j)];
       Session& s = session[static_cast<size_t>(j)];
       Trainer& t = *job.trainer;
+      if (waiting[static_cast<size_t>(j)]) {
+        // On a re-synchronisation of the CPG (the crawler's restart): its checkpoints stay due.
+        try {
+          const bool stop = stopping();
+          if (stop || now_seconds() >= s.next_checkpoint) checkpoint(j);
+          if (stop) running[static_cast<size_t>(j)] = 0;
+        } catch (...) {
+          fail(j);
+        }
+        continue;
+      }
       try {
         if (t.done()) {
           job.folder->complete_run(t, now_seconds() - s.start);

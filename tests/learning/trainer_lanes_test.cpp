@@ -1,5 +1,5 @@
-// TrainerLanes: the training phase of eight runs of one point played in lanes gives each run
-// bit for bit what it gives alone: the same learning curve, Q tables, stored policies and
+// TrainerLanes: the training phase of eight runs of one point played in lanes, then their
+// exploration, gives each run bit for bit what it gives alone: the same learning curve, Q tables, stored policies and
 // generator, with members leaving the lanes at different episodes and attempts, with pauses
 // inside episodes that save and reload every run into new trainers, and for every
 // architecture of one-sucker agents: hive, distributed, cc and cc-hive with K = Ns.
@@ -98,48 +98,69 @@ void expect_lanes_match_alone(ArchKind kind, int reload_every) {
   for (auto& t : alone)
     while (!t->done()) t->advance();
 
+  // Plays `members` in lanes until every one has left them; returns the (attempt, episode)
+  // pairs where members left.
+  int polls = 0, pauses = 0;
+  const auto play = [&](std::vector<Trainer*> members) {
+    std::set<std::pair<int, int>> left_at;
+    for (size_t i = 1; i < members.size(); ++i) EXPECT_TRUE(TrainerLanes::can_share(*members[0], *members[i]));
+    auto group = std::make_unique<TrainerLanes>(members);
+    while (!group->empty()) {
+      const std::vector<Trainer*> before = group->members();
+      const TrainPhase phase = before.front()->phase();
+      const auto reports = group->advance(reload_every ? std::function<bool()>([&] { return ++polls % 3 == 0; })
+                                                       : std::function<bool()>());
+      EXPECT_EQ(reports.size(), before.size());
+      if (reports.front().paused) {
+        for (const auto& r : reports) EXPECT_TRUE(r.paused);
+        if (++pauses % reload_every != 0) continue;
+        // Every member saved and loaded into a new trainer, and new lanes from those.
+        std::vector<Trainer*> again;
+        for (Trainer* t : before) {
+          for (auto& owned : lanes) {
+            if (owned.get() != t) continue;
+            owned = reloaded(*t);
+            EXPECT_TRUE(TrainerLanes::can_enter(*owned));
+            again.push_back(owned.get());
+          }
+        }
+        group = std::make_unique<TrainerLanes>(again);
+        continue;
+      }
+      for (size_t i = 0; i < before.size(); ++i) {
+        EXPECT_FALSE(reports[i].paused);
+        if (!reports[i].row) {
+          ADD_FAILURE() << "no curve row";
+          return left_at;
+        }
+        if (before[i]->phase() != phase) left_at.insert({reports[i].row->attempt, reports[i].row->episode});
+      }
+    }
+    return left_at;
+  };
   std::vector<Trainer*> members;
   for (auto& t : lanes) members.push_back(t.get());
-  for (size_t i = 1; i < members.size(); ++i) ASSERT_TRUE(TrainerLanes::can_share(*members[0], *members[i]));
-  auto group = std::make_unique<TrainerLanes>(members);
-  std::set<std::pair<int, int>> left_at;  // (attempt, episode) where runs left the lanes
-  int polls = 0, pauses = 0;
-  while (!group->empty()) {
-    const std::vector<Trainer*> before = group->members();
-    const auto reports = group->advance(reload_every ? std::function<bool()>([&] { return ++polls % 3 == 0; })
-                                                     : std::function<bool()>());
-    ASSERT_EQ(reports.size(), before.size());
-    if (reports.front().paused) {
-      for (const auto& r : reports) ASSERT_TRUE(r.paused);
-      if (++pauses % reload_every != 0) continue;
-      // Every member saved and loaded into a new trainer, and new lanes from those.
-      std::vector<Trainer*> again;
-      for (Trainer* t : before) {
-        for (auto& owned : lanes) {
-          if (owned.get() != t) continue;
-          owned = reloaded(*t);
-          ASSERT_TRUE(TrainerLanes::can_enter(*owned));
-          again.push_back(owned.get());
-        }
-      }
-      group = std::make_unique<TrainerLanes>(again);
-      continue;
-    }
-    for (size_t i = 0; i < before.size(); ++i) {
-      ASSERT_FALSE(reports[i].paused);
-      ASSERT_NE(reports[i].row, nullptr);
-      if (before[i]->phase() != TrainPhase::training) left_at.insert({reports[i].row->attempt, reports[i].row->episode});
-    }
+  const auto left_training = play(members);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  // Exploration restarts every crawler: the runs that left training apart, even in different
+  // attempts, share lanes again from its start.
+  members.clear();
+  for (auto& t : lanes) {
+    ASSERT_TRUE(TrainerLanes::waits_to_explore(*t));
+    members.push_back(t.get());
   }
-  for (auto& t : lanes)
-    while (!t->done()) t->advance();
+  const auto left_exploration = play(members);
+  for (auto& t : lanes) ASSERT_TRUE(t->done());
   for (int r = 0; r < kRuns; ++r) expect_same_run(*alone[static_cast<size_t>(r)], *lanes[static_cast<size_t>(r)], r);
   if (reload_every) {
     EXPECT_GE(pauses, reload_every);  // at least one reload
   } else {
     // The runs left the lanes at different episodes: the lanes shrank while others trained on.
-    EXPECT_GT(left_at.size(), 1u);
+    EXPECT_GT(left_training.size(), 1u);
   }
+  // Every run explored for the same episodes and left the lanes at the last.
+  ASSERT_FALSE(left_exploration.empty());
+  for (const auto& [attempt, episode] : left_exploration) EXPECT_EQ(episode, lanes.front()->params().exploration_episodes);
 }
 
 TEST(TrainerLanes, HiveRunsTrainInLanesBitForBitAsAlone) { expect_lanes_match_alone(ArchKind::hive, 0); }
@@ -171,6 +192,20 @@ TEST(TrainerLanes, RefusesRunsThatCannotShareLanes) {
   // One episode on: the two no longer stand at the same step.
   other_seed.advance();
   EXPECT_FALSE(TrainerLanes::can_share(hive, other_seed));
+  // A run at the start of exploration shares lanes with exploring runs only, of the same
+  // exploration episodes.
+  Trainer explorer(lane_params(ArchKind::hive, 4)), fresh(lane_params(ArchKind::hive, 5));
+  while (explorer.phase() == TrainPhase::training) explorer.advance();
+  EXPECT_TRUE(TrainerLanes::waits_to_explore(explorer));
+  EXPECT_FALSE(TrainerLanes::waits_to_explore(fresh));
+  EXPECT_FALSE(TrainerLanes::can_share(explorer, fresh));
+  EXPECT_TRUE(TrainerLanes::may_explore_with(explorer, fresh));
+  TrainParams shorter = lane_params(ArchKind::hive, 6);
+  shorter.exploration_steps /= 2;
+  Trainer shorter_exploration(shorter);
+  EXPECT_FALSE(TrainerLanes::may_explore_with(explorer, shorter_exploration));
+  while (shorter_exploration.phase() == TrainPhase::training) shorter_exploration.advance();
+  EXPECT_FALSE(TrainerLanes::can_share(explorer, shorter_exploration));
 }
 
 }  // namespace

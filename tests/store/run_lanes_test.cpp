@@ -1,9 +1,11 @@
 // train_runs (store/run_folder.h) when its lanes throw: every run of the lanes starts again
 // alone from its own last checkpoint and ends with the files it gives trained alone from the
-// start; none of them fails or loses a file.
+// start; none of them fails or loses a file. And runs that end training apart explore
+// together, with the files each gives alone.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -99,6 +101,86 @@ TEST(TrainRuns, LanesThatThrowRestartEachRunAloneFromItsCheckpoint) {
     ASSERT_NE(job.replaced, nullptr) << "the run did not start again from its checkpoint";
     EXPECT_EQ(job.trainer, job.replaced.get());
     EXPECT_EQ(folder_files(lanes[static_cast<size_t>(r)].dir()), folder_files(alone[static_cast<size_t>(r)].dir()));
+  }
+  if (!HasFailure()) fs::remove_all(root);
+}
+
+// Hive runs that end training at different episodes (the plateau of
+// tests/learning/trainer_lanes_test.cpp), with a few exploration episodes.
+TrainParams staggered(int run) {
+  TrainParams p = testing::short_protocol(ArchKind::hive, 7, 0);
+  p.steps_per_episode = 600;
+  p.retry_extra_steps = 300;
+  p.plateau.start = 40;
+  p.plateau.window = 10;
+  p.plateau.threshold = 0.05;
+  p.exploration_episodes = 6;
+  p.seed = 100 + static_cast<std::uint64_t>(run);
+  return resolve(p);
+}
+
+// An episode as reported: its phase and how many runs played it together.
+struct Played {
+  TrainPhase phase;
+  int lanes;
+};
+
+// Trains kRuns staggered runs with `lanes` and returns every episode reported, in order, after
+// checking each run's files against `alone`.
+std::vector<Played> train_staggered(const fs::path& root, int lanes, const std::vector<RunFolder>& alone) {
+  std::vector<RunFolder> folders;
+  std::vector<std::unique_ptr<Trainer>> trainers;
+  std::vector<RunJob> jobs(kRuns);
+  for (int r = 0; r < kRuns; ++r) {
+    folders.push_back(RunFolder::create(root / std::to_string(r), staggered(r)));
+    trainers.push_back(std::make_unique<Trainer>(folders.back().params()));
+  }
+  for (int r = 0; r < kRuns; ++r) {
+    jobs[static_cast<size_t>(r)].folder = &folders[static_cast<size_t>(r)];
+    jobs[static_cast<size_t>(r)].trainer = trainers[static_cast<size_t>(r)].get();
+  }
+  std::vector<Played> played;
+  RunsHooks hooks;
+  hooks.on_episode = [&](int, const EpisodeInfo& info) {
+    if (info.report && info.report->row) played.push_back({info.report->row->phase, info.lanes});
+  };
+  EXPECT_TRUE(train_runs(jobs, lanes, hooks));
+  for (int r = 0; r < kRuns; ++r) {
+    SCOPED_TRACE("run " + std::to_string(r) + ", lanes " + std::to_string(lanes));
+    EXPECT_EQ(jobs[static_cast<size_t>(r)].status, TrainStatus::done);
+    EXPECT_EQ(folder_files(folders[static_cast<size_t>(r)].dir()), folder_files(alone[static_cast<size_t>(r)].dir()));
+  }
+  return played;
+}
+
+TEST(TrainRuns, RunsThatEndTrainingApartExploreTogetherInLanes) {
+  const fs::path root = fresh_dir("explore");
+  std::vector<RunFolder> alone;
+  for (int r = 0; r < kRuns; ++r) {
+    alone.push_back(RunFolder::create(root / "alone" / std::to_string(r), staggered(r)));
+    Trainer t(alone.back().params());
+    ASSERT_EQ(alone.back().train(t), TrainStatus::done);
+  }
+  const auto is = [](TrainPhase p) { return [p](const Played& e) { return e.phase == p; }; };
+  const auto last_training = [&](const std::vector<Played>& ep) {
+    return std::find_if(ep.rbegin(), ep.rend(), is(TrainPhase::training)).base() - ep.begin();
+  };
+  const auto first_exploration = [&](const std::vector<Played>& ep) {
+    return std::find_if(ep.begin(), ep.end(), is(TrainPhase::exploration)) - ep.begin();
+  };
+  // One after another, a run explores as soon as its training ends: before others end theirs.
+  const std::vector<Played> one = train_staggered(root / "one", 1, alone);
+  EXPECT_LT(first_exploration(one), last_training(one));
+  // In lanes, the runs wait at the start of exploration until every one has trained, then
+  // explore together in eight lanes: the same files.
+  const std::vector<Played> eight = train_staggered(root / "eight", kRuns, alone);
+  ASSERT_EQ(eight.size(), one.size());
+  EXPECT_GE(first_exploration(eight), last_training(eight));
+  EXPECT_EQ(std::count_if(eight.begin(), eight.end(), is(TrainPhase::exploration)), kRuns * 6);
+  for (const Played& e : eight) {
+    if (e.phase == TrainPhase::exploration) {
+      EXPECT_EQ(e.lanes, kRuns);
+    }
   }
   if (!HasFailure()) fs::remove_all(root);
 }
