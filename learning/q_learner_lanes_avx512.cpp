@@ -103,7 +103,10 @@ CRAWLERLAB_AVX512 void QLearner::train_lanes_avx512(std::span<QLearner* const> g
       }
   };
   // Per agent, a register of the eight lanes: its learning rate and exploration threshold.
-  Lines<double> alpha_lines(static_cast<size_t>(ns) * L), gamma_lines(L);
+  Lines<double> alpha_lines(static_cast<size_t>(ns) * L);
+  // Each lane's discount in a local array, which the updates' stores into the table cannot
+  // alias: it stays in registers across them instead of being loaded for every update.
+  double gm[L] = {};
   Lines<std::uint64_t> thr_lines(static_cast<size_t>(ns) * L);
   double* alpha = alpha_lines.data();
   std::uint64_t* thr = thr_lines.data();
@@ -113,7 +116,7 @@ CRAWLERLAB_AVX512 void QLearner::train_lanes_avx512(std::span<QLearner* const> g
       alpha[g * L + l] = q.alpha_[static_cast<size_t>(table_of[g])];
       thr[g * L + l] = q.threshold_[static_cast<size_t>(g)];
     }
-    gamma_lines.data()[l] = q.gamma_;
+    gm[l] = q.gamma_;
   }
   // The generators, lanes beyond the group at 0 (their draws are never used).
   alignas(64) std::uint64_t words[4][L] = {};
@@ -210,7 +213,7 @@ CRAWLERLAB_AVX512 void QLearner::train_lanes_avx512(std::span<QLearner* const> g
         for (int l = 0; l < L; ++l) {
           const double next_max = row_max(Q[next_entry[l]], Q[next_entry[l] + L]);
           double& v = Q[entry_taken[l]];
-          v = q_updated(v, al[l], q_target(reward[l], gamma_lines.data()[l], next_max));
+          v = q_updated(v, al[l], q_target(reward[l], gm[l], next_max));
         }
       }
       std::swap(s, s2);
