@@ -9,19 +9,23 @@ namespace crawlerlab {
 
 namespace {
 
-// What keeps runs on one clock, compared field by field: lanes share one crawler model, and
-// their members must play episodes of the same lengths and retry at the same episodes.
+// What every member of one set of lanes shares: the lanes step one crawler model, and its
+// agents learn with one architecture and one set of centres.
+bool same_model(const TrainParams& a, const TrainParams& b) {
+  return a.crawler == b.crawler && a.arch == b.arch && a.centers == b.centers;
+}
+
+// What keeps runs in training on one clock, compared field by field: their members must play
+// episodes of the same lengths and retry at the same episodes.
 bool same_clock(const TrainParams& a, const TrainParams& b) {
-  return a.crawler == b.crawler && a.arch == b.arch && a.centers == b.centers &&
-         a.steps_per_episode == b.steps_per_episode && a.retry_extra_steps == b.retry_extra_steps &&
+  return same_model(a, b) && a.steps_per_episode == b.steps_per_episode && a.retry_extra_steps == b.retry_extra_steps &&
          a.max_episodes == b.max_episodes && a.max_attempts == b.max_attempts;
 }
 
 // The same for exploration, whose crawler restarts and whose episodes have their own length:
 // runs that trained for different attempts and episodes explore on one clock.
 bool same_exploration_clock(const TrainParams& a, const TrainParams& b) {
-  return a.crawler == b.crawler && a.arch == b.arch && a.centers == b.centers &&
-         a.exploration_steps == b.exploration_steps && a.exploration_episodes == b.exploration_episodes;
+  return same_model(a, b) && a.exploration_steps == b.exploration_steps && a.exploration_episodes == b.exploration_episodes;
 }
 
 }  // namespace

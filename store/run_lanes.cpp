@@ -16,6 +16,9 @@ namespace {
 struct Session {
   double start = 0, next_checkpoint = 0;
   long long steps0 = 0;
+  // Checkpointed as it waits to explore: its state does not change while it waits, so the
+  // checkpoint stays its state until it plays again.
+  bool saved_waiting = false;
 };
 
 // Lanes and the jobs in them, lane by lane.
@@ -191,10 +194,14 @@ bool train_runs(std::vector<RunJob>& jobs, int lanes, const RunsHooks& hooks) {
       Session& s = session[static_cast<size_t>(j)];
       Trainer& t = *job.trainer;
       if (waiting[static_cast<size_t>(j)]) {
-        // On a re-synchronisation of the CPG (the crawler's restart): its checkpoints stay due.
+        // On a re-synchronisation of the CPG (the crawler's restart): checkpointed once, when
+        // its checkpoint falls due or a stop comes, whichever is first.
         try {
           const bool stop = stopping();
-          if (stop || now_seconds() >= s.next_checkpoint) checkpoint(j);
+          if (!s.saved_waiting && (stop || now_seconds() >= s.next_checkpoint)) {
+            checkpoint(j);
+            s.saved_waiting = true;
+          }
           if (stop) running[static_cast<size_t>(j)] = 0;
         } catch (...) {
           fail(j);

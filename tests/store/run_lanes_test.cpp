@@ -1,7 +1,7 @@
 // train_runs (store/run_folder.h) when its lanes throw: every run of the lanes starts again
 // alone from its own last checkpoint and ends with the files it gives trained alone from the
 // start; none of them fails or loses a file. And runs that end training apart explore
-// together, with the files each gives alone.
+// together, with the files each gives alone, each checkpointed once while it waits for the others.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "io/atomic_file.h"
+#include "learning/trainer_lanes.h"
 #include "store/run_folder.h"
 #include "tests/learning/short_protocol.h"
 
@@ -182,6 +183,46 @@ TEST(TrainRuns, RunsThatEndTrainingApartExploreTogetherInLanes) {
       EXPECT_EQ(e.lanes, kRuns);
     }
   }
+  if (!HasFailure()) fs::remove_all(root);
+}
+
+// A run waiting to explore does not change: it is checkpointed once there, not again every
+// checkpoint period. With checkpoints due at every chance, each checkpoint seen while a run
+// waits is taken away; one may be the end of its training's last episode, one its arrival.
+TEST(TrainRuns, ARunWaitingToExploreIsCheckpointedOnce) {
+  const fs::path root = fresh_dir("wait");
+  std::vector<RunFolder> folders;
+  std::vector<std::unique_ptr<Trainer>> trainers;
+  std::vector<RunJob> jobs(kRuns);
+  for (int r = 0; r < kRuns; ++r) {
+    TrainParams p = staggered(r);
+    p.checkpoint_seconds = 0;
+    folders.push_back(RunFolder::create(root / std::to_string(r), p));
+    trainers.push_back(std::make_unique<Trainer>(folders.back().params()));
+  }
+  for (int r = 0; r < kRuns; ++r) {
+    jobs[static_cast<size_t>(r)].folder = &folders[static_cast<size_t>(r)];
+    jobs[static_cast<size_t>(r)].trainer = trainers[static_cast<size_t>(r)].get();
+  }
+  std::vector<int> seen(kRuns, 0), waits(kRuns, 0);
+  RunsHooks hooks;
+  hooks.on_episode = [&](int, const EpisodeInfo&) {
+    for (int r = 0; r < kRuns; ++r) {
+      if (!TrainerLanes::waits_to_explore(*jobs[static_cast<size_t>(r)].trainer)) continue;
+      ++waits[static_cast<size_t>(r)];
+      const fs::path checkpoint = folders[static_cast<size_t>(r)].dir() / "checkpoint.bin";
+      if (fs::exists(checkpoint)) ++seen[static_cast<size_t>(r)], fs::remove(checkpoint);
+    }
+  };
+  ASSERT_TRUE(train_runs(jobs, kRuns, hooks));
+  int waited_long = 0;
+  for (int r = 0; r < kRuns; ++r) {
+    SCOPED_TRACE("run " + std::to_string(r));
+    EXPECT_EQ(jobs[static_cast<size_t>(r)].status, TrainStatus::done);
+    EXPECT_LE(seen[static_cast<size_t>(r)], 2);
+    waited_long += waits[static_cast<size_t>(r)] > 10;
+  }
+  EXPECT_GT(waited_long, 0) << "no run waited long enough to be checkpointed again";
   if (!HasFailure()) fs::remove_all(root);
 }
 
