@@ -39,10 +39,24 @@ set_source_files_properties(${glad_dir}/src/gl.c PROPERTIES COMPILE_OPTIONS "-w"
 
 # Shaders and the font are linked into the library (.incbin), so the binary runs from anywhere.
 set(CRAWLERLAB_ASSET_DIR ${PROJECT_SOURCE_DIR}/assets)
+# The font's atlas at the default sizes, rasterised once here by a tool of the build
+# (render/font_bake.cpp) rather than at every start of a rendering command.
+set(CRAWLERLAB_FONT_ATLAS ${CMAKE_CURRENT_BINARY_DIR}/font_atlas.bin)
+add_executable(crawlerlab_font_bake font_bake.cpp font_atlas.cpp)
+target_include_directories(crawlerlab_font_bake PRIVATE ${PROJECT_SOURCE_DIR})
+target_include_directories(crawlerlab_font_bake SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS})
+target_link_directories(crawlerlab_font_bake PRIVATE ${IMGUI_LIBRARY_DIRS})
+target_link_libraries(crawlerlab_font_bake PRIVATE ${IMGUI_LIBRARIES})
+add_custom_command(OUTPUT ${CRAWLERLAB_FONT_ATLAS}
+  COMMAND crawlerlab_font_bake ${CRAWLERLAB_ASSET_DIR}/fonts/DejaVuSans.ttf ${CRAWLERLAB_FONT_ATLAS}
+  DEPENDS crawlerlab_font_bake ${CRAWLERLAB_ASSET_DIR}/fonts/DejaVuSans.ttf
+  COMMENT "Baking the font's atlas"
+  VERBATIM)
 set(CRAWLERLAB_EMBEDDED_ASSETS
   ${CRAWLERLAB_ASSET_DIR}/shaders/draw2d.vert
   ${CRAWLERLAB_ASSET_DIR}/shaders/draw2d.frag
-  ${CRAWLERLAB_ASSET_DIR}/fonts/DejaVuSans.ttf)
+  ${CRAWLERLAB_ASSET_DIR}/fonts/DejaVuSans.ttf
+  ${CRAWLERLAB_FONT_ATLAS})
 configure_file(embedded_assets.S.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.S @ONLY)
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.S PROPERTIES
   OBJECT_DEPENDS "${CRAWLERLAB_EMBEDDED_ASSETS}")
@@ -58,6 +72,7 @@ add_library(crawlerlab_render STATIC
   video_sink.cpp
   shared_library.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.S
+  ${CRAWLERLAB_FONT_ATLAS}
 )
 enable_language(ASM)
 target_include_directories(crawlerlab_render PUBLIC ${PROJECT_SOURCE_DIR})

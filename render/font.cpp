@@ -1,19 +1,12 @@
 #include "render/font.h"
 
-#include <imgui.h>
-
+#include <algorithm>
 #include <cmath>
-#include <stdexcept>
+#include <utility>
 
 #include "render/assets.h"
 
 namespace crawlerlab::render {
-
-namespace {
-// Latin-1, Greek (kappa, omega, ...), dashes and bullets, arrows, minus, approx.
-const ImWchar kRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x2027, 0x2190, 0x21FF,
-                           0x2212, 0x2212, 0x2248, 0x2248, 0x25A0, 0x25CF, 0};
-}  // namespace
 
 unsigned next_codepoint(std::string_view s, std::size_t& i) {
   const auto b = static_cast<unsigned char>(s[i++]);
@@ -28,53 +21,60 @@ unsigned next_codepoint(std::string_view s, std::size_t& i) {
   return cp;
 }
 
-Font::Font(const FontParams& params) : atlas_(std::make_unique<ImFontAtlas>()) {
-  const std::string_view ttf = font_ttf();
-  ttf_.assign(ttf.begin(), ttf.end());
-  for (float size : params.sizes) {
-    ImFontConfig cfg;
-    cfg.FontDataOwnedByAtlas = false;
-    // Crisp horizontal text at integer pen positions; 2x horizontal oversampling for spacing
-    // where a pixel is a good part of a stroke (large sizes gain little and double the atlas).
-    cfg.OversampleH = size < 20 ? 2 : 1;
-    cfg.OversampleV = 1;
-    cfg.PixelSnapH = true;
-    ImFont* f = atlas_->AddFontFromMemoryTTF(ttf_.data(), static_cast<int>(ttf_.size()), size, &cfg, kRanges);
-    if (!f) throw std::runtime_error("font: cannot load the embedded DejaVuSans.ttf");
-    fonts_.push_back(f);
+Font::Font(const FontParams& params) {
+  // The baked atlas when it holds exactly the sizes asked for (its glyphs are the bytes
+  // rasterising gives: FontAtlas.BakedAtlasIsTheRasterisedOne).
+  FontAtlas baked;
+  const auto same_sizes = [&] {
+    return std::equal(baked.sizes.begin(), baked.sizes.end(), params.sizes.begin(), params.sizes.end(),
+                      [](const FontAtlas::Size& s, float p) { return s.pixels == p; });
+  };
+  if (decode_font_atlas(baked_font_atlas(), baked) && same_sizes()) {
+    atlas_ = std::move(baked);
+    baked_ = true;
+  } else {
+    atlas_ = build_font_atlas(params, font_ttf());
   }
-  atlas_->Flags |= ImFontAtlasFlags_NoMouseCursors;
-  if (!atlas_->Build()) throw std::runtime_error("font: cannot build the atlas");
-  atlas_->GetTexDataAsAlpha8(&pixels_, &width_, &height_);
-  white_u_ = atlas_->TexUvWhitePixel.x;
-  white_v_ = atlas_->TexUvWhitePixel.y;
+  for (const FontAtlas::Size& s : atlas_.sizes) {
+    std::vector<std::int16_t>& index = lookup_.emplace_back();
+    for (std::size_t i = 0; i < s.glyphs.size(); ++i) {
+      const unsigned cp = s.codepoints[i];
+      if (cp >= index.size()) index.resize(cp + 1, -1);
+      index[cp] = static_cast<std::int16_t>(i);  // a code point given twice keeps its last glyph
+    }
+  }
 }
 
 Font::~Font() = default;
 
 FontPick Font::pick(float pixels) const {
-  if (!(pixels > 0) || fonts_.empty()) return {};
+  const auto& sizes = atlas_.sizes;
+  if (!(pixels > 0) || sizes.empty()) return {};
   int nearest = 0, larger = -1, largest = 0;
-  for (int i = 0; i < static_cast<int>(fonts_.size()); ++i) {
-    const float s = fonts_[i]->FontSize;
-    if (std::abs(s - pixels) < std::abs(fonts_[nearest]->FontSize - pixels)) nearest = i;
-    if (s >= pixels && (larger < 0 || s < fonts_[larger]->FontSize)) larger = i;
-    if (s > fonts_[largest]->FontSize) largest = i;
+  for (int i = 0; i < static_cast<int>(sizes.size()); ++i) {
+    const float s = sizes[i].pixels;
+    if (std::abs(s - pixels) < std::abs(sizes[nearest].pixels - pixels)) nearest = i;
+    if (s >= pixels && (larger < 0 || s < sizes[larger].pixels)) larger = i;
+    if (s > sizes[largest].pixels) largest = i;
   }
-  if (std::abs(fonts_[nearest]->FontSize - pixels) <= 0.5f) return {nearest, 1.0f};
+  if (std::abs(sizes[nearest].pixels - pixels) <= 0.5f) return {nearest, 1.0f};
   const int from = larger >= 0 ? larger : largest;
-  return {from, pixels / fonts_[from]->FontSize};
+  return {from, pixels / sizes[from].pixels};
 }
 
-float Font::size_at(int index) const { return fonts_[index]->FontSize; }
+float Font::size_at(int index) const { return atlas_.sizes[static_cast<std::size_t>(index)].pixels; }
 
-float Font::ascent(int index) const { return fonts_[index]->Ascent; }
+float Font::ascent(int index) const { return atlas_.sizes[static_cast<std::size_t>(index)].ascent; }
 
 Glyph Font::glyph(unsigned codepoint, int index) const {
-  const ImFont* f = fonts_[index];
-  const ImFontGlyph* g = f->FindGlyph(static_cast<ImWchar>(codepoint));
-  if (!g) g = f->FindGlyph('?');
-  return {g->X0, g->Y0, g->X1, g->Y1, g->U0, g->V0, g->U1, g->V1, g->AdvanceX};
+  // As ImFont::FindGlyph: the code point's glyph, else the size's fallback, else '?'.
+  const FontAtlas::Size& s = atlas_.sizes[static_cast<std::size_t>(index)];
+  const std::vector<std::int16_t>& lookup = lookup_[static_cast<std::size_t>(index)];
+  const auto find = [&](unsigned cp) { return cp < lookup.size() ? static_cast<int>(lookup[cp]) : -1; };
+  int g = find(codepoint);
+  if (g < 0) g = s.fallback;
+  if (g < 0) g = find('?');
+  return g < 0 ? Glyph{} : s.glyphs[static_cast<std::size_t>(g)];
 }
 
 float Font::text_width(std::string_view text, int index) const {

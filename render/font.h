@@ -1,24 +1,16 @@
-// Text from assets/fonts/DejaVuSans.ttf, rasterised at many pixel sizes into one alpha atlas
-// by ImGui's font atlas (stb_truetype inside libimgui). No ImGui context is needed. Text of a
-// size between two baked sizes is drawn from the larger one with its quads scaled, so every
-// size is drawn at the size asked (pictures scale with their frame, render/theme.h).
+// Text from assets/fonts/DejaVuSans.ttf at many pixel sizes, from one alpha atlas
+// (render/font_atlas.h; no ImGui context is needed). Text of a size between two baked sizes is
+// drawn from the larger one with its quads scaled, so every size is drawn at the size asked
+// (pictures scale with their frame, render/theme.h).
 #pragma once
 
-#include <memory>
+#include <cstdint>
 #include <string_view>
 #include <vector>
 
-struct ImFontAtlas;
-struct ImFont;
+#include "render/font_atlas.h"
 
 namespace crawlerlab::render {
-
-// Sizes (pixel heights) baked into the atlas: every pixel to 16, then steps of about a tenth
-// (21, 30 and 36 are the caption and title of a 1920x1080 frame). Above the largest, text is
-// the largest scaled up.
-struct FontParams {
-  std::vector<float> sizes = {6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 18, 20, 21, 22, 24, 27, 30, 33, 36, 40, 44, 48, 56, 64};
-};
 
 // Where text of one size comes from: a baked size and the factor its glyph quads are scaled
 // by (exactly 1 when a baked size is within half a pixel: such text stays pixel-sharp).
@@ -27,28 +19,26 @@ struct FontPick {
   float scale = 1;
 };
 
-// One glyph's quad relative to the pen (top of the line), and its atlas coordinates.
-struct Glyph {
-  float x0, y0, x1, y1;
-  float u0, v0, u1, v1;
-  float advance;
-};
-
 class Font {
  public:
-  // Rasterises the embedded font at every size of `params` (CPU only; no GL needed).
+  // The embedded font at every size of `params` (CPU only; no GL needed): the atlas the
+  // build baked for the default sizes where there is one, else rasterised now.
   explicit Font(const FontParams& params = {});
   ~Font();
   Font(const Font&) = delete;
   Font& operator=(const Font&) = delete;
 
   // The alpha atlas (one byte per texel).
-  const unsigned char* atlas_pixels() const { return pixels_; }
-  int atlas_width() const { return width_; }
-  int atlas_height() const { return height_; }
+  const unsigned char* atlas_pixels() const { return atlas_.pixels.data(); }
+  int atlas_width() const { return atlas_.width; }
+  int atlas_height() const { return atlas_.height; }
   // Atlas coordinates of a fully opaque texel (solid shapes use it).
-  float white_u() const { return white_u_; }
-  float white_v() const { return white_v_; }
+  float white_u() const { return atlas_.white_u; }
+  float white_v() const { return atlas_.white_v; }
+  // Whether the atlas is the one the build baked (rather than rasterised at construction).
+  bool baked() const { return baked_; }
+  // The atlas itself.
+  const FontAtlas& atlas() const { return atlas_; }
 
   // Returns how text of `pixels` is drawn: the baked size within half a pixel, else the next
   // larger one (the largest, for text larger than every baked size) scaled to `pixels`.
@@ -63,12 +53,10 @@ class Font {
   float ascent(int index) const;
 
  private:
-  std::unique_ptr<ImFontAtlas> atlas_;
-  std::vector<ImFont*> fonts_;
-  std::vector<unsigned char> ttf_;  // the atlas reads the font while building
-  unsigned char* pixels_ = nullptr;
-  int width_ = 0, height_ = 0;
-  float white_u_ = 0, white_v_ = 0;
+  FontAtlas atlas_;
+  bool baked_ = false;
+  // Per size, the index into its glyphs of each code point up to the largest, -1 for none.
+  std::vector<std::vector<std::int16_t>> lookup_;
 };
 
 // Decodes one UTF-8 code point from `s` at `i` and advances `i` (invalid bytes give U+FFFD).

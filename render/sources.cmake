@@ -9,6 +9,7 @@ foreach(file
     crawler_scene.cpp
     draw2d.cpp
     font.cpp
+    font_atlas.cpp
     gl.cpp
     image.cpp
     kymograph_scene.cpp

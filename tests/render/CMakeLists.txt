@@ -4,7 +4,7 @@
 # (on mismatch, the actual image and a diff go to <build>/tests/render/output/).
 crawlerlab_test(render_tests
   SOURCES golden_test.cpp draw2d_test.cpp kymograph_test.cpp video_test.cpp yuv_test.cpp shared_library_test.cpp
-          pixel_storage_test.cpp theme_test.cpp render_fixture.cpp
+          pixel_storage_test.cpp theme_test.cpp font_test.cpp render_fixture.cpp
   LIBS crawlerlab_render crawlerlab_learning PkgConfig::LIBAV
   LABELS render)
 target_compile_definitions(render_tests PRIVATE
