@@ -47,8 +47,8 @@ struct RenderSession {
   };
 
  public:
-  // The font is rasterised (CPU only) on a thread of its own while the GL context starts: both
-  // are a good part of a rendering command's start.
+  // The font (the build's atlas read, CPU only) is made on a thread of its own while the GL
+  // context starts, the larger part of a rendering command's start.
   std::future<std::unique_ptr<render::Font>> font_pending =
       std::async(std::launch::async, [] { return std::make_unique<render::Font>(); });
   render::GlContext context;
