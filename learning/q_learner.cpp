@@ -186,6 +186,9 @@ void QLearner::train_loop(Crawler& c, Rng& rng_out, long long steps) {
             r = rng.next();
             const std::uint32_t random = static_cast<std::uint32_t>(r & (q.actions() - 1));
             a[g] = (r >> (64 - kWideBits)) < thr[g] ? random : q.greedy_live(s[g]);
+            // A random action's value is seldom in cache (central's visited rows, 32 KB each,
+            // outgrow the core's L2); the step's physics hides the fetch.
+            q.prefetch(s[g], a[g]);
           }
         }
         if constexpr (kBinary) centre_adhesion(a, agents, per_centre, adhesion);

@@ -12,6 +12,7 @@
 #endif
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 #include <stdexcept>
@@ -22,27 +23,45 @@ namespace {
 constexpr std::size_t kMappedBytes = std::size_t{1} << 20;
 
 #ifdef CRAWLERLAB_SCAN_AVX512
-// QTable::scan of a row of 8 to 64 actions (a multiple of 8) on AVX-512: the largest value
+// QTable::scan_values of 8 to 64 values (a power of two) on AVX-512: the largest value
 // by two chains of eight lanes, then the first action holding it from one 64-bit mask of
 // the row's equal values, without a branch on where it lies (which the SSE2 scan's loop
 // takes: a misprediction a scan).
 // GCC 12's AVX-512 reductions pass undefined registers as ignored merge sources, which
-// -Wmaybe-uninitialized reports (learning/q_learner_hive_avx512.cpp says the same).
+// -Wmaybe-uninitialized and -Wuninitialized report (learning/q_learner_hive_avx512.cpp says
+// the same).
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #endif
-__attribute__((target("avx512f"))) std::uint32_t scan_avx512(const double* q, std::uint32_t actions) {
-  __m512d m0 = _mm512_loadu_pd(q), m1 = m0;
-  for (std::uint32_t a = 8; a < actions; a += 16) {
-    m0 = _mm512_max_pd(_mm512_loadu_pd(q + a), m0);
-    if (a + 8 < actions) m1 = _mm512_max_pd(_mm512_loadu_pd(q + a + 8), m1);
+// The values are loaded once into registers; lanes outside `keep` read v instead.
+template <std::uint32_t N>
+__attribute__((target("avx512f"))) std::uint32_t scan_avx512(const double* q, std::uint64_t keep, double v) {
+  constexpr std::uint32_t kParts = N / 8;
+  const __m512d fill = _mm512_set1_pd(v);
+  __m512d x[kParts];
+  for (std::uint32_t p = 0; p < kParts; ++p)
+    x[p] = _mm512_mask_loadu_pd(fill, static_cast<__mmask8>(keep >> (8 * p)), q + 8 * p);
+  __m512d m0 = x[0], m1 = x[kParts > 1 ? 1 : 0];
+  for (std::uint32_t p = 2; p < kParts; p += 2) {
+    m0 = _mm512_max_pd(x[p], m0);
+    m1 = _mm512_max_pd(x[p + 1], m1);
   }
   const __m512d top = _mm512_set1_pd(_mm512_reduce_max_pd(_mm512_max_pd(m0, m1)));
   std::uint64_t hits = 0;
-  for (std::uint32_t a = 0; a < actions; a += 8)
-    hits |= static_cast<std::uint64_t>(_mm512_cmp_pd_mask(_mm512_loadu_pd(q + a), top, _CMP_EQ_OQ)) << a;
+  for (std::uint32_t p = 0; p < kParts; ++p)
+    hits |= static_cast<std::uint64_t>(_mm512_cmp_pd_mask(x[p], top, _CMP_EQ_OQ)) << (8 * p);
   return hits ? static_cast<std::uint32_t>(__builtin_ctzll(hits)) : 0;  // 0 only were a value NaN
+}
+__attribute__((target("avx512f"))) std::uint32_t scan_avx512(const double* q, std::uint32_t n, std::uint64_t keep,
+                                                              double v) {
+  switch (n) {
+    case 8: return scan_avx512<8>(q, keep, v);
+    case 16: return scan_avx512<16>(q, keep, v);
+    case 32: return scan_avx512<32>(q, keep, v);
+    default: return scan_avx512<64>(q, keep, v);
+  }
 }
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
@@ -84,22 +103,32 @@ QTable::QTable(std::uint32_t states, std::uint32_t actions)
   if (states == 0 || actions == 0 || (actions & (actions - 1)) != 0 || actions > kQTableMaxActions)
     throw std::invalid_argument("QTable: actions must be a power of two in 1..65536 and states >= 1");
   q_.resize(static_cast<std::size_t>(states) * actions);
-  if (actions > kScanActions) tree_.resize(static_cast<std::size_t>(states) * actions);
-  else if (actions > 2) greedy_.resize(states);
+  if (actions > kScanActions) {
+    // Levels of 64 children a node (fewer in the last, at the root) until one node is left,
+    // q_row_nodes(actions) in all.
+    for (std::uint32_t count = actions; count > 1; count = (count + 63) / 64, ++levels_) {
+      level_first_[levels_] = nodes_;
+      children_[levels_] = std::min(count, 64u);
+      nodes_ += (count + 63) / 64;
+    }
+    node_q_.resize(static_cast<std::size_t>(states) * nodes_);
+    node_a_.resize(static_cast<std::size_t>(states) * nodes_);
+  } else if (actions > 2) {
+    greedy_.resize(states);
+  }
 }
 
-std::uint32_t QTable::scan(std::size_t r) const {
-  const double* q = q_.data() + r;
+std::uint32_t QTable::scan_values(const double* q, std::uint32_t n) {
 #ifdef CRAWLERLAB_SCAN_AVX512
-  if (kScanAvx512 && actions_ >= 8 && actions_ <= 64) return scan_avx512(q, actions_);
+  if (kScanAvx512 && n >= 8) return scan_avx512(q, n, ~std::uint64_t{0}, 0.0);
 #endif
 #if defined(CRAWLERLAB_SIMD) && defined(__SSE2__)
-  if (actions_ >= 8) {
+  if (n >= 8) {
     // The largest value by four independent chains of two lanes (a maximum of finite values
     // does not depend on the order; +0 and -0, which it may pick either of, compare equal
     // below); _mm_max_pd(x, y) is x > y ? x : y.
     __m128d m0 = _mm_loadu_pd(q), m1 = _mm_loadu_pd(q + 2), m2 = _mm_loadu_pd(q + 4), m3 = _mm_loadu_pd(q + 6);
-    for (std::uint32_t a = 8; a < actions_; a += 8) {
+    for (std::uint32_t a = 8; a < n; a += 8) {
       m0 = _mm_max_pd(_mm_loadu_pd(q + a), m0);
       m1 = _mm_max_pd(_mm_loadu_pd(q + a + 2), m1);
       m2 = _mm_max_pd(_mm_loadu_pd(q + a + 4), m2);
@@ -108,7 +137,7 @@ std::uint32_t QTable::scan(std::size_t r) const {
     m0 = _mm_max_pd(_mm_max_pd(m1, m0), _mm_max_pd(m3, m2));
     const __m128d top = _mm_max_pd(_mm_unpackhi_pd(m0, m0), _mm_unpacklo_pd(m0, m0));
     // The first action holding it, eight at a time.
-    for (std::uint32_t a = 0; a < actions_; a += 8) {
+    for (std::uint32_t a = 0; a < n; a += 8) {
       const int hit = _mm_movemask_pd(_mm_cmpeq_pd(_mm_loadu_pd(q + a), top)) |
                       _mm_movemask_pd(_mm_cmpeq_pd(_mm_loadu_pd(q + a + 2), top)) << 2 |
                       _mm_movemask_pd(_mm_cmpeq_pd(_mm_loadu_pd(q + a + 4), top)) << 4 |
@@ -119,9 +148,24 @@ std::uint32_t QTable::scan(std::size_t r) const {
   }
 #endif
   std::uint32_t best = 0;
-  for (std::uint32_t a = 1; a < actions_; ++a)
+  for (std::uint32_t a = 1; a < n; ++a)
     if (q[a] > q[best]) best = a;
   return best;
+}
+
+std::uint32_t QTable::scan_values_with(const double* q, std::uint32_t n, std::uint32_t k, double v) {
+#ifdef CRAWLERLAB_SCAN_AVX512
+  if (kScanAvx512 && n >= 8) {
+    // The other values' winner does not wait for v, which may come last (a climb's level
+    // below).
+    const std::uint32_t j = scan_avx512(q, n, ~(std::uint64_t{1} << k), -HUGE_VAL);
+    return v > q[j] || (v == q[j] && k < j) ? k : j;
+  }
+#endif
+  double copy[kScanActions];
+  std::copy_n(q, n, copy);
+  copy[k] = v;
+  return scan_values(copy, n);
 }
 
 void QTable::build_row(std::size_t r) {
@@ -130,13 +174,21 @@ void QTable::build_row(std::size_t r) {
     greedy_[r / actions_] = static_cast<std::uint16_t>(scan(r));
     return;
   }
-  const double* q = q_.data() + r;
-  std::uint16_t* t = tree_.data() + r;
-  for (std::uint32_t node = actions_ - 1; node >= 1; --node) {
-    const std::uint32_t l = 2 * node, rr = l + 1;
-    const std::uint32_t wl = l >= actions_ ? l - actions_ : t[l];
-    const std::uint32_t wr = rr >= actions_ ? rr - actions_ : t[rr];
-    t[node] = static_cast<std::uint16_t>(q[wl] >= q[wr] ? wl : wr);
+  // Each level's nodes from the level below, the first from the row's values.
+  const std::uint32_t s = static_cast<std::uint32_t>(r / actions_);
+  double* nq = node_q_.data() + node_row(s);
+  std::uint16_t* na = node_a_.data() + node_row(s);
+  const double* child_q = q_.data() + r;
+  const std::uint16_t* child_a = nullptr;
+  for (std::uint32_t l = 0; l < levels_; ++l) {
+    const std::uint32_t size = (l + 1 < levels_ ? level_first_[l + 1] : nodes_) - level_first_[l];
+    for (std::uint32_t j = 0; j < size; ++j) {
+      const std::uint32_t c = (j << 6) + scan_values(child_q + (j << 6), children_[l]);
+      nq[level_first_[l] + j] = child_q[c];
+      na[level_first_[l] + j] = child_a ? child_a[c] : static_cast<std::uint16_t>(c);
+    }
+    child_q = nq + level_first_[l];
+    child_a = na + level_first_[l];
   }
 }
 

@@ -162,7 +162,8 @@ TEST(TrainCli, CentralSummaryCountsTheRowsItsTableVisited) {
   EXPECT_GT(visited, 0);
   EXPECT_LE(visited, t.at("rows_held").get<int>());
   EXPECT_LE(t.at("rows_held").get<int>(), 128);
-  EXPECT_DOUBLE_EQ(t.at("bytes_held").get<double>(), t.at("rows_held").get<double>() * 256 * 10 + 128 * 11);
+  // A row: 256 values and 4 + 1 nodes of a double and a uint16; a state: 11 bytes of bookkeeping.
+  EXPECT_DOUBLE_EQ(t.at("bytes_held").get<double>(), t.at("rows_held").get<double>() * (256 * 8 + 5 * 10) + 128 * 11);
   const NpyArray q = read_npy(dir / "run" / "q_table_0.npy"), states = read_npy(dir / "run" / "q_table_0_states.npy");
   EXPECT_EQ(q.shape, (std::vector<std::size_t>{static_cast<std::size_t>(visited), 256}));
   EXPECT_EQ(states.shape, (std::vector<std::size_t>{static_cast<std::size_t>(visited)}));

@@ -223,10 +223,10 @@ TEST(TrainParams, CentralAt16IsCheckedForWhatItHoldsNotForItsDenseSize) {
   TrainParams p;
   p.arch = ArchKind::central;
   p.crawler.suckers = 16;
-  // Dense, 2^15 x 2^16 entries would be 21.5 GB; keyed, the table holds its visited rows.
-  EXPECT_NEAR(table_memory_bytes(resolve(p).spec()), 21.5e9, 0.05e9);
+  // Dense, 2^15 x 2^16 entries would be 17.5 GB; keyed, the table holds its visited rows.
+  EXPECT_NEAR(table_memory_bytes(resolve(p).spec()), 17.5e9, 0.05e9);
   EXPECT_TRUE(validate(resolve(p)).empty()) << validate(resolve(p)).message;
-  // The least it holds: one row (655 KB) and 11 bytes per state (360 KB).
+  // The least it holds: one row (535 KB) and 11 bytes per state (360 KB).
   EXPECT_DOUBLE_EQ(table_memory_floor_bytes(resolve(p).spec()), q_table_bytes(1, 1u << 16) + (1u << 15) * kQTableBytesPerKeyedState);
   p.max_table_gb = 0.0005;
   const FieldError err = validate(resolve(p));

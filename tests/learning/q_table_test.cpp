@@ -1,5 +1,5 @@
-// Q tables: the update rule against hand-computed values, and the per-row tournament tree
-// against a brute-force scan (greedy action, max, ties to the lowest action).
+// Q tables: the update rule against hand-computed values, and each row's greedy action against
+// a brute-force scan (greedy action, max, ties to the lowest action).
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
@@ -34,7 +34,7 @@ TEST(QTable, TiesGoToTheLowestAction) {
   }
 }
 
-TEST(QTable, TreeAgreesWithBruteForceAfterRandomWrites) {
+TEST(QTable, WideRowsAgreeWithBruteForceAfterRandomWrites) {
   Rng rng(7);
   QTable q(3, 4096);
   q.randomize(rng);
@@ -57,11 +57,11 @@ TEST(QTable, TreeAgreesWithBruteForceAfterRandomWrites) {
 }
 
 // Rows of up to kScanActions actions keep their greedy action (a comparison per write, a scan
-// when it falls) and wider rows a tree: both agree with a brute-force scan after every write,
+// when it falls) and wider rows blocks of them, in two or three levels: both agree with a brute-force scan after every write,
 // with values from a small set, so that ties (also between +0 and -0) are frequent, and with
 // the update rule as training applies it.
 TEST(QTable, GreedyAgreesWithBruteForceAfterEveryWriteWithFrequentTies) {
-  for (std::uint32_t actions : {4u, 8u, 16u, 32u, 64u, 128u}) {
+  for (std::uint32_t actions : {4u, 8u, 16u, 32u, 64u, 128u, 256u, 4096u, 8192u, 65536u}) {
     Rng rng(11 + actions);
     QTable q(2, actions);
     q.randomize(rng);
@@ -103,9 +103,16 @@ TEST(QTable, MeanMaxIsGOfTheModel) {
 }
 
 TEST(QTable, MemoryEstimateOfCentralTables) {
-  // central at Ns = 15: 2^14 x 2^15 entries, 10 bytes each: 5.4 GB dense; at 16, 21 GB.
-  EXPECT_DOUBLE_EQ(q_table_bytes(1u << 14, 1u << 15), 10.0 * (1ull << 29));
+  // central at Ns = 15: 2^14 rows of 2^15 values and 512 + 8 + 1 nodes of 10 bytes: 4.4 GB
+  // dense; at 16, 17.5 GB.
+  EXPECT_EQ(q_row_nodes(1u << 15), 521u);
+  EXPECT_EQ(q_row_nodes(1u << 16), 1024u + 16u + 1u);
+  EXPECT_EQ(q_row_nodes(128), 3u);
+  EXPECT_DOUBLE_EQ(q_table_bytes(1u << 14, 1u << 15), (1u << 14) * ((1u << 15) * 8.0 + 521 * 10.0));
   EXPECT_GT(q_table_bytes(1u << 15, 1u << 16), 8e9);
+  // Rows of a few actions keep one uint16, rows of two nothing.
+  EXPECT_DOUBLE_EQ(q_table_bytes(10, 64), 10 * (64 * 8.0 + 2));
+  EXPECT_DOUBLE_EQ(q_table_bytes(10, 2), 10 * 16.0);
 }
 
 // Brute force over keyed_uniform: the greedy action and max of row s of a keyed table.
