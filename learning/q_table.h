@@ -30,6 +30,7 @@ namespace crawlerlab {
 // values, which few writes need, costs less than a binary tree's six levels, which every write
 // climbs (BM_TrainCc2); wider rows keep blocks of this many.
 inline constexpr std::uint32_t kScanActions = 64;
+static_assert(kScanActions == 1u << 6, "QTable::climb's blocks are 64 actions, 6 bits of an action");
 // Nodes a row of `actions` > kScanActions actions keeps above its values: one per 64 actions,
 // one per 64 of those, and so on up to one root.
 constexpr std::uint64_t q_row_nodes(std::uint64_t actions) {
