@@ -22,6 +22,17 @@ long read_holder(int fd) {
   return n > 0 ? std::atol(buf) : 0;
 }
 
+// read_holder of a lock just found held: a holder writes its id right after it takes the lock,
+// so an empty file is given up to 50 ms to be written.
+long read_holder_of_held(int fd) {
+  long id = read_holder(fd);
+  for (int i = 0; i < 50 && id == 0; ++i) {
+    ::usleep(1000);
+    id = read_holder(fd);
+  }
+  return id;
+}
+
 int flock_retrying(int fd, int op) {
   int rc;
   do rc = ::flock(fd, op);
@@ -37,7 +48,7 @@ FileLock::FileLock(const std::filesystem::path& path, bool wait) {
   if (fd < 0) throw FileError("cannot open lock " + path.string() + ": " + std::strerror(errno));
   if (flock_retrying(fd, LOCK_EX | (wait ? 0 : LOCK_NB)) != 0) {
     const int e = errno;
-    holder_ = read_holder(fd);
+    holder_ = e == EWOULDBLOCK ? read_holder_of_held(fd) : 0;
     ::close(fd);
     if (e != EWOULDBLOCK) throw FileError("cannot lock " + path.string() + ": " + std::strerror(e));
     return;
@@ -60,7 +71,7 @@ bool lock_held_elsewhere(const std::filesystem::path& path, long* holder) {
   if (fd < 0) return false;
   // A shared lock is refused only while someone holds the exclusive one.
   const bool held = flock_retrying(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
-  if (held && holder) *holder = read_holder(fd);
+  if (held && holder) *holder = read_holder_of_held(fd);
   ::close(fd);
   return held;
 }
