@@ -13,6 +13,7 @@ add_library(crawlerlab_learning STATIC
   policy_set.cpp
   q_learner.cpp
   q_learner_lanes.cpp
+  q_learner_lanes_centres.cpp
   q_table.cpp
   redundancy.cpp
   robustness.cpp

@@ -81,11 +81,7 @@ void QLearner::freeze(int t, double epsilon) {
 void QLearner::unfreeze_all() { std::fill(frozen_.begin(), frozen_.end(), 0); }
 
 namespace {
-// Exploration draws. Control centres: one 64-bit draw per agent and step, the top 48 bits
-// decide exploration (epsilon resolved to 2^-48), the low 16 bits give the uniform random
-// action (A is a power of two <= 2^16). Two-action agents: half a draw each (the hot loop of
-// hive and distributed), the top 31 bits of the half decide (2^-31), its lowest bit is the action.
-constexpr int kWideBits = 48, kHalfBits = 31;
+// An agent explores when its draw's decisive bits (q_update.h) are below this.
 inline std::uint64_t explore_threshold(double epsilon, int bits) {
   return static_cast<std::uint64_t>(epsilon * std::ldexp(1.0, bits));
 }
@@ -95,7 +91,7 @@ void QLearner::set_thresholds() {
   bool binary = true;
   for (const auto& t : tables_) binary = binary && t.actions() == 2;
   for (size_t g = 0; g < epsilon_.size(); ++g)
-    threshold_[g] = explore_threshold(epsilon_[g], binary ? kHalfBits : kWideBits);
+    threshold_[g] = explore_threshold(epsilon_[g], binary ? kHalfExploreBits : kWideExploreBits);
 }
 
 void QLearner::train(Crawler& c, Rng& rng, long long steps) {
@@ -185,7 +181,7 @@ void QLearner::train_loop(Crawler& c, Rng& rng_out, long long steps) {
             const QTable& q = tables[table_of[g]];
             r = rng.next();
             const std::uint32_t random = static_cast<std::uint32_t>(r & (q.actions() - 1));
-            a[g] = (r >> (64 - kWideBits)) < thr[g] ? random : q.greedy_live(s[g]);
+            a[g] = (r >> (64 - kWideExploreBits)) < thr[g] ? random : q.greedy_live(s[g]);
             // A random action's value is seldom in cache (central's visited rows, 32 KB each,
             // outgrow the core's L2); the step's physics hides the fetch.
             q.prefetch(s[g], a[g]);

@@ -64,13 +64,15 @@ class QLearner {
 
   // Runs `steps` training steps of crawler c, drawing exploration from rng.
   void train(Crawler& c, Rng& rng, long long steps);
-  // Runs `steps` training steps of up to CrawlerLanes::kLanes sucker-agent learners (hive or
-  // distributed, one per lane, with the lanes' number of suckers) at once: learner l on lane l
-  // of `lanes`, drawing from rngs[l]. Each lane is bit for bit train() on a Crawler in that
-  // lane's state; lanes beyond the group step idle. Lanes stepped eight doubles a register
+  // Runs `steps` training steps of up to CrawlerLanes::kLanes learners of one architecture on
+  // the lanes' number of suckers at once: learner l on lane l of `lanes`, drawing from rngs[l].
+  // Each lane is bit for bit train() on a Crawler in that lane's state; lanes beyond the group
+  // step idle. One-sucker agents (one_sucker_agents) on lanes stepped eight doubles a register
   // (CrawlerLanes::simd_width) train with the AVX-512 kernel, others with the scalar loops: the
-  // same bits. Throws std::invalid_argument for another architecture, a group too large or
-  // rngs of another size.
+  // same bits. Throws std::invalid_argument for learners of different architectures or of
+  // another number of suckers, a group too large or rngs of another size, and
+  // TableMemoryError as train() does (the lanes then stand mid-step: start them again from
+  // their last checkpoints).
   static void train_lanes(std::span<QLearner* const> group, CrawlerLanes& lanes, std::span<Rng> rngs, long long steps);
 
   // Training throws TableMemoryError once the tables hold more than `bytes`.
@@ -102,6 +104,8 @@ class QLearner {
   // same architecture.
   static bool lanes_vector_available(std::span<QLearner* const> group, const CrawlerLanes& lanes);
   static void train_lanes_avx512(std::span<QLearner* const> group, CrawlerLanes& lanes, std::span<Rng> rngs, long long steps);
+  // train_lanes for control centres with keyed tables (q_learner_lanes_centres.cpp).
+  static void train_lanes_centres(std::span<QLearner* const> group, CrawlerLanes& lanes, std::span<Rng> rngs, long long steps);
   void set_thresholds();
   void check_memory() const;
 

@@ -33,10 +33,10 @@ void QLearner::train_lanes(std::span<QLearner* const> group, CrawlerLanes& lanes
   if (rngs.size() != group.size()) throw std::invalid_argument("train_lanes: one generator per learner");
   const int ns = lanes.suckers();
   for (const QLearner* q : group) {
-    if (!one_sucker_agents(q->arch_.spec()) || q->arch_.agents() != ns || q->arch_.spec().kind != group[0]->arch_.spec().kind)
-      throw std::invalid_argument("train_lanes: learners of one architecture, one two-action agent a sucker, on the lanes' " +
-                                  std::to_string(ns) + " suckers");
+    if (q->arch_.spec().suckers != ns || !(q->arch_.spec() == group[0]->arch_.spec()))
+      throw std::invalid_argument("train_lanes: learners of one architecture on the lanes' " + std::to_string(ns) + " suckers");
   }
+  if (!one_sucker_agents(group[0]->arch_.spec())) return train_lanes_centres(group, lanes, rngs, steps);
 #ifdef CRAWLERLAB_SIMD
   if (lanes_vector_available(group, lanes)) return train_lanes_avx512(group, lanes, rngs, steps);
 #endif

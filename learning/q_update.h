@@ -5,6 +5,12 @@
 
 namespace crawlerlab {
 
+// Exploration draws (docs/model.md, "Q-learning"). A control centre takes one 64-bit draw a
+// step: its top kWideExploreBits bits decide exploration (epsilon resolved to 2^-48), its low
+// 16 bits give the uniform random action (A is a power of two <= 2^16). A two-action agent
+// takes half a draw: the top kHalfExploreBits bits of the half decide, its lowest bit is the action.
+constexpr int kWideExploreBits = 48, kHalfExploreBits = 31;
+
 // The target r + gamma max_a' Q(s', a') of an update, from the best value of the next row.
 template <class V>
 [[gnu::always_inline]] inline V q_target(V reward, V gamma, V next_max) {

@@ -37,8 +37,8 @@ void train_bench(benchmark::State& state, ArchKind kind, int centers) {
 
 // Eight learners of one architecture in lanes (QLearner::train_lanes), their own seeds and the
 // same mid-schedule rates: crawler-steps a second over the eight, against train_bench's one.
-// Centre architectures with one sucker per centre (K = Ns), the ones that train in lanes.
-void train_lanes_bench(benchmark::State& state, ArchKind kind) {
+// `centers` 0: one sucker per centre (K = Ns) for the centre architectures.
+void train_lanes_bench(benchmark::State& state, ArchKind kind, int centers = 0) {
   CrawlerParams p;
   p.suckers = static_cast<int>(state.range(0));
   constexpr int L = CrawlerLanes::kLanes;
@@ -47,7 +47,7 @@ void train_lanes_bench(benchmark::State& state, ArchKind kind) {
   std::vector<QLearner*> group;
   std::vector<Rng> rngs;
   for (int l = 0; l < L; ++l) {
-    archs.push_back(make_architecture({kind, p.suckers, has_centers(kind) ? p.suckers : 0}));
+    archs.push_back(make_architecture({kind, p.suckers, has_centers(kind) ? (centers > 0 ? centers : p.suckers) : 0}));
     learners.push_back(std::make_unique<QLearner>(*archs.back()));
     rngs.emplace_back(1 + static_cast<std::uint64_t>(l));
     learners.back()->randomize(rngs.back());
@@ -74,6 +74,10 @@ void BM_TrainCcHivePerSucker(benchmark::State& s) { train_bench(s, ArchKind::cc_
 void BM_TrainCcHivePerSuckerLanes(benchmark::State& s) { train_lanes_bench(s, ArchKind::cc_hive); }
 void BM_TrainCcHive2(benchmark::State& s) { train_bench(s, ArchKind::cc_hive, 2); }
 void BM_TrainCentral(benchmark::State& s) { train_bench(s, ArchKind::central, 1); }
+// Keyed tables, eight learners in lanes.
+void BM_TrainCc2Lanes(benchmark::State& s) { train_lanes_bench(s, ArchKind::cc, 2); }
+void BM_TrainCcHive2Lanes(benchmark::State& s) { train_lanes_bench(s, ArchKind::cc_hive, 2); }
+void BM_TrainCentralLanes(benchmark::State& s) { train_lanes_bench(s, ArchKind::central, 1); }
 BENCHMARK(BM_TrainHive)->Arg(12);
 BENCHMARK(BM_TrainHiveLanes)->Arg(12);
 BENCHMARK(BM_TrainDistributedLanes)->Arg(12);
@@ -85,6 +89,9 @@ BENCHMARK(BM_TrainCcHivePerSucker)->Arg(12);
 BENCHMARK(BM_TrainCcHivePerSuckerLanes)->Arg(12);
 BENCHMARK(BM_TrainCcHive2)->Arg(12);
 BENCHMARK(BM_TrainCentral)->Arg(12)->Arg(15);
+BENCHMARK(BM_TrainCc2Lanes)->Arg(12);
+BENCHMARK(BM_TrainCcHive2Lanes)->Arg(12);
+BENCHMARK(BM_TrainCentralLanes)->Arg(12)->Arg(15);
 
 // The hive's Q updates alone: a floor under BM_TrainHive. Its loop's twelve updates a step (in
 // agent order, on one shared 8 x 2 table, the same operations), replayed from the states,
