@@ -31,7 +31,7 @@ bool same_exploration_clock(const TrainParams& a, const TrainParams& b) {
 }  // namespace
 
 bool TrainerLanes::can_enter(const Trainer& t) {
-  return one_sucker_agents(t.p_.spec()) && (t.phase_ == TrainPhase::training || t.phase_ == TrainPhase::exploration) &&
+  return (t.phase_ == TrainPhase::training || t.phase_ == TrainPhase::exploration) &&
          t.crawler_.step_count() % Cpg::kResync == 0;
 }
 
@@ -49,8 +49,7 @@ bool TrainerLanes::waits_to_explore(const Trainer& t) {
 }
 
 bool TrainerLanes::may_explore_with(const Trainer& waiting, const Trainer& other) {
-  return other.phase_ == TrainPhase::training && one_sucker_agents(other.p_.spec()) &&
-         same_exploration_clock(waiting.p_, other.p_);
+  return other.phase_ == TrainPhase::training && same_exploration_clock(waiting.p_, other.p_);
 }
 
 TrainerLanes::TrainerLanes(std::vector<Trainer*> members) : members_(std::move(members)) {

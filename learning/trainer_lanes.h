@@ -23,8 +23,7 @@ namespace crawlerlab {
 
 class TrainerLanes {
  public:
-  // Whether `t` can train in lanes: a run of one-sucker agents (one_sucker_agents: hive,
-  // distributed, cc and cc-hive with K = Ns) in its training or exploration phase, on a
+  // Whether `t` can train in lanes: a run in its training or exploration phase, on a
   // re-synchronisation of the CPG (where its crawler can be loaded into a lane).
   static bool can_enter(const Trainer& t);
   // Whether `a` and `b` can share lanes now: both can enter, they are in the same phase, they
@@ -38,17 +37,22 @@ class TrainerLanes {
   // Whether `other`, still training, may reach the start of exploration on `waiting`'s clock.
   static bool may_explore_with(const Trainer& waiting, const Trainer& other);
 
-  // The fewest runs of architecture `k` for which lanes are faster than playing them one after
-  // another: eight lanes step in the time of about 3.8 hive, 5.5 distributed, 2.7 cc or 1.3
-  // cc-hive steps alone (one sucker per centre; docs/performance.md, "Eight learners in lanes").
-  static int members_worth_lanes(ArchKind k) {
-    switch (k) {
+  // The fewest runs of architecture `s` for which lanes are faster than playing them one after
+  // another (docs/performance.md, "Eight learners in lanes"): eight lanes of one-sucker agents
+  // step in the time of about 3.8 hive, 5.5 distributed, 2.7 cc or 1.3 cc-hive steps alone
+  // (one sucker per centre). Keyed tables learn lane by lane and share only the physics.
+  static int members_worth_lanes(const ArchSpec& s) {
+    if (!one_sucker_agents(s)) return kKeyedMembersWorthLanes;
+    switch (s.kind) {
       case ArchKind::hive: return 4;
       case ArchKind::cc: return 3;
       case ArchKind::cc_hive: return 2;
       default: return 6;
     }
   }
+  // Eight lanes of keyed tables (central, centres of several suckers) take about three quarters
+  // of their runs' time alone; four gained nothing measurable.
+  static constexpr int kKeyedMembersWorthLanes = 6;
 
   // Loads up to CrawlerLanes::kLanes trainers, each of which can share lanes with the first,
   // into lanes; throws std::invalid_argument otherwise. They must outlive this object.

@@ -51,7 +51,7 @@ bool run_sweep_local(const std::filesystem::path& dir, const SweepGrid& g, const
     int pipe = -1;
   };
   std::deque<Item> queue;
-  for (auto& b : lane_batches(g, order, lanes)) queue.push_back({std::move(b), false});
+  for (auto& b : lane_batches(g, order, lanes, jobs)) queue.push_back({std::move(b), false});
   std::map<pid_t, Child> running;
   const pid_t parent = ::getpid();
   bool stopped = false, told_children = false;

@@ -88,7 +88,7 @@ bool run_sweep_mpi(const MpiSession& mpi, const std::filesystem::path& dir, cons
     bool wait;
   };
   std::deque<Item> queue;
-  for (auto& b : lane_batches(g, order, lanes)) queue.push_back({std::move(b), false});
+  for (auto& b : lane_batches(g, order, lanes, mpi.size())) queue.push_back({std::move(b), false});
   int workers = mpi.size() - 1;
   bool stopped = false;
   // Rank 0 trains too, on a thread that never calls MPI.

@@ -98,7 +98,7 @@ std::vector<RunOutcome> execute_sweep_runs(const std::filesystem::path& dir, con
   return out;
 }
 
-std::vector<std::vector<int>> lane_batches(const SweepGrid& g, const std::vector<int>& order, int lanes) {
+std::vector<std::vector<int>> lane_batches(const SweepGrid& g, const std::vector<int>& order, int lanes, int workers) {
   // A run's configuration without its seed: the runs that may share lanes have the same.
   const auto key = [&](const SweepRun& r) {
     TrainParams p = r.params;
@@ -106,7 +106,7 @@ std::vector<std::vector<int>> lane_batches(const SweepGrid& g, const std::vector
     return toml_text(train_config_document(p));
   };
   const auto capable = [&](const SweepRun& r) {
-    return lanes > 1 && r.error.empty() && one_sucker_agents(r.params.spec());
+    return lanes > 1 && r.error.empty() && TrainerLanes::members_worth_lanes(r.params.spec()) <= lanes;
   };
   // The lane-capable runs of each configuration, cut into batches of up to `lanes`.
   std::map<std::string, std::vector<std::vector<int>>> by_key;
@@ -117,21 +117,31 @@ std::vector<std::vector<int>> lane_batches(const SweepGrid& g, const std::vector
     if (batches.empty() || static_cast<int>(batches.back().size()) >= lanes) batches.push_back({});
     batches.back().push_back(r);
   }
-  // Each batch where its first run stands in `order`; one too small to be worth lanes run by run.
-  std::map<int, const std::vector<int>*> batch_of;  // a batch's first run -> the batch
-  std::map<int, bool> in_batch;
-  for (const auto& [id, batches] : by_key)
-    for (const auto& b : batches) {
-      const ArchKind k = g.runs[static_cast<size_t>(b.front())].params.arch;
-      if (static_cast<int>(b.size()) < TrainerLanes::members_worth_lanes(k)) continue;
-      batch_of[b.front()] = &b;
-      for (int r : b) in_batch[r] = true;
+  // Each batch where its first run stands in `order`; one too small to be worth lanes run by
+  // run. With `keyed` false, batches of keyed tables too.
+  const auto cut = [&](bool keyed) {
+    std::map<int, const std::vector<int>*> batch_of;  // a batch's first run -> the batch
+    std::map<int, bool> in_batch;
+    for (const auto& [id, batches] : by_key)
+      for (const auto& b : batches) {
+        const ArchSpec spec = g.runs[static_cast<size_t>(b.front())].params.spec();
+        if (static_cast<int>(b.size()) < TrainerLanes::members_worth_lanes(spec) || (!keyed && !one_sucker_agents(spec)))
+          continue;
+        batch_of[b.front()] = &b;
+        for (int r : b) in_batch[r] = true;
+      }
+    std::vector<std::vector<int>> out;
+    for (int r : order) {
+      if (const auto b = batch_of.find(r); b != batch_of.end()) out.push_back(*b->second);
+      else if (!in_batch.count(r)) out.push_back({r});
     }
-  std::vector<std::vector<int>> out;
-  for (int r : order) {
-    if (const auto b = batch_of.find(r); b != batch_of.end()) out.push_back(*b->second);
-    else if (!in_batch.count(r)) out.push_back({r});
-  }
+    return out;
+  };
+  // Keyed tables learn lane by lane, only the physics is shared: eight lanes save a quarter of
+  // their runs' time on one core, where alone they would train on every worker at once. So
+  // they share lanes only where the batches are enough to keep the workers busy.
+  std::vector<std::vector<int>> out = cut(true);
+  if (workers > 1 && static_cast<int>(out.size()) < 2 * workers) out = cut(false);
   return out;
 }
 

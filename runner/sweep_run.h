@@ -33,9 +33,10 @@ RunOutcome execute_sweep_run(const std::filesystem::path& dir, const SweepRun& r
 std::vector<RunOutcome> execute_sweep_runs(const std::filesystem::path& dir, const std::vector<const SweepRun*>& runs,
                                            bool wait_for_lock, const std::function<bool()>& should_stop, int lanes);
 // The runs `order` (indices into g.runs) as the batches one process trains: first the runs of
-// one configuration of one-sucker agents (one_sucker_agents) but the seed, up to `lanes` a batch, where a batch
-// has enough of them to be worth lanes (TrainerLanes::members_worth_lanes); then every other
-// run alone, in `order`.
-std::vector<std::vector<int>> lane_batches(const SweepGrid& g, const std::vector<int>& order, int lanes);
+// one configuration but the seed, up to `lanes` a batch, where a batch has enough of them to be
+// worth lanes (TrainerLanes::members_worth_lanes); then every other run alone, in `order`.
+// Keyed tables' batches are kept only where there are at least twice as many batches and runs
+// as `workers` (the processes that train them side by side), or one worker.
+std::vector<std::vector<int>> lane_batches(const SweepGrid& g, const std::vector<int>& order, int lanes, int workers = 1);
 
 }  // namespace crawlerlab

@@ -59,7 +59,7 @@ bool train_runs(std::vector<RunJob>& jobs, int lanes, const RunsHooks& hooks) {
         if (!in_lanes[static_cast<size_t>(k)] && TrainerLanes::can_share(t, *jobs[static_cast<size_t>(k)].trainer))
           members.push_back(k);
       }
-      if (static_cast<int>(members.size()) < std::max(2, TrainerLanes::members_worth_lanes(t.params().arch))) continue;
+      if (static_cast<int>(members.size()) < std::max(2, TrainerLanes::members_worth_lanes(t.params().spec()))) continue;
       std::vector<Trainer*> trainers;
       for (int k : members) trainers.push_back(jobs[static_cast<size_t>(k)].trainer), in_lanes[static_cast<size_t>(k)] = 1;
       groups.push_back({std::make_unique<TrainerLanes>(trainers), members, first_checkpoint(j)});
@@ -160,8 +160,8 @@ bool train_runs(std::vector<RunJob>& jobs, int lanes, const RunsHooks& hooks) {
         g = groups.erase(g);
         continue;
       }
-      const ArchKind kind = jobs[static_cast<size_t>(g->jobs.front())].trainer->params().arch;
-      g->dissolving = static_cast<int>(g->jobs.size()) < TrainerLanes::members_worth_lanes(kind);
+      const ArchSpec spec = jobs[static_cast<size_t>(g->jobs.front())].trainer->params().spec();
+      g->dissolving = static_cast<int>(g->jobs.size()) < TrainerLanes::members_worth_lanes(spec);
       // An episode's end can fall on a re-synchronisation too.
       if (g->lanes->checkpointable() && at_resync()) continue;
       ++g;

@@ -129,8 +129,8 @@ void print_run_line(const RunFolder& folder, const RunSummary& s) {
 }
 
 // `train --seeds S`: S runs of seeds SEED .. SEED + S - 1, each its own folder under --out
-// (default runs/), trained together (the seeds of one-sucker agents in lanes); the same
-// command again continues an interrupted one.
+// (default runs/), trained together in lanes where they are enough to gain
+// (TrainerLanes::members_worth_lanes); the same command again continues an interrupted one.
 int run_train_seeds(const TrainOptions& o) {
   if (!o.resume.empty()) throw UsageError("--seeds: not with --resume (run the same command again to continue its runs)");
   if (o.out_given && o.out.empty()) throw UsageError("--out: must not be empty");

@@ -120,8 +120,8 @@ inline CLI::Validator non_empty_path() {
 // train --seeds): up to L of them train together in lanes (learning/trainer_lanes.h), 1 none.
 inline void add_lanes_option(CLI::App* sub, int& lanes, bool& given) {
   sub->add_option_function<int>("--lanes", [&lanes, &given](int l) { lanes = l; given = true; },
-                                "Seeds of one hive, distributed, or cc or cc-hive (one sucker a centre) configuration "
-                                "trained together in SIMD lanes, each bit for bit as alone; 1 trains every run alone [1..8] (default 8)");
+                                "Seeds of one configuration trained together in SIMD lanes, each bit for bit as alone; 1 "
+                                "trains every run alone [1..8] (default 8)");
 }
 
 // Throws UsageError naming --lanes unless 1 <= lanes <= 8.

@@ -26,17 +26,18 @@ constexpr int kRuns = 8;
 // that the lanes carry their crawlers across episode ends, and a plateau test that some seeds
 // pass in the first attempt and others do not.
 // With `long_episodes`, episodes longer than the chunks a pause falls between (70 000 steps),
-// and few of them.
-TrainParams lane_params(ArchKind kind, std::uint64_t seed, bool long_episodes = false) {
+// and few of them. `centers` 0: one sucker per centre for the centre architectures.
+TrainParams lane_params(ArchKind kind, std::uint64_t seed, bool long_episodes = false, int centers = 0) {
   const int ns = kind == ArchKind::distributed || kind == ArchKind::cc ? 6 : 7;
-  TrainParams p = testing::short_protocol(kind, ns, has_centers(kind) ? ns : 0);
+  TrainParams p = testing::short_protocol(kind, ns, has_centers(kind) ? (centers > 0 ? centers : ns) : 0);
   p.steps_per_episode = 600;
   p.retry_extra_steps = 300;
   p.plateau.start = 40;
   p.plateau.window = 10;
   // Blind centres (cc with K = Ns) earn almost nothing: a finer plateau, which they pass at
   // different episodes.
-  p.plateau.threshold = kind == ArchKind::cc ? 0.02 : 0.05;
+  // Keyed tables (central, centres of several suckers) learn faster: finer still.
+  p.plateau.threshold = !one_sucker_agents(p.spec()) ? 0.005 : kind == ArchKind::cc ? 0.02 : 0.05;
   if (long_episodes) testing::long_episodes(p);
   p.exploration_episodes = 6;
   p.seed = seed;
@@ -64,6 +65,19 @@ void expect_same_run(const Trainer& a, const Trainer& b, int run) {
   const auto &ta = a.learner().tables(), &tb = b.learner().tables();
   ASSERT_EQ(ta.size(), tb.size());
   for (size_t t = 0; t < ta.size(); ++t) {
+    if (ta[t].keyed()) {
+      // The live rows: what a checkpoint keeps (a row held but not live is written again when
+      // next visited).
+      ASSERT_TRUE(tb[t].keyed());
+      for (std::uint32_t s = 0; s < ta[t].states(); ++s) {
+        ASSERT_EQ(ta[t].live(s), tb[t].live(s)) << "table " << t << " row " << s;
+        if (!ta[t].live(s)) continue;
+        ASSERT_EQ(ta[t].greedy_live(s), tb[t].greedy_live(s)) << "table " << t << " row " << s;
+        const auto ra = ta[t].row_values(s), rb = tb[t].row_values(s);
+        for (size_t k = 0; k < ra.size(); ++k) ASSERT_TRUE(same_bits(ra[k], rb[k])) << "table " << t << " row " << s << " action " << k;
+      }
+      continue;
+    }
     const auto va = ta[t].values(), vb = tb[t].values();
     ASSERT_EQ(va.size(), vb.size());
     for (size_t k = 0; k < va.size(); ++k) ASSERT_TRUE(same_bits(va[k], vb[k])) << "table " << t << " entry " << k;
@@ -88,10 +102,10 @@ std::unique_ptr<Trainer> reloaded(const Trainer& from) {
 // Trains `kRuns` seeds of `kind` alone and in lanes and compares each run. With
 // `reload_every`, the lanes pause every third chunk, and at every `reload_every`-th pause each
 // run is saved and loaded into a new trainer, and new lanes take those (long episodes).
-void expect_lanes_match_alone(ArchKind kind, int reload_every) {
+void expect_lanes_match_alone(ArchKind kind, int reload_every, int centers = 0) {
   std::vector<std::unique_ptr<Trainer>> alone, lanes;
   for (int r = 0; r < kRuns; ++r) {
-    const TrainParams p = lane_params(kind, 100 + static_cast<std::uint64_t>(r), reload_every > 0);
+    const TrainParams p = lane_params(kind, 100 + static_cast<std::uint64_t>(r), reload_every > 0, centers);
     alone.push_back(std::make_unique<Trainer>(p));
     lanes.push_back(std::make_unique<Trainer>(p));
   }
@@ -172,9 +186,15 @@ TEST(TrainerLanes, CentresOfOneSuckerTrainInLanesBitForBitAsAlone) {
   expect_lanes_match_alone(ArchKind::cc_hive, 0);
 }
 
+// Keyed tables: central, centres of two and of three suckers.
+TEST(TrainerLanes, CentralRunsTrainInLanesBitForBitAsAlone) { expect_lanes_match_alone(ArchKind::central, 0, 1); }
+TEST(TrainerLanes, CentresOfTwoSuckersTrainInLanesBitForBitAsAlone) { expect_lanes_match_alone(ArchKind::cc, 0, 3); }
+TEST(TrainerLanes, HiveCentresOfSevenSuckersTrainInLanesBitForBitAsAlone) { expect_lanes_match_alone(ArchKind::cc_hive, 0, 1); }
+
 TEST(TrainerLanes, PausedSavedAndReloadedTheyStillMatch) {
   expect_lanes_match_alone(ArchKind::hive, 2);
   expect_lanes_match_alone(ArchKind::distributed, 3);
+  expect_lanes_match_alone(ArchKind::central, 1, 1);
 }
 
 TEST(TrainerLanes, RefusesRunsThatCannotShareLanes) {
@@ -184,10 +204,12 @@ TEST(TrainerLanes, RefusesRunsThatCannotShareLanes) {
   longer.steps_per_episode = 900;
   Trainer longer_episodes(longer);
   EXPECT_FALSE(TrainerLanes::can_share(hive, longer_episodes));
-  Trainer central(testing::short_protocol(ArchKind::central, 5, 1));
-  EXPECT_FALSE(TrainerLanes::can_enter(central));
-  Trainer cc_of_two(testing::short_protocol(ArchKind::cc, 6, 3));
-  EXPECT_FALSE(TrainerLanes::can_enter(cc_of_two)) << "centres of two suckers have four actions";
+  Trainer central(testing::short_protocol(ArchKind::central, 6, 1));
+  EXPECT_TRUE(TrainerLanes::can_enter(central));
+  Trainer cc_of_two(testing::short_protocol(ArchKind::cc, 6, 3)), cc_of_three(testing::short_protocol(ArchKind::cc, 6, 2));
+  EXPECT_TRUE(TrainerLanes::can_enter(cc_of_two));
+  EXPECT_FALSE(TrainerLanes::can_share(cc_of_two, cc_of_three)) << "two numbers of centres";
+  EXPECT_FALSE(TrainerLanes::can_share(central, cc_of_three)) << "two architectures";
   EXPECT_THROW(TrainerLanes({&hive, &longer_episodes}), std::invalid_argument);
   // One episode on: the two no longer stand at the same step.
   other_seed.advance();

@@ -345,6 +345,10 @@ void expect_same_run_files(const fs::path& a, const fs::path& b, int least) {
   EXPECT_GE(files, least) << "every run's files compared";
 }
 
+// Eight seeds of each architecture with keyed tables at Ns = 6: central, and cc and cc-hive
+// with centres of three suckers.
+const char* const kKeyedLaneGrid = "[sweep]\narch = [\"central\", \"cc\", \"cc-hive\"]\nsuckers = 6\ncenters = 2\nseeds = 8\n";
+
 TEST_F(SweepCli, SeedsInLanesGiveTheSameFilesAsAlone) {
   const fs::path grid = write_grid(root_, std::string(kLaneGrid) + kTinyTraining);
   CliResult r = run_cli("sweep " + grid.string() + " --out " + (root_ / "alone").string() + " --lanes 1");
@@ -369,6 +373,37 @@ TEST_F(SweepCli, SeedsInLanesGiveTheSameFilesAsAlone) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--lanes: must be in 1..8"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(root_ / "bad"));
+}
+
+TEST_F(SweepCli, SeedsWithKeyedTablesInLanesGiveTheSameFilesAsAlone) {
+  const fs::path grid = write_grid(root_, std::string(kKeyedLaneGrid) + kTinyTraining);
+  CliResult r = run_cli("sweep " + grid.string() + " --out " + (root_ / "alone").string() + " --lanes 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // One job: each point's eight seeds in one batch, one a process.
+  r = run_cli("sweep " + grid.string() + " --out " + (root_ / "lanes").string() + " --jobs 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count_rows(root_ / "lanes", "done"), 24);
+  expect_same_results(root_ / "alone", root_ / "lanes");
+  expect_same_run_files(root_ / "alone", root_ / "lanes", 24 * 9);
+  // Runs per process id of a sweep's status files.
+  const auto runs_per_process = [&](const fs::path& sweep) {
+    std::map<std::string, int> per_pid;
+    const std::regex re("\"pid\": (\\d+)");
+    for (const auto& e : fs::directory_iterator(sweep / "status")) {
+      std::smatch m;
+      const std::string st = slurp(e.path());
+      if (std::regex_search(st, m, re)) ++per_pid[m[1]];
+    }
+    return per_pid;
+  };
+  const auto batched = runs_per_process(root_ / "lanes");
+  EXPECT_EQ(batched.size(), 3u) << "three processes, one a batch";
+  for (const auto& [pid, n] : batched) EXPECT_EQ(n, 8) << "process " << pid;
+  // Two jobs and three batches: each run alone keeps both busy. The same files.
+  r = run_cli("sweep " + grid.string() + " --out " + (root_ / "two").string() + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_run_files(root_ / "alone", root_ / "two", 24 * 9);
+  EXPECT_EQ(runs_per_process(root_ / "two").size(), 24u) << "every run in a process of its own";
 }
 
 // Under MPI, rank 0 hands out the same batches: each trains in lanes on one rank.
@@ -413,26 +448,29 @@ int most_curve_rows(const fs::path& sweep) {
   return most;
 }
 
-TEST_F(SweepCli, ALaneSweepKilledAndRunAgainGivesTheSameFiles) {
-  // Eight hive seeds whose episodes (100 CPG re-synchronisations) checkpoint at every end,
-  // killed twice mid-training, then run again to the end.
-  const std::string text = std::string("[sweep]\narch = \"hive\"\nsuckers = 12\nseeds = 8\n") +
+// Eight seeds of `arch` on `suckers` whose episodes (100 CPG re-synchronisations) checkpoint
+// at every end, killed twice mid-training, then run again to the end.
+void expect_killed_lane_sweep_resumes(const fs::path& root, const std::string& arch, int suckers) {
+  SCOPED_TRACE(arch);
+  const std::string text = "[sweep]\narch = \"" + arch + "\"\nsuckers = " + std::to_string(suckers) + "\nseeds = 8\n" +
                            "[training]\nsteps_per_episode = 25600\nschedule_episodes = 40\nplateau_start = 40\n"
                            "max_episodes = 60\nmax_attempts = 1\nexploration_episodes = 10\nexploration_steps = 2560\n"
                            "eval_steps = 2000\nbest_count = 3\ncheckpoint_seconds = 0\n";
-  const fs::path grid = write_grid(root_, text);
-  const fs::path ref = root_ / "ref", killed = root_ / "killed";
+  const fs::path dir = root / arch;
+  fs::create_directories(dir);
+  const fs::path grid = write_grid(dir, text);
+  const fs::path ref = dir / "ref", killed = dir / "killed";
   CliResult r = run_cli("sweep " + grid.string() + " --out " + ref.string() + " --lanes 1 --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const int rows : {10, 30}) {
-    const pid_t pid = spawn({"sweep", grid.string(), "--out", killed.string()}, root_ / "killed.log");
+    const pid_t pid = spawn({"sweep", grid.string(), "--out", killed.string()}, dir / "killed.log");
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     while (most_curve_rows(killed) < rows && std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     ::kill(pid, SIGKILL);
     wait_exit(pid);
     std::this_thread::sleep_for(std::chrono::milliseconds(300));  // its children die with it
-    ASSERT_GE(most_curve_rows(killed), rows) << slurp(root_ / "killed.log");
+    ASSERT_GE(most_curve_rows(killed), rows) << slurp(dir / "killed.log");
     ASSERT_EQ(count_files(killed / "runs", "summary.json"), 0) << "the kill at " << rows << " rows came too late";
     EXPECT_EQ(count_files(killed / "runs", "checkpoint.bin"), 8);
   }
@@ -442,6 +480,11 @@ TEST_F(SweepCli, ALaneSweepKilledAndRunAgainGivesTheSameFiles) {
   expect_same_results(ref, killed);
   expect_same_run_files(ref, killed, 8 * 9);
   EXPECT_EQ(count_files(killed / "runs", "checkpoint.bin"), 0);
+}
+
+TEST_F(SweepCli, ALaneSweepKilledAndRunAgainGivesTheSameFiles) {
+  expect_killed_lane_sweep_resumes(root_, "hive", 12);
+  expect_killed_lane_sweep_resumes(root_, "central", 8);
 }
 
 TEST_F(SweepCli, TwoSweepsAtOnceNeverTrainARunTwice) {
