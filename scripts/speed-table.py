@@ -14,8 +14,9 @@ seconds a round takes, a ratio of two figures measured far apart in the round sw
 With --ensembles, it times whole `train` processes instead, the paper's full protocol at
 Ns = 12 on one core, alternated in each round: one seed, `--seeds 8` (the seeds in lanes) and
 `--seeds 8 --lanes 1` (one after another), for hive and distributed (and, with --archs, cc and
-cc-hive with one sucker per centre, --centers 12), and prints each one's median wall time and
-its median ratio to one seed's in the same round.
+cc-hive with one sucker per centre, --centers 12, and central, whose round takes a quarter of an
+hour), and prints each one's median wall time and its median ratio to one seed's in the same
+round.
 
 With --processes, it times the whole processes the speed targets name, each right after
 BM_StraightforwardStep/12 in a call of its own: `simulate --policy reference-hive --suckers 12`
@@ -26,7 +27,7 @@ whether it met its target (simulate >= 8.8x, hive training >= 3.1x) in every rou
 target has a script of its own, scripts/video-ratio.py.
 
     python3 scripts/speed-table.py [--exe build/ui/crawlerlab] [--rounds 5] [--min-time 0.3] [--paired]
-    python3 scripts/speed-table.py --ensembles [--rounds 3] [--archs hive,distributed,cc,cc-hive]
+    python3 scripts/speed-table.py --ensembles [--rounds 3] [--archs hive,distributed,cc,cc-hive,central]
     python3 scripts/speed-table.py --processes [--rounds 5] [--simulate-steps 50000000]
 """
 import argparse
@@ -141,8 +142,8 @@ def main():
     ap.add_argument("--ensembles", action="store_true",
                     help="time whole trainings of one seed and of 8 seeds (in lanes and alone) instead")
     ap.add_argument("--archs", default="hive,distributed",
-                    help="with --ensembles: the architectures, of hive, distributed, cc, cc-hive (the last two with "
-                         "one sucker per centre; default hive,distributed)")
+                    help="with --ensembles: the architectures, of hive, distributed, cc, cc-hive (these two with "
+                         "one sucker per centre) and central; default hive,distributed")
     ap.add_argument("--processes", action="store_true",
                     help="time the whole simulate and hive train processes the speed targets name instead")
     ap.add_argument("--simulate-steps", type=int, default=50_000_000,
@@ -159,8 +160,8 @@ def main():
         return
     if a.ensembles:
         archs = [x for x in a.archs.split(",") if x]
-        if not archs or any(x not in ("hive", "distributed", "cc", "cc-hive") for x in archs):
-            ap.error("--archs: some of hive, distributed, cc and cc-hive, comma-separated")
+        if not archs or any(x not in ("hive", "distributed", "cc", "cc-hive", "central") for x in archs):
+            ap.error("--archs: some of hive, distributed, cc, cc-hive and central, comma-separated")
         ensembles(a.exe, a.rounds, archs)
         return
 
