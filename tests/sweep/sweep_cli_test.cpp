@@ -349,6 +349,18 @@ void expect_same_run_files(const fs::path& a, const fs::path& b, int least) {
 // with centres of three suckers.
 const char* const kKeyedLaneGrid = "[sweep]\narch = [\"central\", \"cc\", \"cc-hive\"]\nsuckers = 6\ncenters = 2\nseeds = 8\n";
 
+// The number of runs each process trained, by process id, from a sweep's status files.
+std::map<std::string, int> runs_per_process(const fs::path& sweep) {
+  std::map<std::string, int> per_pid;
+  const std::regex re("\"pid\": (\\d+)");
+  for (const auto& e : fs::directory_iterator(sweep / "status")) {
+    std::smatch m;
+    const std::string st = slurp(e.path());
+    if (std::regex_search(st, m, re)) ++per_pid[m[1]];
+  }
+  return per_pid;
+}
+
 TEST_F(SweepCli, SeedsInLanesGiveTheSameFilesAsAlone) {
   const fs::path grid = write_grid(root_, std::string(kLaneGrid) + kTinyTraining);
   CliResult r = run_cli("sweep " + grid.string() + " --out " + (root_ / "alone").string() + " --lanes 1");
@@ -359,13 +371,7 @@ TEST_F(SweepCli, SeedsInLanesGiveTheSameFilesAsAlone) {
   expect_same_results(root_ / "alone", root_ / "lanes");
   expect_same_run_files(root_ / "alone", root_ / "lanes", 32 * 9);
   // Each batch of eight trained in one process: its runs record that process's id.
-  std::map<std::string, int> per_pid;
-  const std::regex re("\"pid\": (\\d+)");
-  for (const auto& e : fs::directory_iterator(root_ / "lanes" / "status")) {
-    std::smatch m;
-    const std::string st = slurp(e.path());
-    if (std::regex_search(st, m, re)) ++per_pid[m[1]];
-  }
+  const auto per_pid = runs_per_process(root_ / "lanes");
   EXPECT_EQ(per_pid.size(), 4u) << "four processes, one a batch";
   for (const auto& [pid, n] : per_pid) EXPECT_EQ(n, 8) << "process " << pid;
 
@@ -385,17 +391,6 @@ TEST_F(SweepCli, SeedsWithKeyedTablesInLanesGiveTheSameFilesAsAlone) {
   EXPECT_EQ(count_rows(root_ / "lanes", "done"), 24);
   expect_same_results(root_ / "alone", root_ / "lanes");
   expect_same_run_files(root_ / "alone", root_ / "lanes", 24 * 9);
-  // Runs per process id of a sweep's status files.
-  const auto runs_per_process = [&](const fs::path& sweep) {
-    std::map<std::string, int> per_pid;
-    const std::regex re("\"pid\": (\\d+)");
-    for (const auto& e : fs::directory_iterator(sweep / "status")) {
-      std::smatch m;
-      const std::string st = slurp(e.path());
-      if (std::regex_search(st, m, re)) ++per_pid[m[1]];
-    }
-    return per_pid;
-  };
   const auto batched = runs_per_process(root_ / "lanes");
   EXPECT_EQ(batched.size(), 3u) << "three processes, one a batch";
   for (const auto& [pid, n] : batched) EXPECT_EQ(n, 8) << "process " << pid;
