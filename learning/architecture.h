@@ -185,6 +185,33 @@ inline void centre_adhesion_words(const std::uint32_t* actions, int centres, int
   }
 }
 
+// centre_states and centre_adhesion for eight crawlers in lanes, lane-minor as CrawlerLanes
+// keeps them: spring k of lane l at bits[k * 8 + l], centre c's state at states[c * 8 + l],
+// its action at actions[c * 8 + l], sucker i's adhesion at adhesion[i * 8 + l]. Each loop over
+// the lanes vectorises, which centre_state called lane by lane does not (the keyed tables'
+// lanes ran 11-12% slower that way, BM_TrainCentralLanes, BM_TrainCcHive2Lanes).
+constexpr int kCentreLanes = 8;
+inline void centre_states_lanes(const std::int64_t* bits, int centres, int n, std::uint64_t* states) {
+  constexpr int L = kCentreLanes;
+  for (int c = 0; c < centres; ++c) {
+    std::uint64_t* w = states + c * L;
+    for (int l = 0; l < L; ++l) w[l] = 0;
+    for (int j = 0; j < n - 1; ++j) {
+      const std::int64_t* b = bits + (c * n + j) * L;
+      for (int l = 0; l < L; ++l) w[l] = (w[l] << 1) | static_cast<std::uint64_t>(b[l]);
+    }
+  }
+}
+inline void centre_adhesion_lanes(const std::uint64_t* actions, int centres, int n, std::int64_t* adhesion) {
+  constexpr int L = kCentreLanes;
+  for (int c = 0; c < centres; ++c)
+    for (int j = 0; j < n; ++j) {
+      std::int64_t* out = adhesion + (c * n + j) * L;
+      const std::uint64_t* act = actions + c * L;
+      for (int l = 0; l < L; ++l) out[l] = static_cast<std::int64_t>((act[l] >> (n - 1 - j)) & 1u);
+    }
+}
+
 // Sucker architectures: the table row of sucker i in named state s (engine/local_state.h).
 // hive rows are the named states; distributed rows are local to the sucker's own table
 // (tail: base|<- 0, base|-> 1; inner: the 4 inner states; head: ->|tip 0, <-|tip 1).

@@ -27,9 +27,9 @@ void QLearner::train_lanes_centres(std::span<QLearner* const> group, CrawlerLane
   const int agents = group[0]->arch_.agents();
   const int per_centre = ns / agents;
   const int* table_of = group[0]->arch_.tables_of_agents().data();
-  // Per agent and lane ([agent * L + lane], lane-minor so that the observation's and the
-  // adhesion's loops over lanes vectorise): its table, learning rate (0 when frozen: no update,
-  // as in train_loop) and exploration threshold.
+  static_assert(L == kCentreLanes, "architecture.h's lanes loops take CrawlerLanes' lanes");
+  // Per agent and lane ([agent * L + lane], lane-minor as the lanes' bit words): its table,
+  // learning rate (0 when frozen: no update, as in train_loop) and exploration threshold.
   const size_t slots = static_cast<size_t>(agents * L);
   std::vector<QTable*> table(slots, nullptr);
   std::vector<double> alpha(slots, 0.0);
@@ -54,19 +54,7 @@ void QLearner::train_lanes_centres(std::span<QLearner* const> group, CrawlerLane
   std::vector<std::uint64_t> s(slots, 0), s2(slots, 0), a(slots, 0);
   std::vector<std::int64_t> adhesion(static_cast<size_t>(ns * L), 0);
   std::array<double, L> reward{};
-  // centre_state over the lanes' bit words (spring k of lane l is bits[k * L + l]): the first
-  // spring the most significant bit.
-  auto observe = [&](std::uint64_t* states) {
-    const std::int64_t* bits = lanes.spring_bits();
-    for (int c = 0; c < agents; ++c) {
-      std::uint64_t* w = states + c * L;
-      for (int l = 0; l < L; ++l) w[l] = 0;
-      for (int j = 0; j < per_centre - 1; ++j) {
-        const std::int64_t* b = bits + (c * per_centre + j) * L;
-        for (int l = 0; l < L; ++l) w[l] = (w[l] << 1) | static_cast<std::uint64_t>(b[l]);
-      }
-    }
-  };
+  auto observe = [&](std::uint64_t* states) { centre_states_lanes(lanes.spring_bits(), agents, per_centre, states); };
   // Each lane's rows first observed are written, and what its tables hold is checked against
   // its memory limit, as train_loop does.
   auto touch = [&](const std::uint64_t* states) {
@@ -95,13 +83,7 @@ void QLearner::train_lanes_centres(std::span<QLearner* const> group, CrawlerLane
           a[at] = act;
           q.prefetch(row, act);
         }
-      // centre_action_adhesion in every lane: sucker j of centre c by bit n - 1 - j.
-      for (int c = 0; c < agents; ++c)
-        for (int j = 0; j < per_centre; ++j) {
-          std::int64_t* out = adhesion.data() + (c * per_centre + j) * L;
-          const std::uint64_t* act = a.data() + c * L;
-          for (int l = 0; l < L; ++l) out[l] = static_cast<std::int64_t>((act[l] >> (per_centre - 1 - j)) & 1u);
-        }
+      centre_adhesion_lanes(a.data(), agents, per_centre, adhesion.data());
       lanes.step(adhesion.data());
       lanes.rewards(reward.data());
       observe(s2.data());

@@ -83,6 +83,38 @@ TEST(Architecture, CentreWordsAreTheBytewiseStatesAndAdhesion) {
   }
 }
 
+// The lanes' observation and actuation give, in every lane, centre_state's word and
+// centre_action_adhesion's bits of that lane's springs and actions, for every centre size up
+// to central at Ns = 16.
+TEST(Architecture, CentreLanesAreEachLanesStatesAndAdhesion) {
+  constexpr int L = kCentreLanes;
+  Rng rng(11);
+  for (int ns = 1; ns <= 16; ++ns) {
+    for (int n = 1; n <= ns; ++n) {
+      if (ns % n != 0) continue;
+      const int centres = ns / n;
+      for (int trial = 0; trial < 20; ++trial) {
+        std::vector<std::int64_t> bits(static_cast<size_t>(ns * L), 0);
+        for (int k = 0; k < (ns - 1) * L; ++k) bits[static_cast<size_t>(k)] = static_cast<std::int64_t>(rng.next() & 1u);
+        std::vector<std::uint64_t> states(static_cast<size_t>(centres * L), 99), actions(states.size());
+        centre_states_lanes(bits.data(), centres, n, states.data());
+        for (auto& x : actions) x = rng.next() & ((std::uint64_t{1} << n) - 1);
+        std::vector<std::int64_t> adhesion(static_cast<size_t>(ns * L), 7);
+        centre_adhesion_lanes(actions.data(), centres, n, adhesion.data());
+        for (int l = 0; l < L; ++l)
+          for (int c = 0; c < centres; ++c) {
+            const auto at = static_cast<size_t>(c * L + l);
+            ASSERT_EQ(states[at], centre_state<std::uint64_t>(c, n, [&](int k) { return bits[static_cast<size_t>(k * L + l)]; }))
+                << "ns " << ns << ", n " << n << ", lane " << l << ", centre " << c;
+            centre_action_adhesion(actions[at], c, n, [&](int i, std::uint64_t b) {
+              ASSERT_EQ(adhesion[static_cast<size_t>(i * L + l)], static_cast<std::int64_t>(b)) << "lane " << l << ", sucker " << i;
+            });
+          }
+      }
+    }
+  }
+}
+
 // Messages list the architectures from the one list that arch_from_name reads.
 TEST(Architecture, JoinedNamesAreTheNamesArchFromNameTakes) {
   EXPECT_EQ(joined_arch_names(), "distributed, hive, cc, cc-hive, central");

@@ -74,7 +74,9 @@ void expect_lanes_match_at(ArchKind kind, int ns, int count, std::vector<long lo
     for (size_t t = 0; t < ta.size(); ++t) {
       ASSERT_EQ(ta[t].resident_rows(), tb[t].resident_rows()) << "lane " << l << " table " << t << ": other rows visited";
       for (std::uint32_t r : ta[t].resident_rows()) {
-        if (ta[t].live(r)) ASSERT_EQ(ta[t].greedy_live(r), tb[t].greedy_live(r)) << "lane " << l << " table " << t << " row " << r;
+        if (ta[t].live(r)) {
+          ASSERT_EQ(ta[t].greedy_live(r), tb[t].greedy_live(r)) << "lane " << l << " table " << t << " row " << r;
+        }
       }
       const auto va = ta[t].values(), vb = tb[t].values();
       ASSERT_EQ(va.size(), vb.size());
