@@ -89,8 +89,7 @@ bool run_sweep_local(const std::filesystem::path& dir, const SweepGrid& g, const
       }
       ::close(fds[1]);
       running[pid] = {it.runs, fds[0]};
-      if (hooks.on_start)
-        for (int r : it.runs) hooks.on_start(r);
+      if (hooks.on_start) hooks.on_start(it.runs);
     }
     if (running.empty() && (queue.empty() || stopped)) break;
     if (stopped && !told_children) {

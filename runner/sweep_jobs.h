@@ -14,8 +14,8 @@ namespace crawlerlab {
 // What a process pool reports and asks while it runs.
 struct SweepHooks {
   std::function<bool()> should_stop;                     // polled; true: checkpoint and stop
-  std::function<void(int run)> on_start;                 // a run was handed out
-  std::function<void(int run, const RunOutcome&)> on_outcome;
+  std::function<void(const std::vector<int>& runs)> on_start;  // runs handed out to one process
+  std::function<void(int run, const RunOutcome&)> on_outcome;  // a run's outcome
 };
 
 // Trains the runs `order` (indices into g.runs, in that order) with up to `jobs` child processes

@@ -105,8 +105,7 @@ bool run_sweep_mpi(const MpiSession& mpi, const std::filesystem::path& dir, cons
     if (hooks.on_outcome) hooks.on_outcome(run, o);
   };
   auto started = [&](const Item& it) {
-    if (hooks.on_start)
-      for (int r : it.runs) hooks.on_start(r);
+    if (hooks.on_start) hooks.on_start(it.runs);
   };
 
   while (true) {

@@ -73,15 +73,16 @@ int on_this_rank([[maybe_unused]] Mpi* mpi, const std::function<int()>& body) {
 SweepTraining train_sweep_runs(const fs::path& dir, const SweepGrid& g, const std::vector<int>& mine, int jobs,
                                [[maybe_unused]] Mpi* mpi, bool root, bool sparse, int lanes) {
   const std::vector<int> order = longest_first(g, mine);
-  SweepTally tally(g, mine);
+  // Runs train at once on this many slots (rank 0 trains too under MPI).
+  const int slots = mpi ? mpi->size() : jobs;
+  SweepTally tally(g, mine, slots);
   Progress progress(!root, sparse);
   SweepHooks hooks;
   hooks.should_stop = [] { return g_stop != 0; };
-  // Runs train at once on this many slots (rank 0 trains too under MPI). The line is shown
-  // once they are filled: shown at each start, the throttle keeps one with a slot still empty.
-  const int slots = mpi ? mpi->size() : jobs;
-  hooks.on_start = [&](int run) {
-    tally.started(run);
+  // The line is shown once the slots are filled: shown at each start, the throttle keeps one
+  // with a slot still empty.
+  hooks.on_start = [&](const std::vector<int>& runs) {
+    tally.started(runs);
     if (tally.running() >= slots || tally.all_started()) progress.update(tally.line());
   };
   hooks.on_outcome = [&](int run, const RunOutcome& out) {

@@ -1,8 +1,12 @@
-# crawlerlab sweep: the grid parser (pure), and sweeps run through the binary four ways
+# crawlerlab sweep: the grid parser (pure), the progress line, and sweeps run through the binary four ways
 # (--jobs 1, --jobs 2, mpirun, two shards and merge), killed and resumed, and on Slurm.
 crawlerlab_test(sweep_grid_tests
   SOURCES sweep_grid_test.cpp
   LIBS crawlerlab_store
+  LABELS sweep)
+crawlerlab_test(sweep_progress_tests
+  SOURCES sweep_progress_test.cpp
+  LIBS crawlerlab_runner
   LABELS sweep)
 crawlerlab_test(sweep_cli_tests
   SOURCES sweep_cli_test.cpp ../cli/run_cli.cpp
