@@ -22,16 +22,11 @@ long read_holder(int fd) {
   return n > 0 ? std::atol(buf) : 0;
 }
 
-// read_holder of a lock just found held: a holder writes its id right after it takes the lock,
-// so an empty file is given up to 50 ms to be written.
-long read_holder_of_held(int fd) {
-  long id = read_holder(fd);
-  for (int i = 0; i < 50 && id == 0; ++i) {
-    ::usleep(1000);
-    id = read_holder(fd);
-  }
-  return id;
-}
+// A lock found held with an empty file was just taken (its holder writes its id right after)
+// or is being let go (emptied, then closed): either resolves within milliseconds, unless the
+// holder is kept off the CPU on a loaded machine. So look again, each millisecond, for up to
+// this long.
+constexpr int kHolderWaitMs = 2000;
 
 int flock_retrying(int fd, int op) {
   int rc;
@@ -46,12 +41,18 @@ FileLock::FileLock(const std::filesystem::path& path, bool wait) {
   // O_NOFOLLOW: a lock file that is a link is someone's trap, not ours to write through.
   const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd < 0) throw FileError("cannot open lock " + path.string() + ": " + std::strerror(errno));
-  if (flock_retrying(fd, LOCK_EX | (wait ? 0 : LOCK_NB)) != 0) {
+  for (int ms = 0; flock_retrying(fd, LOCK_EX | (wait ? 0 : LOCK_NB)) != 0; ++ms) {
     const int e = errno;
-    holder_ = e == EWOULDBLOCK ? read_holder_of_held(fd) : 0;
-    ::close(fd);
-    if (e != EWOULDBLOCK) throw FileError("cannot lock " + path.string() + ": " + std::strerror(e));
-    return;
+    if (e != EWOULDBLOCK) {
+      ::close(fd);
+      throw FileError("cannot lock " + path.string() + ": " + std::strerror(e));
+    }
+    holder_ = read_holder(fd);
+    if (holder_ != 0 || ms >= kHolderWaitMs) {
+      ::close(fd);
+      return;
+    }
+    ::usleep(1000);  // held, its id not written yet or the lock being let go: try again
   }
   fd_ = fd;
   const std::string pid = std::to_string(::getpid()) + "\n";
@@ -70,8 +71,14 @@ bool lock_held_elsewhere(const std::filesystem::path& path, long* holder) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
   if (fd < 0) return false;
   // A shared lock is refused only while someone holds the exclusive one.
-  const bool held = flock_retrying(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
-  if (held && holder) *holder = read_holder_of_held(fd);
+  bool held = false;
+  for (int ms = 0;; ++ms) {
+    held = flock_retrying(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+    const long id = held ? read_holder(fd) : 0;
+    if (holder) *holder = id;
+    if (!held || id != 0 || ms >= kHolderWaitMs) break;
+    ::usleep(1000);  // held, its id not written yet or the lock being let go: look again
+  }
   ::close(fd);
   return held;
 }

@@ -10,7 +10,8 @@ namespace crawlerlab {
 class FileLock {
  public:
   // Locks `path` (created when missing). With `wait`, blocks until the lock is free; without,
-  // returns at once and locked() says whether it was taken. Throws FileError when the file
+  // returns when it is taken or its holder is known, and locked() says which. A holder that has
+  // not written its id yet, or is letting go, is given up to 2 s. Throws FileError when the file
   // cannot be opened or locked for another reason than a holder.
   FileLock(const std::filesystem::path& path, bool wait);
   ~FileLock();
@@ -28,7 +29,7 @@ class FileLock {
 };
 
 // Whether another process holds the lock on `path` right now, and its process id (0 when
-// unknown); creates nothing: a missing file is not held.
+// unknown, after up to 2 s for it to be written); creates nothing: a missing file is not held.
 bool lock_held_elsewhere(const std::filesystem::path& path, long* holder = nullptr);
 
 }  // namespace crawlerlab
