@@ -188,8 +188,8 @@ inline void centre_adhesion_words(const std::uint32_t* actions, int centres, int
 // centre_states and centre_adhesion for eight crawlers in lanes, lane-minor as CrawlerLanes
 // keeps them: spring k of lane l at bits[k * 8 + l], centre c's state at states[c * 8 + l],
 // its action at actions[c * 8 + l], sucker i's adhesion at adhesion[i * 8 + l]. Each loop over
-// the lanes vectorises, which centre_state called lane by lane does not (the keyed tables'
-// lanes ran 11-12% slower that way, BM_TrainCentralLanes, BM_TrainCcHive2Lanes).
+// the lanes vectorises, which centre_state called lane by lane does not (docs/performance.md,
+// "Keyed tables in lanes").
 constexpr int kCentreLanes = 8;
 inline void centre_states_lanes(const std::int64_t* bits, int centres, int n, std::uint64_t* states) {
   constexpr int L = kCentreLanes;
