@@ -78,8 +78,9 @@ struct RunsHooks {
 // Runs of one point (the same parameters but the seed, at the same step of training) play
 // their training phase up to `lanes` at a time in the lanes of one CrawlerLanes
 // (learning/trainer_lanes.h), each bit for bit what it is alone, and their exploration too,
-// once every run that may join it has reached its start; every other episode plays alone. A run that throws fails alone (its error is kept, the others go on); where lanes throw,
-// each of their runs starts again alone from its last checkpoint. Returns false when stopped.
+// once every run that may join it has reached its start; every other episode plays alone. A
+// run that throws fails alone (its error is kept, the others go on); where lanes throw, each
+// of their runs starts again alone from its last checkpoint. Returns false when stopped.
 bool train_runs(std::vector<RunJob>& jobs, int lanes, const RunsHooks& hooks = {});
 
 class RunFolder {
