@@ -21,9 +21,14 @@ std::pair<int, int> SweepTally::kind_of(int run) const {
 
 void SweepTally::started(const std::vector<int>& runs) {
   const double t = clock_();
-  for (int r : runs) share_[r] = {t, static_cast<int>(runs.size())};
-  running_ += static_cast<int>(runs.size());
-  handed_out_ += static_cast<int>(runs.size());
+  for (int r : runs) {
+    // A run handed out again with no outcome (another invocation held it) is counted once.
+    if (!share_.count(r)) {
+      ++running_;
+      ++handed_out_;
+    }
+    share_[r] = {t, static_cast<int>(runs.size())};
+  }
 }
 
 void SweepTally::finished(int run, const RunOutcome& o) {

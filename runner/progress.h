@@ -17,7 +17,7 @@ namespace crawlerlab {
 // Progress of one invocation: counts, and an ETA from the runs it trained so far.
 //
 // The ETA learns seconds per unit of run_cost for each kind of run, since run_cost misjudges
-// kinds differently: central's runs plateau early, hive runs retry with longer episodes, and
+// kinds differently: it counts every sucker-step alike and retries by their mean chance, and
 // seeds in lanes share one process. A kind is an architecture and its table's shape (suckers a
 // centre); a kind not trained yet takes its architecture's rate, or that of every run trained
 // so far. A run's time is its process's slot time over the runs that shared it.
@@ -27,7 +27,8 @@ class SweepTally {
   // at a time; `clock` gives seconds.
   SweepTally(const SweepGrid& g, const std::vector<int>& mine, int slots,
              std::function<double()> clock = now_seconds);
-  // Records runs handed out together to one process, and the outcome of one.
+  // Records runs handed out together to one process (a run handed out again, with no outcome
+  // in between, counts once), and the outcome of one.
   void started(const std::vector<int>& runs);
   void finished(int run, const RunOutcome& o);
   // "sweep: 3/8 runs (2 trained, 1 already complete), 0 failed, 2 running | ETA 1m05s".

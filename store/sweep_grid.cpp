@@ -1,7 +1,6 @@
 #include "store/sweep_grid.h"
 
 #include <algorithm>
-#include <cmath>
 #include <map>
 #include <regex>
 #include <set>
@@ -46,14 +45,34 @@ std::string point_text(const Given& g) {
 
 }  // namespace
 
+double retry_chance(ArchKind k) {
+  switch (k) {
+    case ArchKind::hive: return 0.65;
+    case ArchKind::distributed: return 0.35;
+    case ArchKind::cc: return 0.38;
+    case ArchKind::cc_hive: return 0.33;
+    case ArchKind::central: return 0.0;
+  }
+  return 0.0;
+}
+
 double run_cost(const TrainParams& p) {
-  const double learn = static_cast<double>(p.max_episodes) * static_cast<double>(p.steps_per_episode) +
-                       static_cast<double>(p.exploration_episodes) * static_cast<double>(p.exploration_steps);
+  // Attempt a (from 0) plays episodes a * retry_extra_steps longer, and is reached when every
+  // attempt before it found no plateau. An attempt that converges stops a little before
+  // max_episodes (about 1400 of 1500 in the paper's protocol), which is counted as all of them.
+  const double q = retry_chance(p.arch);
+  double learn = 0, reached = 1;
+  for (int a = 0; a < p.max_attempts; ++a) {
+    learn += reached * static_cast<double>(p.max_episodes) *
+             static_cast<double>(p.steps_per_episode + static_cast<long long>(a) * p.retry_extra_steps);
+    reached *= q;
+  }
+  learn += static_cast<double>(p.exploration_episodes) * static_cast<double>(p.exploration_steps);
   const double eval = static_cast<double>(p.exploration_episodes + 1) *
                       static_cast<double>(p.eval_steps + p.crawler.equilibration_steps);
-  // A step costs one update per sucker, more when the tables outgrow the caches (central).
-  const double per_step = p.crawler.suckers * (1.0 + std::log2(1.0 + table_memory_bytes(p.spec()) / 32768.0) / 8.0);
-  return (learn + eval) * per_step;
+  // A step costs about the same per sucker in every architecture, whatever the size of its
+  // tables: they touch a few rows each step, so the caches hold what they use.
+  return (learn + eval) * p.crawler.suckers;
 }
 
 SweepGrid parse_sweep_grid(std::string_view text, const std::string& name) {

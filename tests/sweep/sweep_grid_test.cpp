@@ -270,6 +270,40 @@ TEST(SweepGrid, LongestFirstPutsCentralFirstAndShardsSplitEveryRunOnce) {
   }
 }
 
+// Each architecture's runs with the given attempts, at Ns = 12 and the paper's protocol.
+std::map<std::string, double> costs_with_attempts(int attempts) {
+  const SweepGrid g = parse("[sweep]\narch = [\"hive\", \"distributed\", \"cc\", \"central\"]\ncenters = 2\n"
+                            "suckers = 12\n[training]\nmax_attempts = " + std::to_string(attempts) + "\n");
+  std::map<std::string, double> c;
+  for (const auto& r : g.runs) c[std::string(arch_name(r.params.arch))] = r.cost;
+  return c;
+}
+
+TEST(SweepGrid, RunCostCountsTheRetriesEachArchitectureExpects) {
+  const auto one = costs_with_attempts(1), five = costs_with_attempts(5);
+  ASSERT_EQ(one.size(), 4u);
+  // Central never retried in the ensemble: more attempts allowed cost it nothing.
+  EXPECT_DOUBLE_EQ(five.at("central"), one.at("central"));
+  // The hive retries most (about two attempts in three), with episodes 6000 steps longer each
+  // time: about 2.9 first attempts' worth, exploration and evaluation included.
+  const double hive = five.at("hive") / one.at("hive"), distributed = five.at("distributed") / one.at("distributed"),
+               cc = five.at("cc") / one.at("cc");
+  EXPECT_GT(hive, 2.5);
+  EXPECT_LT(hive, 3.5);
+  EXPECT_GT(distributed, 1.2);
+  EXPECT_LT(distributed, hive);
+  EXPECT_GT(cc, 1.2);
+  // One attempt of each: its steps times its suckers, whatever the size of its tables.
+  for (const auto& r : parse("[sweep]\narch = [\"hive\", \"central\"]\nsuckers = 12\n[training]\nmax_attempts = 1\n").runs) {
+    const TrainParams& p = r.params;
+    const double steps = static_cast<double>(p.max_episodes) * static_cast<double>(p.steps_per_episode) +
+                         static_cast<double>(p.exploration_episodes) * static_cast<double>(p.exploration_steps) +
+                         static_cast<double>(p.exploration_episodes + 1) *
+                             static_cast<double>(p.eval_steps + p.crawler.equilibration_steps);
+    EXPECT_DOUBLE_EQ(r.cost, steps * 12) << arch_name(p.arch);
+  }
+}
+
 TEST(SweepGrid, SameTextSameGrid) {
   const std::string text = "[sweep]\narch = [\"hive\", \"cc\"]\ncenters = 2\nsuckers = [4, 6]\nseeds = 2\nbase_seed = 9\n";
   const SweepGrid a = parse(text), b = parse(text);

@@ -1,5 +1,5 @@
 // A sweep's progress line: counts, and an ETA that learns each kind of run's seconds per unit
-// of expected cost (run_cost misjudges central, hive and seeds in lanes differently) and
+// of expected cost (run_cost misjudges kinds of run and seeds in lanes differently) and
 // counts a process's time once over the runs that shared it.
 #include "runner/progress.h"
 
@@ -108,6 +108,37 @@ TEST(SweepProgress, RunsSharingAProcessShareItsTimeAndSlotsDivideTheWorkAhead) {
   EXPECT_DOUBLE_EQ(tally.eta_seconds(), 20);
   EXPECT_EQ(tally.failed(), 1);
   EXPECT_NE(tally.line().find("sweep: 6/10 runs (4 trained, 1 already complete), 1 failed"), std::string::npos)
+      << tally.line();
+}
+
+TEST(SweepProgress, ARunHandedOutAgainWithNoOutcomeCountsOnce) {
+  // Run 0 comes back busy (another invocation holds it) and is queued again; run 2 is still to
+  // be handed out.
+  const SweepGrid g = grid_of({{ArchKind::hive, 10}, {ArchKind::hive, 10}, {ArchKind::hive, 10}});
+  double t = 0;
+  SweepTally tally(g, {0, 1, 2}, 2, [&t] { return t; });
+  tally.started({0});
+  tally.started({1});
+  t += 5;
+  tally.started({0});
+  EXPECT_EQ(tally.running(), 2);
+  EXPECT_FALSE(tally.all_started());
+  t += 10;
+  tally.finished(1, trained());  // 1.5 s a unit
+  EXPECT_EQ(tally.running(), 1);
+  tally.started({2});
+  EXPECT_TRUE(tally.all_started());
+  // Run 0's time counts from when it was handed out again: 15 s, all of its estimate; run 2
+  // has 10 s of its 15 s ahead, on two slots.
+  t += 5;
+  EXPECT_DOUBLE_EQ(tally.eta_seconds(), 5);
+  RunOutcome complete;
+  complete.result = RunOutcome::Result::complete;
+  tally.finished(0, complete);
+  tally.finished(2, trained());
+  EXPECT_EQ(tally.running(), 0);
+  EXPECT_NE(tally.line().find("sweep: 3/3 runs (2 trained, 1 already complete), 0 failed, 0 running | all done"),
+            std::string::npos)
       << tally.line();
 }
 
