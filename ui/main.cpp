@@ -26,6 +26,34 @@ void add_unavailable_command(CLI::App& app, crawlerlab::cli::Action& action, con
   });
 }
 #endif
+
+// The option called `name` in `app` or a subcommand it parsed, or nullptr.
+const CLI::Option* parsed_option(const CLI::App& app, const std::string& name) {
+  if (const CLI::Option* o = app.get_option_no_throw(name)) return o;
+  for (const CLI::App* sub : app.get_subcommands())
+    if (const CLI::Option* o = parsed_option(*sub, name)) return o;
+  return nullptr;
+}
+
+// CLI11's message for a parse error; one for a value that does not convert to its option's
+// type ("Could not convert: --fps = x") in the form of the options parsed by hand: "--fps:
+// expected an integer, got 'x'".
+std::string parse_error_message(const CLI::App& app, const CLI::ParseError& e) {
+  const std::string what = e.what(), lead = "Could not convert: ";
+  const size_t eq = what.find(" = ");
+  if (what.rfind(lead, 0) != 0 || eq == std::string::npos) return what;
+  const std::string name = what.substr(lead.size(), eq - lead.size()), value = what.substr(eq + 3);
+  const CLI::Option* o = parsed_option(app, name);
+  if (!o) return what;
+  const std::string type = o->get_type_name().substr(0, o->get_type_name().find(':'));
+  const char* expected = type == "INT" ? "an integer" : type == "UINT" ? "an integer >= 0" : type == "FLOAT" ? "a number" : nullptr;
+  if (!expected) return what;
+  // An integer too large for its option's type fails to convert too.
+  const bool integer = !value.empty() && value.find_first_not_of("0123456789", value[0] == '-' ? 1 : 0) == std::string::npos &&
+                       value != "-";
+  if (integer && type != "FLOAT" && !(type == "UINT" && value[0] == '-')) return name + ": out of range, got '" + value + "'";
+  return name + ": expected " + expected + ", got '" + value + "'";
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -59,7 +87,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "crawlerlab: %s\n", e.what());
+    std::fprintf(stderr, "crawlerlab: %s\n", parse_error_message(app, e).c_str());
     return kExitUsage;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "crawlerlab: %s\n", e.what());

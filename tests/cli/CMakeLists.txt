@@ -24,6 +24,9 @@ target_compile_definitions(bad_input_tests PRIVATE
   CRAWLERLAB_BAD_INPUTS_TSV="${CMAKE_CURRENT_SOURCE_DIR}/data/bad_inputs.tsv"
   CRAWLERLAB_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad_inputs")
 add_dependencies(bad_input_tests crawlerlab)
+# Test discovery lists one test a row: a changed table rebuilds the test, which lists its rows again.
+set_source_files_properties(bad_input_catalogue_test.cpp PROPERTIES
+  OBJECT_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/data/bad_inputs.tsv")
 
 # Out of disk space half-way (a 2 MB tmpfs; skipped where mounting is not allowed): a failed
 # command leaves nothing it made. The commands that draw are covered where the build has them.
