@@ -1,5 +1,6 @@
 #include "store/folder_kind.h"
 
+#include <optional>
 #include <string_view>
 
 #include "io/atomic_file.h"
@@ -43,17 +44,9 @@ bool is_marker_temporary(const std::string& name) {
   return false;
 }
 
-}  // namespace
-
-FolderInfo folder_kind(const fs::path& path) {
+// What a folder without a marker is: one from before the markers, one of other files, or empty.
+FolderInfo unmarked_kind(const fs::path& path) {
   std::error_code ec;
-  const fs::file_status st = fs::symlink_status(path, ec);
-  if (st.type() == fs::file_type::not_found) return {FolderKind::missing, ""};
-  if (st.type() == fs::file_type::symlink) return {FolderKind::symlink, ""};
-  if (st.type() != fs::file_type::directory) return {FolderKind::file, ""};
-  for (FolderKind k : {FolderKind::run, FolderKind::sweep, FolderKind::reproduce})
-    if (exists_no_follow(path / marker_of(k))) return {k, marker_of(k)};
-  // Folders from before the markers.
   if (is_file(path / "grid.toml")) return {FolderKind::sweep, "grid.toml"};
   if (is_file(path / "config.toml")) {
     for (const char* f : {"summary.json", "checkpoint.bin", "INCOMPLETE"})
@@ -68,6 +61,29 @@ FolderInfo folder_kind(const fs::path& path) {
   }
   if (ec) return {FolderKind::unreadable, ec.message()};
   return {FolderKind::empty, ""};
+}
+
+}  // namespace
+
+FolderInfo folder_kind(const fs::path& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(path, ec);
+  if (st.type() == fs::file_type::not_found) return {FolderKind::missing, ""};
+  if (st.type() == fs::file_type::symlink) return {FolderKind::symlink, ""};
+  if (st.type() != fs::file_type::directory) return {FolderKind::file, ""};
+  const auto marked = [&path]() -> std::optional<FolderInfo> {
+    for (FolderKind k : {FolderKind::run, FolderKind::sweep, FolderKind::reproduce})
+      if (exists_no_follow(path / marker_of(k))) return FolderInfo{k, marker_of(k)};
+    return std::nullopt;
+  };
+  if (const auto m = marked()) return *m;
+  const FolderInfo unmarked = unmarked_kind(path);
+  // A writer makes its marker before anything else and keeps it while it writes, so files that
+  // came while the folder was read (a run started and finished meanwhile shows config.toml
+  // without the INCOMPLETE it had) are a marked folder's: look for the marker again.
+  if (unmarked.kind != FolderKind::sweep && unmarked.kind != FolderKind::run && unmarked.kind != FolderKind::reproduce)
+    if (const auto m = marked()) return *m;
+  return unmarked;
 }
 
 std::string describe(const FolderInfo& f) {

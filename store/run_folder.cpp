@@ -162,7 +162,7 @@ std::string config_difference(const fs::path& config, const TrainParams& p) {
 
 namespace {
 
-// inspect_run, for a caller that holds the folder's lock itself when `held_here`.
+// inspect_run: with `see_lock`, a folder whose lock another process holds is busy.
 RunInspection inspect(const fs::path& dir, const TrainParams* p, bool see_lock) {
   RunInspection r;
   // The lock first: a writer holds it before it writes anything, so what it is half-way

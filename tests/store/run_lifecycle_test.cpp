@@ -6,9 +6,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <thread>
 
 #include "io/atomic_file.h"
 #include "io/file_lock.h"
@@ -146,6 +148,44 @@ TEST(RunLifecycle, AFolderKilledWhileItsMarkerWasWrittenIsFresh) {
   std::ofstream(d / "notes" / "notes.txt") << "mine";
   EXPECT_EQ(folder_kind(d / "notes").kind, FolderKind::foreign);
   EXPECT_THROW(HeldRun::hold(d / "notes", &p, RunUse::carry_on, "sweep"), InputError);
+  fs::remove_all(d);
+}
+
+TEST(RunLifecycle, ARunMadeAndFinishedWhileItIsReadIsNeverAnotherKindOfFolder) {
+  // Another process makes runs and finishes them, in a run's order (the marker, INCOMPLETE,
+  // config.toml, a checkpoint, then summary.json, and the checkpoint and INCOMPLETE go), while
+  // folder_kind reads the one it is making. Whatever moment each read falls on, the folder is
+  // missing, empty or a run: never a folder of other files, which a second train would refuse
+  // as the user's instead of saying it is busy.
+  const fs::path d = scratch("racing");
+  std::atomic<int> current{0};
+  std::atomic<bool> done{false};
+  std::thread maker([&] {
+    const auto touch = [](const fs::path& f) { std::ofstream(f) << "x"; };
+    for (int i = 0; i < 2000; ++i) {
+      const fs::path r = d / ("run" + std::to_string(i));
+      fs::create_directories(r);
+      current = i;
+      for (const char* f : {kRunMarker, "INCOMPLETE", "config.toml", "checkpoint.bin", "summary.json"}) touch(r / f);
+      fs::remove(r / "checkpoint.bin");
+      fs::remove(r / "INCOMPLETE");
+    }
+    done = true;
+  });
+  int reads = 0, runs = 0, others = 0;
+  std::string other;
+  while (!done) {
+    const FolderInfo f = folder_kind(d / ("run" + std::to_string(current.load())));
+    ++reads;
+    runs += f.kind == FolderKind::run;
+    if (f.kind != FolderKind::missing && f.kind != FolderKind::empty && f.kind != FolderKind::run) {
+      ++others;
+      other = describe(f);
+    }
+  }
+  maker.join();
+  EXPECT_EQ(other, "") << others << " of " << reads << " reads";
+  EXPECT_GT(runs, 0);
   fs::remove_all(d);
 }
 
