@@ -7,9 +7,8 @@
 namespace crawlerlab {
 
 SweepTally::SweepTally(const SweepGrid& g, const std::vector<int>& mine, int slots, std::function<double()> clock)
-    : g_(g), slots_(std::max(1, slots)), clock_(std::move(clock)), total_(static_cast<int>(mine.size())) {
-  for (int r : mine) left_[r] = g.runs[static_cast<size_t>(r)].cost;
-}
+    : g_(g), slots_(std::max(1, slots)), clock_(std::move(clock)), total_(static_cast<int>(mine.size())),
+      left_(mine.begin(), mine.end()) {}
 
 std::pair<int, int> SweepTally::kind_of(int run) const {
   const ArchSpec s = g_.runs[static_cast<size_t>(run)].params.spec();
@@ -57,7 +56,8 @@ double SweepTally::eta_seconds() const {
   if (all_.cost <= 0) return -1;
   const double now = clock_();
   double work = 0;  // slot-seconds ahead
-  for (const auto& [run, cost] : left_) {
+  for (int run : left_) {
+    const double cost = g_.runs[static_cast<size_t>(run)].cost;
     const auto [arch, shape] = kind_of(run);
     auto k = rate_.find(shape);
     if (k == rate_.end()) k = rate_.find(arch);

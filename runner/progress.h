@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,7 +54,7 @@ class SweepTally {
   int slots_ = 1;
   std::function<double()> clock_;
   int total_ = 0, trained_ = 0, complete_ = 0, failed_ = 0, running_ = 0, handed_out_ = 0;
-  std::map<int, double> left_;                   // runs not finished: their cost
+  std::set<int> left_;                           // runs not finished
   std::map<int, std::pair<double, int>> share_;  // running runs: start time, runs in their process
   std::map<int, Rate> rate_;                     // per architecture and per shape, over the runs trained
   Rate all_;

@@ -43,8 +43,9 @@ std::string point_text(const Given& g) {
   return ss.str();
 }
 
-}  // namespace
-
+// The chance that an attempt of architecture `k` finds no plateau and the run retries: the share
+// of attempts that retried in the 434 runs of the 10-seed ensemble under the paper's protocol
+// (REPRODUCTION.md). The hive retries most, central never.
 double retry_chance(ArchKind k) {
   switch (k) {
     case ArchKind::hive: return 0.65;
@@ -55,6 +56,8 @@ double retry_chance(ArchKind k) {
   }
   return 0.0;
 }
+
+}  // namespace
 
 double run_cost(const TrainParams& p) {
   // Attempt a (from 0) plays episodes a * retry_extra_steps longer, and is reached when every

@@ -65,10 +65,6 @@ SweepGrid read_sweep_grid(const std::filesystem::path& path, const std::string& 
 // check_sweep_folder is to refuse, so that no folder mixes the two schemes.
 std::string former_scheme_run(const std::filesystem::path& dir, const SweepGrid& g);
 
-// The chance that an attempt of architecture `k` finds no plateau and the run retries: the share
-// of attempts that retried in the 434 runs of the 10-seed ensemble under the paper's protocol
-// (REPRODUCTION.md). The hive retries most, central never.
-double retry_chance(ArchKind k);
 // A run's expected work, in arbitrary units (expected steps, retries included, times suckers):
 // what orders and balances runs, and what the sweep's ETA starts from.
 double run_cost(const TrainParams& p);
